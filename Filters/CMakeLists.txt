@@ -1,0 +1,7 @@
+set(classes
+  vtkTetGenTetrahedralize)
+
+vtk_module_add_module(Fracture::Filters
+  CLASSES ${classes})
+vtk_module_link(Fracture::Filters
+  PRIVATE FractureCore TetGen::TetGen)

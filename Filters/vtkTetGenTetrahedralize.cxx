@@ -1,0 +1,654 @@
+#include "vtkTetGenTetrahedralize.h"
+
+#include "SurfaceTopology.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkStaticCleanPolyData.h"
+#include "vtkDataSetSurfaceFilter.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSelectEnclosedPoints.h"
+#include "vtkSmartPointer.h"
+#include "vtkTriangleFilter.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <tetgen.h>
+
+#include <pthread.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <cstdio>
+#include <cerrno>
+#include <exception>
+#include <new>
+#include <vector>
+
+vtkStandardNewMacro(vtkTetGenTetrahedralize);
+
+namespace
+{
+// TetGen ends with `throw code` when built as a library; say what each code means.
+const char* TetGenErrorText(int code)
+{
+  switch (code)
+  {
+    case 1:
+      return "TetGen ran out of memory; use a coarser mesh (larger MaxVolume)";
+    case 2:
+      return "TetGen hit an internal error; try other switches or clean the surface";
+    case 3:
+      return "the surface intersects itself; repair it (e.g. remove overlapping shells "
+             "or fix crossing triangles) so that every shell is a simple closed surface";
+    case 4:
+      return "the surface has a feature smaller than TetGen's tolerance (nearly "
+             "coincident points or sliver triangles); clean or remesh the surface";
+    case 5:
+      return "two facets of the surface are too close to each other; remesh the surface "
+             "or enable PreserveSurface";
+    case 10:
+      return "TetGen rejected the input (check the switches and the surface)";
+    default:
+      return "TetGen failed";
+  }
+}
+
+// What TetGen made, copied out of its tetgenio.
+struct TetGenResult
+{
+  int Code = 0;   // TetGen's error code (its `throw`), 0 on success
+  int Signal = 0; // the signal that ended TetGen's process, if any
+  int Corners = 4;
+  std::vector<double> Points;
+  std::vector<int> Tets;
+  std::vector<int> Regions; // first tet attribute, when TetGen wrote one
+};
+
+// TetGen 1.5.0 cannot report an error safely: terminatetetgen() frees the mesh and throws,
+// and the unwinding destructor of the same mesh frees it again, so catching the error
+// crashes the process. TetGen therefore runs in a forked child, on a thread of its own so
+// that no handler exists anywhere on its stack: an error then calls std::terminate without
+// unwinding, and the terminate handler reports the code. The parent waits (polling the
+// abort flag, killing the child on abort) and reads the mesh back from a temporary file.
+FILE* ChildResultFile = nullptr;
+
+void WriteAll(FILE* f, const void* data, std::size_t bytes)
+{
+  if (bytes && std::fwrite(data, 1, bytes, f) != bytes)
+  {
+    _exit(3);
+  }
+}
+
+[[noreturn]] void ReportTetGenError()
+{
+  int header[5] = { 2 /* unknown */, 0, 0, 0, 0 };
+  try
+  {
+    throw;
+  }
+  catch (int code)
+  {
+    header[0] = code;
+  }
+  catch (const std::bad_alloc&)
+  {
+    header[0] = 1;
+  }
+  catch (...)
+  {
+  }
+  WriteAll(ChildResultFile, header, sizeof(header));
+  std::fflush(ChildResultFile);
+  _exit(0);
+}
+
+struct ChildJob
+{
+  char* Switches;
+  tetgenio* In;
+};
+
+extern "C" void* RunTetGenInChild(void* arg)
+{
+  ChildJob* job = static_cast<ChildJob*>(arg);
+  tetgenio out;
+  tetrahedralize(job->Switches, job->In, &out);
+  const int attributes = out.numberoftetrahedronattributes;
+  int header[5] = { 0, out.numberofpoints, out.numberoftetrahedra, out.numberofcorners,
+    attributes > 0 ? 1 : 0 };
+  WriteAll(ChildResultFile, header, sizeof(header));
+  WriteAll(ChildResultFile, out.pointlist, sizeof(double) * 3 * out.numberofpoints);
+  WriteAll(ChildResultFile, out.tetrahedronlist,
+    sizeof(int) * out.numberofcorners * out.numberoftetrahedra);
+  std::vector<int> regions(attributes > 0 ? out.numberoftetrahedra : 0);
+  for (std::size_t c = 0; c < regions.size(); ++c)
+  {
+    regions[c] = static_cast<int>(out.tetrahedronattributelist[c * attributes]);
+  }
+  WriteAll(ChildResultFile, regions.data(), sizeof(int) * regions.size());
+  std::fflush(ChildResultFile);
+  _exit(0);
+}
+
+template <typename T>
+bool ReadAll(FILE* f, std::vector<T>& v, std::size_t count)
+{
+  v.resize(count);
+  return std::fread(v.data(), sizeof(T), count, f) == count;
+}
+
+bool RunTetGen(const std::string& switches, tetgenio& in, TetGenResult& result, vtkAlgorithm* self)
+{
+  std::vector<char> buffer(switches.begin(), switches.end());
+  buffer.push_back('\0');
+  FILE* file = std::tmpfile();
+  if (!file)
+  {
+    result.Code = 10;
+    return false;
+  }
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0)
+  {
+    ChildResultFile = file;
+    std::set_terminate(ReportTetGenError);
+    ChildJob job{ buffer.data(), &in };
+    pthread_t thread;
+    if (pthread_create(&thread, nullptr, RunTetGenInChild, &job) != 0)
+    {
+      _exit(4);
+    }
+    pthread_join(thread, nullptr);
+    _exit(5);
+  }
+  int status = 0;
+  bool finished = pid < 0;
+  while (!finished)
+  {
+    const pid_t done = waitpid(pid, &status, WNOHANG);
+    if (done == pid || (done < 0 && errno != EINTR))
+    {
+      finished = true;
+    }
+    else if (self->GetAbortExecute())
+    {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      std::fclose(file);
+      return false;
+    }
+    else
+    {
+      usleep(2000);
+    }
+  }
+  bool ok = false;
+  if (pid < 0)
+  {
+    result.Code = 1;
+  }
+  else if (WIFSIGNALED(status))
+  {
+    result.Signal = WTERMSIG(status);
+  }
+  else
+  {
+    int header[5] = { 2, 0, 0, 0, 0 };
+    std::rewind(file);
+    if (WEXITSTATUS(status) == 0 && std::fread(header, sizeof(int), 5, file) == 5)
+    {
+      result.Code = header[0];
+      result.Corners = header[3];
+      ok = header[0] == 0 && ReadAll(file, result.Points, 3 * std::size_t(header[1])) &&
+        ReadAll(file, result.Tets, std::size_t(header[3]) * header[2]) &&
+        ReadAll(file, result.Regions, header[4] ? std::size_t(header[2]) : 0);
+    }
+    else
+    {
+      result.Code = 2;
+    }
+  }
+  std::fclose(file);
+  return ok;
+}
+
+// A point just inside the shell, next to the centre of its largest triangle.
+bool PointInsideShell(const std::vector<double>& points, const std::vector<std::int64_t>& tris,
+  const std::vector<int>& shellOfTriangle, int shell, vtkSelectEnclosedPoints* inside,
+  double result[3])
+{
+  using Vec = Eigen::Vector3d;
+  double bestArea = -1.0;
+  Vec centre, normal;
+  double inradius = 0.0;
+  for (std::size_t t = 0; t < shellOfTriangle.size(); ++t)
+  {
+    if (shellOfTriangle[t] != shell)
+    {
+      continue;
+    }
+    const Vec a = Vec::Map(&points[3 * tris[3 * t]]);
+    const Vec b = Vec::Map(&points[3 * tris[3 * t + 1]]);
+    const Vec c = Vec::Map(&points[3 * tris[3 * t + 2]]);
+    const Vec n = (b - a).cross(c - a);
+    const double area = 0.5 * n.norm();
+    if (area > bestArea)
+    {
+      bestArea = area;
+      centre = (a + b + c) / 3.0;
+      normal = n.normalized();
+      inradius = 2.0 * area / ((b - a).norm() + (c - b).norm() + (a - c).norm());
+    }
+  }
+  if (bestArea <= 0.0)
+  {
+    return false;
+  }
+  for (const double side : { -1.0, 1.0 })
+  {
+    Vec x = centre + side * 0.1 * inradius * normal;
+    if (inside->IsInsideSurface(x.data()))
+    {
+      Vec::Map(result) = x;
+      return true;
+    }
+  }
+  return false;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkTetGenTetrahedralize::vtkTetGenTetrahedralize() = default;
+
+//------------------------------------------------------------------------------
+vtkTetGenTetrahedralize::~vtkTetGenTetrahedralize()
+{
+  this->SetSwitches(nullptr);
+}
+
+//------------------------------------------------------------------------------
+int vtkTetGenTetrahedralize::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkTetGenTetrahedralize::GetEffectiveSwitches(
+  double enclosedVolume, bool severalRegions) const
+{
+  std::string s = "z";
+  const std::string raw = this->Switches ? this->Switches : "";
+  if (!raw.empty())
+  {
+    if (raw.find('V') == std::string::npos && raw.find('Q') == std::string::npos)
+    {
+      s += 'Q';
+    }
+    s += raw;
+  }
+  else
+  {
+    char buffer[64];
+    s += "pQ";
+    if (this->RadiusEdgeRatio > 0.0)
+    {
+      std::snprintf(buffer, sizeof(buffer), "q%.9g", this->RadiusEdgeRatio);
+      s += buffer;
+      if (this->MinDihedralAngle > 0.0)
+      {
+        std::snprintf(buffer, sizeof(buffer), "/%.9g", this->MinDihedralAngle);
+        s += buffer;
+      }
+    }
+    double maxVolume = this->MaxVolume;
+    if (maxVolume <= 0.0 && this->RelativeMaxVolume > 0.0)
+    {
+      maxVolume = this->RelativeMaxVolume * enclosedVolume;
+    }
+    if (maxVolume > 0.0)
+    {
+      // TetGen reads plain decimals only: no exponent.
+      std::snprintf(buffer, sizeof(buffer), "a%.*f",
+        std::max(0, 6 - static_cast<int>(std::floor(std::log10(maxVolume)))), maxVolume);
+      s += buffer;
+    }
+    if (this->PreserveSurface)
+    {
+      s += 'Y';
+    }
+  }
+  if (severalRegions && s.find('A') == std::string::npos)
+  {
+    s += 'A';
+  }
+  return s;
+}
+
+//------------------------------------------------------------------------------
+int vtkTetGenTetrahedralize::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  output->Initialize();
+  if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("The input is empty (no points or no cells). Give a closed surface, e.g. a "
+                  "vtkPolyData of triangles read from an STL, OBJ, PLY or VTP file.");
+    return 0;
+  }
+
+  // 1. The surface as polygons only (lines and vertices are not part of a boundary).
+  vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(input);
+  if (!surface)
+  {
+    vtkNew<vtkDataSetSurfaceFilter> extract;
+    extract->SetInputData(input);
+    extract->Update();
+    surface = extract->GetOutput();
+  }
+  const vtkIdType numberOfPolygons = surface->GetNumberOfPolys() + surface->GetNumberOfStrips();
+  if (numberOfPolygons == 0)
+  {
+    vtkErrorMacro("The input has no polygons (" << surface->GetNumberOfLines() << " lines, "
+                                                << surface->GetNumberOfVerts()
+                                                << " vertices): a volume can only be meshed "
+                                                   "inside a closed surface of polygons.");
+    return 0;
+  }
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    surface->GetPoint(i, x);
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+    {
+      vtkErrorMacro("Point " << i << " of the surface has a NaN or infinite coordinate; "
+                             << "fix or remove it before tetrahedralizing.");
+      return 0;
+    }
+  }
+  vtkNew<vtkPolyData> polygons;
+  polygons->SetPoints(surface->GetPoints());
+  polygons->SetPolys(surface->GetPolys());
+  polygons->SetStrips(surface->GetStrips());
+  polygons->GetPointData()->PassData(surface->GetPointData());
+
+  // 2. Merge exactly coincident points (faces written separately, e.g. by vtkCubeSource)
+  // and split polygons into triangles.
+  vtkNew<vtkStaticCleanPolyData> clean;
+  clean->SetInputData(polygons);
+  clean->SetTolerance(0.0);
+  clean->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputConnection(clean->GetOutputPort());
+  triangulate->PassLinesOff();
+  triangulate->PassVertsOff();
+  triangulate->Update();
+  vtkPolyData* triangles = triangulate->GetOutput();
+  this->UpdateProgress(0.05);
+
+  const vtkIdType numberOfPoints = triangles->GetNumberOfPoints();
+  std::vector<double> points(3 * numberOfPoints);
+  for (vtkIdType i = 0; i < numberOfPoints; ++i)
+  {
+    triangles->GetPoint(i, &points[3 * i]);
+  }
+  std::vector<std::int64_t> tris;
+  tris.reserve(3 * triangles->GetNumberOfPolys());
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    vtkCellArray* polys = triangles->GetPolys();
+    for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+    {
+      tris.insert(tris.end(), pts, pts + 3);
+    }
+  }
+  const std::size_t numberOfTriangles = tris.size() / 3;
+
+  // 3. Topology: closed, manifold shells.
+  const fracture::SurfaceTopology topology = fracture::AnalyzeSurface(tris.data(), numberOfTriangles);
+  if (numberOfTriangles == 0 || topology.BoundaryEdges > 0)
+  {
+    vtkErrorMacro("The surface is open: " << topology.BoundaryEdges
+                                          << " edges belong to only one triangle. Close the "
+                                             "holes (e.g. vtkFillHolesFilter) or merge the "
+                                             "points of touching faces first.");
+    return 0;
+  }
+  if (topology.NonManifoldEdges > 0)
+  {
+    vtkErrorMacro("The surface is not manifold: " << topology.NonManifoldEdges
+                                                  << " edges are shared by three or more "
+                                                     "triangles. Separate the shells that "
+                                                     "touch along those edges.");
+    return 0;
+  }
+  const std::vector<double> shellVolume =
+    fracture::ShellVolumes(points.data(), tris.data(), numberOfTriangles, topology);
+  double enclosedVolume = 0.0;
+  for (double v : shellVolume)
+  {
+    enclosedVolume += std::abs(v);
+  }
+
+  // 4. Several shells: nesting depth decides between hole (odd) and region (even).
+  std::vector<double> holes, regions;
+  if (topology.NumberOfShells > 1)
+  {
+    const int n = topology.NumberOfShells;
+    std::vector<vtkSmartPointer<vtkSelectEnclosedPoints>> inside(n);
+    std::vector<double> seeds(3 * n);
+    for (int s = 0; s < n; ++s)
+    {
+      vtkNew<vtkCellArray> shellPolys;
+      for (std::size_t t = 0; t < numberOfTriangles; ++t)
+      {
+        if (topology.ShellOfTriangle[t] == s)
+        {
+          shellPolys->InsertNextCell({ tris[3 * t], tris[3 * t + 1], tris[3 * t + 2] });
+        }
+      }
+      vtkNew<vtkPolyData> shell;
+      shell->SetPoints(triangles->GetPoints());
+      shell->SetPolys(shellPolys);
+      inside[s] = vtkSmartPointer<vtkSelectEnclosedPoints>::New();
+      inside[s]->SetTolerance(1e-9);
+      inside[s]->Initialize(shell);
+      if (!PointInsideShell(points, tris, topology.ShellOfTriangle, s, inside[s], &seeds[3 * s]))
+      {
+        vtkErrorMacro("Shell " << s << " of the surface encloses no volume; remove it.");
+        return 0;
+      }
+    }
+    int region = 0;
+    for (int s = 0; s < n; ++s)
+    {
+      int depth = 0;
+      for (int o = 0; o < n; ++o)
+      {
+        depth += (o != s && inside[o]->IsInsideSurface(&seeds[3 * s])) ? 1 : 0;
+      }
+      if (depth % 2 == 1)
+      {
+        holes.insert(holes.end(), &seeds[3 * s], &seeds[3 * s] + 3);
+        enclosedVolume -= 2.0 * std::abs(shellVolume[s]);
+      }
+      else
+      {
+        regions.insert(regions.end(), &seeds[3 * s], &seeds[3 * s] + 3);
+        regions.push_back(region++);
+        regions.push_back(-1.0); // no volume constraint of its own
+      }
+    }
+    for (auto& i : inside)
+    {
+      i->Complete();
+    }
+  }
+  const bool severalRegions = regions.size() > 5;
+  const std::string switches = this->GetEffectiveSwitches(enclosedVolume, severalRegions);
+  vtkDebugMacro("TetGen switches: " << switches);
+
+  this->UpdateProgress(0.1);
+  if (this->GetAbortExecute())
+  {
+    return 0;
+  }
+
+  // 5. TetGen. tetgenio frees its lists with delete[], so they are allocated with new[].
+  tetgenio in;
+  in.firstnumber = 0;
+  in.numberofpoints = static_cast<int>(numberOfPoints);
+  in.pointlist = new REAL[points.size()];
+  std::copy(points.begin(), points.end(), in.pointlist);
+  in.numberoffacets = static_cast<int>(numberOfTriangles);
+  in.facetlist = new tetgenio::facet[numberOfTriangles];
+  for (std::size_t t = 0; t < numberOfTriangles; ++t)
+  {
+    tetgenio::facet& f = in.facetlist[t];
+    tetgenio::init(&f);
+    f.numberofpolygons = 1;
+    f.polygonlist = new tetgenio::polygon[1];
+    tetgenio::init(f.polygonlist);
+    f.polygonlist->numberofvertices = 3;
+    f.polygonlist->vertexlist = new int[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      f.polygonlist->vertexlist[k] = static_cast<int>(tris[3 * t + k]);
+    }
+  }
+  if (!holes.empty())
+  {
+    in.numberofholes = static_cast<int>(holes.size() / 3);
+    in.holelist = new REAL[holes.size()];
+    std::copy(holes.begin(), holes.end(), in.holelist);
+  }
+  if (severalRegions)
+  {
+    in.numberofregions = static_cast<int>(regions.size() / 5);
+    in.regionlist = new REAL[regions.size()];
+    std::copy(regions.begin(), regions.end(), in.regionlist);
+  }
+
+  TetGenResult result;
+  if (!RunTetGen(switches, in, result, this))
+  {
+    if (this->GetAbortExecute())
+    {
+      return 0;
+    }
+    if (result.Signal != 0)
+    {
+      vtkErrorMacro("TetGen crashed (signal " << result.Signal << ") with switches \""
+                                               << switches
+                                               << "\"; clean or remesh the surface, or try "
+                                                  "other switches.");
+    }
+    else
+    {
+      vtkErrorMacro("TetGen failed (code " << result.Code << ") with switches \"" << switches
+                                           << "\": " << TetGenErrorText(result.Code) << ".");
+    }
+    return 0;
+  }
+  this->UpdateProgress(0.9);
+  if (this->GetAbortExecute())
+  {
+    return 0;
+  }
+  const vtkIdType numberOfTets = static_cast<vtkIdType>(result.Tets.size() / 4);
+  if (numberOfTets == 0 || result.Corners != 4)
+  {
+    vtkErrorMacro("TetGen produced " << numberOfTets << " tetrahedra with " << result.Corners
+                                     << " corners (switches \"" << switches
+                                     << "\"); the filter needs linear tetrahedra, so drop "
+                                        "`o2` and keep `p`.");
+    return 0;
+  }
+
+  // 6. The output grid, every tet positive in VTK's order.
+  const vtkIdType numberOfOutputPoints = static_cast<vtkIdType>(result.Points.size() / 3);
+  const double* outXYZ = result.Points.data();
+  vtkNew<vtkPoints> outPoints;
+  outPoints->SetDataTypeToDouble();
+  outPoints->SetNumberOfPoints(numberOfOutputPoints);
+  std::copy(outXYZ, outXYZ + 3 * numberOfOutputPoints,
+    static_cast<double*>(outPoints->GetVoidPointer(0)));
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfValues(4 * numberOfTets);
+  vtkIdType* conn = connectivity->GetPointer(0);
+  for (vtkIdType c = 0; c < numberOfTets; ++c)
+  {
+    const int* v = result.Tets.data() + 4 * c;
+    using Vec = Eigen::Vector3d;
+    const Vec p0 = Vec::Map(outXYZ + 3 * v[0]);
+    const double volume6 = (Vec::Map(outXYZ + 3 * v[1]) - p0)
+                             .cross(Vec::Map(outXYZ + 3 * v[2]) - p0)
+                             .dot(Vec::Map(outXYZ + 3 * v[3]) - p0);
+    const bool flip = volume6 < 0.0;
+    conn[4 * c + 0] = v[flip ? 1 : 0];
+    conn[4 * c + 1] = v[flip ? 0 : 1];
+    conn[4 * c + 2] = v[2];
+    conn[4 * c + 3] = v[3];
+  }
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(4, connectivity);
+  output->SetPoints(outPoints);
+  output->SetCells(VTK_TETRA, cells);
+
+  vtkNew<vtkIntArray> regionId;
+  regionId->SetName("RegionId");
+  regionId->SetNumberOfValues(numberOfTets);
+  for (vtkIdType c = 0; c < numberOfTets; ++c)
+  {
+    regionId->SetValue(c, result.Regions.empty() ? 0 : result.Regions[c]);
+  }
+  output->GetCellData()->AddArray(regionId);
+
+  // TetGen keeps the input points first and in order; added points get null values.
+  vtkPointData* inPD = triangles->GetPointData();
+  vtkPointData* outPD = output->GetPointData();
+  outPD->CopyAllocate(inPD, numberOfOutputPoints);
+  for (vtkIdType i = 0; i < numberOfOutputPoints; ++i)
+  {
+    if (i < numberOfPoints)
+    {
+      outPD->CopyData(inPD, i, i);
+    }
+    else
+    {
+      outPD->NullData(i);
+    }
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkTetGenTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RadiusEdgeRatio: " << this->RadiusEdgeRatio << "\n";
+  os << indent << "MinDihedralAngle: " << this->MinDihedralAngle << "\n";
+  os << indent << "MaxVolume: " << this->MaxVolume << "\n";
+  os << indent << "RelativeMaxVolume: " << this->RelativeMaxVolume << "\n";
+  os << indent << "PreserveSurface: " << this->PreserveSurface << "\n";
+  os << indent << "Switches: " << (this->Switches ? this->Switches : "(none)") << "\n";
+}

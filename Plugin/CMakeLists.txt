@@ -1,0 +1,6 @@
+# One XML proxy per filter; every class they name comes from Fracture::Filters.
+paraview_add_plugin(BrittleFracture
+  VERSION "${PROJECT_VERSION}"
+  MODULES Fracture::Filters
+  SERVER_MANAGER_XML
+    TetGenTetrahedralize.xml)

@@ -1,0 +1,77 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="TetGenTetrahedralize" class="vtkTetGenTetrahedralize"
+                 label="TetGen Tetrahedralize">
+      <Documentation
+        short_help="Fill a closed surface with tetrahedra (TetGen)."
+        long_help="Tetrahedralize the volume enclosed by a closed surface with TetGen.">
+        The input is a closed surface (polygons are triangulated, coincident points merged)
+        or any dataset whose outer surface is closed. Nested shells bound holes, disjoint
+        shells separate regions (cell array RegionId). The output holds linear tetrahedra
+        only, each of positive volume. Input point data is kept on the input points;
+        points TetGen adds get zero. Open, non-manifold or self-intersecting surfaces are
+        refused with an error that names the problem.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet" />
+        </DataTypeDomain>
+        <Documentation>A closed surface, or a dataset whose outer surface is closed.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="RadiusEdgeRatio" command="SetRadiusEdgeRatio"
+                            number_of_elements="1" default_values="2.0">
+        <DoubleRangeDomain name="range" min="0.0" max="10.0" />
+        <Documentation>
+          Upper bound of circumradius / shortest edge for every tet (TetGen q). Smaller is
+          better shaped; values down to about 1.1 usually work. 0 turns quality refinement off.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinDihedralAngle" command="SetMinDihedralAngle"
+                            number_of_elements="1" default_values="0.0">
+        <DoubleRangeDomain name="range" min="0.0" max="70.0" />
+        <Documentation>
+          Lower bound of the dihedral angles in degrees (second value of TetGen q); 0 keeps
+          TetGen's default. Needs RadiusEdgeRatio above 0.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaxVolume" command="SetMaxVolume"
+                            number_of_elements="1" default_values="0.0">
+        <DoubleRangeDomain name="range" min="0.0" />
+        <Documentation>
+          Upper bound of every tet's volume in the input's unit cubed (TetGen a); 0 means no
+          bound. Takes precedence over RelativeMaxVolume.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RelativeMaxVolume" command="SetRelativeMaxVolume"
+                            number_of_elements="1" default_values="0.0">
+        <DoubleRangeDomain name="range" min="0.0" max="1.0" />
+        <Documentation>
+          Upper bound of every tet's volume as a fraction of the enclosed volume, the same in
+          any unit (0.001 gives at least about a thousand tets). Used when MaxVolume is 0.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="PreserveSurface" command="SetPreserveSurface"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Keep the input triangles as the boundary: no points are added on the surface
+          (TetGen Y).
+        </Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="Switches" command="SetSwitches" number_of_elements="1"
+                            default_values="" panel_visibility="advanced">
+        <Documentation>
+          Raw TetGen switches for experts, e.g. pq1.414a0.0001. When not empty they replace
+          the parameters above; z and Q are always added, A when there are several regions.
+        </Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="Fracture" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,135 @@
+"""Command line: ``python3 -m fracture SUBCOMMAND ...``.
+
+Subcommands read and write files VTK can read:
+    tetrahedralize SURFACE --out MESH.vtu [--png PICTURE.png] [quality options]
+SURFACE is a file (.stl .obj .ply .vtp .vtk .vtu) or the name of a bundled surface
+(glass_slab, wall, bowl, sphere, notched_bar).
+"""
+import argparse
+import json
+import os
+import sys
+import time
+
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+
+
+def read_data(path):
+    """A vtkDataSet read with VTK's reader for the file's extension."""
+    from vtkmodules import vtkIOGeometry, vtkIOLegacy, vtkIOPLY, vtkIOXML
+    readers = {
+        ".stl": vtkIOGeometry.vtkSTLReader, ".obj": vtkIOGeometry.vtkOBJReader,
+        ".ply": vtkIOPLY.vtkPLYReader, ".vtp": vtkIOXML.vtkXMLPolyDataReader,
+        ".vtu": vtkIOXML.vtkXMLUnstructuredGridReader, ".vtk": vtkIOLegacy.vtkDataSetReader,
+    }
+    ext = os.path.splitext(path)[1].lower()
+    if ext not in readers:
+        raise SystemExit(f"fracture: cannot read '{path}': use one of {', '.join(readers)}")
+    if not os.path.exists(path):
+        raise SystemExit(f"fracture: no such file '{path}'")
+    reader = readers[ext]()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def write_data(data, path):
+    """Write with VTK's XML writer matching the data type (.vtu, .vtp)."""
+    from vtkmodules import vtkIOXML
+    writer = (vtkIOXML.vtkXMLPolyDataWriter() if isinstance(data, vtkPolyData)
+              else vtkIOXML.vtkXMLUnstructuredGridWriter())
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    writer.SetFileName(path)
+    writer.SetInputData(data)
+    writer.SetDataModeToAppended()
+    writer.SetCompressorTypeToZLib()
+    if not writer.Write():
+        raise SystemExit(f"fracture: could not write '{path}'")
+
+
+def surface_or_file(spec):
+    from . import surfaces
+    if spec in surfaces.SURFACES:
+        return surfaces.SURFACES[spec]()
+    return read_data(spec)
+
+
+class _Errors:
+    """Collects a filter's error messages so the command line can print them plainly."""
+
+    def __init__(self, algorithm):
+        self.messages = []
+        algorithm.AddObserver(vtkCommand.ErrorEvent, self)
+        algorithm.GetExecutive().AddObserver(vtkCommand.ErrorEvent, self)
+
+    def __call__(self, caller, event, calldata=None):
+        self.messages.append(calldata)
+
+    __call__.CallDataType = 16  # VTK_STRING: receive the message text
+
+
+def _progress_line(algorithm, label):
+    def report(caller, event):
+        sys.stderr.write(f"\r{label}: {100 * caller.GetProgress():5.1f} %")
+        if caller.GetProgress() >= 1.0:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+    algorithm.AddObserver(vtkCommand.ProgressEvent, report)
+
+
+def cmd_tetrahedralize(args):
+    from . import vtkTetGenTetrahedralize
+    surface = surface_or_file(args.surface)
+    tetgen = vtkTetGenTetrahedralize()
+    tetgen.SetRadiusEdgeRatio(args.radius_edge_ratio)
+    tetgen.SetMinDihedralAngle(args.min_dihedral_angle)
+    tetgen.SetMaxVolume(args.max_volume)
+    tetgen.SetRelativeMaxVolume(args.relative_max_volume)
+    tetgen.SetPreserveSurface(args.preserve_surface)
+    if args.switches:
+        tetgen.SetSwitches(args.switches)
+    tetgen.SetInputData(surface)
+    errors = _Errors(tetgen)
+    _progress_line(tetgen, "tetrahedralize")
+    start = time.perf_counter()
+    ok = tetgen.GetExecutive().Update()
+    seconds = time.perf_counter() - start
+    if not ok:
+        print("fracture tetrahedralize failed: " + " ".join(m.strip() for m in errors.messages),
+              file=sys.stderr)
+        return 1
+    grid = tetgen.GetOutput()
+    write_data(grid, args.out)
+    summary = {"input": args.surface, "output": args.out, "points": grid.GetNumberOfPoints(),
+               "tets": grid.GetNumberOfCells(), "seconds": round(seconds, 4)}
+    if args.png:
+        from .render import render_clipped_mesh
+        render_clipped_mesh(grid, args.png)
+        summary["png"] = args.png
+    print(json.dumps(summary))
+    return 0
+
+
+def build_parser():
+    parser = argparse.ArgumentParser(prog="python3 -m fracture", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="command", required=True)
+    t = sub.add_parser("tetrahedralize", help="fill a closed surface with tets (TetGen)")
+    t.add_argument("surface", help="surface file or bundled surface name")
+    t.add_argument("--out", required=True, help="output .vtu")
+    t.add_argument("--png", help="also render the mesh, clipped to show inside, to this PNG")
+    t.add_argument("--radius-edge-ratio", type=float, default=2.0)
+    t.add_argument("--min-dihedral-angle", type=float, default=0.0, help="degrees")
+    t.add_argument("--max-volume", type=float, default=0.0, help="absolute, in unit^3")
+    t.add_argument("--relative-max-volume", type=float, default=0.0,
+                   help="fraction of the enclosed volume")
+    t.add_argument("--preserve-surface", action="store_true")
+    t.add_argument("--switches", help="raw TetGen switches (replace the options above)")
+    t.set_defaults(run=cmd_tetrahedralize)
+    return parser
+
+
+def main(argv=None):
+    args = build_parser().parse_args(argv)
+    return args.run(args)
