@@ -43,6 +43,9 @@ set(BUILD_SHARED_LIBS ON)
 # Numerical kernels: plain C++ and Eigen, no VTK (unit-tested in Testing/Core).
 add_subdirectory(Filters/Core)
 
+# Where the Python package goes, in the build tree and when installed.
+set(FRACTURE_PYTHON_DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+
 # The VTK module. Its tests live in the top-level Testing/ folder.
 set(_fracture_test_store "${CMAKE_BINARY_DIR}/ExternalData/Objects")
 set(ExternalData_OBJECT_STORES "${_fracture_test_store}")
@@ -60,7 +63,6 @@ vtk_module_build(
   TEST_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
 
 # Python package `fracture`: the wrapped classes plus the pure-Python command line.
-set(FRACTURE_PYTHON_DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
 vtk_module_wrap_python(
   MODULES ${_fracture_modules}
   PYTHON_PACKAGE fracture

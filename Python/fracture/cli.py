@@ -11,7 +11,7 @@ import os
 import sys
 import time
 
-from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 
 
@@ -55,18 +55,16 @@ def surface_or_file(spec):
     return read_data(spec)
 
 
-class _Errors:
-    """Collects a filter's error messages so the command line can print them plainly."""
+def _collect_errors(algorithm):
+    """A list that fills with the algorithm's error messages, to print them plainly."""
+    messages = []
 
-    def __init__(self, algorithm):
-        self.messages = []
-        algorithm.AddObserver(vtkCommand.ErrorEvent, self)
-        algorithm.GetExecutive().AddObserver(vtkCommand.ErrorEvent, self)
-
-    def __call__(self, caller, event, calldata=None):
-        self.messages.append(calldata)
-
-    __call__.CallDataType = 16  # VTK_STRING: receive the message text
+    def on_error(caller, event, calldata=None):
+        messages.append(calldata or "")
+    on_error.CallDataType = VTK_STRING  # receive the message text
+    algorithm.AddObserver(vtkCommand.ErrorEvent, on_error)
+    algorithm.GetExecutive().AddObserver(vtkCommand.ErrorEvent, on_error)
+    return messages
 
 
 def _progress_line(algorithm, label):
@@ -90,13 +88,13 @@ def cmd_tetrahedralize(args):
     if args.switches:
         tetgen.SetSwitches(args.switches)
     tetgen.SetInputData(surface)
-    errors = _Errors(tetgen)
+    errors = _collect_errors(tetgen)
     _progress_line(tetgen, "tetrahedralize")
     start = time.perf_counter()
     ok = tetgen.GetExecutive().Update()
     seconds = time.perf_counter() - start
     if not ok:
-        print("fracture tetrahedralize failed: " + " ".join(m.strip() for m in errors.messages),
+        print("fracture tetrahedralize failed: " + " ".join(m.strip() for m in errors),
               file=sys.stderr)
         return 1
     grid = tetgen.GetOutput()

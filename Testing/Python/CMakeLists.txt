@@ -6,6 +6,15 @@ set(_env
   "FRACTURE_BASELINE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline"
   "FRACTURE_TEMP_DIR=${CMAKE_BINARY_DIR}/Testing/Temporary"
 )
+if (FRACTURE_ENABLE_SANITIZERS)
+  # The interpreters are not instrumented: preload the runtimes for the wrapped module, and
+  # leave leak checking to the C++ tests (the interpreters' allocations are not ours).
+  execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so
+    OUTPUT_VARIABLE _asan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libubsan.so
+    OUTPUT_VARIABLE _ubsan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  list(APPEND _env "LD_PRELOAD=${_asan} ${_ubsan}" "ASAN_OPTIONS=detect_leaks=0")
+endif ()
 if (FRACTURE_BUILD_PLUGIN)
   list(APPEND _env "FRACTURE_PLUGIN=$<TARGET_FILE:BrittleFracture>")
 endif ()
