@@ -4,3 +4,16 @@ vtk_add_test_cxx(FractureCxxTests tests
   TestTetGenBowl.cxx)
 vtk_test_cxx_executable(FractureCxxTests tests RENDERING_FACTORY)
 target_compile_definitions(FractureCxxTests PRIVATE "FRACTURE_DATA_DIR=\"${FRACTURE_DATA_DIR}\"")
+
+if (FRACTURE_ENABLE_SANITIZERS)
+  set(_cxx_tests)
+  foreach (_name IN ITEMS TestTetGenTetrahedralize TestTetGenBadInput)
+    list(APPEND _cxx_tests "Fracture::FiltersCxx-${_name}")
+  endforeach ()
+  set_property(TEST ${_cxx_tests} APPEND PROPERTY
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/../lsan.supp")
+  # Image tests: Mesa's GL driver leaks from a module it unloads (no stack to suppress);
+  # the filters they render are leak-checked by the tests above.
+  set_property(TEST Fracture::FiltersCxx-TestTetGenBowl APPEND PROPERTY
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif ()

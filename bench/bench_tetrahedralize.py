@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""vtkTetGenTetrahedralize against the `tetgen` program on the same surface and switches.
+
+A unit sphere of about 20,000 triangles, switches pq1.414a0.0001, 3 repetitions each; prints
+the minimum times, the tet counts and the ratio filter / program (target <= 1.10).
+
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/bench_tetrahedralize.py
+"""
+import os
+import subprocess
+import tempfile
+import time
+
+from vtkmodules.vtkFiltersSources import vtkSphereSource
+from vtkmodules.vtkIOPLY import vtkPLYWriter
+
+from fracture import vtkTetGenTetrahedralize
+
+SWITCHES = "pq1.414a0.0001"
+REPEATS = 3
+
+
+def main():
+    sphere = vtkSphereSource()
+    sphere.SetRadius(1.0)
+    sphere.SetThetaResolution(101)
+    sphere.SetPhiResolution(101)
+    sphere.SetOutputPointsPrecision(1)
+    sphere.Update()
+    surface = sphere.GetOutput()
+
+    with tempfile.TemporaryDirectory() as tmp:
+        ply = os.path.join(tmp, "sphere.ply")
+        writer = vtkPLYWriter()
+        writer.SetFileName(ply)
+        writer.SetFileTypeToASCII()  # the tetgen program reads ASCII PLY
+        writer.SetInputData(surface)
+        writer.Write()
+
+        program_times, program_tets = [], 0
+        for _ in range(REPEATS):
+            start = time.perf_counter()
+            subprocess.run(["tetgen", "-" + SWITCHES + "Q", ply], check=True)
+            program_times.append(time.perf_counter() - start)
+            with open(os.path.join(tmp, "sphere.1.ele")) as ele:
+                program_tets = int(ele.readline().split()[0])
+
+    filter_times, filter_tets = [], 0
+    for _ in range(REPEATS):
+        tetgen = vtkTetGenTetrahedralize()
+        tetgen.SetSwitches(SWITCHES)
+        tetgen.SetInputData(surface)
+        start = time.perf_counter()
+        tetgen.Update()
+        filter_times.append(time.perf_counter() - start)
+        filter_tets = tetgen.GetOutput().GetNumberOfCells()
+
+    f, p = min(filter_times), min(program_times)
+    print(f"surface: {surface.GetNumberOfPolys()} triangles, switches {SWITCHES}, "
+          f"best of {REPEATS}")
+    print(f"{'':24}{'seconds':>10}{'tets':>10}")
+    print(f"{'vtkTetGenTetrahedralize':24}{f:10.3f}{filter_tets:10d}")
+    print(f"{'tetgen program':24}{p:10.3f}{program_tets:10d}")
+    print(f"ratio filter / program: {f / p:.3f} (target <= 1.10)")
+
+
+if __name__ == "__main__":
+    main()
