@@ -20,14 +20,29 @@ SWITCHES = "pq1.414a0.0001"
 REPEATS = 3
 
 
+def assert_same_numbers(ply, points):
+    """The program parses the PLY's decimals into doubles: check they are our doubles."""
+    with open(ply) as f:
+        header = []
+        while not header or header[-1] != "end_header":
+            header.append(f.readline().strip())
+        for i in range(points.GetNumberOfPoints()):
+            xyz = tuple(float(v) for v in f.readline().split()[:3])
+            if xyz != points.GetPoint(i):
+                raise SystemExit(f"point {i}: the PLY holds {xyz}, the filter {points.GetPoint(i)}")
+
+
 def main():
     sphere = vtkSphereSource()
     sphere.SetRadius(1.0)
     sphere.SetThetaResolution(101)
     sphere.SetPhiResolution(101)
-    sphere.SetOutputPointsPrecision(1)
+    sphere.SetOutputPointsPrecision(0)  # single
     sphere.Update()
     surface = sphere.GetOutput()
+    # The program reads the surface from an ASCII PLY, whose coordinates VTK writes as
+    # floats: make the sphere in single precision so both mesh exactly the same numbers.
+    points = surface.GetPoints()
 
     with tempfile.TemporaryDirectory() as tmp:
         ply = os.path.join(tmp, "sphere.ply")
@@ -36,6 +51,7 @@ def main():
         writer.SetFileTypeToASCII()  # the tetgen program reads ASCII PLY
         writer.SetInputData(surface)
         writer.Write()
+        assert_same_numbers(ply, points)
 
         program_times, program_tets = [], 0
         for _ in range(REPEATS):

@@ -68,10 +68,15 @@ def _collect_errors(algorithm):
 
 
 def _progress_line(algorithm, label):
+    """A progress line on stderr, rewritten in place, ended once the algorithm is done."""
+    shown = [-1.0]
+
     def report(caller, event):
-        sys.stderr.write(f"\r{label}: {100 * caller.GetProgress():5.1f} %")
-        if caller.GetProgress() >= 1.0:
-            sys.stderr.write("\n")
+        progress = caller.GetProgress()
+        if progress == shown[0]:
+            return
+        shown[0] = progress
+        sys.stderr.write(f"\r{label}: {100 * progress:5.1f} %" + ("\n" if progress >= 1.0 else ""))
         sys.stderr.flush()
     algorithm.AddObserver(vtkCommand.ProgressEvent, report)
 
