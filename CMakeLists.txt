@@ -70,6 +70,8 @@ vtk_module_wrap_python(
   TARGET Fracture::Python
   INSTALL_HEADERS OFF
   BUILD_STATIC OFF)
+# Installed, the extension sits in lib/python3/dist-packages/fracture, three levels below lib.
+set_target_properties(FractureFiltersPython PROPERTIES INSTALL_RPATH "$ORIGIN/../../..")
 add_subdirectory(Python)
 
 if (FRACTURE_BUILD_PLUGIN)

@@ -22,6 +22,11 @@ add_test(NAME FracturePython-pytest
   COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}")
 set_tests_properties(FracturePython-pytest PROPERTIES ENVIRONMENT "${_env}")
 
+# After `cmake --install`, the package imports from the install tree alone.
+add_test(NAME FractureInstall-import
+  COMMAND sh -c "rm -rf \"$1\" && \"$2\" --install \"$3\" --prefix \"$1\" >/dev/null && PYTHONPATH=\"$1/${FRACTURE_PYTHON_DESTINATION}\" \"$4\" -c 'from fracture import vtkTetGenTetrahedralize as T; print(T().GetClassName())'"
+          sh "${CMAKE_BINARY_DIR}/Testing/Temporary/install" "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}" "${Python3_EXECUTABLE}")
+
 find_program(FRACTURE_PVPYTHON pvpython)
 if (NOT FRACTURE_BUILD_PLUGIN OR NOT FRACTURE_PVPYTHON)
   return ()
