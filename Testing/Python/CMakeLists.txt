@@ -26,6 +26,7 @@ set_tests_properties(FracturePython-pytest PROPERTIES ENVIRONMENT "${_env}")
 add_test(NAME FractureInstall-import
   COMMAND sh -c "rm -rf \"$1\" && \"$2\" --install \"$3\" --prefix \"$1\" >/dev/null && PYTHONPATH=\"$1/${FRACTURE_PYTHON_DESTINATION}\" \"$4\" -c 'from fracture import vtkTetGenTetrahedralize as T; print(T().GetClassName())'"
           sh "${CMAKE_BINARY_DIR}/Testing/Temporary/install" "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}" "${Python3_EXECUTABLE}")
+set_tests_properties(FractureInstall-import PROPERTIES ENVIRONMENT "${_env}")
 
 find_program(FRACTURE_PVPYTHON pvpython)
 if (NOT FRACTURE_BUILD_PLUGIN OR NOT FRACTURE_PVPYTHON)
