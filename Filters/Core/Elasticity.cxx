@@ -1,0 +1,242 @@
+#include "Elasticity.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+namespace fracture
+{
+
+ElasticMaterial MaterialFromYoungPoisson(double youngsModulus, double poissonRatio)
+{
+  ElasticMaterial m;
+  m.Lambda = youngsModulus * poissonRatio / ((1.0 + poissonRatio) * (1.0 - 2.0 * poissonRatio));
+  m.Mu = youngsModulus / (2.0 * (1.0 + poissonRatio));
+  return m;
+}
+
+bool ReferenceShape(const double* X0, const double* X1, const double* X2, const double* X3,
+  Matrix3& DmInverse, double& volume)
+{
+  Matrix3 Dm;
+  for (int i = 0; i < 3; ++i)
+  {
+    Dm(i, 0) = X1[i] - X0[i];
+    Dm(i, 1) = X2[i] - X0[i];
+    Dm(i, 2) = X3[i] - X0[i];
+  }
+  const double det = Dm.determinant();
+  volume = det / 6.0;
+  if (det == 0.0 || !std::isfinite(det))
+  {
+    DmInverse.setZero();
+    return false;
+  }
+  DmInverse = Dm.inverse();
+  return true;
+}
+
+void SymmetricEigen(const Matrix3& A, Vector3& values, Matrix3& vectors)
+{
+  Eigen::SelfAdjointEigenSolver<Matrix3> solver;
+  solver.computeDirect(A);
+  const Matrix3& V = solver.eigenvectors();
+  const Vector3& d = solver.eigenvalues(); // ascending
+  // The closed form loses accuracy for nearly repeated eigenvalues of some matrices; check
+  // the residual and fall back to the iterative solver then (rare, so cheap on average).
+  const double scale = A.cwiseAbs().maxCoeff();
+  const double residual = (A * V - V * d.asDiagonal()).cwiseAbs().maxCoeff();
+  const double orthogonality = (V.transpose() * V - Matrix3::Identity()).cwiseAbs().maxCoeff();
+  if (!(residual <= 1e-13 * scale && orthogonality <= 1e-13))
+  {
+    solver.compute(A);
+  }
+  const Matrix3& W = solver.eigenvectors();
+  const Vector3& e = solver.eigenvalues();
+  values << e(2), e(1), e(0);
+  vectors.col(0) = W.col(2);
+  vectors.col(1) = W.col(1);
+  vectors.col(2) = W.col(2).cross(W.col(1));
+}
+
+namespace
+{
+// cof(F) = det(F) F^-T, defined for every F: columns b x c, c x a, a x b of F = [a b c].
+Matrix3 Cofactor(const Matrix3& F)
+{
+  Matrix3 C;
+  C.col(0) = F.col(1).cross(F.col(2));
+  C.col(1) = F.col(2).cross(F.col(0));
+  C.col(2) = F.col(0).cross(F.col(1));
+  return C;
+}
+
+// The rotation of F's polar decomposition, a proper rotation even when F is inverted.
+Matrix3 PolarRotation(const Matrix3& F)
+{
+  Eigen::JacobiSVD<Matrix3> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Matrix3 U = svd.matrixU();
+  const Matrix3 V = svd.matrixV();
+  if ((U * V.transpose()).determinant() < 0.0)
+  {
+    U.col(2) = -U.col(2);
+  }
+  return U * V.transpose();
+}
+
+// Keeps 1/J finite for flat or nearly flat tets.
+double SafeJ(double J)
+{
+  const double floor = 1e-12;
+  return std::abs(J) >= floor ? J : (J < 0.0 ? -floor : floor);
+}
+}
+
+void EvaluateTet(const Matrix3& DmInverse, double volume, const double* const x[4],
+  const double* const v[4], const ElasticMaterial& m, MaterialLaw law, TetStress& out)
+{
+  Matrix3 Ds;
+  for (int i = 0; i < 3; ++i)
+  {
+    Ds(i, 0) = x[1][i] - x[0][i];
+    Ds(i, 1) = x[2][i] - x[0][i];
+    Ds(i, 2) = x[3][i] - x[0][i];
+  }
+  const Matrix3 I = Matrix3::Identity();
+  const Matrix3 F = Ds * DmInverse;
+  out.F = F;
+  out.J = F.determinant();
+  out.GreenStrain = 0.5 * (F.transpose() * F - I);
+  const Matrix3 cof = Cofactor(F);
+  const double Jsafe = SafeJ(out.J);
+
+  switch (law)
+  {
+    case MaterialLaw::Linear:
+    {
+      const Matrix3 eps = 0.5 * (F + F.transpose()) - I;
+      out.P = m.Lambda * eps.trace() * I + 2.0 * m.Mu * eps;
+      break;
+    }
+    case MaterialLaw::Corotated:
+      out.P = 2.0 * m.Mu * (F - PolarRotation(F)) + m.Lambda * (out.J - 1.0) * cof;
+      break;
+    case MaterialLaw::StVenantKirchhoff:
+    default:
+    {
+      const Matrix3& E = out.GreenStrain;
+      out.PK2 = m.Lambda * E.trace() * I + 2.0 * m.Mu * E;
+      out.P = F * out.PK2;
+      break;
+    }
+  }
+
+  // Damping by the strain rate: zero for rigid motion (F^T dF/dt is then skew).
+  if (v && (m.Phi != 0.0 || m.Psi != 0.0))
+  {
+    Matrix3 Dv;
+    for (int i = 0; i < 3; ++i)
+    {
+      Dv(i, 0) = v[1][i] - v[0][i];
+      Dv(i, 1) = v[2][i] - v[0][i];
+      Dv(i, 2) = v[3][i] - v[0][i];
+    }
+    const Matrix3 Fdot = Dv * DmInverse;
+    if (law == MaterialLaw::Linear)
+    {
+      const Matrix3 rate = 0.5 * (Fdot + Fdot.transpose());
+      out.P += m.Phi * rate.trace() * I + 2.0 * m.Psi * rate;
+    }
+    else
+    {
+      const Matrix3 rate = 0.5 * (F.transpose() * Fdot + Fdot.transpose() * F);
+      const Matrix3 Sd = m.Phi * rate.trace() * I + 2.0 * m.Psi * rate;
+      out.P += F * Sd;
+      if (law == MaterialLaw::StVenantKirchhoff)
+      {
+        out.PK2 += Sd;
+      }
+    }
+  }
+
+  // The force map G with P = sigma G: cof(F) for finite strain, the identity for small.
+  Matrix3 G;
+  if (law == MaterialLaw::Linear)
+  {
+    out.Cauchy = 0.5 * (out.P + out.P.transpose());
+    out.PK2 = out.Cauchy;
+    G = I;
+  }
+  else
+  {
+    const Matrix3 sigma = out.P * F.transpose() / Jsafe;
+    out.Cauchy = 0.5 * (sigma + sigma.transpose());
+    if (law != MaterialLaw::StVenantKirchhoff)
+    {
+      const Matrix3 S = cof.transpose() * out.P / Jsafe; // F^-1 P
+      out.PK2 = 0.5 * (S + S.transpose());
+    }
+    G = cof;
+  }
+
+  SymmetricEigen(out.Cauchy, out.Principal, out.Directions);
+
+  // Split by the sign of the principal stresses: the tensile part keeps the positive ones.
+  Matrix3 tensile = Matrix3::Zero();
+  for (int k = 0; k < 3; ++k)
+  {
+    if (out.Principal(k) > 0.0)
+    {
+      tensile += out.Principal(k) * out.Directions.col(k) * out.Directions.col(k).transpose();
+    }
+  }
+  const Matrix3 compressive = out.Cauchy - tensile;
+  const Matrix3 B = -volume * G * DmInverse.transpose();
+  const Matrix3 Hp = tensile * B;
+  const Matrix3 Hm = compressive * B;
+  out.Tensile.rightCols<3>() = Hp;
+  out.Tensile.col(0) = -Hp.rowwise().sum();
+  out.Compressive.rightCols<3>() = Hm;
+  out.Compressive.col(0) = -Hm.rowwise().sum();
+}
+
+double StrainEnergyDensity(const Matrix3& F, const ElasticMaterial& m, MaterialLaw law)
+{
+  const Matrix3 I = Matrix3::Identity();
+  switch (law)
+  {
+    case MaterialLaw::Linear:
+    {
+      const Matrix3 eps = 0.5 * (F + F.transpose()) - I;
+      return m.Mu * eps.squaredNorm() + 0.5 * m.Lambda * eps.trace() * eps.trace();
+    }
+    case MaterialLaw::Corotated:
+    {
+      const double J = F.determinant();
+      return m.Mu * (F - PolarRotation(F)).squaredNorm() + 0.5 * m.Lambda * (J - 1.0) * (J - 1.0);
+    }
+    case MaterialLaw::StVenantKirchhoff:
+    default:
+    {
+      const Matrix3 E = 0.5 * (F.transpose() * F - I);
+      return m.Mu * E.squaredNorm() + 0.5 * m.Lambda * E.trace() * E.trace();
+    }
+  }
+}
+
+void SeparationTensor(
+  const double* tensile, const double* compressive, const double* mDifference, double* out)
+{
+  for (int k = 0; k < 6; ++k)
+  {
+    out[k] = mDifference[k];
+  }
+  AddOuterOverNorm(tensile, -1.0, out);
+  AddOuterOverNorm(compressive, 1.0, out);
+  for (int k = 0; k < 6; ++k)
+  {
+    out[k] *= 0.5;
+  }
+}
+
+}

@@ -1,0 +1,121 @@
+// Linear-tetrahedron elasticity on flat arrays: deformation gradient, strain, stresses,
+// principal stresses, nodal forces split into tensile and compressive parts, and the
+// separation tensor of O'Brien & Hodgins (SIGGRAPH 1999). No VTK here; the VTK filter and
+// the simulation both call these functions.
+//
+// Conventions: F = Ds Dm^-1 with edge matrices Dm = [X1-X0, X2-X0, X3-X0] (material) and
+// Ds (world); Green strain E = (F^T F - I) / 2; P = dW/dF the first Piola-Kirchhoff stress;
+// S = F^-1 P the second; Cauchy sigma = P F^T / J with J = det F. Nodal forces are
+// f = -V0 P Dm^-T on vertices 1..3, vertex 0 gets minus their sum.
+// Symmetric tensors are stored XX, YY, ZZ, XY, YZ, XZ (VTK's order).
+#ifndef fracture_Elasticity_h
+#define fracture_Elasticity_h
+
+#include <Eigen/Core>
+
+#include <cmath>
+
+#include <cstddef>
+#include <cstdint>
+
+namespace fracture
+{
+
+enum class MaterialLaw : int
+{
+  StVenantKirchhoff = 0, // S = lambda tr(E) I + 2 mu E
+  Linear = 1,            // small strain: sigma = lambda tr(eps) I + 2 mu eps, eps = sym(F) - I
+  Corotated = 2          // P = 2 mu (F - R) + lambda (J - 1) cof(F); robust under inversion
+};
+
+struct ElasticMaterial
+{
+  double Lambda = 0.0; // Lame's first parameter
+  double Mu = 0.0;     // shear modulus
+  double Phi = 0.0;    // damping: strain-rate stress phi tr(nu) I + 2 psi nu
+  double Psi = 0.0;
+};
+
+// Lame parameters from Young's modulus E and Poisson's ratio nu (nu in (-1, 1/2)):
+// lambda = E nu / ((1 + nu)(1 - 2 nu)), mu = E / (2 (1 + nu)).
+ElasticMaterial MaterialFromYoungPoisson(double youngsModulus, double poissonRatio);
+
+using Matrix3 = Eigen::Matrix3d;
+using Vector3 = Eigen::Vector3d;
+
+// Reference shape of a tet: Dm^-1 and the signed volume det(Dm) / 6.
+// Returns false when Dm is singular (the volume is returned anyway).
+bool ReferenceShape(const double* X0, const double* X1, const double* X2, const double* X3,
+  Matrix3& DmInverse, double& volume);
+
+// Eigenvalues of a symmetric 3x3 matrix in descending order, with orthonormal eigenvectors
+// as the columns of `vectors` (right-handed). Exact for repeated eigenvalues.
+void SymmetricEigen(const Matrix3& A, Vector3& values, Matrix3& vectors);
+
+// Everything evaluated for one tet.
+struct TetStress
+{
+  Matrix3 F;          // deformation gradient
+  Matrix3 GreenStrain;
+  Matrix3 PK2;        // S, damping included
+  Matrix3 P;          // first Piola-Kirchhoff, damping included
+  Matrix3 Cauchy;
+  double J = 1.0;     // det F
+  Vector3 Principal;  // Cauchy eigenvalues, descending
+  Matrix3 Directions; // matching unit eigenvectors (columns)
+  // Nodal forces of this tet on its 4 vertices (columns), split by the sign of the Cauchy
+  // principal stresses: Tensile + Compressive is the elastic (+ damping) force.
+  Eigen::Matrix<double, 3, 4> Tensile, Compressive;
+};
+
+// Evaluate one tet from its reference shape and the world positions x (and velocities v,
+// may be null) of its vertices. Inverted tets (J <= 0) stay finite.
+void EvaluateTet(const Matrix3& DmInverse, double volume, const double* const x[4],
+  const double* const v[4], const ElasticMaterial& material, MaterialLaw law, TetStress& out);
+
+// Strain energy per unit reference volume of a deformation gradient.
+double StrainEnergyDensity(const Matrix3& F, const ElasticMaterial& material, MaterialLaw law);
+
+// Separation tensor at a node from the sums of its elements' tensile and compressive forces
+// (`tensile`, `compressive`, 3 each) and of m(f+) - m(f-) over its elements (`mDifference`,
+// 6): 1/2 (-m(sum f+) + sum m(f+) + m(sum f-) - sum m(f-)), m(a) = a a^T / |a|.
+void SeparationTensor(
+  const double* tensile, const double* compressive, const double* mDifference, double* out);
+
+// Adds m(a) = a a^T / |a| (6 components) times `sign` to `sum`.
+inline void AddOuterOverNorm(const double* a, double sign, double* sum)
+{
+  const double n2 = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+  if (n2 <= 0.0)
+  {
+    return;
+  }
+  const double s = sign / std::sqrt(n2);
+  sum[0] += s * a[0] * a[0];
+  sum[1] += s * a[1] * a[1];
+  sum[2] += s * a[2] * a[2];
+  sum[3] += s * a[0] * a[1];
+  sum[4] += s * a[1] * a[2];
+  sum[5] += s * a[0] * a[2];
+}
+
+inline void StoreSymmetric(const Matrix3& A, double* out)
+{
+  out[0] = A(0, 0);
+  out[1] = A(1, 1);
+  out[2] = A(2, 2);
+  out[3] = A(0, 1);
+  out[4] = A(1, 2);
+  out[5] = A(0, 2);
+}
+
+inline Matrix3 LoadSymmetric(const double* s)
+{
+  Matrix3 A;
+  A << s[0], s[3], s[5], s[3], s[1], s[4], s[5], s[4], s[2];
+  return A;
+}
+
+}
+
+#endif

@@ -1,0 +1,270 @@
+// The elasticity kernel against closed-form states, finite differences of the energy, and
+// the eigen-solver on repeated and nearly repeated eigenvalues.
+#include "Elasticity.h"
+#include "KernelTest.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <algorithm>
+#include <functional>
+#include <random>
+
+using namespace fracture;
+
+namespace
+{
+// A reference tet (not axis aligned) and its shape.
+const double X[4][3] = { { 0.1, 0.0, 0.2 }, { 1.1, 0.1, 0.0 }, { 0.0, 0.9, 0.1 }, { 0.2, 0.1, 1.3 } };
+
+TetStress Evaluate(const Matrix3& F, const ElasticMaterial& m, MaterialLaw law,
+  const Matrix3* Fdot = nullptr)
+{
+  Matrix3 DmInv;
+  double V0;
+  ReferenceShape(X[0], X[1], X[2], X[3], DmInv, V0);
+  double x[4][3], v[4][3];
+  const double* xp[4];
+  const double* vp[4];
+  for (int k = 0; k < 4; ++k)
+  {
+    const Vector3 y = F * Vector3(X[k][0], X[k][1], X[k][2]);
+    const Vector3 w = Fdot ? Vector3(*Fdot * Vector3(X[k][0], X[k][1], X[k][2])) : Vector3::Zero();
+    for (int i = 0; i < 3; ++i)
+    {
+      x[k][i] = y(i) + 0.3 * i; // plus a translation, which changes nothing
+      v[k][i] = w(i) + 0.7;
+    }
+    xp[k] = x[k];
+    vp[k] = v[k];
+  }
+  TetStress s;
+  EvaluateTet(DmInv, V0, xp, Fdot ? vp : nullptr, m, law, s);
+  return s;
+}
+
+double RelativeError(const Matrix3& got, const Matrix3& expected)
+{
+  return (got - expected).cwiseAbs().maxCoeff() / std::max(1.0, expected.cwiseAbs().maxCoeff());
+}
+
+void CheckPrincipal(const TetStress& s)
+{
+  // Descending, unit, orthogonal, and they rebuild the Cauchy stress.
+  FRACTURE_CHECK(s.Principal(0) >= s.Principal(1) && s.Principal(1) >= s.Principal(2));
+  FRACTURE_CHECK_NEAR(
+    (s.Directions.transpose() * s.Directions - Matrix3::Identity()).cwiseAbs().maxCoeff(), 0.0, 1e-12);
+  const Matrix3 rebuilt = s.Directions * s.Principal.asDiagonal() * s.Directions.transpose();
+  FRACTURE_CHECK_NEAR(RelativeError(rebuilt, s.Cauchy), 0.0, 1e-12);
+}
+}
+
+int main()
+{
+  const ElasticMaterial m = MaterialFromYoungPoisson(70e9, 0.22);
+  FRACTURE_CHECK_NEAR(m.Mu, 70e9 / 2.44, 1e-3);
+  FRACTURE_CHECK_NEAR(m.Lambda, 70e9 * 0.22 / (1.22 * 0.56), 1e-3);
+  const double lambda = m.Lambda, mu = m.Mu;
+  const Matrix3 I = Matrix3::Identity();
+
+  // Uniaxial stretch F = diag(1 + a, 1, 1).
+  {
+    const double a = 0.01, e = ((1 + a) * (1 + a) - 1) / 2;
+    const Matrix3 F = Vector3(1 + a, 1, 1).asDiagonal();
+    const TetStress s = Evaluate(F, m, MaterialLaw::StVenantKirchhoff);
+    Matrix3 E = Matrix3::Zero();
+    E(0, 0) = e;
+    const Matrix3 S = lambda * e * I + 2 * mu * E;
+    const Matrix3 sigma = F * S * F.transpose() / (1 + a);
+    FRACTURE_CHECK_NEAR(RelativeError(s.F, F), 0.0, 1e-13);
+    FRACTURE_CHECK_NEAR(RelativeError(s.GreenStrain, E), 0.0, 1e-13);
+    FRACTURE_CHECK_NEAR(RelativeError(s.PK2, S), 0.0, 1e-10);
+    FRACTURE_CHECK_NEAR(RelativeError(s.P, F * S), 0.0, 1e-10);
+    FRACTURE_CHECK_NEAR(RelativeError(s.Cauchy, sigma), 0.0, 1e-10);
+    FRACTURE_CHECK_NEAR(s.J, 1 + a, 1e-14);
+    FRACTURE_CHECK_NEAR(s.Principal(0) / sigma(0, 0), 1.0, 1e-10);
+    FRACTURE_CHECK_NEAR(std::abs(s.Directions(0, 0)), 1.0, 1e-12);
+    // Lateral stresses are equal: a repeated eigenvalue.
+    FRACTURE_CHECK_NEAR(s.Principal(1) / sigma(1, 1), 1.0, 1e-10);
+    FRACTURE_CHECK_NEAR(s.Principal(2) / sigma(2, 2), 1.0, 1e-10);
+    CheckPrincipal(s);
+    // Tension only: no compressive force, tensile forces are the whole force.
+    FRACTURE_CHECK_NEAR(s.Compressive.cwiseAbs().maxCoeff(), 0.0, 1e-6 * s.Tensile.cwiseAbs().maxCoeff());
+  }
+
+  // Simple shear F = I + g e1 e2^T: E = [[0, g/2, 0], [g/2, g^2/2, 0], 0], tr E = g^2 / 2.
+  {
+    const double g = 0.02;
+    Matrix3 F = I;
+    F(0, 1) = g;
+    Matrix3 E = Matrix3::Zero();
+    E(0, 1) = E(1, 0) = g / 2;
+    E(1, 1) = g * g / 2;
+    const Matrix3 S = lambda * (g * g / 2) * I + 2 * mu * E;
+    const TetStress s = Evaluate(F, m, MaterialLaw::StVenantKirchhoff);
+    FRACTURE_CHECK_NEAR(RelativeError(s.GreenStrain, E), 0.0, 1e-13);
+    FRACTURE_CHECK_NEAR(RelativeError(s.PK2, S), 0.0, 1e-10);
+    FRACTURE_CHECK_NEAR(RelativeError(s.Cauchy, F * S * F.transpose()), 0.0, 1e-10); // J = 1
+    CheckPrincipal(s);
+    // Linear law: sigma = 2 mu eps exactly, eps = [[0, g/2], [g/2, 0]].
+    const TetStress l = Evaluate(F, m, MaterialLaw::Linear);
+    Matrix3 eps = Matrix3::Zero();
+    eps(0, 1) = eps(1, 0) = g / 2;
+    FRACTURE_CHECK_NEAR(RelativeError(l.Cauchy, 2 * mu * eps), 0.0, 1e-10);
+    // Principal stresses of pure shear: +mu g, 0, -mu g with directions at 45 degrees.
+    FRACTURE_CHECK_NEAR(l.Principal(0) / (mu * g), 1.0, 1e-10);
+    FRACTURE_CHECK_NEAR(l.Principal(2) / (mu * g), -1.0, 1e-10);
+    FRACTURE_CHECK_NEAR(std::abs(l.Directions(0, 0)), std::sqrt(0.5), 1e-10);
+    CheckPrincipal(l);
+  }
+
+  // Hydrostatic compression F = s I: S = (3 lambda + 2 mu) (s^2 - 1) / 2 I, sigma = S / s.
+  {
+    const double c = 0.98;
+    const TetStress s = Evaluate(c * I, m, MaterialLaw::StVenantKirchhoff);
+    const double S = (3 * lambda + 2 * mu) * (c * c - 1) / 2;
+    FRACTURE_CHECK_NEAR(RelativeError(s.PK2, S * I), 0.0, 1e-10);
+    FRACTURE_CHECK_NEAR(RelativeError(s.Cauchy, (S / c) * I), 0.0, 1e-10);
+    CheckPrincipal(s); // a triple eigenvalue
+    FRACTURE_CHECK_NEAR(s.Tensile.cwiseAbs().maxCoeff(), 0.0, 1e-6 * s.Compressive.cwiseAbs().maxCoeff());
+  }
+
+  // Rigid rotation by 30 degrees: no StVK or corotated stress; the linear law's spurious one.
+  {
+    const double t = M_PI / 6;
+    const Matrix3 R = Eigen::AngleAxisd(t, Vector3::UnitZ()).toRotationMatrix();
+    for (MaterialLaw law : { MaterialLaw::StVenantKirchhoff, MaterialLaw::Corotated })
+    {
+      const TetStress s = Evaluate(R, m, law);
+      FRACTURE_CHECK_NEAR(s.Cauchy.cwiseAbs().maxCoeff() / mu, 0.0, 1e-12);
+      FRACTURE_CHECK_NEAR((s.Tensile + s.Compressive).cwiseAbs().maxCoeff() / mu, 0.0, 1e-12);
+    }
+    const TetStress l = Evaluate(R, m, MaterialLaw::Linear);
+    const double e = std::cos(t) - 1;
+    Matrix3 eps = Matrix3::Zero();
+    eps(0, 0) = eps(1, 1) = e;
+    FRACTURE_CHECK_NEAR(RelativeError(l.Cauchy, lambda * 2 * e * I + 2 * mu * eps), 0.0, 1e-10);
+  }
+
+  // Nodal forces are minus the gradient of V0 W by central differences, for every law, also
+  // with a large and an inverting deformation; they sum to zero.
+  {
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> u(-0.3, 0.3);
+    Matrix3 DmInv;
+    double V0;
+    ReferenceShape(X[0], X[1], X[2], X[3], DmInv, V0);
+    for (MaterialLaw law : { MaterialLaw::StVenantKirchhoff, MaterialLaw::Linear, MaterialLaw::Corotated })
+    {
+      for (double size : { 0.05, 0.3, 1.5 })
+      {
+        double x[4][3];
+        const double* xp[4];
+        for (int k = 0; k < 4; ++k)
+        {
+          for (int i = 0; i < 3; ++i)
+          {
+            x[k][i] = X[k][i] + size * u(random);
+          }
+          xp[k] = x[k];
+        }
+        TetStress s;
+        EvaluateTet(DmInv, V0, xp, nullptr, m, law, s);
+        const Eigen::Matrix<double, 3, 4> f = s.Tensile + s.Compressive;
+        auto energy = [&]() {
+          Matrix3 Ds;
+          for (int i = 0; i < 3; ++i)
+          {
+            for (int k = 0; k < 3; ++k)
+            {
+              Ds(i, k) = x[k + 1][i] - x[0][i];
+            }
+          }
+          return V0 * StrainEnergyDensity(Ds * DmInv, m, law);
+        };
+        double worst = 0.0;
+        for (int k = 0; k < 4; ++k)
+        {
+          for (int i = 0; i < 3; ++i)
+          {
+            const double h = 1e-6, keep = x[k][i];
+            x[k][i] = keep + h;
+            const double ep = energy();
+            x[k][i] = keep - h;
+            const double em = energy();
+            x[k][i] = keep;
+            worst = std::max(worst, std::abs(-(ep - em) / (2 * h) - f(i, k)));
+          }
+        }
+        FRACTURE_CHECK_NEAR(worst / f.cwiseAbs().maxCoeff(), 0.0, 1e-6);
+        FRACTURE_CHECK_NEAR(f.rowwise().sum().cwiseAbs().maxCoeff() / f.cwiseAbs().maxCoeff(), 0.0, 1e-12);
+        FRACTURE_CHECK(std::isfinite(s.Cauchy.sum()) && std::isfinite(s.PK2.sum()));
+      }
+    }
+  }
+
+  // Damping: rigid spin gives no damping stress; a stretching rate gives phi tr + 2 psi.
+  {
+    ElasticMaterial d = m;
+    d.Phi = 1e3;
+    d.Psi = 2e3;
+    Matrix3 spin;
+    spin << 0, -1, 0, 1, 0, 0, 0, 0, 0;
+    // At rest the elastic stress is round-off times the modulus: subtract it.
+    const Matrix3 elastic = Evaluate(I, m, MaterialLaw::StVenantKirchhoff).Cauchy;
+    const TetStress rigid = Evaluate(I, d, MaterialLaw::StVenantKirchhoff, &spin);
+    FRACTURE_CHECK_NEAR((rigid.Cauchy - elastic).cwiseAbs().maxCoeff(), 0.0, 1e-9);
+    const Matrix3 rate = Vector3(1.0, 0.0, 0.0).asDiagonal();
+    const TetStress stretching = Evaluate(I, d, MaterialLaw::StVenantKirchhoff, &rate);
+    FRACTURE_CHECK_NEAR(stretching.Cauchy(0, 0) - elastic(0, 0), 1e3 + 2 * 2e3, 1e-9);
+    FRACTURE_CHECK_NEAR(stretching.Cauchy(1, 1) - elastic(1, 1), 1e3, 1e-9);
+  }
+
+  // Eigen-solver: exactly and nearly repeated eigenvalues under random rotations.
+  {
+    std::mt19937 random(11);
+    std::normal_distribution<double> n(0.0, 1.0);
+    for (const Vector3& d : { Vector3(2, 1, 1), Vector3(1, 1, 1), Vector3(1 + 1e-9, 1, -3),
+           Vector3(5, 5 - 1e-12, 5 + 1e-12), Vector3(1e6, 1e6 * (1 + 1e-10), -2e5) })
+    {
+      for (int trial = 0; trial < 50; ++trial)
+      {
+        const Matrix3 Q = Eigen::Quaterniond(n(random), n(random), n(random), n(random))
+                            .normalized()
+                            .toRotationMatrix();
+        const Matrix3 A = Q * d.asDiagonal() * Q.transpose();
+        Vector3 values;
+        Matrix3 vectors;
+        SymmetricEigen(A, values, vectors);
+        Vector3 sorted = d;
+        std::sort(sorted.data(), sorted.data() + 3, std::greater<double>());
+        FRACTURE_CHECK_NEAR((values - sorted).cwiseAbs().maxCoeff() / d.cwiseAbs().maxCoeff(), 0.0, 1e-13);
+        FRACTURE_CHECK_NEAR((vectors.transpose() * vectors - I).cwiseAbs().maxCoeff(), 0.0, 1e-12);
+        FRACTURE_CHECK_NEAR((A * vectors - vectors * values.asDiagonal()).cwiseAbs().maxCoeff() /
+            d.cwiseAbs().maxCoeff(), 0.0, 1e-12);
+        FRACTURE_CHECK_NEAR(vectors.determinant(), 1.0, 1e-12);
+      }
+    }
+  }
+
+  // Separation tensor: a node pulled by one element only (an unbalanced load) gets nothing;
+  // two opposite tensile forces give their magnitude along their axis.
+  {
+    const double f[3] = { 3, 0, 4 }, zero[3] = { 0, 0, 0 };
+    double sum[6] = { 0, 0, 0, 0, 0, 0 }, out[6];
+    AddOuterOverNorm(f, 1.0, sum);
+    SeparationTensor(f, zero, sum, out);
+    for (double c : out)
+    {
+      FRACTURE_CHECK_NEAR(c, 0.0, 1e-15);
+    }
+    const double a[3] = { 2, 0, 0 }, b[3] = { -2, 0, 0 };
+    double pair[6] = { 0, 0, 0, 0, 0, 0 };
+    AddOuterOverNorm(a, 1.0, pair);
+    AddOuterOverNorm(b, 1.0, pair);
+    SeparationTensor(zero, zero, pair, out);
+    FRACTURE_CHECK_NEAR(out[0], 2.0, 1e-15);
+    FRACTURE_CHECK_NEAR(out[1] + out[2] + out[3] + out[4] + out[5], 0.0, 1e-15);
+  }
+  return FRACTURE_TEST_RESULT();
+}
