@@ -1,4 +1,5 @@
 set(classes
+  vtkElasticStress
   vtkTetGenTetrahedralize)
 
 vtk_module_add_module(Fracture::Filters

@@ -1,4 +1,6 @@
 vtk_add_test_cxx(FractureCxxTests tests
+  TestElasticStress.cxx,NO_VALID
+  TestElasticStressBadInput.cxx,NO_VALID
   TestTetGenTetrahedralize.cxx,NO_VALID
   TestTetGenBadInput.cxx,NO_VALID
   TestTetGenBowl.cxx)
@@ -7,7 +9,8 @@ target_compile_definitions(FractureCxxTests PRIVATE "FRACTURE_DATA_DIR=\"${FRACT
 
 if (FRACTURE_ENABLE_SANITIZERS)
   set(_cxx_tests)
-  foreach (_name IN ITEMS TestTetGenTetrahedralize TestTetGenBadInput)
+  foreach (_name IN ITEMS TestElasticStress TestElasticStressBadInput TestTetGenTetrahedralize
+      TestTetGenBadInput)
     list(APPEND _cxx_tests "Fracture::FiltersCxx-${_name}")
   endforeach ()
   set_property(TEST ${_cxx_tests} APPEND PROPERTY

@@ -1,0 +1,604 @@
+#include "vtkElasticStress.h"
+
+#include "Elasticity.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <vector>
+
+vtkStandardNewMacro(vtkElasticStress);
+
+namespace
+{
+using fracture::Matrix3;
+
+// A flat double view of an array: its own memory when it is a vtkDoubleArray, a copy
+// otherwise (float input, or another layout).
+struct DoubleView
+{
+  const double* Data = nullptr;
+  std::vector<double> Copy;
+
+  explicit DoubleView(vtkDataArray* array)
+  {
+    if (!array)
+    {
+      return;
+    }
+    if (vtkDoubleArray* d = vtkDoubleArray::FastDownCast(array))
+    {
+      this->Data = d->GetPointer(0);
+      return;
+    }
+    const vtkIdType n = array->GetNumberOfTuples() * array->GetNumberOfComponents();
+    this->Copy.resize(n);
+    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+    {
+      array->GetTuple(i, &this->Copy[i * array->GetNumberOfComponents()]);
+    }
+    this->Data = this->Copy.data();
+  }
+};
+
+vtkSmartPointer<vtkDoubleArray> NewArray(
+  bool wanted, const char* name, int components, vtkIdType tuples)
+{
+  if (!wanted)
+  {
+    return nullptr;
+  }
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(tuples);
+  return a;
+}
+
+double* Pointer(vtkDoubleArray* a)
+{
+  return a ? a->GetPointer(0) : nullptr;
+}
+
+// Per-node sums of the tensile forces, compressive forces and m(f+) - m(f-).
+struct NodalSums
+{
+  double* Tensile = nullptr;
+  double* Compressive = nullptr;
+  double* MDifference = nullptr;
+  std::vector<double> Own;
+  bool Ready = false;
+};
+
+// Where the sums go: the first thread writes into the output arrays themselves, each
+// further thread into a buffer of its own that Reduce() adds in. So one thread needs no
+// memory beyond the outputs, and each extra thread 12 doubles per node.
+struct NodalTargets
+{
+  double* Tensile;
+  double* Compressive;
+  double* MDifference; // null when the separation tensor is off
+  vtkIdType NumberOfPoints;
+};
+
+template <typename TId>
+struct StressWorker
+{
+  // Input.
+  const TId* Tets;
+  const double* X;
+  const double* U;
+  const double* V;
+  const double* CellYoung;
+  const double* CellPoisson;
+  double Young, Poisson, Phi, Psi, MaterialScale, StrainScale;
+  fracture::MaterialLaw Law;
+  // Cell outputs (null when off).
+  double *F, *GreenStrain, *PK2, *Cauchy, *Principal, *MaxPrincipal, *MaxDirection, *VonMises,
+    *VolumeRatio;
+  bool Scatter;
+  NodalTargets Targets;
+  std::atomic<bool> TargetsTaken{ false };
+  vtkSMPThreadLocal<NodalSums> Sums;
+  vtkSMPThreadLocal<vtkIdType> Inverted{ 0 }, Degenerate{ 0 }, InvertedReference{ 0 }, BadMaterial{ 0 };
+
+  // Lazily, per thread; the worker lives across the batches of one execution, so a
+  // thread keeps its buffer from batch to batch and ReduceSums() runs once at the end.
+  void PrepareSums(NodalSums& sums)
+  {
+    sums.Ready = true;
+    if (!this->TargetsTaken.exchange(true))
+    {
+      sums.Tensile = this->Targets.Tensile;
+      sums.Compressive = this->Targets.Compressive;
+      sums.MDifference = this->Targets.MDifference;
+      return;
+    }
+    const vtkIdType n = this->Targets.NumberOfPoints;
+    sums.Own.assign((this->Targets.MDifference ? 12 : 6) * n, 0.0);
+    sums.Tensile = sums.Own.data();
+    sums.Compressive = sums.Tensile + 3 * n;
+    sums.MDifference = this->Targets.MDifference ? sums.Compressive + 3 * n : nullptr;
+  }
+
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    NodalSums* sums = this->Scatter ? &this->Sums.Local() : nullptr;
+    if (sums && !sums->Ready)
+    {
+      this->PrepareSums(*sums);
+    }
+    vtkIdType& inverted = this->Inverted.Local();
+    vtkIdType& degenerate = this->Degenerate.Local();
+    vtkIdType& invertedReference = this->InvertedReference.Local();
+    vtkIdType& badMaterial = this->BadMaterial.Local();
+    fracture::TetStress s;
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      const TId* ids = this->Tets + 4 * c;
+      double x[4][3], v[4][3];
+      const double* xp[4];
+      const double* vp[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        const double* X = this->X + 3 * ids[k];
+        const double* u = this->U + 3 * ids[k];
+        for (int i = 0; i < 3; ++i)
+        {
+          x[k][i] = X[i] + u[i];
+        }
+        xp[k] = x[k];
+        if (this->V)
+        {
+          const double* w = this->V + 3 * ids[k];
+          v[k][0] = w[0];
+          v[k][1] = w[1];
+          v[k][2] = w[2];
+        }
+        vp[k] = v[k];
+      }
+      Matrix3 DmInv;
+      double V0;
+      const double* X0 = this->X + 3 * ids[0];
+      const double* X1 = this->X + 3 * ids[1];
+      const double* X2 = this->X + 3 * ids[2];
+      const double* X3 = this->X + 3 * ids[3];
+      fracture::ReferenceShape(X0, X1, X2, X3, DmInv, V0);
+      // A reference tet below 1e-12 of its edges' cube has no usable shape.
+      double scale = 0.0;
+      for (const double* Y : { X1, X2, X3 })
+      {
+        scale = std::max(scale,
+          (Y[0] - X0[0]) * (Y[0] - X0[0]) + (Y[1] - X0[1]) * (Y[1] - X0[1]) +
+            (Y[2] - X0[2]) * (Y[2] - X0[2]));
+      }
+      if (!(std::abs(6.0 * V0) > 1e-12 * scale * std::sqrt(scale)))
+      {
+        ++degenerate;
+        continue;
+      }
+      if (V0 < 0.0)
+      {
+        ++invertedReference;
+        continue;
+      }
+      const double E = this->CellYoung ? this->CellYoung[c] : this->Young;
+      const double nu = this->CellPoisson ? this->CellPoisson[c] : this->Poisson;
+      if (!(E > 0.0) || !(nu > -1.0 && nu < 0.5))
+      {
+        ++badMaterial;
+        continue;
+      }
+      fracture::ElasticMaterial m = fracture::MaterialFromYoungPoisson(E, nu);
+      m.Lambda *= this->MaterialScale;
+      m.Mu *= this->MaterialScale;
+      m.Phi = this->Phi * this->MaterialScale;
+      m.Psi = this->Psi * this->MaterialScale;
+      fracture::EvaluateTet(DmInv, V0, xp, this->V ? vp : nullptr, m, this->Law, s);
+      inverted += s.J <= 0.0 ? 1 : 0;
+      this->Store(c, s);
+      if (sums)
+      {
+        for (int k = 0; k < 4; ++k)
+        {
+          const vtkIdType p = ids[k];
+          const double* fp = s.Tensile.col(k).data();
+          const double* fm = s.Compressive.col(k).data();
+          for (int i = 0; i < 3; ++i)
+          {
+            sums->Tensile[3 * p + i] += fp[i];
+            sums->Compressive[3 * p + i] += fm[i];
+          }
+          if (sums->MDifference)
+          {
+            fracture::AddOuterOverNorm(fp, 1.0, sums->MDifference + 6 * p);
+            fracture::AddOuterOverNorm(fm, -1.0, sums->MDifference + 6 * p);
+          }
+        }
+      }
+    }
+  }
+
+  void Store(vtkIdType c, const fracture::TetStress& s) const
+  {
+    if (this->F)
+    {
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(this->F + 9 * c) = s.F;
+    }
+    if (this->GreenStrain)
+    {
+      fracture::StoreSymmetric(this->StrainScale * s.GreenStrain, this->GreenStrain + 6 * c);
+    }
+    if (this->PK2)
+    {
+      fracture::StoreSymmetric(s.PK2, this->PK2 + 6 * c);
+    }
+    if (this->Cauchy)
+    {
+      fracture::StoreSymmetric(s.Cauchy, this->Cauchy + 6 * c);
+    }
+    if (this->Principal)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        this->Principal[3 * c + k] = s.Principal(k);
+        this->MaxDirection[3 * c + k] = s.Directions(k, 0);
+      }
+      this->MaxPrincipal[c] = s.Principal(0);
+    }
+    if (this->VonMises)
+    {
+      const fracture::Vector3& p = s.Principal;
+      this->VonMises[c] = std::sqrt(0.5 *
+        ((p(0) - p(1)) * (p(0) - p(1)) + (p(1) - p(2)) * (p(1) - p(2)) +
+          (p(2) - p(0)) * (p(2) - p(0))));
+    }
+    if (this->VolumeRatio)
+    {
+      this->VolumeRatio[c] = s.J;
+    }
+  }
+
+  void ReduceSums()
+  {
+    if (!this->Scatter)
+    {
+      return;
+    }
+    const vtkIdType n = this->Targets.NumberOfPoints;
+    for (NodalSums& sums : this->Sums)
+    {
+      if (sums.Own.empty())
+      {
+        continue;
+      }
+      for (vtkIdType i = 0; i < 3 * n; ++i)
+      {
+        this->Targets.Tensile[i] += sums.Tensile[i];
+        this->Targets.Compressive[i] += sums.Compressive[i];
+      }
+      if (this->Targets.MDifference)
+      {
+        for (vtkIdType i = 0; i < 6 * n; ++i)
+        {
+          this->Targets.MDifference[i] += sums.MDifference[i];
+        }
+      }
+      std::vector<double>().swap(sums.Own);
+    }
+  }
+
+  static vtkIdType Total(vtkSMPThreadLocal<vtkIdType>& counts)
+  {
+    vtkIdType total = 0;
+    for (vtkIdType c : counts)
+    {
+      total += c;
+    }
+    return total;
+  }
+};
+
+template <typename TId>
+const TId* Connectivity(vtkCellArray* cells);
+template <>
+const vtkTypeInt64* Connectivity<vtkTypeInt64>(vtkCellArray* cells)
+{
+  return cells->GetConnectivityArray64()->GetPointer(0);
+}
+template <>
+const vtkTypeInt32* Connectivity<vtkTypeInt32>(vtkCellArray* cells)
+{
+  return cells->GetConnectivityArray32()->GetPointer(0);
+}
+
+}
+
+//------------------------------------------------------------------------------
+vtkElasticStress::vtkElasticStress()
+{
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Displacement");
+  this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
+}
+
+//------------------------------------------------------------------------------
+void vtkElasticStress::SetLameParameters(double lambda, double mu)
+{
+  this->SetYoungsModulus(mu * (3.0 * lambda + 2.0 * mu) / (lambda + mu));
+  this->SetPoissonRatio(lambda / (2.0 * (lambda + mu)));
+}
+
+//------------------------------------------------------------------------------
+int vtkElasticStress::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkElasticStress::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  this->NumberOfInvertedTets = 0;
+  const vtkIdType numberOfTets = input ? input->GetNumberOfCells() : 0;
+  const vtkIdType numberOfPoints = input ? input->GetNumberOfPoints() : 0;
+  if (numberOfTets == 0 || numberOfPoints == 0)
+  {
+    vtkErrorMacro("The input has no cells: give a tetrahedral mesh, e.g. the output of "
+                  "vtkTetGenTetrahedralize.");
+    return 0;
+  }
+
+  // Tets only: every cell VTK_TETRA, so the connectivity is 4 ids per cell in order.
+  vtkUnsignedCharArray* types = input->GetCellTypesArray();
+  const unsigned char* type = types->GetPointer(0);
+  const vtkIdType nonTets = numberOfTets - std::count(type, type + numberOfTets, VTK_TETRA);
+  if (nonTets > 0)
+  {
+    const vtkIdType first = std::find_if(type, type + numberOfTets,
+                              [](unsigned char t) { return t != VTK_TETRA; }) - type;
+    vtkErrorMacro(<< nonTets << " of " << numberOfTets << " cells are not linear tetrahedra "
+                  << "(the first is cell " << first << ", VTK cell type " << int(type[first])
+                  << "). Tetrahedralize the mesh first (vtkTetGenTetrahedralize, or "
+                     "vtkDataSetTriangleFilter for volume cells).");
+    return 0;
+  }
+
+  int association = -1;
+  vtkDataArray* displacement = this->GetInputArrayToProcess(0, inputVector, association);
+  if (!displacement || association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    vtkErrorMacro("No point displacement array (input array 0, default name `Displacement`"
+                  "): add one, or select the point vector array that holds u = x - X.");
+    return 0;
+  }
+  if (displacement->GetNumberOfComponents() != 3)
+  {
+    vtkErrorMacro("The displacement array `" << (displacement->GetName() ? displacement->GetName() : "")
+                                             << "` has " << displacement->GetNumberOfComponents()
+                                             << " components; it needs 3 (u = x - X).");
+    return 0;
+  }
+  vtkDataArray* velocity = this->GetInputArrayToProcess(1, inputVector, association);
+  if (velocity && (velocity->GetNumberOfComponents() != 3 ||
+                    association != vtkDataObject::FIELD_ASSOCIATION_POINTS))
+  {
+    vtkWarningMacro("The velocity array is not a 3-component point array: damping is off.");
+    velocity = nullptr;
+  }
+  if (!(this->YoungsModulus > 0.0) || !(this->PoissonRatio > -1.0 && this->PoissonRatio < 0.5))
+  {
+    vtkErrorMacro("Impossible material: Young's modulus " << this->YoungsModulus
+                                                          << " must be > 0 and Poisson's ratio "
+                                                          << this->PoissonRatio
+                                                          << " must lie in (-1, 0.5).");
+    return 0;
+  }
+
+  const DoubleView X(input->GetPoints()->GetData());
+  const DoubleView U(displacement);
+  const DoubleView V(velocity);
+  vtkCellData* inCD = input->GetCellData();
+  const DoubleView cellYoung(inCD->GetArray("YoungsModulus"));
+  const DoubleView cellPoisson(inCD->GetArray("PoissonRatio"));
+  if (!std::all_of(X.Data, X.Data + 3 * numberOfPoints, [](double a) { return std::isfinite(a); }) ||
+    !std::all_of(U.Data, U.Data + 3 * numberOfPoints, [](double a) { return std::isfinite(a); }) ||
+    (V.Data && !std::all_of(V.Data, V.Data + 3 * numberOfPoints, [](double a) { return std::isfinite(a); })))
+  {
+    vtkErrorMacro("The points, the displacement or the velocity hold NaN or infinite values; "
+                  "fix the input (e.g. with the Calculator, or by masking failed nodes).");
+    return 0;
+  }
+
+  output->ShallowCopy(input);
+  vtkCellData* outCD = output->GetCellData();
+  vtkPointData* outPD = output->GetPointData();
+  const bool principal = this->ComputePrincipalStresses;
+  auto Fa = NewArray(this->ComputeDeformationGradient, "DeformationGradient", 9, numberOfTets);
+  auto Ea = NewArray(this->ComputeGreenStrain, "GreenStrain", 6, numberOfTets);
+  auto Sa = NewArray(this->ComputePK2Stress, "PK2Stress", 6, numberOfTets);
+  auto Ca = NewArray(this->ComputeCauchyStress, "CauchyStress", 6, numberOfTets);
+  auto Pa = NewArray(principal, "PrincipalStresses", 3, numberOfTets);
+  auto Ma = NewArray(principal, "MaxPrincipalStress", 1, numberOfTets);
+  auto Da = NewArray(principal, "MaxPrincipalDirection", 3, numberOfTets);
+  auto Va = NewArray(this->ComputeVonMisesStress, "VonMisesStress", 1, numberOfTets);
+  auto Ja = NewArray(this->ComputeVolumeRatio, "VolumeRatio", 1, numberOfTets);
+  const bool forces = this->ComputeNodalForces;
+  const bool separation = this->ComputeSeparationTensor;
+  const bool scatter = forces || separation;
+  auto Fn = NewArray(forces, "NodalForce", 3, numberOfPoints);
+  // Tensile and compressive sums are needed for the separation tensor even when their own
+  // outputs are off: then they live in scratch arrays that are not added to the output.
+  auto Tn = NewArray(scatter, "TensileForce", 3, numberOfPoints);
+  auto Cn = NewArray(scatter, "CompressiveForce", 3, numberOfPoints);
+  auto Sn = NewArray(separation, "SeparationTensor", 6, numberOfPoints);
+  for (vtkDoubleArray* a : { Tn.Get(), Cn.Get(), Sn.Get() })
+  {
+    if (a)
+    {
+      a->FillValue(0.0);
+    }
+  }
+
+  auto run = [&](auto* tets) {
+    using TId = std::remove_const_t<std::remove_pointer_t<decltype(tets)>>;
+    StressWorker<TId> w;
+    w.Tets = tets;
+    w.X = X.Data;
+    w.U = U.Data;
+    w.V = V.Data;
+    w.CellYoung = cellYoung.Data;
+    w.CellPoisson = cellPoisson.Data;
+    w.Young = this->YoungsModulus;
+    w.Poisson = this->PoissonRatio;
+    w.Phi = this->DampingPhi;
+    w.Psi = this->DampingPsi;
+    w.MaterialScale = this->PaperStrainConvention ? 2.0 : 1.0;
+    w.StrainScale = this->PaperStrainConvention ? 2.0 : 1.0;
+    w.Law = static_cast<fracture::MaterialLaw>(this->MaterialLaw);
+    w.F = Pointer(Fa);
+    w.GreenStrain = Pointer(Ea);
+    w.PK2 = Pointer(Sa);
+    w.Cauchy = Pointer(Ca);
+    w.Principal = Pointer(Pa);
+    w.MaxPrincipal = Pointer(Ma);
+    w.MaxDirection = Pointer(Da);
+    w.VonMises = Pointer(Va);
+    w.VolumeRatio = Pointer(Ja);
+    w.Scatter = scatter;
+    w.Targets = { Pointer(Tn), Pointer(Cn), Pointer(Sn), numberOfPoints };
+    // Batches between progress reports and abort checks.
+    const vtkIdType batches = std::min<vtkIdType>(10, numberOfTets);
+    for (vtkIdType b = 0; b < batches && !this->GetAbortExecute(); ++b)
+    {
+      vtkSMPTools::For(b * numberOfTets / batches, (b + 1) * numberOfTets / batches, w);
+      this->UpdateProgress(0.9 * (b + 1) / batches);
+    }
+    w.ReduceSums();
+    this->NumberOfInvertedTets = w.Total(w.Inverted);
+    return std::array<vtkIdType, 3>{ w.Total(w.Degenerate), w.Total(w.InvertedReference),
+      w.Total(w.BadMaterial) };
+  };
+  vtkCellArray* cells = input->GetCells();
+  const std::array<vtkIdType, 3> bad = cells->IsStorage64Bit()
+    ? run(Connectivity<vtkTypeInt64>(cells))
+    : run(Connectivity<vtkTypeInt32>(cells));
+  if (this->GetAbortExecute())
+  {
+    output->Initialize();
+    return 0;
+  }
+  if (bad[0] || bad[1] || bad[2])
+  {
+    output->Initialize();
+    if (bad[0])
+    {
+      vtkErrorMacro(<< bad[0] << " reference tets have (nearly) zero volume; remove them or "
+                                 "remesh (vtkTetGenTetrahedralize with a quality bound).");
+    }
+    if (bad[1])
+    {
+      vtkErrorMacro(<< bad[1] << " reference tets are inverted (negative volume in VTK's "
+                                 "vertex order); swap two vertices of each.");
+    }
+    if (bad[2])
+    {
+      vtkErrorMacro(<< bad[2] << " cells have an impossible material in the `YoungsModulus` "
+                                 "(must be > 0) or `PoissonRatio` (must lie in (-1, 0.5)) "
+                                 "cell arrays.");
+    }
+    return 0;
+  }
+
+  // Per node: the total force and the separation tensor from the sums.
+  if (scatter)
+  {
+    double* t = Pointer(Tn);
+    double* c = Pointer(Cn);
+    double* f = Pointer(Fn);
+    double* s = Pointer(Sn);
+    vtkSMPTools::For(0, numberOfPoints, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType p = begin; p < end; ++p)
+      {
+        if (f)
+        {
+          for (int i = 0; i < 3; ++i)
+          {
+            f[3 * p + i] = t[3 * p + i] + c[3 * p + i];
+          }
+        }
+        if (s)
+        {
+          double sum[6];
+          std::copy(s + 6 * p, s + 6 * p + 6, sum);
+          fracture::SeparationTensor(t + 3 * p, c + 3 * p, sum, s + 6 * p);
+        }
+      }
+    });
+  }
+  for (vtkDoubleArray* a : { Fa.Get(), Ea.Get(), Sa.Get(), Ca.Get(), Pa.Get(), Ma.Get(),
+         Da.Get(), Va.Get(), Ja.Get() })
+  {
+    if (a)
+    {
+      outCD->AddArray(a);
+    }
+  }
+  for (vtkDoubleArray* a : { Fn.Get(), forces ? Tn.Get() : nullptr,
+         forces ? Cn.Get() : nullptr, Sn.Get() })
+  {
+    if (a)
+    {
+      outPD->AddArray(a);
+    }
+  }
+  if (this->NumberOfInvertedTets > 0)
+  {
+    vtkWarningMacro(<< this->NumberOfInvertedTets
+                    << " deformed tets are inverted or flat (VolumeRatio <= 0); their "
+                       "stresses are finite but describe a non-physical state.");
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkElasticStress::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "YoungsModulus: " << this->YoungsModulus << "\n";
+  os << indent << "PoissonRatio: " << this->PoissonRatio << "\n";
+  os << indent << "MaterialLaw: " << this->MaterialLaw << "\n";
+  os << indent << "DampingPhi: " << this->DampingPhi << "\n";
+  os << indent << "DampingPsi: " << this->DampingPsi << "\n";
+  os << indent << "PaperStrainConvention: " << this->PaperStrainConvention << "\n";
+  os << indent << "ComputeDeformationGradient: " << this->ComputeDeformationGradient << "\n";
+  os << indent << "ComputeGreenStrain: " << this->ComputeGreenStrain << "\n";
+  os << indent << "ComputePK2Stress: " << this->ComputePK2Stress << "\n";
+  os << indent << "ComputeCauchyStress: " << this->ComputeCauchyStress << "\n";
+  os << indent << "ComputePrincipalStresses: " << this->ComputePrincipalStresses << "\n";
+  os << indent << "ComputeVonMisesStress: " << this->ComputeVonMisesStress << "\n";
+  os << indent << "ComputeVolumeRatio: " << this->ComputeVolumeRatio << "\n";
+  os << indent << "ComputeNodalForces: " << this->ComputeNodalForces << "\n";
+  os << indent << "ComputeSeparationTensor: " << this->ComputeSeparationTensor << "\n";
+}
