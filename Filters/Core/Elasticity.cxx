@@ -4,6 +4,8 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
+#include <algorithm>
+
 namespace fracture
 {
 
@@ -36,27 +38,69 @@ bool ReferenceShape(const double* X0, const double* X1, const double* X2, const 
   return true;
 }
 
+namespace
+{
+// Unit eigenvector of symmetric A for the simple eigenvalue e: the longest cross product
+// of two rows of A - e I (they span the plane normal to it).
+Vector3 EigenvectorOf(const Matrix3& A, double e)
+{
+  const Vector3 r0(A(0, 0) - e, A(0, 1), A(0, 2));
+  const Vector3 r1(A(1, 0), A(1, 1) - e, A(1, 2));
+  const Vector3 r2(A(2, 0), A(2, 1), A(2, 2) - e);
+  const Vector3 c0 = r0.cross(r1), c1 = r0.cross(r2), c2 = r1.cross(r2);
+  const double n0 = c0.squaredNorm(), n1 = c1.squaredNorm(), n2 = c2.squaredNorm();
+  if (n0 >= n1 && n0 >= n2)
+  {
+    return c0 / std::sqrt(n0);
+  }
+  return n1 >= n2 ? Vector3(c1 / std::sqrt(n1)) : Vector3(c2 / std::sqrt(n2));
+}
+}
+
 void SymmetricEigen(const Matrix3& A, Vector3& values, Matrix3& vectors)
 {
-  Eigen::SelfAdjointEigenSolver<Matrix3> solver;
-  solver.computeDirect(A);
-  const Matrix3& V = solver.eigenvectors();
-  const Vector3& d = solver.eigenvalues(); // ascending
-  // The closed form loses accuracy for nearly repeated eigenvalues of some matrices; check
-  // the residual and fall back to the iterative solver then (rare, so cheap on average).
-  const double scale = A.cwiseAbs().maxCoeff();
-  const double residual = (A * V - V * d.asDiagonal()).cwiseAbs().maxCoeff();
-  const double orthogonality = (V.transpose() * V - Matrix3::Identity()).cwiseAbs().maxCoeff();
-  if (!(residual <= 1e-13 * scale && orthogonality <= 1e-13))
+  // Closed form (trigonometric solution of the characteristic cubic): one acos and one
+  // sincos, eigenvectors from cross products. Where two eigenvalues are within 1e-6 of the
+  // spread their eigenvectors are ill-conditioned in that form, so Eigen's iterative solver
+  // takes over (exactly repeated states are common in tests, rare in real fields).
+  const double offDiagonal = A(0, 1) * A(0, 1) + A(0, 2) * A(0, 2) + A(1, 2) * A(1, 2);
+  const double q = A.trace() / 3.0;
+  const double b00 = A(0, 0) - q, b11 = A(1, 1) - q, b22 = A(2, 2) - q;
+  const double p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * offDiagonal;
+  if (p2 == 0.0)
   {
-    solver.compute(A);
+    values.setConstant(q);
+    vectors.setIdentity();
+    return;
   }
-  const Matrix3& W = solver.eigenvectors();
-  const Vector3& e = solver.eigenvalues();
-  values << e(2), e(1), e(0);
-  vectors.col(0) = W.col(2);
-  vectors.col(1) = W.col(1);
-  vectors.col(2) = W.col(2).cross(W.col(1));
+  const double p = std::sqrt(p2 / 6.0);
+  // det((A - q I) / p) / 2, in [-1, 1] up to round-off.
+  const double det = b00 * (b11 * b22 - A(1, 2) * A(1, 2)) -
+    A(0, 1) * (A(0, 1) * b22 - A(1, 2) * A(0, 2)) + A(0, 2) * (A(0, 1) * A(1, 2) - b11 * A(0, 2));
+  const double r = std::min(1.0, std::max(-1.0, det / (2.0 * p * p * p)));
+  const double phi = std::acos(r) / 3.0;
+  const double c = std::cos(phi), s = std::sin(phi);
+  const double e0 = q + 2.0 * p * c;                                        // largest
+  const double e2 = q + 2.0 * p * (-0.5 * c - 0.8660254037844386 * s);      // smallest
+  const double e1 = 3.0 * q - e0 - e2;
+  values << e0, e1, e2;
+  const double scale = std::max(std::abs(e0), std::abs(e2));
+  if (std::min(e0 - e1, e1 - e2) <= 1e-6 * scale)
+  {
+    Eigen::SelfAdjointEigenSolver<Matrix3> solver(A);
+    const Matrix3& W = solver.eigenvectors();
+    const Vector3& e = solver.eigenvalues(); // ascending
+    values << e(2), e(1), e(0);
+    vectors.col(0) = W.col(2);
+    vectors.col(1) = W.col(1);
+    vectors.col(2) = W.col(2).cross(W.col(1));
+    return;
+  }
+  vectors.col(0) = EigenvectorOf(A, e0);
+  vectors.col(2) = EigenvectorOf(A, e2);
+  // Re-orthogonalise the smallest against the largest, then complete right-handed.
+  vectors.col(2) = (vectors.col(2) - vectors.col(2).dot(vectors.col(0)) * vectors.col(0)).normalized();
+  vectors.col(1) = vectors.col(2).cross(vectors.col(0));
 }
 
 namespace
@@ -190,10 +234,9 @@ void EvaluateTet(const Matrix3& DmInverse, double volume, const double* const x[
       tensile += out.Principal(k) * out.Directions.col(k) * out.Directions.col(k).transpose();
     }
   }
-  const Matrix3 compressive = out.Cauchy - tensile;
   const Matrix3 B = -volume * G * DmInverse.transpose();
   const Matrix3 Hp = tensile * B;
-  const Matrix3 Hm = compressive * B;
+  const Matrix3 Hm = out.Cauchy * B - Hp;
   out.Tensile.rightCols<3>() = Hp;
   out.Tensile.col(0) = -Hp.rowwise().sum();
   out.Compressive.rightCols<3>() = Hm;
