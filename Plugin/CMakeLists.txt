@@ -3,4 +3,5 @@ paraview_add_plugin(BrittleFracture
   VERSION "${PROJECT_VERSION}"
   MODULES Fracture::Filters
   SERVER_MANAGER_XML
+    ElasticStress.xml
     TetGenTetrahedralize.xml)

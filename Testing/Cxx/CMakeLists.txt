@@ -1,6 +1,7 @@
 vtk_add_test_cxx(FractureCxxTests tests
   TestElasticStress.cxx,NO_VALID
   TestElasticStressBadInput.cxx,NO_VALID
+  TestElasticStressBentBar.cxx
   TestTetGenTetrahedralize.cxx,NO_VALID
   TestTetGenBadInput.cxx,NO_VALID
   TestTetGenBowl.cxx)
@@ -17,6 +18,7 @@ if (FRACTURE_ENABLE_SANITIZERS)
     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/../lsan.supp")
   # Image tests: Mesa's GL driver leaks from a module it unloads (no stack to suppress);
   # the filters they render are leak-checked by the tests above.
-  set_property(TEST Fracture::FiltersCxx-TestTetGenBowl APPEND PROPERTY
+  set_property(TEST Fracture::FiltersCxx-TestTetGenBowl Fracture::FiltersCxx-TestElasticStressBentBar
+    APPEND PROPERTY
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif ()

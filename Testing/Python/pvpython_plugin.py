@@ -39,4 +39,30 @@ if grid.GetNumberOfCells() < 1000 or abs(total - expected) > 1e-6 * expected:
     # The sphere source is single precision: allow its round-off, nothing more.
     print("ERROR: the plugin's tet mesh does not fill the sphere", file=sys.stderr)
     sys.exit(1)
-print("1 passed, 0 failed")
+
+# Elastic Stress through its proxy, on a displacement made by ParaView's Calculator:
+# u = (a x, 0, 0) is a constrained uniaxial strain with closed-form stresses.
+from paraview.simple import Calculator  # noqa: E402
+
+a, E, nu = 1e-3, 2e9, 0.25
+lam, mu = E * nu / ((1 + nu) * (1 - 2 * nu)), E / (2 * (1 + nu))
+calc = Calculator(Input=tets, ResultArrayName="Displacement", Function=f"{a}*coordsX*iHat")
+stress = ElasticStress(Input=calc)  # noqa: F821
+stress.Displacement = ["POINTS", "Displacement"]
+stress.YoungsModulus = E
+stress.PoissonRatio = nu
+stress.UpdatePipeline()
+out = servermanager.Fetch(stress)
+cauchy = out.GetCellData().GetArray("CauchyStress")
+e = ((1 + a) ** 2 - 1) / 2
+s11, s22 = (1 + a) * (lam + 2 * mu) * e, lam * e / (1 + a)
+worst = max(abs(cauchy.GetComponent(c, 0) - s11) + abs(cauchy.GetComponent(c, 1) - s22)
+            + abs(cauchy.GetComponent(c, 3)) for c in range(out.GetNumberOfCells()))
+print(f"plugin ElasticStress: worst Cauchy error {worst:.3g} of {s11:.6g}")
+if worst > 1e-8 * s11:
+    print("ERROR: the plugin's Cauchy stress differs from the closed form", file=sys.stderr)
+    sys.exit(1)
+if out.GetPointData().GetArray("SeparationTensor") is None:
+    print("ERROR: no SeparationTensor from the plugin", file=sys.stderr)
+    sys.exit(1)
+print("2 passed, 0 failed")

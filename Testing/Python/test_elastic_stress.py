@@ -1,0 +1,100 @@
+"""vtkElasticStress from Python: a homogeneous deformation of a TetGen mesh gives, in every
+cell, the stresses NumPy computes from the same F by the textbook formulas."""
+import numpy as np
+import pytest
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+
+from fracture import surfaces, vtkElasticStress, vtkTetGenTetrahedralize
+
+E, NU = 3.0e9, 0.3
+LAM, MU = E * NU / ((1 + NU) * (1 - 2 * NU)), E / (2 * (1 + NU))
+
+
+def sym6(A):
+    """VTK order XX, YY, ZZ, XY, YZ, XZ."""
+    return np.array([A[0, 0], A[1, 1], A[2, 2], A[0, 1], A[1, 2], A[0, 2]])
+
+
+@pytest.fixture(scope="module")
+def mesh():
+    tetgen = vtkTetGenTetrahedralize()
+    tetgen.SetInputData(surfaces.notched_bar())
+    tetgen.SetRelativeMaxVolume(2e-4)
+    tetgen.Update()
+    return tetgen.GetOutput()
+
+
+@pytest.mark.parametrize("law", [0, 1])
+def test_homogeneous_deformation_matches_numpy(mesh, law):
+    F = np.array([[1.003, 0.002, -0.001], [0.001, 0.998, 0.0015], [0.0, -0.002, 1.001]])
+    X = vtk_to_numpy(mesh.GetPoints().GetData())
+    u = X @ F.T - X + np.array([0.1, -0.2, 0.3])
+    grid = mesh.NewInstance()
+    grid.ShallowCopy(mesh)
+    arr = numpy_to_vtk(u, deep=1)
+    arr.SetName("Displacement")
+    grid.GetPointData().AddArray(arr)
+    f = vtkElasticStress()
+    f.SetYoungsModulus(E)
+    f.SetPoissonRatio(NU)
+    f.SetMaterialLaw(law)
+    f.SetInputData(grid)
+    assert f.GetExecutive().Update() == 1
+    cd = f.GetOutput().GetCellData()
+
+    I = np.eye(3)
+    if law == 0:
+        Eg = 0.5 * (F.T @ F - I)
+        S = LAM * np.trace(Eg) * I + 2 * MU * Eg
+        sigma = F @ S @ F.T / np.linalg.det(F)
+    else:
+        eps = 0.5 * (F + F.T) - I
+        S = sigma = LAM * np.trace(eps) * I + 2 * MU * eps
+    w, V = np.linalg.eigh(sigma)
+    scale = np.abs(sigma).max()
+    got = {name: vtk_to_numpy(cd.GetArray(name)) for name in (
+        "DeformationGradient", "GreenStrain", "PK2Stress", "CauchyStress", "PrincipalStresses",
+        "MaxPrincipalStress", "MaxPrincipalDirection", "VonMisesStress", "VolumeRatio")}
+    np.testing.assert_allclose(got["DeformationGradient"], np.tile(F.reshape(9),
+                               (grid.GetNumberOfCells(), 1)), atol=1e-12)
+    np.testing.assert_allclose(got["GreenStrain"], np.tile(sym6(0.5 * (F.T @ F - I)),
+                               (grid.GetNumberOfCells(), 1)), atol=1e-12)
+    np.testing.assert_allclose(got["PK2Stress"] / scale, np.tile(sym6(S) / scale,
+                               (grid.GetNumberOfCells(), 1)), atol=1e-9)
+    np.testing.assert_allclose(got["CauchyStress"] / scale, np.tile(sym6(sigma) / scale,
+                               (grid.GetNumberOfCells(), 1)), atol=1e-9)
+    np.testing.assert_allclose(got["PrincipalStresses"] / scale, np.tile(w[::-1] / scale,
+                               (grid.GetNumberOfCells(), 1)), atol=1e-9)
+    np.testing.assert_allclose(got["MaxPrincipalStress"] / scale, w[-1] / scale, atol=1e-9)
+    # Directions are defined up to sign.
+    np.testing.assert_allclose(np.abs(got["MaxPrincipalDirection"] @ V[:, -1]), 1.0, atol=1e-8)
+    vm = np.sqrt(0.5 * ((w[0] - w[1]) ** 2 + (w[1] - w[2]) ** 2 + (w[2] - w[0]) ** 2))
+    np.testing.assert_allclose(got["VonMisesStress"] / scale, vm / scale, atol=1e-9)
+    np.testing.assert_allclose(got["VolumeRatio"], np.linalg.det(F), atol=1e-13)
+
+    # Equilibrium: the internal forces of a homogeneous state sum to zero.
+    force = vtk_to_numpy(f.GetOutput().GetPointData().GetArray("NodalForce"))
+    assert np.abs(force.sum(axis=0)).max() < 1e-9 * np.abs(force).max()
+
+
+def test_paper_convention_doubles_strain_and_constants(mesh):
+    X = vtk_to_numpy(mesh.GetPoints().GetData())
+    grid = mesh.NewInstance()
+    grid.ShallowCopy(mesh)
+    arr = numpy_to_vtk(np.column_stack([0.001 * X[:, 0], 0 * X[:, 0], 0 * X[:, 0]]), deep=1)
+    arr.SetName("Displacement")
+    grid.GetPointData().AddArray(arr)
+    out = {}
+    for paper in (False, True):
+        f = vtkElasticStress()
+        f.SetLameParameters(LAM, MU)
+        f.SetPaperStrainConvention(paper)
+        f.SetInputData(grid)
+        f.Update()
+        out[paper] = {n: vtk_to_numpy(f.GetOutput().GetCellData().GetArray(n)).copy()
+                      for n in ("GreenStrain", "CauchyStress")}
+    assert f.GetYoungsModulus() == pytest.approx(E)
+    assert f.GetPoissonRatio() == pytest.approx(NU)
+    np.testing.assert_allclose(out[True]["GreenStrain"], 2 * out[False]["GreenStrain"], rtol=1e-12)
+    np.testing.assert_allclose(out[True]["CauchyStress"], 2 * out[False]["CauchyStress"], rtol=1e-9,
+                               atol=1e-9 * np.abs(out[False]["CauchyStress"]).max())
