@@ -2,6 +2,7 @@
 
 Subcommands read and write files VTK can read:
     tetrahedralize SURFACE --out MESH.vtu [--png PICTURE.png] [quality options]
+    stress MESH --out RESULT.vtu [--youngs-modulus E] [--poisson-ratio NU] [--law LAW]
 SURFACE is a file (.stl .obj .ply .vtp .vtk .vtu) or the name of a bundled surface
 (glass_slab, wall, bowl, sphere, notched_bar).
 """
@@ -93,14 +94,8 @@ def cmd_tetrahedralize(args):
     if args.switches:
         tetgen.SetSwitches(args.switches)
     tetgen.SetInputData(surface)
-    errors = _collect_errors(tetgen)
-    _progress_line(tetgen, "tetrahedralize")
-    start = time.perf_counter()
-    ok = tetgen.GetExecutive().Update()
-    seconds = time.perf_counter() - start
-    if not ok:
-        print("fracture tetrahedralize failed: " + " ".join(m.strip() for m in errors),
-              file=sys.stderr)
+    seconds = run_filter(tetgen, "tetrahedralize")
+    if seconds is None:
         return 1
     grid = tetgen.GetOutput()
     write_data(grid, args.out)
@@ -111,6 +106,45 @@ def cmd_tetrahedralize(args):
         render_clipped_mesh(grid, args.png)
         summary["png"] = args.png
     print(json.dumps(summary))
+    return 0
+
+
+LAWS = {"stvk": 0, "linear": 1, "corotated": 2}
+
+
+def run_filter(algorithm, label):
+    """Update with a progress line; on failure print the filter's errors and return None."""
+    errors = _collect_errors(algorithm)
+    _progress_line(algorithm, label)
+    start = time.perf_counter()
+    ok = algorithm.GetExecutive().Update()
+    seconds = time.perf_counter() - start
+    if not ok:
+        print(f"fracture {label} failed: " + " ".join(m.strip() for m in errors), file=sys.stderr)
+        return None
+    return seconds
+
+
+def cmd_stress(args):
+    from . import vtkElasticStress
+    mesh = read_data(args.mesh)
+    stress = vtkElasticStress()
+    stress.SetYoungsModulus(args.youngs_modulus)
+    stress.SetPoissonRatio(args.poisson_ratio)
+    stress.SetMaterialLaw(LAWS[args.law])
+    stress.SetPaperStrainConvention(args.paper_strain)
+    stress.SetInputArrayToProcess(0, 0, 0, 0, args.displacement)  # 0: point data
+    stress.SetInputData(mesh)
+    seconds = run_filter(stress, "stress")
+    if seconds is None:
+        return 1
+    out = stress.GetOutput()
+    write_data(out, args.out)
+    rng = out.GetCellData().GetArray("MaxPrincipalStress").GetRange()
+    print(json.dumps({"input": args.mesh, "output": args.out, "tets": out.GetNumberOfCells(),
+                      "max_principal_stress": [rng[0], rng[1]],
+                      "inverted_tets": stress.GetNumberOfInvertedTets(),
+                      "seconds": round(seconds, 4)}))
     return 0
 
 
@@ -130,6 +164,17 @@ def build_parser():
     t.add_argument("--preserve-surface", action="store_true")
     t.add_argument("--switches", help="raw TetGen switches (replace the options above)")
     t.set_defaults(run=cmd_tetrahedralize)
+
+    s = sub.add_parser("stress", help="strain, stresses, nodal forces, separation tensor")
+    s.add_argument("mesh", help="tet mesh (.vtu .vtk) with a point displacement array")
+    s.add_argument("--out", required=True, help="output .vtu")
+    s.add_argument("--displacement", default="Displacement", help="point array u = x - X")
+    s.add_argument("--youngs-modulus", type=float, default=1e9)
+    s.add_argument("--poisson-ratio", type=float, default=0.3)
+    s.add_argument("--law", choices=sorted(LAWS), default="stvk")
+    s.add_argument("--paper-strain", action="store_true",
+                   help="the 1999 paper's strain F^T F - I (doubles the Lame constants)")
+    s.set_defaults(run=cmd_stress)
     return parser
 
 

@@ -98,3 +98,35 @@ def test_paper_convention_doubles_strain_and_constants(mesh):
     np.testing.assert_allclose(out[True]["GreenStrain"], 2 * out[False]["GreenStrain"], rtol=1e-12)
     np.testing.assert_allclose(out[True]["CauchyStress"], 2 * out[False]["CauchyStress"], rtol=1e-9,
                                atol=1e-9 * np.abs(out[False]["CauchyStress"]).max())
+
+
+def test_command_line(tmp_path, mesh):
+    import json
+    import subprocess
+    import sys
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
+    X = vtk_to_numpy(mesh.GetPoints().GetData())
+    grid = mesh.NewInstance()
+    grid.ShallowCopy(mesh)
+    arr = numpy_to_vtk(np.column_stack([1e-3 * X[:, 0], 0 * X[:, 0], 0 * X[:, 0]]), deep=1)
+    arr.SetName("U")
+    grid.GetPointData().AddArray(arr)
+    w = vtkXMLUnstructuredGridWriter()
+    w.SetFileName(str(tmp_path / "in.vtu"))
+    w.SetInputData(grid)
+    w.Write()
+    proc = subprocess.run([sys.executable, "-m", "fracture", "stress", str(tmp_path / "in.vtu"),
+                           "--out", str(tmp_path / "out.vtu"), "--displacement", "U",
+                           "--youngs-modulus", str(E), "--poisson-ratio", str(NU)],
+                          capture_output=True, text=True, check=True)
+    summary = json.loads(proc.stdout.strip().splitlines()[-1])
+    r = vtkXMLUnstructuredGridReader()
+    r.SetFileName(str(tmp_path / "out.vtu"))
+    r.Update()
+    cauchy = vtk_to_numpy(r.GetOutput().GetCellData().GetArray("CauchyStress"))
+    e = ((1.001) ** 2 - 1) / 2
+    np.testing.assert_allclose(cauchy[:, 0], 1.001 * (LAM + 2 * MU) * e, rtol=1e-9)
+    assert summary["max_principal_stress"][1] == pytest.approx(1.001 * (LAM + 2 * MU) * e, rel=1e-9)
+    bad = subprocess.run([sys.executable, "-m", "fracture", "stress", str(tmp_path / "in.vtu"),
+                          "--out", str(tmp_path / "x.vtu")], capture_output=True, text=True)
+    assert bad.returncode == 1 and "No point displacement array" in bad.stderr
