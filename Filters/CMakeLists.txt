@@ -1,5 +1,6 @@
 set(classes
   vtkElasticStress
+  vtkFractureCriterion
   vtkTetGenTetrahedralize)
 
 vtk_module_add_module(Fracture::Filters

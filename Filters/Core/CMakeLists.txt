@@ -2,6 +2,7 @@
 # (Testing/Core) and called from the filters, the simulation and anything else.
 add_library(FractureCore STATIC
   Elasticity.cxx
+  FractureCriteria.cxx
   SurfaceTopology.cxx)
 target_include_directories(FractureCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(FractureCore PUBLIC Eigen3::Eigen)

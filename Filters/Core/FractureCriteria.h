@@ -1,0 +1,53 @@
+// Fracture criteria on a symmetric tensor: the value compared with a threshold, and the
+// normal of the fracture plane. No VTK; the criterion filter and the simulation call these.
+//
+// Values (tension positive; s1 >= s2 >= s3 the eigenvalues, v1, v3 their eigenvectors):
+//   SeparationTensor   s1 of the separation tensor (threshold: toughness), normal v1
+//   MaxPrincipalStress s1 (Rankine; threshold: tensile strength), normal v1;
+//                      compression (s1 <= 0) never reaches a positive threshold
+//   VonMises           sqrt(((s1-s2)^2 + (s2-s3)^2 + (s3-s1)^2) / 2), normal of the
+//                      plane of largest shear, (v1 + v3) / sqrt(2)
+//   Tresca             s1 - s3 (twice the largest shear), normal (v1 + v3) / sqrt(2)
+//   MohrCoulomb        s1 - (St / Sc) s3 with tensile and compressive strengths St, Sc
+//                      (threshold St): fails when s1 / St - s3 / Sc >= 1. Normal in the
+//                      v1-v3 plane at the angle 45 deg + phi / 2 from v3, where
+//                      sin phi = (Sc - St) / (Sc + St): v1 for St << Sc, as Tresca for St = Sc.
+#ifndef fracture_FractureCriteria_h
+#define fracture_FractureCriteria_h
+
+namespace fracture
+{
+
+enum class Criterion : int
+{
+  SeparationTensor = 0,
+  MaxPrincipalStress = 1,
+  VonMises = 2,
+  Tresca = 3,
+  MohrCoulomb = 4
+};
+
+struct CriterionParameters
+{
+  Criterion Kind = Criterion::SeparationTensor;
+  double TensileToCompressive = 0.0; // St / Sc, Mohr-Coulomb only
+};
+
+// Evaluate a symmetric tensor `t` (XX, YY, ZZ, XY, YZ, XZ). Writes the unit plane normal.
+// Returns the criterion value; NaN when the tensor holds NaN.
+double EvaluateCriterion(const double* t, const CriterionParameters& p, double normal[3]);
+
+// A 9-component row-major tensor as its symmetric part (6 components).
+inline void SymmetricPart(const double* full, double* sym)
+{
+  sym[0] = full[0];
+  sym[1] = full[4];
+  sym[2] = full[8];
+  sym[3] = 0.5 * (full[1] + full[3]);
+  sym[4] = 0.5 * (full[5] + full[7]);
+  sym[5] = 0.5 * (full[2] + full[6]);
+}
+
+}
+
+#endif

@@ -1,0 +1,323 @@
+#include "vtkFractureCriterion.h"
+
+#include "FractureCriteria.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+vtkStandardNewMacro(vtkFractureCriterion);
+
+namespace
+{
+const double NaN = std::numeric_limits<double>::quiet_NaN();
+
+vtkSmartPointer<vtkDoubleArray> NewDoubles(const char* name, int components, vtkIdType n)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(n);
+  return a;
+}
+
+vtkSmartPointer<vtkUnsignedCharArray> NewFlags(const char* name, vtkIdType n)
+{
+  auto a = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  a->SetName(name);
+  a->SetNumberOfTuples(n);
+  return a;
+}
+
+// The tensor as 6 doubles per entity: the array's own memory when it already is that,
+// else a symmetric copy (9 components, or another type).
+std::vector<double> SymmetricTensors(vtkDataArray* a, const double*& data)
+{
+  std::vector<double> copy;
+  vtkDoubleArray* d = vtkDoubleArray::FastDownCast(a);
+  if (d && a->GetNumberOfComponents() == 6)
+  {
+    data = d->GetPointer(0);
+    return copy;
+  }
+  const vtkIdType n = a->GetNumberOfTuples();
+  copy.resize(6 * n);
+  const bool full = a->GetNumberOfComponents() == 9;
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    double t[9];
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      a->GetTuple(i, t);
+      if (full)
+      {
+        fracture::SymmetricPart(t, &copy[6 * i]);
+      }
+      else
+      {
+        std::copy(t, t + 6, &copy[6 * i]);
+      }
+    }
+  });
+  data = copy.data();
+  return copy;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkFractureCriterion::vtkFractureCriterion() = default;
+
+//------------------------------------------------------------------------------
+int vtkFractureCriterion::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkDataSet* output = vtkDataSet::GetData(outputVector);
+  this->NumberOfCandidates = 0;
+  this->WorstMargin = NaN;
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("The input is empty: give a dataset with a stress or separation tensor.");
+    return 0;
+  }
+
+  // 1. The tensor: the selected array, or the first of the usual names.
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* tensor = nullptr;
+  vtkInformation* selection = this->GetInputArrayInformation(0);
+  if (selection && selection->Has(vtkDataObject::FIELD_NAME()))
+  {
+    tensor = this->GetInputArrayToProcess(0, inputVector, association);
+    if (!tensor)
+    {
+      vtkErrorMacro("The selected tensor array `" << selection->Get(vtkDataObject::FIELD_NAME())
+                                                  << "` is not in the input.");
+      return 0;
+    }
+  }
+  else if ((tensor = input->GetPointData()->GetArray("SeparationTensor")))
+  {
+    association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  }
+  else if ((tensor = input->GetCellData()->GetArray("CauchyStress")))
+  {
+    association = vtkDataObject::FIELD_ASSOCIATION_CELLS;
+  }
+  else if ((tensor = input->GetPointData()->GetArray("CauchyStress")))
+  {
+    association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  }
+  else
+  {
+    vtkErrorMacro("No tensor to evaluate: the input has no point `SeparationTensor` and no "
+                  "`CauchyStress`. Select a 6- or 9-component point or cell stress array "
+                  "(SetInputArrayToProcess), or run vtkElasticStress first.");
+    return 0;
+  }
+  const int components = tensor->GetNumberOfComponents();
+  if (components != 6 && components != 9)
+  {
+    vtkErrorMacro("The tensor array `" << (tensor->GetName() ? tensor->GetName() : "")
+                                       << "` has " << components
+                                       << " components; a symmetric tensor needs 6 (XX YY ZZ "
+                                          "XY YZ XZ) or 9 (row-major).");
+    return 0;
+  }
+  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS &&
+    association != vtkDataObject::FIELD_ASSOCIATION_CELLS)
+  {
+    vtkErrorMacro("The tensor must be a point or a cell array.");
+    return 0;
+  }
+  if (!(this->Threshold > 0.0) ||
+    (this->Criterion == MOHR_COULOMB && !(this->CompressiveStrength > 0.0)))
+  {
+    vtkErrorMacro("The threshold (" << this->Threshold << ") and, for Mohr-Coulomb, the "
+                                    << "compressive strength (" << this->CompressiveStrength
+                                    << ") must be positive.");
+    return 0;
+  }
+  const bool onCells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  const vtkIdType numberOfCells = input->GetNumberOfCells();
+  const vtkIdType n = onCells ? numberOfCells : numberOfPoints;
+
+  // 2. Thresholds: the parameter, or the cell `Toughness` (a node takes its cells' minimum).
+  vtkDataArray* toughness = input->GetCellData()->GetArray("Toughness");
+  std::vector<double> threshold;
+  if (toughness)
+  {
+    vtkIdType bad = 0;
+    for (vtkIdType c = 0; c < numberOfCells; ++c)
+    {
+      bad += toughness->GetComponent(c, 0) > 0.0 ? 0 : 1;
+    }
+    if (bad)
+    {
+      vtkErrorMacro(<< bad << " cells have a `Toughness` that is not positive.");
+      return 0;
+    }
+    if (onCells)
+    {
+      threshold.resize(n);
+      for (vtkIdType c = 0; c < n; ++c)
+      {
+        threshold[c] = toughness->GetComponent(c, 0);
+      }
+    }
+    else
+    {
+      threshold.assign(n, this->Threshold);
+      std::vector<bool> seen(n, false);
+      vtkNew<vtkIdList> ids;
+      for (vtkIdType c = 0; c < numberOfCells; ++c)
+      {
+        vtkIdType npts;
+        const vtkIdType* pts;
+        input->GetCellPoints(c, npts, pts, ids);
+        const double t = toughness->GetComponent(c, 0);
+        for (vtkIdType k = 0; k < npts; ++k)
+        {
+          threshold[pts[k]] = seen[pts[k]] ? std::min(threshold[pts[k]], t) : t;
+          seen[pts[k]] = true;
+        }
+      }
+    }
+  }
+
+  // 3. Evaluate every entity.
+  const double* tensors = nullptr;
+  const std::vector<double> copy = SymmetricTensors(tensor, tensors);
+  fracture::CriterionParameters parameters;
+  parameters.Kind = static_cast<fracture::Criterion>(this->Criterion);
+  parameters.TensileToCompressive = this->Threshold / this->CompressiveStrength;
+  auto margin = NewDoubles("FractureMargin", 1, n);
+  auto normal = NewDoubles("FractureNormal", 3, n);
+  auto fails = NewFlags(onCells ? "CellFails" : "FractureCandidate", n);
+  double* m = margin->GetPointer(0);
+  double* nrm = normal->GetPointer(0);
+  unsigned char* f = fails->GetPointer(0);
+  vtkSMPThreadLocal<vtkIdType> nanCount(0);
+  const double fixedThreshold = this->Threshold;
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    vtkIdType& nans = nanCount.Local();
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const double value = fracture::EvaluateCriterion(tensors + 6 * i, parameters, nrm + 3 * i);
+      m[i] = value - (threshold.empty() ? fixedThreshold : threshold[i]);
+      f[i] = m[i] > 0.0 ? 1 : 0; // false for NaN
+      nans += std::isnan(value) ? 1 : 0;
+    }
+  });
+  vtkIdType nans = 0;
+  for (vtkIdType c : nanCount)
+  {
+    nans += c;
+  }
+
+  output->ShallowCopy(input);
+  vtkPointData* outPD = output->GetPointData();
+  if (onCells)
+  {
+    output->GetCellData()->AddArray(margin);
+    output->GetCellData()->AddArray(normal);
+    output->GetCellData()->AddArray(fails);
+    // The node's worst cell decides.
+    auto pointMargin = NewDoubles("FractureMargin", 1, numberOfPoints);
+    auto pointNormal = NewDoubles("FractureNormal", 3, numberOfPoints);
+    auto candidate = NewFlags("FractureCandidate", numberOfPoints);
+    pointMargin->FillValue(NaN);
+    pointNormal->FillValue(0.0);
+    double* pm = pointMargin->GetPointer(0);
+    double* pn = pointNormal->GetPointer(0);
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < numberOfCells; ++c)
+    {
+      if (std::isnan(m[c]))
+      {
+        continue;
+      }
+      vtkIdType npts;
+      const vtkIdType* pts;
+      input->GetCellPoints(c, npts, pts, ids);
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        const vtkIdType p = pts[k];
+        if (!(pm[p] >= m[c]))
+        {
+          pm[p] = m[c];
+          std::copy(nrm + 3 * c, nrm + 3 * c + 3, pn + 3 * p);
+        }
+      }
+    }
+    for (vtkIdType p = 0; p < numberOfPoints; ++p)
+    {
+      candidate->SetValue(p, pm[p] > 0.0 ? 1 : 0);
+    }
+    outPD->AddArray(pointMargin);
+    outPD->AddArray(pointNormal);
+    outPD->AddArray(candidate);
+  }
+  else
+  {
+    outPD->AddArray(margin);
+    outPD->AddArray(normal);
+    outPD->AddArray(fails);
+  }
+
+  // 4. Summary in field data.
+  vtkDataArray* pointMargins = outPD->GetArray("FractureMargin");
+  vtkUnsignedCharArray* candidates =
+    vtkUnsignedCharArray::SafeDownCast(outPD->GetArray("FractureCandidate"));
+  for (vtkIdType p = 0; p < numberOfPoints; ++p)
+  {
+    this->NumberOfCandidates += candidates->GetValue(p);
+    const double pm = pointMargins->GetTuple1(p);
+    if (!std::isnan(pm) && !(this->WorstMargin >= pm))
+    {
+      this->WorstMargin = pm;
+    }
+  }
+  vtkNew<vtkIdTypeArray> count;
+  count->SetName("NumberOfFractureCandidates");
+  count->InsertNextValue(this->NumberOfCandidates);
+  vtkNew<vtkDoubleArray> worst;
+  worst->SetName("WorstFractureMargin");
+  worst->InsertNextValue(this->WorstMargin);
+  output->GetFieldData()->AddArray(count);
+  output->GetFieldData()->AddArray(worst);
+  if (nans > 0)
+  {
+    vtkWarningMacro(<< nans << (onCells ? " cells" : " points")
+                    << " have NaN in the tensor `" << (tensor->GetName() ? tensor->GetName() : "")
+                    << "`; they are not tagged (FractureMargin NaN).");
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkFractureCriterion::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Criterion: " << this->Criterion << "\n";
+  os << indent << "Threshold: " << this->Threshold << "\n";
+  os << indent << "CompressiveStrength: " << this->CompressiveStrength << "\n";
+  os << indent << "NumberOfCandidates: " << this->NumberOfCandidates << "\n";
+  os << indent << "WorstMargin: " << this->WorstMargin << "\n";
+}
