@@ -4,4 +4,5 @@ paraview_add_plugin(BrittleFracture
   MODULES Fracture::Filters
   SERVER_MANAGER_XML
     ElasticStress.xml
+    FractureCriterion.xml
     TetGenTetrahedralize.xml)

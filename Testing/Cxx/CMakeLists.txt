@@ -2,11 +2,14 @@ vtk_add_test_cxx(FractureCxxTests tests
   TestElasticStress.cxx,NO_VALID
   TestElasticStressBadInput.cxx,NO_VALID
   TestElasticStressBentBar.cxx
+  TestFractureCriterionNotchedBar.cxx
   TestTetGenTetrahedralize.cxx,NO_VALID
   TestTetGenBadInput.cxx,NO_VALID
   TestTetGenBowl.cxx)
 vtk_test_cxx_executable(FractureCxxTests tests RENDERING_FACTORY)
 target_compile_definitions(FractureCxxTests PRIVATE "FRACTURE_DATA_DIR=\"${FRACTURE_DATA_DIR}\"")
+# Some tests drive the kernels directly (e.g. a static solve that sets up a load case).
+target_link_libraries(FractureCxxTests PRIVATE FractureCore)
 
 if (FRACTURE_ENABLE_SANITIZERS)
   set(_cxx_tests)
@@ -19,6 +22,7 @@ if (FRACTURE_ENABLE_SANITIZERS)
   # Image tests: Mesa's GL driver leaks from a module it unloads (no stack to suppress);
   # the filters they render are leak-checked by the tests above.
   set_property(TEST Fracture::FiltersCxx-TestTetGenBowl Fracture::FiltersCxx-TestElasticStressBentBar
+    Fracture::FiltersCxx-TestFractureCriterionNotchedBar
     APPEND PROPERTY
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif ()

@@ -65,4 +65,21 @@ if worst > 1e-8 * s11:
 if out.GetPointData().GetArray("SeparationTensor") is None:
     print("ERROR: no SeparationTensor from the plugin", file=sys.stderr)
     sys.exit(1)
-print("2 passed, 0 failed")
+
+# Fracture Criterion through its proxy on the Cauchy stress: the constrained uniaxial
+# strain's largest principal stress is s11 along x, everywhere.
+crit = FractureCriterion(Input=stress)  # noqa: F821
+crit.Tensor = ["CELLS", "CauchyStress"]
+crit.Criterion = "Max Principal Stress"
+crit.Threshold = 0.5 * s11
+crit.UpdatePipeline()
+tagged = servermanager.Fetch(crit)
+candidates = tagged.GetPointData().GetArray("FractureCandidate")
+normals = tagged.GetPointData().GetArray("FractureNormal")
+n = tagged.GetNumberOfPoints()
+if sum(candidates.GetValue(p) for p in range(n)) != n or \
+        min(abs(normals.GetComponent(p, 0)) for p in range(n)) < 1 - 1e-9:
+    print("ERROR: the plugin's criterion did not tag every node with a normal along x",
+          file=sys.stderr)
+    sys.exit(1)
+print("3 passed, 0 failed")
