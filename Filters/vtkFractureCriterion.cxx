@@ -18,6 +18,8 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkCellArray.h"
 
 #include <cmath>
 #include <limits>
@@ -44,6 +46,32 @@ vtkSmartPointer<vtkUnsignedCharArray> NewFlags(const char* name, vtkIdType n)
   a->SetName(name);
   a->SetNumberOfTuples(n);
   return a;
+}
+
+// Calls visit(cell, npts, pts) for every cell; straight from the connectivity of an
+// unstructured grid, through the dataset's virtual interface otherwise.
+template <typename Visit>
+void ForEachCell(vtkDataSet* data, Visit&& visit)
+{
+  vtkIdType npts;
+  const vtkIdType* pts;
+  if (vtkUnstructuredGrid* grid = vtkUnstructuredGrid::SafeDownCast(data))
+  {
+    vtkCellArray* cells = grid->GetCells();
+    vtkNew<vtkIdList> scratch;
+    for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+    {
+      cells->GetCellAtId(c, npts, pts, scratch);
+      visit(c, npts, pts);
+    }
+    return;
+  }
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < data->GetNumberOfCells(); ++c)
+  {
+    data->GetCellPoints(c, npts, pts, ids);
+    visit(c, npts, pts);
+  }
 }
 
 // The tensor as 6 doubles per entity: the array's own memory when it already is that,
@@ -185,19 +213,14 @@ int vtkFractureCriterion::RequestData(
     {
       threshold.assign(n, this->Threshold);
       std::vector<bool> seen(n, false);
-      vtkNew<vtkIdList> ids;
-      for (vtkIdType c = 0; c < numberOfCells; ++c)
-      {
-        vtkIdType npts;
-        const vtkIdType* pts;
-        input->GetCellPoints(c, npts, pts, ids);
+      ForEachCell(input, [&](vtkIdType c, vtkIdType npts, const vtkIdType* pts) {
         const double t = toughness->GetComponent(c, 0);
         for (vtkIdType k = 0; k < npts; ++k)
         {
           threshold[pts[k]] = seen[pts[k]] ? std::min(threshold[pts[k]], t) : t;
           seen[pts[k]] = true;
         }
-      }
+      });
     }
   }
 
@@ -246,16 +269,11 @@ int vtkFractureCriterion::RequestData(
     pointNormal->FillValue(0.0);
     double* pm = pointMargin->GetPointer(0);
     double* pn = pointNormal->GetPointer(0);
-    vtkNew<vtkIdList> ids;
-    for (vtkIdType c = 0; c < numberOfCells; ++c)
-    {
+    ForEachCell(input, [&](vtkIdType c, vtkIdType npts, const vtkIdType* pts) {
       if (std::isnan(m[c]))
       {
-        continue;
+        return;
       }
-      vtkIdType npts;
-      const vtkIdType* pts;
-      input->GetCellPoints(c, npts, pts, ids);
       for (vtkIdType k = 0; k < npts; ++k)
       {
         const vtkIdType p = pts[k];
@@ -265,10 +283,11 @@ int vtkFractureCriterion::RequestData(
           std::copy(nrm + 3 * c, nrm + 3 * c + 3, pn + 3 * p);
         }
       }
-    }
+    });
+    unsigned char* pc = candidate->GetPointer(0);
     for (vtkIdType p = 0; p < numberOfPoints; ++p)
     {
-      candidate->SetValue(p, pm[p] > 0.0 ? 1 : 0);
+      pc[p] = pm[p] > 0.0 ? 1 : 0;
     }
     outPD->AddArray(pointMargin);
     outPD->AddArray(pointNormal);
@@ -282,13 +301,14 @@ int vtkFractureCriterion::RequestData(
   }
 
   // 4. Summary in field data.
-  vtkDataArray* pointMargins = outPD->GetArray("FractureMargin");
-  vtkUnsignedCharArray* candidates =
-    vtkUnsignedCharArray::SafeDownCast(outPD->GetArray("FractureCandidate"));
+  const double* pointMargins =
+    vtkDoubleArray::SafeDownCast(outPD->GetArray("FractureMargin"))->GetPointer(0);
+  const unsigned char* candidates =
+    vtkUnsignedCharArray::SafeDownCast(outPD->GetArray("FractureCandidate"))->GetPointer(0);
   for (vtkIdType p = 0; p < numberOfPoints; ++p)
   {
-    this->NumberOfCandidates += candidates->GetValue(p);
-    const double pm = pointMargins->GetTuple1(p);
+    this->NumberOfCandidates += candidates[p];
+    const double pm = pointMargins[p];
     if (!std::isnan(pm) && !(this->WorstMargin >= pm))
     {
       this->WorstMargin = pm;

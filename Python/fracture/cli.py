@@ -3,6 +3,7 @@
 Subcommands read and write files VTK can read:
     tetrahedralize SURFACE --out MESH.vtu [--png PICTURE.png] [quality options]
     stress MESH --out RESULT.vtu [--youngs-modulus E] [--poisson-ratio NU] [--law LAW]
+    criterion DATA --out TAGGED.vtu [--tensor NAME --cells] [--criterion C] [--threshold T]
 SURFACE is a file (.stl .obj .ply .vtp .vtk .vtu) or the name of a bundled surface
 (glass_slab, wall, bowl, sphere, notched_bar).
 """
@@ -148,6 +149,30 @@ def cmd_stress(args):
     return 0
 
 
+CRITERIA = {"separation": "SeparationTensor", "max-principal": "MaxPrincipalStress",
+            "von-mises": "VonMises", "tresca": "Tresca", "mohr-coulomb": "MohrCoulomb"}
+
+
+def cmd_criterion(args):
+    from . import vtkFractureCriterion
+    data = read_data(args.data)
+    criterion = vtkFractureCriterion()
+    getattr(criterion, "SetCriterionTo" + CRITERIA[args.criterion])()
+    criterion.SetThreshold(args.threshold)
+    criterion.SetCompressiveStrength(args.compressive_strength)
+    if args.tensor:
+        criterion.SetInputArrayToProcess(0, 0, 0, 1 if args.cells else 0, args.tensor)
+    criterion.SetInputData(data)
+    seconds = run_filter(criterion, "criterion")
+    if seconds is None:
+        return 1
+    write_data(criterion.GetOutput(), args.out)
+    print(json.dumps({"input": args.data, "output": args.out,
+                      "candidates": criterion.GetNumberOfCandidates(),
+                      "worst_margin": criterion.GetWorstMargin(), "seconds": round(seconds, 4)}))
+    return 0
+
+
 def build_parser():
     parser = argparse.ArgumentParser(prog="python3 -m fracture", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -175,6 +200,17 @@ def build_parser():
     s.add_argument("--paper-strain", action="store_true",
                    help="the 1999 paper's strain F^T F - I (doubles the Lame constants)")
     s.set_defaults(run=cmd_stress)
+
+    c = sub.add_parser("criterion", help="tag the nodes that fail, with the fracture plane")
+    c.add_argument("data", help="any VTK dataset with a 6- or 9-component stress tensor")
+    c.add_argument("--out", required=True, help="output file (.vtu, .vtp)")
+    c.add_argument("--tensor", help="tensor array (default: SeparationTensor, else CauchyStress)")
+    c.add_argument("--cells", action="store_true", help="the tensor is a cell array")
+    c.add_argument("--criterion", choices=sorted(CRITERIA), default="separation")
+    c.add_argument("--threshold", type=float, default=1e6,
+                   help="toughness (separation) or strength")
+    c.add_argument("--compressive-strength", type=float, default=1e7, help="Mohr-Coulomb only")
+    c.set_defaults(run=cmd_criterion)
     return parser
 
 

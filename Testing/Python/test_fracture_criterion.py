@@ -169,3 +169,22 @@ def test_default_array_toughness_nan_and_errors(plate):
         errors.clear()
         assert f.GetExecutive().Update() == 0
         assert any(message in e for e in errors), (message, errors)
+
+
+def test_command_line(tmp_path, data_dir_module):
+    import json
+    import subprocess
+    import sys
+    proc = subprocess.run([sys.executable, "-m", "fracture", "criterion",
+                           str(data_dir_module / "plate_with_hole_S.vtu"), "--out",
+                           str(tmp_path / "tagged.vtu"), "--tensor", "S", "--criterion",
+                           "max-principal", "--threshold", str(2.6 * SIGMA)],
+                          capture_output=True, text=True, check=True)
+    summary = json.loads(proc.stdout.strip().splitlines()[-1])
+    assert summary["candidates"] > 0
+    assert summary["worst_margin"] == pytest.approx(0.4 * SIGMA, rel=1e-5)
+    r = vtkXMLUnstructuredGridReader()
+    r.SetFileName(str(tmp_path / "tagged.vtu"))
+    r.Update()
+    cand = vtk_to_numpy(r.GetOutput().GetPointData().GetArray("FractureCandidate"))
+    assert cand.sum() == summary["candidates"]
