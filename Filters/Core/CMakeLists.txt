@@ -1,6 +1,7 @@
 # Plain C++ kernels on flat arrays: no VTK here, so they can be unit-tested on their own
 # (Testing/Core) and called from the filters, the simulation and anything else.
 add_library(FractureCore STATIC
+  CrackRemesher.cxx
   Elasticity.cxx
   FractureCriteria.cxx
   SurfaceTopology.cxx)

@@ -1,0 +1,444 @@
+#include "CrackRemesher.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+namespace fracture
+{
+namespace
+{
+using Id = CrackRemesher::Id;
+using Tet = std::array<Id, 4>;
+
+struct CutEdge
+{
+  Id A, B;    // A < B
+  double T;   // parameter from A to B
+  Id Point;   // the new point
+  Id Twin;    // its copy for the other side, when the crack reaches the surface; else -1
+};
+
+bool Holds(const Tet& t, Id v)
+{
+  return t[0] == v || t[1] == v || t[2] == v || t[3] == v;
+}
+
+// Sorted face key.
+struct FaceKey
+{
+  Id V[3];
+  bool operator==(const FaceKey& o) const
+  {
+    return V[0] == o.V[0] && V[1] == o.V[1] && V[2] == o.V[2];
+  }
+};
+struct FaceHash
+{
+  std::size_t operator()(const FaceKey& k) const
+  {
+    std::size_t h = static_cast<std::size_t>(k.V[0]) * 0x9E3779B97F4A7C15ull;
+    h ^= static_cast<std::size_t>(k.V[1]) + 0x7F4A7C15ull + (h << 6) + (h >> 2);
+    h ^= static_cast<std::size_t>(k.V[2]) + 0x3C6EF372ull + (h << 6) + (h >> 2);
+    return h;
+  }
+};
+FaceKey MakeKey(Id a, Id b, Id c)
+{
+  FaceKey k{ { a, b, c } };
+  std::sort(k.V, k.V + 3);
+  return k;
+}
+
+// The faces of tet (v0, v1, v2, v3), each oriented outward for a positive tet.
+const int FaceVertices[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+
+Id FindRoot(std::vector<Id>& parent, Id i)
+{
+  while (parent[i] != i)
+  {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
+}
+
+CrackRemesher::CrackRemesher(
+  std::vector<double> material, std::vector<double> world, std::vector<Id> tets)
+  : Material(std::move(material))
+  , World(std::move(world))
+  , Connectivity(std::move(tets))
+{
+  this->OriginalPoints = static_cast<Id>(this->Material.size() / 3);
+  this->Origins.resize(this->OriginalPoints);
+  this->Canonical.resize(this->OriginalPoints);
+  std::iota(this->Canonical.begin(), this->Canonical.end(), 0);
+  this->PointTets.resize(this->OriginalPoints);
+  this->Copies.resize(this->OriginalPoints);
+  for (Id p = 0; p < this->OriginalPoints; ++p)
+  {
+    this->Copies[p].push_back(p);
+  }
+  const Id numberOfTets = static_cast<Id>(this->Connectivity.size() / 4);
+  this->Parents.resize(numberOfTets);
+  std::iota(this->Parents.begin(), this->Parents.end(), 0);
+  for (Id t = 0; t < numberOfTets; ++t)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      this->PointTets[this->Connectivity[4 * t + k]].push_back(t);
+    }
+  }
+}
+
+Id CrackRemesher::AddPoint(const PointOrigin& origin, Id canonical)
+{
+  const Id p = this->GetNumberOfPoints();
+  for (std::vector<double>* xyz : { &this->Material, &this->World })
+  {
+    double v[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      const double a = (*xyz)[3 * origin.A + i];
+      v[i] = origin.B < 0 ? a : a + origin.T * ((*xyz)[3 * origin.B + i] - a);
+    }
+    xyz->insert(xyz->end(), v, v + 3);
+  }
+  this->Origins.push_back(origin);
+  this->Canonical.push_back(canonical < 0 ? p : canonical);
+  this->Copies.emplace_back();
+  this->Copies[this->Canonical[p]].push_back(p);
+  this->PointTets.emplace_back();
+  return p;
+}
+
+void CrackRemesher::AddTet(const Id* v, Id parent)
+{
+  const Id t = this->GetNumberOfTets();
+  this->Connectivity.insert(this->Connectivity.end(), v, v + 4);
+  this->Parents.push_back(parent);
+  for (int k = 0; k < 4; ++k)
+  {
+    this->PointTets[v[k]].push_back(t);
+  }
+}
+
+void CrackRemesher::ReplaceVertex(Id tet, Id from, Id to)
+{
+  Id* v = &this->Connectivity[4 * tet];
+  for (int k = 0; k < 4; ++k)
+  {
+    if (v[k] == from)
+    {
+      v[k] = to;
+    }
+  }
+  std::vector<Id>& old = this->PointTets[from];
+  old.erase(std::find(old.begin(), old.end(), tet));
+  this->PointTets[to].push_back(tet);
+}
+
+bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& options)
+{
+  std::vector<Id> star = this->PointTets[node];
+  if (star.empty())
+  {
+    return false;
+  }
+  std::sort(star.begin(), star.end());
+  const double* xn = &this->World[3 * node];
+
+  // Signed distances to the plane of the star's vertices, snapped to 0 near the plane.
+  std::unordered_map<Id, double> distance;
+  double meanEdge = 0.0;
+  for (Id t : star)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const Id v = this->Connectivity[4 * t + k];
+      if (v != node && distance.emplace(v, 0.0).second)
+      {
+        const double* xv = &this->World[3 * v];
+        meanEdge += std::sqrt((xv[0] - xn[0]) * (xv[0] - xn[0]) +
+          (xv[1] - xn[1]) * (xv[1] - xn[1]) + (xv[2] - xn[2]) * (xv[2] - xn[2]));
+      }
+    }
+  }
+  meanEdge /= static_cast<double>(distance.size());
+  const double sinSnap = std::sin(options.SnapAngle);
+  bool plus = false, minus = false;
+  for (auto& [v, d] : distance)
+  {
+    const double* xv = &this->World[3 * v];
+    const double e[3] = { xv[0] - xn[0], xv[1] - xn[1], xv[2] - xn[2] };
+    d = normal[0] * e[0] + normal[1] * e[1] + normal[2] * e[2];
+    const double length = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    if (std::abs(d) <= options.SnapDistance * meanEdge || std::abs(d) <= sinSnap * length)
+    {
+      d = 0.0;
+    }
+    plus |= d > 0.0;
+    minus |= d < 0.0;
+  }
+  if (!plus || !minus)
+  {
+    return false;
+  }
+
+  // Cut edges: vertex pairs of the star's tets on opposite sides, in a global order.
+  std::vector<CutEdge> cuts;
+  for (Id t : star)
+  {
+    const Id* v = &this->Connectivity[4 * t];
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        if (v[i] == node || v[j] == node)
+        {
+          continue;
+        }
+        const double di = distance[v[i]], dj = distance[v[j]];
+        if (di * dj < 0.0)
+        {
+          const Id a = std::min(v[i], v[j]), b = std::max(v[i], v[j]);
+          const double da = distance[a], db = distance[b];
+          cuts.push_back({ a, b, da / (da - db), -1, -1 });
+        }
+      }
+    }
+  }
+  std::sort(cuts.begin(), cuts.end(),
+    [](const CutEdge& x, const CutEdge& y) { return x.A != y.A ? x.A < y.A : x.B < y.B; });
+  auto sortUnique = [&cuts]() {
+    std::sort(cuts.begin(), cuts.end(),
+      [](const CutEdge& x, const CutEdge& y) { return x.A != y.A ? x.A < y.A : x.B < y.B; });
+    cuts.erase(std::unique(cuts.begin(), cuts.end(),
+                 [](const CutEdge& x, const CutEdge& y) { return x.A == y.A && x.B == y.B; }),
+      cuts.end());
+  };
+  sortUnique();
+  // A cut edge on a crack face has a twin edge on the crack's other side (the same canonical
+  // end points): cut it too, at the same place, so the two sides stay face to face.
+  const std::size_t direct = cuts.size();
+  for (std::size_t c = 0; c < direct; ++c)
+  {
+    const CutEdge cut = cuts[c];
+    for (Id a : this->Copies[this->Canonical[cut.A]])
+    {
+      for (Id b : this->Copies[this->Canonical[cut.B]])
+      {
+        if ((a == cut.A && b == cut.B) || a == b)
+        {
+          continue;
+        }
+        const std::vector<Id>& around = this->PointTets[a];
+        const bool edge = std::any_of(around.begin(), around.end(), [&](Id t) {
+          return Holds({ this->Connectivity[4 * t], this->Connectivity[4 * t + 1],
+                         this->Connectivity[4 * t + 2], this->Connectivity[4 * t + 3] },
+            b);
+        });
+        if (edge)
+        {
+          cuts.push_back(a < b ? CutEdge{ a, b, cut.T, -1, -1 } : CutEdge{ b, a, 1.0 - cut.T, -1, -1 });
+        }
+      }
+    }
+  }
+  sortUnique();
+
+  // New points; an edge whose tets all hold the node lies on the surface: two points.
+  // Points on twin edges share one canonical point.
+  std::vector<std::pair<Id, std::size_t>> tetCuts; // (tet, cut index)
+  std::vector<std::pair<std::pair<Id, Id>, Id>> canonicalOfEdge;
+  for (std::size_t c = 0; c < cuts.size(); ++c)
+  {
+    CutEdge& cut = cuts[c];
+    Id ca = this->Canonical[cut.A], cb = this->Canonical[cut.B];
+    if (ca > cb)
+    {
+      std::swap(ca, cb);
+    }
+    auto known = std::find_if(canonicalOfEdge.begin(), canonicalOfEdge.end(),
+      [&](const auto& e) { return e.first == std::make_pair(ca, cb); });
+    cut.Point = this->AddPoint({ cut.A, cut.B, cut.T }, known == canonicalOfEdge.end() ? -1 : known->second);
+    if (known == canonicalOfEdge.end())
+    {
+      canonicalOfEdge.push_back({ { ca, cb }, cut.Point });
+    }
+    distance[cut.Point] = 0.0;
+    bool onSurface = true;
+    for (Id t : this->PointTets[cut.A])
+    {
+      const Tet v = { this->Connectivity[4 * t], this->Connectivity[4 * t + 1],
+        this->Connectivity[4 * t + 2], this->Connectivity[4 * t + 3] };
+      if (Holds(v, cut.B))
+      {
+        tetCuts.emplace_back(t, c);
+        onSurface &= std::binary_search(star.begin(), star.end(), t);
+      }
+    }
+    if (onSurface)
+    {
+      cut.Twin = this->AddPoint({ cut.Point, -1, 0.0 }, this->Canonical[cut.Point]);
+      distance[cut.Twin] = 0.0;
+    }
+  }
+
+  // Bisect every tet holding cut edges, edge after edge in one global order: by canonical
+  // point, so that the two sides of an old crack triangulate their faces alike.
+  std::sort(tetCuts.begin(), tetCuts.end(), [&](const auto& x, const auto& y) {
+    if (x.first != y.first)
+    {
+      return x.first < y.first;
+    }
+    const Id px = cuts[x.second].Point, py = cuts[y.second].Point;
+    const Id cx = this->Canonical[px], cy = this->Canonical[py];
+    return cx != cy ? cx < cy : px < py;
+  });
+  std::vector<Tet> pieces;
+  for (std::size_t i = 0; i < tetCuts.size();)
+  {
+    const Id t = tetCuts[i].first;
+    pieces.assign(1, { this->Connectivity[4 * t], this->Connectivity[4 * t + 1],
+                       this->Connectivity[4 * t + 2], this->Connectivity[4 * t + 3] });
+    for (; i < tetCuts.size() && tetCuts[i].first == t; ++i)
+    {
+      const CutEdge& cut = cuts[tetCuts[i].second];
+      const std::size_t count = pieces.size();
+      for (std::size_t p = 0; p < count; ++p)
+      {
+        if (Holds(pieces[p], cut.A) && Holds(pieces[p], cut.B))
+        {
+          Tet other = pieces[p];
+          std::replace(pieces[p].begin(), pieces[p].end(), cut.B, cut.Point);
+          std::replace(other.begin(), other.end(), cut.A, cut.Point);
+          pieces.push_back(other);
+        }
+      }
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      std::vector<Id>& list = this->PointTets[this->Connectivity[4 * t + k]];
+      list.erase(std::find(list.begin(), list.end(), t));
+    }
+    std::copy(pieces[0].begin(), pieces[0].end(), &this->Connectivity[4 * t]);
+    for (int k = 0; k < 4; ++k)
+    {
+      this->PointTets[pieces[0][k]].push_back(t);
+    }
+    for (std::size_t p = 1; p < pieces.size(); ++p)
+    {
+      this->AddTet(pieces[p].data(), this->Parents[t]);
+    }
+  }
+
+  // Separate: the node's tets on the minus side take its copy (and the surface edges'
+  // second points).
+  const Id copy = this->AddPoint({ node, -1, 0.0 }, this->Canonical[node]);
+  const std::vector<Id> around = this->PointTets[node];
+  for (Id t : around)
+  {
+    bool onMinus = false;
+    for (int k = 0; k < 4; ++k)
+    {
+      const Id v = this->Connectivity[4 * t + k];
+      if (v != node && distance[v] < 0.0)
+      {
+        onMinus = true;
+      }
+    }
+    if (!onMinus)
+    {
+      continue;
+    }
+    this->ReplaceVertex(t, node, copy);
+    for (const CutEdge& cut : cuts)
+    {
+      if (cut.Twin >= 0 && Holds({ this->Connectivity[4 * t], this->Connectivity[4 * t + 1],
+                                   this->Connectivity[4 * t + 2], this->Connectivity[4 * t + 3] },
+                             cut.Point))
+      {
+        this->ReplaceVertex(t, cut.Point, cut.Twin);
+      }
+    }
+  }
+  return true;
+}
+
+Id CrackRemesher::ComputeFragments(std::vector<Id>& fragmentOfTet) const
+{
+  const Id n = this->GetNumberOfTets();
+  std::vector<Id> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::unordered_map<FaceKey, Id, FaceHash> firstTet;
+  firstTet.reserve(2 * n);
+  for (Id t = 0; t < n; ++t)
+  {
+    const Id* v = &this->Connectivity[4 * t];
+    for (const auto& f : FaceVertices)
+    {
+      auto [it, inserted] = firstTet.emplace(MakeKey(v[f[0]], v[f[1]], v[f[2]]), t);
+      if (!inserted)
+      {
+        const Id a = FindRoot(parent, it->second), b = FindRoot(parent, t);
+        parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
+  }
+  fragmentOfTet.assign(n, -1);
+  std::vector<Id> fragmentOfRoot(n, -1);
+  Id count = 0;
+  for (Id t = 0; t < n; ++t)
+  {
+    const Id root = FindRoot(parent, t);
+    if (fragmentOfRoot[root] < 0)
+    {
+      fragmentOfRoot[root] = count++;
+    }
+    fragmentOfTet[t] = fragmentOfRoot[root];
+  }
+  return count;
+}
+
+void CrackRemesher::ComputeBoundary(std::vector<Id>& faces, std::vector<char>& isCrack) const
+{
+  const Id n = this->GetNumberOfTets();
+  std::unordered_map<FaceKey, int, FaceHash> uses;
+  uses.reserve(2 * n);
+  for (Id t = 0; t < n; ++t)
+  {
+    const Id* v = &this->Connectivity[4 * t];
+    for (const auto& f : FaceVertices)
+    {
+      ++uses[MakeKey(v[f[0]], v[f[1]], v[f[2]])];
+    }
+  }
+  faces.clear();
+  std::unordered_map<FaceKey, int, FaceHash> canonicalUses;
+  for (Id t = 0; t < n; ++t)
+  {
+    const Id* v = &this->Connectivity[4 * t];
+    for (const auto& f : FaceVertices)
+    {
+      if (uses[MakeKey(v[f[0]], v[f[1]], v[f[2]])] == 1)
+      {
+        faces.insert(faces.end(), { v[f[0]], v[f[1]], v[f[2]] });
+        ++canonicalUses[MakeKey(this->Canonical[v[f[0]]], this->Canonical[v[f[1]]],
+          this->Canonical[v[f[2]]])];
+      }
+    }
+  }
+  isCrack.resize(faces.size() / 3);
+  for (std::size_t i = 0; i < isCrack.size(); ++i)
+  {
+    const Id* f = &faces[3 * i];
+    isCrack[i] = canonicalUses[MakeKey(this->Canonical[f[0]], this->Canonical[f[1]],
+                   this->Canonical[f[2]])] > 1;
+  }
+}
+
+}

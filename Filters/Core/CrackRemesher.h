@@ -1,0 +1,97 @@
+// Local remeshing along a fracture plane (O'Brien & Hodgins 1999, section 4): the failing
+// node is duplicated, the tets around it go to either side of the plane, the tets the plane
+// cuts are split, and every tet sharing a cut edge is split too so that the mesh stays
+// conforming. Plain C++ on flat arrays; the cost of a split is proportional to the size of
+// the node's neighbourhood, never to the mesh.
+//
+// How tets are split: every tet that holds a cut edge is bisected at the edge's new point,
+// one cut edge after the other in a global order (the order of the new points' canonical
+// ids), so that two tets sharing a face, or the two sides of an old crack, always
+// triangulate it the same way. A cut tet with two cut edges
+// becomes 3 tets, with one (the plane through a vertex) 2. Tets without the node (secondary
+// tets) are only bisected, never separated, so the crack does not run between them; the
+// crack front runs along the new edge points. A cut edge all of whose tets hold the node is
+// on the body's surface: the crack has reached it there, and the edge gets a second point so
+// the two sides separate.
+//
+// Snapping: a vertex whose distance to the plane is below SnapDistance times the mean edge
+// length at the node, or whose direction from the node is within SnapAngle of the plane,
+// counts as lying on the plane, so no sliver is cut next to it.
+//
+// Invariants (tested in Testing/Core/TestCrackRemesher.cxx): material volume is exactly
+// conserved, every tet keeps a positive volume, every interior face has exactly two tets,
+// crack faces come in coincident pairs of opposite orientation.
+#ifndef fracture_CrackRemesher_h
+#define fracture_CrackRemesher_h
+
+#include <cstdint>
+#include <vector>
+
+namespace fracture
+{
+
+struct SplitOptions
+{
+  double SnapDistance = 0.05; // relative to the mean edge length at the node
+  double SnapAngle = 0.1;     // radians
+};
+
+class CrackRemesher
+{
+public:
+  using Id = std::int64_t;
+
+  // Where a point came from: original (A = B = -1), a copy of point A (B = -1), or the point
+  // at parameter T on the edge from A to B.
+  struct PointOrigin
+  {
+    Id A = -1;
+    Id B = -1;
+    double T = 0.0;
+  };
+
+  // material and world: xyz per point; tets: 4 point ids per tet, positive volume.
+  CrackRemesher(std::vector<double> material, std::vector<double> world, std::vector<Id> tets);
+
+  // Split at `node` along the plane through its world position with unit `normal` (world
+  // space). Returns false, changing nothing, when the plane leaves all of the node's tets on
+  // one side.
+  bool Split(Id node, const double normal[3], const SplitOptions& options = SplitOptions());
+
+  Id GetNumberOfPoints() const { return static_cast<Id>(this->Origins.size()); }
+  Id GetNumberOfTets() const { return static_cast<Id>(this->Parents.size()); }
+  Id GetNumberOfOriginalPoints() const { return this->OriginalPoints; }
+  const std::vector<double>& GetMaterialPoints() const { return this->Material; }
+  const std::vector<double>& GetWorldPoints() const { return this->World; }
+  const std::vector<Id>& GetTets() const { return this->Connectivity; }
+  // The input tet each tet descends from.
+  const std::vector<Id>& GetParents() const { return this->Parents; }
+  const std::vector<PointOrigin>& GetOrigins() const { return this->Origins; }
+  // The point a duplicate stands for (itself if not a duplicate): the two sides of a crack
+  // have the same canonical points.
+  Id GetCanonical(Id p) const { return this->Canonical[p]; }
+  const std::vector<Id>& GetPointTets(Id p) const { return this->PointTets[p]; }
+
+  // Connected components through shared faces; returns the number of fragments. O(mesh).
+  Id ComputeFragments(std::vector<Id>& fragmentOfTet) const;
+
+  // Boundary faces (3 ids each, outward), and for each whether it is a crack face (it has a
+  // coincident twin of opposite orientation) or on the body's surface. O(mesh).
+  void ComputeBoundary(std::vector<Id>& faces, std::vector<char>& isCrack) const;
+
+private:
+  Id AddPoint(const PointOrigin& origin, Id canonical);
+  void AddTet(const Id* v, Id parent);
+  void ReplaceVertex(Id tet, Id from, Id to);
+
+  std::vector<double> Material, World;
+  std::vector<Id> Connectivity, Parents, Canonical;
+  std::vector<PointOrigin> Origins;
+  std::vector<std::vector<Id>> PointTets;
+  std::vector<std::vector<Id>> Copies; // by canonical point: the points standing for it
+  Id OriginalPoints = 0;
+};
+
+}
+
+#endif

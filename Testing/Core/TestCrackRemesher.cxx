@@ -1,0 +1,226 @@
+// The crack remesher on a box of Kuhn-subdivided cubes: a crack along a lattice plane makes
+// two fragments of the right volumes, a single node makes a crack face inside one fragment,
+// a tilted plane at the surface gives surface edges two points, snapping avoids slivers,
+// and random splits keep every invariant.
+#include "CrackRemesher.h"
+#include "KernelTest.h"
+#include "RemesherInvariants.h"
+
+#include <cmath>
+#include <random>
+
+using fracture::CrackRemesher;
+using Id = CrackRemesher::Id;
+
+namespace
+{
+// n^3 unit cubes, 6 tets each along the paths (0,0,0) -> (1,1,1) (conforming everywhere).
+CrackRemesher Box(int n)
+{
+  std::vector<double> X;
+  auto id = [n](int i, int j, int k) { return Id(i + (n + 1) * (j + (n + 1) * k)); };
+  for (int k = 0; k <= n; ++k)
+  {
+    for (int j = 0; j <= n; ++j)
+    {
+      for (int i = 0; i <= n; ++i)
+      {
+        X.insert(X.end(), { double(i), double(j), double(k) });
+      }
+    }
+  }
+  std::vector<Id> tets;
+  const int permutations[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 },
+    { 2, 0, 1 }, { 2, 1, 0 } };
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        for (const auto& p : permutations)
+        {
+          int c[3] = { i, j, k };
+          Id v[4];
+          v[0] = id(c[0], c[1], c[2]);
+          for (int s = 0; s < 3; ++s)
+          {
+            ++c[p[s]];
+            v[s + 1] = id(c[0], c[1], c[2]);
+          }
+          // Odd permutations give negative volume: swap two vertices.
+          const bool odd = (p[0] == 0 && p[1] == 2) || (p[0] == 1 && p[1] == 0) ||
+            (p[0] == 2 && p[1] == 1);
+          if (odd)
+          {
+            std::swap(v[2], v[3]);
+          }
+          tets.insert(tets.end(), v, v + 4);
+        }
+      }
+    }
+  }
+  std::vector<double> x = X;
+  return CrackRemesher(X, x, tets);
+}
+
+Id Node(int n, int i, int j, int k)
+{
+  return Id(i + (n + 1) * (j + (n + 1) * k));
+}
+
+bool Valid(const CrackRemesher& mesh, double volume, double area, double floor)
+{
+  fracture_test::MeshMeasures m;
+  const std::string problem = fracture_test::Measure(mesh, m);
+  if (!problem.empty())
+  {
+    std::cerr << "invariant broken: " << problem << "\n";
+    return false;
+  }
+  bool ok = true;
+  if (!(m.MinVolume > floor))
+  {
+    std::cerr << "a tet has volume " << m.MinVolume << " (floor " << floor << ")\n";
+    ok = false;
+  }
+  if (std::abs(m.Volume - volume) > 1e-12 * volume || std::abs(m.SurfaceArea - area) > 1e-12 * area)
+  {
+    std::cerr << "volume " << m.Volume << " (expected " << volume << "), surface "
+              << m.SurfaceArea << " (expected " << area << ")\n";
+    ok = false;
+  }
+  return ok;
+}
+}
+
+int main()
+{
+  const int n = 4;
+  const double volume = n * n * n, area = 6.0 * n * n;
+  const double tetVolume = 1.0 / 6.0;
+
+  // Every node of the lattice plane x = 2, normal x: two fragments of volume 32.
+  {
+    CrackRemesher mesh = Box(n);
+    for (int k = 0; k <= n; ++k)
+    {
+      for (int j = 0; j <= n; ++j)
+      {
+        const double normal[3] = { 1, 0, 0 };
+        FRACTURE_CHECK(mesh.Split(Node(n, 2, j, k), normal));
+      }
+    }
+    FRACTURE_CHECK(mesh.GetNumberOfTets() == 6 * n * n * n); // the plane cuts no tet
+    std::vector<Id> fragment;
+    FRACTURE_CHECK(mesh.ComputeFragments(fragment) == 2);
+    double v[2] = { 0, 0 };
+    const std::vector<double>& X = mesh.GetMaterialPoints();
+    for (Id t = 0; t < mesh.GetNumberOfTets(); ++t)
+    {
+      const Id* p = &mesh.GetTets()[4 * t];
+      const double cx = (X[3 * p[0]] + X[3 * p[1]] + X[3 * p[2]] + X[3 * p[3]]) / 4;
+      FRACTURE_CHECK((cx < 2) == (fragment[t] == fragment[0]));
+      v[fragment[t]] += tetVolume;
+    }
+    FRACTURE_CHECK_NEAR(v[0], 32.0, 1e-12);
+    FRACTURE_CHECK_NEAR(v[1], 32.0, 1e-12);
+    fracture_test::MeshMeasures m;
+    FRACTURE_CHECK(fracture_test::Measure(mesh, m).empty());
+    FRACTURE_CHECK_NEAR(m.CrackArea, 2.0 * n * n, 1e-12); // both sides of the 4 x 4 plane
+    FRACTURE_CHECK(Valid(mesh, volume, area, 0.99 * tetVolume));
+  }
+
+  // A single interior node: a crack inside one fragment, with faces on both sides.
+  {
+    CrackRemesher mesh = Box(n);
+    const double normal[3] = { 1, 0, 0 };
+    FRACTURE_CHECK(mesh.Split(Node(n, 2, 2, 2), normal));
+    std::vector<Id> fragment;
+    FRACTURE_CHECK(mesh.ComputeFragments(fragment) == 1);
+    fracture_test::MeshMeasures m;
+    FRACTURE_CHECK(fracture_test::Measure(mesh, m).empty());
+    FRACTURE_CHECK(m.CrackFaces > 0 && m.CrackFaces % 2 == 0);
+    FRACTURE_CHECK(mesh.GetNumberOfPoints() == (n + 1) * (n + 1) * (n + 1) + 1);
+    FRACTURE_CHECK(Valid(mesh, volume, area, 0.99 * tetVolume));
+    // A plane that leaves everything on one side splits nothing.
+    CrackRemesher corner = Box(n);
+    const double diagonal[3] = { 1 / std::sqrt(3.0), 1 / std::sqrt(3.0), 1 / std::sqrt(3.0) };
+    FRACTURE_CHECK(!corner.Split(Node(n, 0, 0, 0), diagonal));
+  }
+
+  // A single tet cut from a vertex: its cut edge belongs to it alone, so the crack reaches
+  // the surface there, the edge gets two points, and the tet falls into two pieces.
+  {
+    CrackRemesher one({ 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1 }, { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1 },
+      { 0, 1, 2, 3 });
+    const double normal[3] = { std::sqrt(0.5), -std::sqrt(0.5), 0.0 };
+    FRACTURE_CHECK(one.Split(0, normal));
+    FRACTURE_CHECK(one.GetNumberOfTets() == 2);
+    FRACTURE_CHECK(one.GetNumberOfPoints() == 4 + 1 + 1 + 1); // edge point, its twin, node copy
+    std::vector<Id> fragment;
+    FRACTURE_CHECK(one.ComputeFragments(fragment) == 2);
+    FRACTURE_CHECK(Valid(one, 1.0 / 6.0, 1.5 + std::sqrt(3.0) / 2, 0.1 / 6.0));
+  }
+
+  // A tilted plane through a node on the surface cuts tets and their neighbours get the
+  // edge points (here every cut surface edge also has tets without the node: no twins).
+  {
+    CrackRemesher mesh = Box(n);
+    const double s = 1.0 / std::sqrt(1.0 + 0.3 * 0.3 + 0.2 * 0.2);
+    const double normal[3] = { s, 0.3 * s, 0.2 * s };
+    FRACTURE_CHECK(mesh.Split(Node(n, 2, 2, 0), normal));
+    Id surfaceTwins = 0, edgePoints = 0;
+    for (Id p = mesh.GetNumberOfOriginalPoints(); p < mesh.GetNumberOfPoints(); ++p)
+    {
+      const auto& o = mesh.GetOrigins()[p];
+      edgePoints += o.B >= 0 ? 1 : 0;
+      surfaceTwins += (o.B < 0 && mesh.GetOrigins()[o.A].B >= 0) ? 1 : 0;
+    }
+    FRACTURE_CHECK(edgePoints > 0);
+    FRACTURE_CHECK(surfaceTwins == 0);
+    FRACTURE_CHECK(mesh.GetNumberOfTets() > 6 * n * n * n);
+    FRACTURE_CHECK(Valid(mesh, volume, area, 0.0));
+  }
+
+  // Snapping: a plane 1 % of an edge away from a lattice vertex snaps onto it, no sliver.
+  {
+    CrackRemesher mesh = Box(n);
+    // Through (2,2,2), nearly containing (3,2,2)... tilted by 0.01 rad about z.
+    const double normal[3] = { std::sin(0.01), std::cos(0.01), 0.0 };
+    FRACTURE_CHECK(mesh.Split(Node(n, 2, 2, 2), normal));
+    FRACTURE_CHECK(Valid(mesh, volume, area, 0.99 * tetVolume));
+    FRACTURE_CHECK(mesh.GetNumberOfTets() == 6 * n * n * n); // everything snapped: no cut
+  }
+
+  // Random splits, invariants after every one.
+  {
+    CrackRemesher mesh = Box(n);
+    std::mt19937 random(2024);
+    std::normal_distribution<double> g(0.0, 1.0);
+    int splits = 0;
+    for (int trial = 0; trial < 400; ++trial)
+    {
+      const Id node = std::uniform_int_distribution<Id>(0, mesh.GetNumberOfPoints() - 1)(random);
+      double normal[3] = { g(random), g(random), g(random) };
+      const double len = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+      for (double& c : normal)
+      {
+        c /= len;
+      }
+      splits += mesh.Split(node, normal) ? 1 : 0;
+      if (!Valid(mesh, volume, area, 1e-9 * tetVolume))
+      {
+        std::cerr << "after split " << trial << "\n";
+        ++fracture_test::Failures();
+        break;
+      }
+    }
+    std::vector<Id> fragment;
+    std::cout << splits << " random splits: " << mesh.GetNumberOfTets() << " tets, "
+              << mesh.GetNumberOfPoints() << " points, " << mesh.ComputeFragments(fragment)
+              << " fragments\n";
+    FRACTURE_CHECK(splits > 100);
+  }
+  return FRACTURE_TEST_RESULT();
+}
