@@ -1,6 +1,7 @@
 set(classes
   vtkElasticStress
   vtkFractureCriterion
+  vtkFractureSplit
   vtkTetGenTetrahedralize)
 
 vtk_module_add_module(Fracture::Filters

@@ -1,6 +1,7 @@
 #include "vtkElasticStress.h"
 
 #include "Elasticity.h"
+#include "FractureMeshAccess.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -370,17 +371,10 @@ int vtkElasticStress::RequestData(
   }
 
   // Tets only: every cell VTK_TETRA, so the connectivity is 4 ids per cell in order.
-  vtkUnsignedCharArray* types = input->GetCellTypesArray();
-  const unsigned char* type = types->GetPointer(0);
-  const vtkIdType nonTets = numberOfTets - std::count(type, type + numberOfTets, VTK_TETRA);
-  if (nonTets > 0)
+  const std::string nonTets = fracture_vtk::NonTetMessage(input);
+  if (!nonTets.empty())
   {
-    const vtkIdType first = std::find_if(type, type + numberOfTets,
-                              [](unsigned char t) { return t != VTK_TETRA; }) - type;
-    vtkErrorMacro(<< nonTets << " of " << numberOfTets << " cells are not linear tetrahedra "
-                  << "(the first is cell " << first << ", VTK cell type " << int(type[first])
-                  << "). Tetrahedralize the mesh first (vtkTetGenTetrahedralize, or "
-                     "vtkDataSetTriangleFilter for volume cells).");
+    vtkErrorMacro(<< nonTets);
     return 0;
   }
 

@@ -180,8 +180,43 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
     {
       d = 0.0;
     }
-    plus |= d > 0.0;
-    minus |= d < 0.0;
+  }
+  // A cut too near an edge's end would leave a sliver: snap that end onto the plane, until
+  // every cut edge is cut within [SnapDistance, 1 - SnapDistance] of its length.
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    for (Id t : star)
+    {
+      const Id* v = &this->Connectivity[4 * t];
+      for (int i = 0; i < 4; ++i)
+      {
+        for (int j = i + 1; j < 4; ++j)
+        {
+          if (v[i] == node || v[j] == node)
+          {
+            continue;
+          }
+          double& di = distance[v[i]];
+          double& dj = distance[v[j]];
+          if (!(di * dj < 0.0))
+          {
+            continue;
+          }
+          const double s = di / (di - dj); // where the edge is cut, from v[i]
+          if (s < options.SnapDistance || s > 1.0 - options.SnapDistance)
+          {
+            (s < 0.5 ? di : dj) = 0.0;
+            changed = true;
+          }
+        }
+      }
+    }
+  }
+  for (const auto& vd : distance)
+  {
+    plus |= vd.second > 0.0;
+    minus |= vd.second < 0.0;
   }
   if (!plus || !minus)
   {

@@ -16,7 +16,8 @@
 //
 // Snapping: a vertex whose distance to the plane is below SnapDistance times the mean edge
 // length at the node, or whose direction from the node is within SnapAngle of the plane,
-// counts as lying on the plane, so no sliver is cut next to it.
+// counts as lying on the plane, so no sliver is cut next to it; so does the nearer end of an
+// edge the plane would cut closer than SnapDistance of its length to that end.
 //
 // Invariants (tested in Testing/Core/TestCrackRemesher.cxx): material volume is exactly
 // conserved, every tet keeps a positive volume, every interior face has exactly two tets,

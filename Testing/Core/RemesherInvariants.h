@@ -1,7 +1,7 @@
 // The invariants every sequence of splits must keep (DESIGN.md, "Splitting"), checked on a
 // CrackRemesher: positive tets above a volume floor, material volume and surface area
-// conserved (a hanging node would open a gap and change the area), no face in more than
-// two tets, crack faces in coincident pairs of opposite orientation.
+// conserved (a hanging node, or a crack face without its twin, would add surface area), no
+// face in more than two tets, crack faces in coincident pairs of opposite orientation.
 #ifndef fracture_RemesherInvariants_h
 #define fracture_RemesherInvariants_h
 
@@ -10,11 +10,26 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
+#include <unordered_map>
 #include <string>
 
 namespace fracture_test
 {
+struct TripleHash
+{
+  std::size_t operator()(const std::array<fracture::CrackRemesher::Id, 3>& k) const
+  {
+    std::size_t h = 1469598103934665603ull;
+    for (auto v : k)
+    {
+      h = (h ^ static_cast<std::size_t>(v)) * 1099511628211ull;
+    }
+    return h;
+  }
+};
+template <typename T>
+using TripleMap = std::unordered_map<std::array<fracture::CrackRemesher::Id, 3>, T, TripleHash>;
+
 struct MeshMeasures
 {
   double Volume = 0.0;
@@ -39,13 +54,20 @@ inline void Cross(const double* a, const double* b, double* r)
 }
 
 // Measures the mesh and checks the face invariants; a non-empty string names a violation.
+// Independent of the remesher's own ComputeBoundary.
 inline std::string Measure(const fracture::CrackRemesher& mesh, MeshMeasures& m)
 {
   using Id = fracture::CrackRemesher::Id;
   const std::vector<double>& X = mesh.GetMaterialPoints();
   const std::vector<Id>& T = mesh.GetTets();
   m = MeshMeasures();
-  std::map<std::array<Id, 3>, int> faceUses;
+  struct FaceUse
+  {
+    int Count = 0;
+    std::array<Id, 3> Oriented;
+  };
+  TripleMap<FaceUse> faceUses;
+  faceUses.reserve(4 * mesh.GetNumberOfTets());
   for (Id t = 0; t < mesh.GetNumberOfTets(); ++t)
   {
     const Id* v = &T[4 * t];
@@ -60,38 +82,36 @@ inline std::string Measure(const fracture::CrackRemesher& mesh, MeshMeasures& m)
     const int faces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
     for (const auto& f : faces)
     {
-      std::array<Id, 3> key = { v[f[0]], v[f[1]], v[f[2]] };
+      const std::array<Id, 3> oriented = { v[f[0]], v[f[1]], v[f[2]] };
+      std::array<Id, 3> key = oriented;
       std::sort(key.begin(), key.end());
-      if (++faceUses[key] > 2)
+      FaceUse& use = faceUses[key];
+      use.Oriented = oriented;
+      if (++use.Count > 2)
       {
         return "a face belongs to three or more tets";
       }
     }
   }
-  std::vector<Id> boundary;
-  std::vector<char> isCrack;
-  mesh.ComputeBoundary(boundary, isCrack);
-  // Crack faces pair up: the same canonical points, opposite area vectors.
-  std::map<std::array<Id, 3>, std::array<double, 3>> crackNormals;
-  for (std::size_t i = 0; i < isCrack.size(); ++i)
+  // Boundary faces: crack faces pair up (the same canonical points, opposite area vectors),
+  // the others are the body's surface.
+  TripleMap<std::array<double, 4>> crackNormals; // area vector and area of the first side
+  for (const auto& entry : faceUses)
   {
-    const Id* f = &boundary[3 * i];
+    if (entry.second.Count != 1)
+    {
+      continue;
+    }
+    const std::array<Id, 3>& f = entry.second.Oriented;
     double e1[3], e2[3], n[3];
     Sub(&X[3 * f[1]], &X[3 * f[0]], e1);
     Sub(&X[3 * f[2]], &X[3 * f[0]], e2);
     Cross(e1, e2, n);
     const double area = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if (!isCrack[i])
-    {
-      m.SurfaceArea += area;
-      continue;
-    }
-    m.CrackArea += area;
-    ++m.CrackFaces;
     std::array<Id, 3> key = { mesh.GetCanonical(f[0]), mesh.GetCanonical(f[1]),
       mesh.GetCanonical(f[2]) };
     std::sort(key.begin(), key.end());
-    auto [it, first] = crackNormals.emplace(key, std::array<double, 3>{ n[0], n[1], n[2] });
+    auto [it, first] = crackNormals.emplace(key, std::array<double, 4>{ n[0], n[1], n[2], area });
     if (!first)
     {
       const double s = std::abs(it->second[0] + n[0]) + std::abs(it->second[1] + n[1]) +
@@ -100,12 +120,16 @@ inline std::string Measure(const fracture::CrackRemesher& mesh, MeshMeasures& m)
       {
         return "two crack faces coincide but are not of opposite orientation";
       }
+      m.CrackArea += area + it->second[3];
+      m.CrackFaces += 2;
       crackNormals.erase(it);
     }
   }
-  if (!crackNormals.empty())
+  // Faces without a twin are the body's surface (a crack face without its twin would show
+  // as surface area that was not there before).
+  for (const auto& entry : crackNormals)
   {
-    return "a crack face has no twin";
+    m.SurfaceArea += entry.second[3];
   }
   return "";
 }

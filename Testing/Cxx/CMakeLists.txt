@@ -3,6 +3,9 @@ vtk_add_test_cxx(FractureCxxTests tests
   TestElasticStressBadInput.cxx,NO_VALID
   TestElasticStressBentBar.cxx
   TestFractureCriterionNotchedBar.cxx
+  TestFractureSplit.cxx,NO_VALID
+  TestFractureSplitPropertyBowl.cxx,NO_VALID
+  TestFractureSplitPropertySphere.cxx,NO_VALID
   TestTetGenTetrahedralize.cxx,NO_VALID
   TestTetGenBadInput.cxx,NO_VALID
   TestTetGenBowl.cxx)
@@ -10,10 +13,12 @@ vtk_test_cxx_executable(FractureCxxTests tests RENDERING_FACTORY)
 target_compile_definitions(FractureCxxTests PRIVATE "FRACTURE_DATA_DIR=\"${FRACTURE_DATA_DIR}\"")
 # Some tests drive the kernels directly (e.g. a static solve that sets up a load case).
 target_link_libraries(FractureCxxTests PRIVATE FractureCore)
+target_include_directories(FractureCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Core")
 
 if (FRACTURE_ENABLE_SANITIZERS)
   set(_cxx_tests)
-  foreach (_name IN ITEMS TestElasticStress TestElasticStressBadInput TestTetGenTetrahedralize
+  foreach (_name IN ITEMS TestElasticStress TestElasticStressBadInput TestFractureSplit
+      TestFractureSplitPropertyBowl TestFractureSplitPropertySphere TestTetGenTetrahedralize
       TestTetGenBadInput)
     list(APPEND _cxx_tests "Fracture::FiltersCxx-${_name}")
   endforeach ()

@@ -1,0 +1,361 @@
+#include "vtkFractureSplit.h"
+
+#include "CrackRemesher.h"
+#include "FractureMeshAccess.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+#include <vector>
+
+vtkStandardNewMacro(vtkFractureSplit);
+
+namespace
+{
+using Remesher = fracture::CrackRemesher;
+using Id = Remesher::Id;
+
+// Extend `array` (one tuple per input point) to every output point: copies copy, edge
+// points interpolate with the edge parameter. Origins refer to earlier points only.
+vtkSmartPointer<vtkAbstractArray> ExtendPointArray(vtkAbstractArray* array, const Remesher& mesh)
+{
+  vtkSmartPointer<vtkAbstractArray> out;
+  out.TakeReference(array->NewInstance());
+  out->SetName(array->GetName());
+  out->SetNumberOfComponents(array->GetNumberOfComponents());
+  out->SetNumberOfTuples(mesh.GetNumberOfPoints());
+  for (Id p = 0; p < mesh.GetNumberOfOriginalPoints(); ++p)
+  {
+    out->SetTuple(p, p, array);
+  }
+  const std::vector<Remesher::PointOrigin>& origins = mesh.GetOrigins();
+  for (Id p = mesh.GetNumberOfOriginalPoints(); p < mesh.GetNumberOfPoints(); ++p)
+  {
+    const Remesher::PointOrigin& o = origins[p];
+    if (o.B < 0)
+    {
+      out->SetTuple(p, o.A, out);
+    }
+    else
+    {
+      out->InterpolateTuple(p, o.A, out, o.B, out, o.T);
+    }
+  }
+  return out;
+}
+
+vtkDataArray* PointVectors(vtkPointData* pd, const char* name)
+{
+  vtkDataArray* a = pd->GetArray(name);
+  return a && a->GetNumberOfComponents() == 3 ? a : nullptr;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkFractureSplit::vtkFractureSplit()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* vtkFractureSplit::GetCrackSurface()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+//------------------------------------------------------------------------------
+int vtkFractureSplit::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkFractureSplit::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkPolyData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkFractureSplit::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  vtkPolyData* cracks = vtkPolyData::GetData(outputVector, 1);
+  this->NumberOfSplits = 0;
+  this->NumberOfFragments = 0;
+  if (!input || input->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("The input has no cells: give a tetrahedral mesh with fracture candidates "
+                  "(e.g. vtkFractureCriterion's output).");
+    return 0;
+  }
+  const std::string nonTets = fracture_vtk::NonTetMessage(input);
+  if (!nonTets.empty())
+  {
+    vtkErrorMacro(<< nonTets);
+    return 0;
+  }
+  vtkPointData* inPD = input->GetPointData();
+  vtkDataArray* candidate = inPD->GetArray("FractureCandidate");
+  vtkDataArray* normal = PointVectors(inPD, "FractureNormal");
+  vtkDataArray* margin = inPD->GetArray("FractureMargin");
+  if (!candidate || !normal || !margin)
+  {
+    vtkErrorMacro("The input lacks the point array"
+      << (!candidate ? " FractureCandidate" : "") << (!normal ? " FractureNormal (3 components)" : "")
+      << (!margin ? " FractureMargin" : "")
+      << "; run vtkFractureCriterion first, or add them (candidate flag, unit plane normal, "
+         "margin that orders the splits).");
+    return 0;
+  }
+
+  // Material positions X (ReferencePosition, else the points), world positions x = X + u
+  // (Displacement, else the points).
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  std::vector<double> material(3 * numberOfPoints), world(3 * numberOfPoints);
+  vtkDataArray* reference = PointVectors(inPD, "ReferencePosition");
+  vtkDataArray* displacement = PointVectors(inPD, "Displacement");
+  for (vtkIdType p = 0; p < numberOfPoints; ++p)
+  {
+    double point[3];
+    input->GetPoint(p, point);
+    double* X = &material[3 * p];
+    double* x = &world[3 * p];
+    if (reference)
+    {
+      reference->GetTuple(p, X);
+    }
+    else
+    {
+      std::copy(point, point + 3, X);
+    }
+    if (displacement)
+    {
+      const double* u = displacement->GetTuple3(p);
+      x[0] = X[0] + u[0];
+      x[1] = X[1] + u[1];
+      x[2] = X[2] + u[2];
+    }
+    else
+    {
+      std::copy(point, point + 3, x);
+    }
+  }
+
+  // Candidates, largest margin first; unusable ones are counted.
+  struct Candidate
+  {
+    double Margin;
+    Id Node;
+  };
+  std::vector<Candidate> order;
+  vtkIdType badNormals = 0;
+  for (vtkIdType p = 0; p < numberOfPoints; ++p)
+  {
+    if (candidate->GetComponent(p, 0) == 0.0)
+    {
+      continue;
+    }
+    const double* n = normal->GetTuple3(p);
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    const double m = margin->GetComponent(p, 0);
+    if (!(length > 0.0) || !std::isfinite(length) || std::isnan(m))
+    {
+      ++badNormals;
+      continue;
+    }
+    order.push_back({ m, p });
+  }
+  std::stable_sort(order.begin(), order.end(),
+    [](const Candidate& a, const Candidate& b) { return a.Margin > b.Margin; });
+  if (badNormals > 0)
+  {
+    vtkWarningMacro(<< badNormals << " candidates have a zero or NaN FractureNormal or a NaN "
+                    << "FractureMargin; they were skipped.");
+  }
+
+  Remesher mesh(material, world, fracture_vtk::TetConnectivity(input));
+  fracture::SplitOptions options;
+  options.SnapDistance = this->SnapDistance;
+  options.SnapAngle = this->SnapAngle;
+  vtkIdType isolated = 0;
+  const std::size_t count = std::min<std::size_t>(order.size(), static_cast<std::size_t>(this->MaxSplits));
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    if (i % 64 == 0)
+    {
+      this->UpdateProgress(0.8 * i / std::max<std::size_t>(1, count));
+      if (this->GetAbortExecute())
+      {
+        return 0;
+      }
+    }
+    const Id node = order[i].Node;
+    if (mesh.GetPointTets(node).empty())
+    {
+      ++isolated;
+      continue;
+    }
+    const double* n = normal->GetTuple3(node);
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    const double unit[3] = { n[0] / length, n[1] / length, n[2] / length };
+    this->NumberOfSplits += mesh.Split(node, unit, options) ? 1 : 0;
+  }
+  if (isolated > 0)
+  {
+    vtkWarningMacro(<< isolated << " candidates belong to no tet; they were skipped.");
+  }
+
+  // Output 0: points and point data extended, tets with their parents' cell data.
+  const Id outPoints = mesh.GetNumberOfPoints(), outTets = mesh.GetNumberOfTets();
+  vtkNew<vtkPoints> points;
+  points->SetData(vtkDataArray::SafeDownCast(ExtendPointArray(input->GetPoints()->GetData(), mesh)));
+  output->SetPoints(points);
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfValues(4 * outTets);
+  std::copy(mesh.GetTets().begin(), mesh.GetTets().end(), connectivity->GetPointer(0));
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(4, connectivity);
+  output->SetCells(VTK_TETRA, cells);
+  vtkPointData* outPD = output->GetPointData();
+  for (int a = 0; a < inPD->GetNumberOfArrays(); ++a)
+  {
+    outPD->AddArray(ExtendPointArray(inPD->GetAbstractArray(a), mesh));
+  }
+  if (!reference)
+  {
+    vtkNew<vtkDoubleArray> X;
+    X->SetName("ReferencePosition");
+    X->SetNumberOfComponents(3);
+    X->SetNumberOfTuples(outPoints);
+    std::copy(mesh.GetMaterialPoints().begin(), mesh.GetMaterialPoints().end(), X->GetPointer(0));
+    outPD->AddArray(X);
+  }
+  vtkCellData* inCD = input->GetCellData();
+  vtkCellData* outCD = output->GetCellData();
+  const std::vector<Id>& parents = mesh.GetParents();
+  for (int a = 0; a < inCD->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* in = inCD->GetAbstractArray(a);
+    if (in->GetName() && std::string(in->GetName()) == "FragmentId")
+    {
+      continue;
+    }
+    vtkSmartPointer<vtkAbstractArray> out;
+    out.TakeReference(in->NewInstance());
+    out->SetName(in->GetName());
+    out->SetNumberOfComponents(in->GetNumberOfComponents());
+    out->SetNumberOfTuples(outTets);
+    for (Id t = 0; t < outTets; ++t)
+    {
+      out->SetTuple(t, parents[t], in);
+    }
+    outCD->AddArray(out);
+  }
+  std::vector<Id> fragmentOfTet;
+  this->NumberOfFragments = mesh.ComputeFragments(fragmentOfTet);
+  vtkNew<vtkIdTypeArray> fragment;
+  fragment->SetName("FragmentId");
+  fragment->SetNumberOfValues(outTets);
+  std::copy(fragmentOfTet.begin(), fragmentOfTet.end(), fragment->GetPointer(0));
+  outCD->AddArray(fragment);
+  this->UpdateProgress(0.9);
+
+  // Output 1: crack faces, numbered by connected sheet (through canonical edges, so both
+  // sides of a crack share its id).
+  std::vector<Id> faces;
+  std::vector<char> isCrack;
+  mesh.ComputeBoundary(faces, isCrack);
+  vtkNew<vtkCellArray> polys;
+  std::vector<Id> crackFaces;
+  for (std::size_t f = 0; f < isCrack.size(); ++f)
+  {
+    if (isCrack[f])
+    {
+      crackFaces.push_back(static_cast<Id>(f));
+      polys->InsertNextCell({ faces[3 * f], faces[3 * f + 1], faces[3 * f + 2] });
+    }
+  }
+  std::vector<Id> parent(crackFaces.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto root = [&parent](Id i) {
+    while (parent[i] != i)
+    {
+      parent[i] = parent[parent[i]];
+      i = parent[i];
+    }
+    return i;
+  };
+  std::unordered_map<std::uint64_t, Id> edgeOwner;
+  for (std::size_t c = 0; c < crackFaces.size(); ++c)
+  {
+    const Id* f = &faces[3 * crackFaces[c]];
+    for (int k = 0; k < 3; ++k)
+    {
+      Id a = mesh.GetCanonical(f[k]), b = mesh.GetCanonical(f[(k + 1) % 3]);
+      if (a > b)
+      {
+        std::swap(a, b);
+      }
+      const std::uint64_t key = (static_cast<std::uint64_t>(a) << 32) ^ static_cast<std::uint64_t>(b);
+      auto [it, first] = edgeOwner.emplace(key, static_cast<Id>(c));
+      if (!first)
+      {
+        const Id ra = root(it->second), rb = root(static_cast<Id>(c));
+        parent[std::max(ra, rb)] = std::min(ra, rb);
+      }
+    }
+  }
+  vtkNew<vtkIdTypeArray> crackId;
+  crackId->SetName("CrackId");
+  crackId->SetNumberOfValues(static_cast<vtkIdType>(crackFaces.size()));
+  std::unordered_map<Id, Id> sheet;
+  for (std::size_t c = 0; c < crackFaces.size(); ++c)
+  {
+    crackId->SetValue(c, sheet.emplace(root(static_cast<Id>(c)), static_cast<Id>(sheet.size())).first->second);
+  }
+  vtkInformation* dataInfo = input->GetInformation();
+  const double time = dataInfo->Has(vtkDataObject::DATA_TIME_STEP())
+    ? dataInfo->Get(vtkDataObject::DATA_TIME_STEP())
+    : 0.0;
+  vtkNew<vtkDoubleArray> opening;
+  opening->SetName("OpeningTime");
+  opening->SetNumberOfValues(crackId->GetNumberOfValues());
+  opening->FillValue(time);
+  cracks->SetPoints(points);
+  cracks->SetPolys(polys);
+  cracks->GetCellData()->AddArray(crackId);
+  cracks->GetCellData()->AddArray(opening);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkFractureSplit::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SnapDistance: " << this->SnapDistance << "\n";
+  os << indent << "SnapAngle: " << this->SnapAngle << "\n";
+  os << indent << "MaxSplits: " << this->MaxSplits << "\n";
+  os << indent << "NumberOfSplits: " << this->NumberOfSplits << "\n";
+  os << indent << "NumberOfFragments: " << this->NumberOfFragments << "\n";
+}

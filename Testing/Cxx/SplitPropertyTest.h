@@ -1,0 +1,94 @@
+// Shared by the split tests: TetGen meshes of the bundled surfaces, and the property test
+// that splits at random nodes along random planes and checks every invariant after each.
+#ifndef SplitPropertyTest_h
+#define SplitPropertyTest_h
+
+#include "CrackRemesher.h"
+#include "RemesherInvariants.h"
+#include "vtkTetGenTetrahedralize.h"
+
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <cmath>
+#include <iostream>
+#include <random>
+#include <string>
+
+namespace fracture_test
+{
+using Id = fracture::CrackRemesher::Id;
+
+inline vtkSmartPointer<vtkUnstructuredGrid> Mesh(const char* file, double relativeVolume)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((std::string(FRACTURE_DATA_DIR) + "/" + file).c_str());
+  vtkNew<vtkTetGenTetrahedralize> tetgen;
+  tetgen->SetInputConnection(reader->GetOutputPort());
+  tetgen->SetRelativeMaxVolume(relativeVolume);
+  tetgen->Update();
+  return tetgen->GetOutput();
+}
+
+// Random splits straight on the kernel, every invariant after every split.
+inline bool PropertyTest(const char* name, vtkUnstructuredGrid* grid, int splits, unsigned seed)
+{
+  std::vector<double> X(3 * grid->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
+  {
+    grid->GetPoint(p, &X[3 * p]);
+  }
+  std::vector<Id> tets(4 * grid->GetNumberOfCells());
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    vtkIdType npts;
+    const vtkIdType* p;
+    grid->GetCellPoints(c, npts, p);
+    std::copy(p, p + 4, &tets[4 * c]);
+  }
+  fracture::CrackRemesher mesh(X, X, tets);
+  MeshMeasures initial;
+  if (!Measure(mesh, initial).empty())
+  {
+    return false;
+  }
+  std::mt19937 random(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  const double floor = 1e-6 * initial.MinVolume;
+  double smallest = initial.MinVolume;
+  int done = 0;
+  for (int i = 0; i < splits; ++i)
+  {
+    const Id node = std::uniform_int_distribution<Id>(0, mesh.GetNumberOfPoints() - 1)(random);
+    double n[3] = { g(random), g(random), g(random) };
+    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (double& c : n)
+    {
+      c /= l;
+    }
+    done += mesh.Split(node, n) ? 1 : 0;
+    MeshMeasures m;
+    const std::string problem = Measure(mesh, m);
+    smallest = std::min(smallest, m.MinVolume);
+    if (!problem.empty() || !(m.MinVolume > floor) ||
+      std::abs(m.Volume - initial.Volume) > 1e-12 * initial.Volume ||
+      std::abs(m.SurfaceArea - initial.SurfaceArea) > 1e-11 * initial.SurfaceArea)
+    {
+      std::cerr << "ERROR: " << name << ", split " << i << ": " << problem << " volume "
+                << m.Volume << "/" << initial.Volume << ", area " << m.SurfaceArea << "/"
+                << initial.SurfaceArea << ", min volume " << m.MinVolume << "\n";
+      return false;
+    }
+  }
+  std::vector<Id> fragment;
+  std::cout << name << ": " << done << " of " << splits << " random splits, "
+            << grid->GetNumberOfCells() << " -> " << mesh.GetNumberOfTets() << " tets, "
+            << mesh.ComputeFragments(fragment) << " fragments; invariants held after each; "
+            << "smallest tet " << smallest / initial.MinVolume << " of the initial smallest\n";
+  return done > splits / 4;
+}
+}
+
+#endif
