@@ -5,4 +5,5 @@ paraview_add_plugin(BrittleFracture
   SERVER_MANAGER_XML
     ElasticStress.xml
     FractureCriterion.xml
+    FractureSplit.xml
     TetGenTetrahedralize.xml)

@@ -82,4 +82,25 @@ if sum(candidates.GetValue(p) for p in range(n)) != n or \
     print("ERROR: the plugin's criterion did not tag every node with a normal along x",
           file=sys.stderr)
     sys.exit(1)
-print("3 passed, 0 failed")
+
+# Fracture Split through its proxy: every node is a candidate with a normal along x, so the
+# sphere breaks into slices; both outputs arrive, volume is conserved.
+split = FractureSplit(Input=crit)  # noqa: F821
+split.UpdatePipeline()
+pieces = servermanager.Fetch(split)
+crack = servermanager.Fetch(split, idx=1)
+fragments = pieces.GetCellData().GetArray("FragmentId").GetRange()[1] + 1
+split_volume = 0.0
+for c in range(pieces.GetNumberOfCells()):
+    ids = pieces.GetCell(c).GetPointIds()
+    a, b, c_, d = (pieces.GetPoint(ids.GetId(k)) for k in range(4))
+    u = [b[i] - a[i] for i in range(3)]
+    v = [c_[i] - a[i] for i in range(3)]
+    w = [d[i] - a[i] for i in range(3)]
+    split_volume += (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0])
+                     + u[2] * (v[0] * w[1] - v[1] * w[0])) / 6.0
+print(f"plugin FractureSplit: {fragments:.0f} fragments, volume {split_volume:.9g}")
+if fragments < 2 or abs(split_volume - total) > 1e-12 * total or crack.GetNumberOfCells() == 0:
+    print("ERROR: the plugin's split did not break the sphere or lost volume", file=sys.stderr)
+    sys.exit(1)
+print("4 passed, 0 failed")
