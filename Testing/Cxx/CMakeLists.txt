@@ -6,6 +6,7 @@ vtk_add_test_cxx(FractureCxxTests tests
   TestFractureSplit.cxx,NO_VALID
   TestFractureSplitPropertyBowl.cxx,NO_VALID
   TestFractureSplitPropertySphere.cxx,NO_VALID
+  TestFractureSplitSlab.cxx
   TestTetGenTetrahedralize.cxx,NO_VALID
   TestTetGenBadInput.cxx,NO_VALID
   TestTetGenBowl.cxx)
@@ -27,7 +28,7 @@ if (FRACTURE_ENABLE_SANITIZERS)
   # Image tests: Mesa's GL driver leaks from a module it unloads (no stack to suppress);
   # the filters they render are leak-checked by the tests above.
   set_property(TEST Fracture::FiltersCxx-TestTetGenBowl Fracture::FiltersCxx-TestElasticStressBentBar
-    Fracture::FiltersCxx-TestFractureCriterionNotchedBar
+    Fracture::FiltersCxx-TestFractureCriterionNotchedBar Fracture::FiltersCxx-TestFractureSplitSlab
     APPEND PROPERTY
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif ()

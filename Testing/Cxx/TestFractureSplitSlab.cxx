@@ -1,0 +1,181 @@
+// Baseline image: a round glass pane with a radial crack pattern (every node on five
+// half-planes from the impact fails along its half-plane), fragments coloured by FragmentId
+// and pulled apart. Paired with numbers: five fragments, volume conserved, crack faces.
+#include "FractureTestHelpers.h"
+#include "vtkFractureSplit.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkDataSetMapper.h"
+#include "vtkDataSetTriangleFilter.h"
+#include "vtkDoubleArray.h"
+#include "vtkLookupTable.h"
+#include "vtkMath.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkProperty.h"
+#include "vtkRegressionTestImage.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
+
+int TestFractureSplitSlab(int argc, char* argv[])
+{
+  // A round glass pane 0.02 thick, radius 0.25, with a small hole where it was struck,
+  // meshed in polar layout (hexahedra into tets) so that nodes lie on the crack planes.
+  const int nr = 10, nt = 40, nz = 2, rays = 5;
+  const double inner = 0.02, outer = 0.25, thickness = 0.02, centre[2] = { 0.0, 0.0 };
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (int k = 0; k <= nz; ++k)
+  {
+    for (int i = 0; i <= nr; ++i)
+    {
+      for (int j = 0; j < nt; ++j)
+      {
+        const double r = inner + (outer - inner) * i / nr, a = 2 * vtkMath::Pi() * j / nt;
+        points->InsertNextPoint(r * std::cos(a), r * std::sin(a), thickness * k / nz);
+      }
+    }
+  }
+  auto id = [&](int i, int j, int k) { return vtkIdType(j % nt + nt * (i + (nr + 1) * k)); };
+  vtkNew<vtkUnstructuredGrid> hexes;
+  hexes->SetPoints(points);
+  for (int k = 0; k < nz; ++k)
+  {
+    for (int i = 0; i < nr; ++i)
+    {
+      for (int j = 0; j < nt; ++j)
+      {
+        const vtkIdType v[8] = { id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
+          id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1) };
+        hexes->InsertNextCell(VTK_HEXAHEDRON, 8, v);
+      }
+    }
+  }
+  vtkNew<vtkDataSetTriangleFilter> tetrahedralize;
+  tetrahedralize->SetInputData(hexes);
+  tetrahedralize->Update();
+  vtkNew<vtkUnstructuredGrid> slab;
+  slab->ShallowCopy(tetrahedralize->GetOutput());
+
+  // Every node on five half-planes from the axis fails, with the half-plane's normal.
+  vtkNew<vtkUnsignedCharArray> candidate;
+  candidate->SetName("FractureCandidate");
+  vtkNew<vtkDoubleArray> normal;
+  normal->SetName("FractureNormal");
+  normal->SetNumberOfComponents(3);
+  vtkNew<vtkDoubleArray> margin;
+  margin->SetName("FractureMargin");
+  for (vtkIdType p = 0; p < slab->GetNumberOfPoints(); ++p)
+  {
+    const double* x = slab->GetPoint(p);
+    const double r = std::hypot(x[0], x[1]);
+    double n[3] = { 0, 0, 0 };
+    bool onRay = false;
+    for (int k = 0; k < rays; ++k)
+    {
+      const double a = 2 * vtkMath::Pi() * (k + 0.25) / rays;
+      const double along = x[0] * std::cos(a) + x[1] * std::sin(a);
+      const double across = -x[0] * std::sin(a) + x[1] * std::cos(a);
+      if (along > 0 && std::abs(across) < 1e-9)
+      {
+        onRay = true;
+        n[0] = -std::sin(a);
+        n[1] = std::cos(a);
+      }
+    }
+    candidate->InsertNextValue(onRay ? 1 : 0);
+    normal->InsertNextTuple(n);
+    margin->InsertNextValue(1.0 - r); // the cracks run outward from the impact
+  }
+  slab->GetPointData()->AddArray(candidate);
+  slab->GetPointData()->AddArray(normal);
+  slab->GetPointData()->AddArray(margin);
+  vtkNew<vtkFractureSplit> split;
+  split->SetInputData(slab);
+  split->Update();
+  vtkUnstructuredGrid* pieces = split->GetOutput();
+  const double volume = fracture_test::MeasureTets(pieces).TotalVolume;
+  std::cout << slab->GetNumberOfCells() << " -> " << pieces->GetNumberOfCells() << " tets, "
+            << split->GetNumberOfSplits() << " splits, " << split->GetNumberOfFragments()
+            << " fragments, " << split->GetCrackSurface()->GetNumberOfCells() << " crack faces\n";
+  if (split->GetNumberOfFragments() != rays ||
+    !fracture_test::Near("volume", volume, fracture_test::MeasureTets(slab).TotalVolume, 1e-12) ||
+    split->GetCrackSurface()->GetNumberOfCells() == 0)
+  {
+    std::cerr << "ERROR: the radial cracks did not break the slab as expected\n";
+    return EXIT_FAILURE;
+  }
+
+  // Pull every fragment away from the centre (each point belongs to one fragment now).
+  vtkDataArray* fragment = pieces->GetCellData()->GetArray("FragmentId");
+  const vtkIdType count = split->GetNumberOfFragments();
+  std::vector<double> sum(3 * count, 0.0), weight(count, 0.0);
+  std::vector<vtkIdType> fragmentOfPoint(pieces->GetNumberOfPoints(), 0);
+  for (vtkIdType c = 0; c < pieces->GetNumberOfCells(); ++c)
+  {
+    const vtkIdType f = static_cast<vtkIdType>(fragment->GetTuple1(c));
+    vtkIdType npts;
+    const vtkIdType* pts;
+    pieces->GetCellPoints(c, npts, pts);
+    for (int k = 0; k < 4; ++k)
+    {
+      const double* x = pieces->GetPoint(pts[k]);
+      sum[3 * f] += x[0];
+      sum[3 * f + 1] += x[1];
+      weight[f] += 1;
+      fragmentOfPoint[pts[k]] = f;
+    }
+  }
+  vtkNew<vtkPoints> exploded;
+  exploded->DeepCopy(pieces->GetPoints());
+  for (vtkIdType p = 0; p < pieces->GetNumberOfPoints(); ++p)
+  {
+    const vtkIdType f = fragmentOfPoint[p];
+    double x[3];
+    exploded->GetPoint(p, x);
+    x[0] += 0.15 * (sum[3 * f] / weight[f] - centre[0]);
+    x[1] += 0.15 * (sum[3 * f + 1] / weight[f] - centre[1]);
+    exploded->SetPoint(p, x);
+  }
+  vtkNew<vtkUnstructuredGrid> view;
+  view->ShallowCopy(pieces);
+  view->SetPoints(exploded);
+
+  vtkNew<vtkLookupTable> lut;
+  lut->SetNumberOfTableValues(count);
+  lut->SetHueRange(0.0, 0.85);
+  lut->SetSaturationRange(0.6, 0.6);
+  lut->Build();
+  vtkNew<vtkDataSetMapper> mapper;
+  mapper->SetInputData(view);
+  mapper->SetScalarModeToUseCellFieldData();
+  mapper->SelectColorArray("FragmentId");
+  mapper->SetScalarRange(0, count - 1);
+  mapper->SetLookupTable(lut);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(actor);
+  renderer->SetBackground(1, 1, 1);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(400, 400);
+  window->AddRenderer(renderer);
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  interactor->SetRenderWindow(window);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(centre[0], centre[1], 0.01);
+  camera->SetPosition(centre[0], centre[1] - 0.5, 0.9);
+  camera->SetViewUp(0, 1, 0);
+  renderer->ResetCamera();
+  window->Render();
+  const int result = vtkRegressionTestImage(window);
+  if (result == vtkRegressionTester::DO_INTERACTOR)
+  {
+    interactor->Start();
+  }
+  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+}
