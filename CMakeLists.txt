@@ -90,3 +90,4 @@ if (BUILD_TESTING)
   ExternalData_add_target(FractureData)
 endif ()
 
+add_subdirectory(bench)

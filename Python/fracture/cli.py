@@ -4,6 +4,7 @@ Subcommands read and write files VTK can read:
     tetrahedralize SURFACE --out MESH.vtu [--png PICTURE.png] [quality options]
     stress MESH --out RESULT.vtu [--youngs-modulus E] [--poisson-ratio NU] [--law LAW]
     criterion DATA --out TAGGED.vtu [--tensor NAME --cells] [--criterion C] [--threshold T]
+    split TAGGED.vtu --out PIECES.vtu [--cracks CRACKS.vtp] [--snap-distance D] [--snap-angle A]
 SURFACE is a file (.stl .obj .ply .vtp .vtk .vtu) or the name of a bundled surface
 (glass_slab, wall, bowl, sphere, notched_bar).
 """
@@ -173,6 +174,27 @@ def cmd_criterion(args):
     return 0
 
 
+def cmd_split(args):
+    from . import vtkFractureSplit
+    split = vtkFractureSplit()
+    split.SetInputData(read_data(args.mesh))
+    split.SetSnapDistance(args.snap_distance)
+    split.SetSnapAngle(args.snap_angle)
+    split.SetMaxSplits(args.max_splits)
+    seconds = run_filter(split, "split")
+    if seconds is None:
+        return 1
+    write_data(split.GetOutput(), args.out)
+    summary = {"input": args.mesh, "output": args.out, "splits": split.GetNumberOfSplits(),
+               "fragments": split.GetNumberOfFragments(),
+               "tets": split.GetOutput().GetNumberOfCells(), "seconds": round(seconds, 4)}
+    if args.cracks:
+        write_data(split.GetCrackSurface(), args.cracks)
+        summary["cracks"] = args.cracks
+    print(json.dumps(summary))
+    return 0
+
+
 def build_parser():
     parser = argparse.ArgumentParser(prog="python3 -m fracture", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -211,6 +233,16 @@ def build_parser():
                    help="toughness (separation) or strength")
     c.add_argument("--compressive-strength", type=float, default=1e7, help="Mohr-Coulomb only")
     c.set_defaults(run=cmd_criterion)
+
+    p = sub.add_parser("split", help="split the mesh along the fracture planes of its candidates")
+    p.add_argument("mesh", help="tet mesh with FractureCandidate, FractureNormal, FractureMargin")
+    p.add_argument("--out", required=True, help="split mesh (.vtu)")
+    p.add_argument("--cracks", help="also write the crack surface (.vtp)")
+    p.add_argument("--snap-distance", type=float, default=0.05,
+                   help="relative to the mean edge length at the node")
+    p.add_argument("--snap-angle", type=float, default=0.1, help="radians")
+    p.add_argument("--max-splits", type=int, default=1000000)
+    p.set_defaults(run=cmd_split)
     return parser
 
 
