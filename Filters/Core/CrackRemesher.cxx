@@ -181,11 +181,9 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
       d = 0.0;
     }
   }
-  // A cut too near an edge's end would leave a sliver: snap that end onto the plane, until
-  // every cut edge is cut within [SnapDistance, 1 - SnapDistance] of its length.
-  for (bool changed = true; changed;)
-  {
-    changed = false;
+  // Calls f(a, b) for every edge of the star's tets that does not touch the node and that
+  // the plane crosses (its ends on opposite sides).
+  auto forEachCrossingEdge = [&](auto&& f) {
     for (Id t : star)
     {
       const Id* v = &this->Connectivity[4 * t];
@@ -193,25 +191,29 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
       {
         for (int j = i + 1; j < 4; ++j)
         {
-          if (v[i] == node || v[j] == node)
+          if (v[i] != node && v[j] != node && distance[v[i]] * distance[v[j]] < 0.0)
           {
-            continue;
-          }
-          double& di = distance[v[i]];
-          double& dj = distance[v[j]];
-          if (!(di * dj < 0.0))
-          {
-            continue;
-          }
-          const double s = di / (di - dj); // where the edge is cut, from v[i]
-          if (s < options.SnapDistance || s > 1.0 - options.SnapDistance)
-          {
-            (s < 0.5 ? di : dj) = 0.0;
-            changed = true;
+            f(std::min(v[i], v[j]), std::max(v[i], v[j]));
           }
         }
       }
     }
+  };
+  // A cut too near an edge's end would leave a sliver: snap that end onto the plane, until
+  // every cut edge is cut within [SnapDistance, 1 - SnapDistance] of its length.
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    forEachCrossingEdge([&](Id a, Id b) {
+      double& da = distance[a];
+      double& db = distance[b];
+      const double s = da / (da - db); // where the edge is cut, from a
+      if (s < options.SnapDistance || s > 1.0 - options.SnapDistance)
+      {
+        (s < 0.5 ? da : db) = 0.0;
+        changed = true;
+      }
+    });
   }
   for (const auto& vd : distance)
   {
@@ -225,29 +227,10 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
 
   // Cut edges: vertex pairs of the star's tets on opposite sides, in a global order.
   std::vector<CutEdge> cuts;
-  for (Id t : star)
-  {
-    const Id* v = &this->Connectivity[4 * t];
-    for (int i = 0; i < 4; ++i)
-    {
-      for (int j = i + 1; j < 4; ++j)
-      {
-        if (v[i] == node || v[j] == node)
-        {
-          continue;
-        }
-        const double di = distance[v[i]], dj = distance[v[j]];
-        if (di * dj < 0.0)
-        {
-          const Id a = std::min(v[i], v[j]), b = std::max(v[i], v[j]);
-          const double da = distance[a], db = distance[b];
-          cuts.push_back({ a, b, da / (da - db), -1, -1 });
-        }
-      }
-    }
-  }
-  std::sort(cuts.begin(), cuts.end(),
-    [](const CutEdge& x, const CutEdge& y) { return x.A != y.A ? x.A < y.A : x.B < y.B; });
+  forEachCrossingEdge([&](Id a, Id b) {
+    const double da = distance[a], db = distance[b];
+    cuts.push_back({ a, b, da / (da - db), -1, -1 });
+  });
   auto sortUnique = [&cuts]() {
     std::sort(cuts.begin(), cuts.end(),
       [](const CutEdge& x, const CutEdge& y) { return x.A != y.A ? x.A < y.A : x.B < y.B; });
