@@ -73,6 +73,19 @@ CrackRemesher::CrackRemesher(
   , Connectivity(std::move(tets))
 {
   this->OriginalPoints = static_cast<Id>(this->Material.size() / 3);
+  // Room to grow by a quarter before any array has to move: a reallocation copies the whole
+  // mesh, which would make the cost of a split depend on the mesh size.
+  const Id numberOfTets = static_cast<Id>(this->Connectivity.size() / 4);
+  const std::size_t pointRoom = this->OriginalPoints + this->OriginalPoints / 4 + 1024;
+  const std::size_t tetRoom = numberOfTets + numberOfTets / 4 + 4096;
+  this->Material.reserve(3 * pointRoom);
+  this->World.reserve(3 * pointRoom);
+  this->Origins.reserve(pointRoom);
+  this->Canonical.reserve(pointRoom);
+  this->PointTets.reserve(pointRoom);
+  this->Copies.reserve(pointRoom);
+  this->Connectivity.reserve(4 * tetRoom);
+  this->Parents.reserve(tetRoom);
   this->Origins.resize(this->OriginalPoints);
   this->Canonical.resize(this->OriginalPoints);
   std::iota(this->Canonical.begin(), this->Canonical.end(), 0);
@@ -82,7 +95,6 @@ CrackRemesher::CrackRemesher(
   {
     this->Copies[p].push_back(p);
   }
-  const Id numberOfTets = static_cast<Id>(this->Connectivity.size() / 4);
   this->Parents.resize(numberOfTets);
   std::iota(this->Parents.begin(), this->Parents.end(), 0);
   for (Id t = 0; t < numberOfTets; ++t)
