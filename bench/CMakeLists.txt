@@ -2,3 +2,11 @@
 add_executable(FractureBenchSplit bench_fracture_split.cxx)
 target_link_libraries(FractureBenchSplit PRIVATE FractureCore VTK::FiltersSources
   VTK::FiltersGeneral VTK::CommonDataModel)
+
+# The long run of Testing/Cxx's split property test.
+add_executable(FractureBenchSplitProperty bench_split_property.cxx)
+target_link_libraries(FractureBenchSplitProperty PRIVATE FractureCore Fracture::Filters VTK::IOXML)
+target_include_directories(FractureBenchSplitProperty PRIVATE
+  "${PROJECT_SOURCE_DIR}/Testing/Cxx" "${PROJECT_SOURCE_DIR}/Testing/Core")
+target_compile_definitions(FractureBenchSplitProperty PRIVATE
+  "FRACTURE_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")

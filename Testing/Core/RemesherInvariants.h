@@ -108,6 +108,9 @@ inline std::string Measure(const fracture::CrackRemesher& mesh, MeshMeasures& m)
     Sub(&X[3 * f[2]], &X[3 * f[0]], e2);
     Cross(e1, e2, n);
     const double area = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    // Round-off of the cross product scales with the edges, not with the (maybe tiny) area.
+    const double scale = std::sqrt((e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]) *
+      (e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2]));
     std::array<Id, 3> key = { mesh.GetCanonical(f[0]), mesh.GetCanonical(f[1]),
       mesh.GetCanonical(f[2]) };
     std::sort(key.begin(), key.end());
@@ -116,7 +119,7 @@ inline std::string Measure(const fracture::CrackRemesher& mesh, MeshMeasures& m)
     {
       const double s = std::abs(it->second[0] + n[0]) + std::abs(it->second[1] + n[1]) +
         std::abs(it->second[2] + n[2]);
-      if (s > 1e-12 * (area + 1e-300))
+      if (s > 1e-12 * scale)
       {
         return "two crack faces coincide but are not of opposite orientation";
       }

@@ -33,7 +33,8 @@ inline vtkSmartPointer<vtkUnstructuredGrid> Mesh(const char* file, double relati
 }
 
 // Random splits straight on the kernel, every invariant after every split.
-inline bool PropertyTest(const char* name, vtkUnstructuredGrid* grid, int splits, unsigned seed)
+inline bool PropertyTest(const char* name, vtkUnstructuredGrid* grid, int splits, unsigned seed,
+  double floorFraction = 1e-6)
 {
   std::vector<double> X(3 * grid->GetNumberOfPoints());
   for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
@@ -56,7 +57,7 @@ inline bool PropertyTest(const char* name, vtkUnstructuredGrid* grid, int splits
   }
   std::mt19937 random(seed);
   std::normal_distribution<double> g(0.0, 1.0);
-  const double floor = 1e-6 * initial.MinVolume;
+  const double floor = floorFraction * initial.MinVolume;
   double smallest = initial.MinVolume;
   int done = 0;
   for (int i = 0; i < splits; ++i)
