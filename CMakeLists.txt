@@ -25,6 +25,9 @@ endif ()
 # ParaView brings its VTK, Python and the wrapping tools (see shared TOOLCHAIN notes).
 find_package(ParaView 5.11 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# OpenVDB 10 (Debian) installs its find module here; it prints a harmless PyImath notice.
+list(APPEND CMAKE_MODULE_PATH "/usr/lib/x86_64-linux-gnu/cmake/OpenVDB")
+find_package(OpenVDB REQUIRED)
 
 # TetGen 1.5 ships neither a CMake nor a pkg-config file.
 find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)

@@ -4,6 +4,7 @@ add_library(FractureCore STATIC
   CrackRemesher.cxx
   Elasticity.cxx
   FractureCriteria.cxx
+  FragmentLevelSet.cxx
   SurfaceTopology.cxx)
 target_include_directories(FractureCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(FractureCore PUBLIC Eigen3::Eigen)
+target_link_libraries(FractureCore PUBLIC Eigen3::Eigen OpenVDB::openvdb)
