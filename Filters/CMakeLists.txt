@@ -2,6 +2,8 @@ set(classes
   vtkElasticStress
   vtkFractureCriterion
   vtkFractureSplit
+  vtkFragmentLevelSet
+  vtkOpenVDBWriter
   vtkTetGenTetrahedralize)
 
 vtk_module_add_module(Fracture::Filters

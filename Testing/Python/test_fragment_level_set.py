@@ -1,0 +1,101 @@
+"""Fragments as OpenVDB level sets: the two halves of a split block keep their volumes within
+2 %, and the written .vdb read back with pyopenvdb (an independent reader) has the grids,
+names, class and metadata."""
+import numpy as np
+import pytest
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand
+from vtkmodules.vtkFiltersSources import vtkCellTypeSource
+
+from fracture import vtkFractureSplit, vtkFragmentLevelSet, vtkOpenVDBWriter
+
+
+@pytest.fixture(scope="module")
+def halves():
+    src = vtkCellTypeSource()
+    src.SetCellType(10)
+    src.SetBlocksDimensions(4, 4, 4)
+    src.SetOutputPrecision(1)
+    src.Update()
+    grid = src.GetOutput()
+    X = vtk_to_numpy(grid.GetPoints().GetData())
+    on_plane = np.abs(X[:, 0] - 2.0) < 1e-12
+    for name, values in (("FractureCandidate", on_plane.astype(np.uint8)),
+                         ("FractureNormal", np.tile([1.0, 0.0, 0.0], (len(X), 1))),
+                         ("FractureMargin", np.ones(len(X)))):
+        a = numpy_to_vtk(values, deep=1)
+        a.SetName(name)
+        grid.GetPointData().AddArray(a)
+    split = vtkFractureSplit()
+    split.SetInputData(grid)
+    split.Update()
+    assert split.GetNumberOfFragments() == 2
+    return split.GetOutput()
+
+
+def test_level_set_volumes_and_table(halves):
+    ls = vtkFragmentLevelSet()
+    ls.SetInputData(halves)
+    ls.SetVoxelSize(0.05)
+    ls.SetDensity(2500.0)
+    assert ls.GetExecutive().Update() == 1
+    table = ls.GetFragmentTable()
+    assert table.GetNumberOfRows() == 2
+    volume = vtk_to_numpy(table.GetColumnByName("Volume"))
+    ls_volume = vtk_to_numpy(table.GetColumnByName("LevelSetVolume"))
+    np.testing.assert_allclose(volume, 32.0, rtol=1e-12)
+    np.testing.assert_allclose(ls_volume, 32.0, rtol=0.02)
+    np.testing.assert_allclose(vtk_to_numpy(table.GetColumnByName("Mass")), 2500.0 * 32, rtol=1e-12)
+    cx = sorted(vtk_to_numpy(table.GetColumnByName("Centroid"))[:, 0])
+    np.testing.assert_allclose(cx, [1.0, 3.0], rtol=1e-12)
+    surfaces = ls.GetOutput()
+    assert surfaces.GetNumberOfCells() > 0
+    ids = vtk_to_numpy(surfaces.GetCellData().GetArray("FragmentId"))
+    assert set(ids) == {0, 1}
+
+
+def test_writer_read_back_with_pyopenvdb(halves, tmp_path):
+    vdb = pytest.importorskip("pyopenvdb")
+    path = str(tmp_path / "fragments.vdb")
+    w = vtkOpenVDBWriter()
+    w.SetInputData(halves)
+    w.SetFileName(path)
+    w.SetVoxelSize(0.1)
+    assert w.Write() == 1
+    grids, _ = vdb.readAll(path)
+    assert sorted(g.name for g in grids) == ["fragment_0", "fragment_1"]
+    for g in grids:
+        assert g.gridClass == vdb.GridClass.LEVEL_SET
+        assert g["volume"] == pytest.approx(32.0, rel=1e-12)
+        assert g["level_set_volume"] == pytest.approx(32.0, rel=0.03)
+        assert g["mass"] == pytest.approx(1000.0 * 32, rel=1e-12)
+        assert g["centroid"][0] in (pytest.approx(1.0), pytest.approx(3.0))
+
+
+def test_bad_input(halves):
+    messages = []
+
+    def on_error(caller, event, calldata=None):
+        messages.append(calldata)
+    on_error.CallDataType = VTK_STRING
+    for setup, message in (
+            (lambda f: f.SetVoxelSize(-1.0), "voxel size must be positive"),
+            (lambda f: f.SetVoxelSize(1e-4), "more than MaxVoxels")):
+        f = vtkFragmentLevelSet()
+        f.AddObserver(vtkCommand.ErrorEvent, on_error)
+        f.GetExecutive().AddObserver(vtkCommand.ErrorEvent, on_error)
+        f.SetInputData(halves)
+        setup(f)
+        messages.clear()
+        assert f.GetExecutive().Update() == 0
+        assert any(message in m for m in messages), messages
+    plain = halves.NewInstance()
+    plain.DeepCopy(halves)
+    plain.GetCellData().RemoveArray("FragmentId")
+    f = vtkFragmentLevelSet()
+    f.AddObserver(vtkCommand.ErrorEvent, on_error)
+    f.GetExecutive().AddObserver(vtkCommand.ErrorEvent, on_error)
+    f.SetInputData(plain)
+    messages.clear()
+    assert f.GetExecutive().Update() == 0
+    assert any("no cell array FragmentId" in m for m in messages)
