@@ -6,4 +6,5 @@ paraview_add_plugin(BrittleFracture
     ElasticStress.xml
     FractureCriterion.xml
     FractureSplit.xml
+    FragmentLevelSet.xml
     TetGenTetrahedralize.xml)

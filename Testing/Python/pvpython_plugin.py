@@ -103,4 +103,22 @@ print(f"plugin FractureSplit: {fragments:.0f} fragments, volume {split_volume:.9
 if fragments < 2 or abs(split_volume - total) > 1e-12 * total or crack.GetNumberOfCells() == 0:
     print("ERROR: the plugin's split did not break the sphere or lost volume", file=sys.stderr)
     sys.exit(1)
-print("4 passed, 0 failed")
+
+# Fragment Level Set and the OpenVDB writer through their proxies.
+import os  # noqa: E402
+import tempfile  # noqa: E402
+from paraview.simple import SaveData  # noqa: E402
+
+levels = FragmentLevelSet(Input=split)  # noqa: F821
+levels.UpdatePipeline()
+table = servermanager.Fetch(levels, idx=1)
+smooth = servermanager.Fetch(levels)
+vdb_path = os.path.join(tempfile.mkdtemp(), "pieces.vdb")
+SaveData(vdb_path, proxy=split)
+print(f"plugin FragmentLevelSet: {table.GetNumberOfRows()} rows, {smooth.GetNumberOfCells()} "
+      f"surface triangles; {os.path.getsize(vdb_path)} bytes of .vdb")
+if table.GetNumberOfRows() != fragments or smooth.GetNumberOfCells() == 0 or \
+        os.path.getsize(vdb_path) < 1000:
+    print("ERROR: the plugin's level sets or .vdb writer failed", file=sys.stderr)
+    sys.exit(1)
+print("5 passed, 0 failed")
