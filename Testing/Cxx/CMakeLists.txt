@@ -4,6 +4,7 @@ vtk_add_test_cxx(FractureCxxTests tests
   TestElasticStressBentBar.cxx
   TestFractureCriterionNotchedBar.cxx
   TestFractureSplit.cxx,NO_VALID
+  TestFragmentLevelSetPane.cxx
   TestFractureSplitOneNode.cxx
   TestFractureSplitPropertyBowl.cxx,NO_VALID
   TestFractureSplitPropertySphere.cxx,NO_VALID
@@ -30,7 +31,7 @@ if (FRACTURE_ENABLE_SANITIZERS)
   # the filters they render are leak-checked by the tests above.
   set_property(TEST Fracture::FiltersCxx-TestTetGenBowl Fracture::FiltersCxx-TestElasticStressBentBar
     Fracture::FiltersCxx-TestFractureCriterionNotchedBar Fracture::FiltersCxx-TestFractureSplitSlab
-    Fracture::FiltersCxx-TestFractureSplitOneNode
+    Fracture::FiltersCxx-TestFractureSplitOneNode Fracture::FiltersCxx-TestFragmentLevelSetPane
     APPEND PROPERTY
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif ()

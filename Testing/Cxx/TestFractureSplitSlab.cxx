@@ -2,7 +2,7 @@
 // half-planes from the impact fails along its half-plane), fragments coloured by FragmentId
 // and pulled apart. Paired with numbers: five fragments, volume conserved, crack faces.
 #include "FractureTestHelpers.h"
-#include "vtkFractureSplit.h"
+#include "RadialPane.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -23,80 +23,10 @@
 
 int TestFractureSplitSlab(int argc, char* argv[])
 {
-  // A round glass pane 0.02 thick, radius 0.25, with a small hole where it was struck,
-  // meshed in polar layout (hexahedra into tets) so that nodes lie on the crack planes.
-  const int nr = 10, nt = 40, nz = 2, rays = 5;
-  const double inner = 0.02, outer = 0.25, thickness = 0.02, centre[2] = { 0.0, 0.0 };
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (int k = 0; k <= nz; ++k)
-  {
-    for (int i = 0; i <= nr; ++i)
-    {
-      for (int j = 0; j < nt; ++j)
-      {
-        const double r = inner + (outer - inner) * i / nr, a = 2 * vtkMath::Pi() * j / nt;
-        points->InsertNextPoint(r * std::cos(a), r * std::sin(a), thickness * k / nz);
-      }
-    }
-  }
-  auto id = [&](int i, int j, int k) { return vtkIdType(j % nt + nt * (i + (nr + 1) * k)); };
-  vtkNew<vtkUnstructuredGrid> hexes;
-  hexes->SetPoints(points);
-  for (int k = 0; k < nz; ++k)
-  {
-    for (int i = 0; i < nr; ++i)
-    {
-      for (int j = 0; j < nt; ++j)
-      {
-        const vtkIdType v[8] = { id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
-          id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1) };
-        hexes->InsertNextCell(VTK_HEXAHEDRON, 8, v);
-      }
-    }
-  }
-  vtkNew<vtkDataSetTriangleFilter> tetrahedralize;
-  tetrahedralize->SetInputData(hexes);
-  tetrahedralize->Update();
   vtkNew<vtkUnstructuredGrid> slab;
-  slab->ShallowCopy(tetrahedralize->GetOutput());
-
-  // Every node on five half-planes from the axis fails, with the half-plane's normal.
-  vtkNew<vtkUnsignedCharArray> candidate;
-  candidate->SetName("FractureCandidate");
-  vtkNew<vtkDoubleArray> normal;
-  normal->SetName("FractureNormal");
-  normal->SetNumberOfComponents(3);
-  vtkNew<vtkDoubleArray> margin;
-  margin->SetName("FractureMargin");
-  for (vtkIdType p = 0; p < slab->GetNumberOfPoints(); ++p)
-  {
-    const double* x = slab->GetPoint(p);
-    const double r = std::hypot(x[0], x[1]);
-    double n[3] = { 0, 0, 0 };
-    bool onRay = false;
-    for (int k = 0; k < rays; ++k)
-    {
-      const double a = 2 * vtkMath::Pi() * (k + 0.25) / rays;
-      const double along = x[0] * std::cos(a) + x[1] * std::sin(a);
-      const double across = -x[0] * std::sin(a) + x[1] * std::cos(a);
-      if (along > 0 && std::abs(across) < 1e-9)
-      {
-        onRay = true;
-        n[0] = -std::sin(a);
-        n[1] = std::cos(a);
-      }
-    }
-    candidate->InsertNextValue(onRay ? 1 : 0);
-    normal->InsertNextTuple(n);
-    margin->InsertNextValue(1.0 - r); // the cracks run outward from the impact
-  }
-  slab->GetPointData()->AddArray(candidate);
-  slab->GetPointData()->AddArray(normal);
-  slab->GetPointData()->AddArray(margin);
-  vtkNew<vtkFractureSplit> split;
-  split->SetInputData(slab);
-  split->Update();
+  vtkSmartPointer<vtkFractureSplit> split = fracture_test::SplitRadialPane(slab);
+  const int rays = fracture_test::PaneRays;
+  const double centre[2] = { 0.0, 0.0 };
   vtkUnstructuredGrid* pieces = split->GetOutput();
   const double volume = fracture_test::MeasureTets(pieces).TotalVolume;
   std::cout << slab->GetNumberOfCells() << " -> " << pieces->GetNumberOfCells() << " tets, "
