@@ -5,6 +5,7 @@ Subcommands read and write files VTK can read:
     stress MESH --out RESULT.vtu [--youngs-modulus E] [--poisson-ratio NU] [--law LAW]
     criterion DATA --out TAGGED.vtu [--tensor NAME --cells] [--criterion C] [--threshold T]
     split TAGGED.vtu --out PIECES.vtu [--cracks CRACKS.vtp] [--snap-distance D] [--snap-angle A]
+    levelset PIECES.vtu --out FRAGMENTS.vdb [--surfaces SMOOTH.vtp] [--voxel-size H]
 SURFACE is a file (.stl .obj .ply .vtp .vtk .vtu) or the name of a bundled surface
 (glass_slab, wall, bowl, sphere, notched_bar).
 """
@@ -195,6 +196,36 @@ def cmd_split(args):
     return 0
 
 
+def cmd_levelset(args):
+    from . import vtkFragmentLevelSet, vtkOpenVDBWriter
+    pieces = read_data(args.mesh)
+    writer = vtkOpenVDBWriter()
+    writer.SetInputData(pieces)
+    writer.SetFileName(args.out)
+    writer.SetVoxelSize(args.voxel_size)
+    writer.SetRelativeVoxelSize(args.relative_voxel_size)
+    writer.SetDensity(args.density)
+    errors = _collect_errors(writer)
+    start = time.perf_counter()
+    if not writer.Write() or errors:
+        print("fracture levelset failed: " + " ".join(m.strip() for m in errors), file=sys.stderr)
+        return 1
+    summary = {"input": args.mesh, "output": args.out, "seconds": round(time.perf_counter() - start, 4)}
+    if args.surfaces:
+        levels = vtkFragmentLevelSet()
+        levels.SetInputData(pieces)
+        levels.SetVoxelSize(args.voxel_size)
+        levels.SetRelativeVoxelSize(args.relative_voxel_size)
+        levels.SetDensity(args.density)
+        if run_filter(levels, "levelset") is None:
+            return 1
+        write_data(levels.GetOutput(), args.surfaces)
+        summary["surfaces"] = args.surfaces
+        summary["fragments"] = levels.GetFragmentTable().GetNumberOfRows()
+    print(json.dumps(summary))
+    return 0
+
+
 def build_parser():
     parser = argparse.ArgumentParser(prog="python3 -m fracture", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -243,6 +274,16 @@ def build_parser():
     p.add_argument("--snap-angle", type=float, default=0.1, help="radians")
     p.add_argument("--max-splits", type=int, default=1000000)
     p.set_defaults(run=cmd_split)
+
+    v = sub.add_parser("levelset", help="fragments as OpenVDB level sets (.vdb)")
+    v.add_argument("mesh", help="split tet mesh with cell FragmentId")
+    v.add_argument("--out", required=True, help="output .vdb")
+    v.add_argument("--surfaces", help="also write the smooth fragment surfaces (.vtp)")
+    v.add_argument("--voxel-size", type=float, default=0.0, help="absolute; 0: relative")
+    v.add_argument("--relative-voxel-size", type=float, default=0.02,
+                   help="fraction of each fragment's bounding diagonal")
+    v.add_argument("--density", type=float, default=1000.0)
+    v.set_defaults(run=cmd_levelset)
     return parser
 
 

@@ -99,3 +99,20 @@ def test_bad_input(halves):
     messages.clear()
     assert f.GetExecutive().Update() == 0
     assert any("no cell array FragmentId" in m for m in messages)
+
+
+def test_command_line(halves, tmp_path):
+    import json
+    import subprocess
+    import sys
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+    w = vtkXMLUnstructuredGridWriter()
+    w.SetFileName(str(tmp_path / "pieces.vtu"))
+    w.SetInputData(halves)
+    w.Write()
+    proc = subprocess.run([sys.executable, "-m", "fracture", "levelset", str(tmp_path / "pieces.vtu"),
+                           "--out", str(tmp_path / "f.vdb"), "--surfaces", str(tmp_path / "s.vtp"),
+                           "--voxel-size", "0.1"], capture_output=True, text=True, check=True)
+    summary = json.loads(proc.stdout.strip().splitlines()[-1])
+    assert summary["fragments"] == 2
+    assert (tmp_path / "f.vdb").stat().st_size > 1000
