@@ -116,3 +116,24 @@ def test_command_line(halves, tmp_path):
     summary = json.loads(proc.stdout.strip().splitlines()[-1])
     assert summary["fragments"] == 2
     assert (tmp_path / "f.vdb").stat().st_size > 1000
+
+
+def test_image_becomes_a_fog_volume(tmp_path):
+    vdb = pytest.importorskip("pyopenvdb")
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    image = vtkImageData()
+    image.SetDimensions(4, 3, 2)
+    image.SetSpacing(0.5, 0.5, 0.5)
+    values = numpy_to_vtk(np.arange(24, dtype=np.float32), deep=1)
+    values.SetName("density")
+    image.GetPointData().SetScalars(values)
+    w = vtkOpenVDBWriter()
+    w.SetInputData(image)
+    w.SetFileName(str(tmp_path / "fog.vdb"))
+    assert w.Write() == 1
+    grids, _ = vdb.readAll(str(tmp_path / "fog.vdb"))
+    assert len(grids) == 1 and grids[0].name == "density"
+    assert grids[0].gridClass == vdb.GridClass.FOG_VOLUME
+    acc = grids[0].getConstAccessor()
+    assert acc.getValue((3, 2, 1)) == pytest.approx(23.0)  # i + 4 (j + 3 k)
+    assert grids[0].activeVoxelCount() == 23  # every non-zero sample
