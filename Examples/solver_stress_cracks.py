@@ -91,14 +91,8 @@ def render(criterion, png, size=(600, 500)):
     camera.SetViewUp(0, 1, 0)
     window.Render()
     if png:
-        from vtkmodules.vtkIOImage import vtkPNGWriter
-        from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
-        grab = vtkWindowToImageFilter()
-        grab.SetInput(window)
-        writer = vtkPNGWriter()
-        writer.SetFileName(png)
-        writer.SetInputConnection(grab.GetOutputPort())
-        writer.Write()
+        from fracture.render import write_png
+        write_png(window, png)
     return window
 
 

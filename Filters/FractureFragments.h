@@ -90,6 +90,15 @@ inline std::string ExtractFragments(vtkUnstructuredGrid* grid, double density,
     {
       std::copy(x, x + 3, &points[3 * p]);
     }
+    for (int i = 0; i < 3; ++i)
+    {
+      if (!std::isfinite(points[3 * p + i]))
+      {
+        return "Point " + std::to_string(p) +
+          " has a NaN or infinite position (points, ReferencePosition or Displacement); fix "
+          "the input before voxelising it.";
+      }
+    }
   }
   vtkDataArray* cellDensity = grid->GetCellData()->GetArray("Density");
   std::map<vtkIdType, std::int64_t> index;
@@ -172,6 +181,14 @@ inline double FragmentVoxelSize(const Fragment& f, double absolute, double relat
   const double dx = f.Bounds[1] - f.Bounds[0], dy = f.Bounds[3] - f.Bounds[2],
                dz = f.Bounds[5] - f.Bounds[4];
   return relative * std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+// Whether a fragment is too small for a level set at voxel size h (or has no surface).
+inline bool TooSmall(const Fragment& f, double h)
+{
+  const double extent = std::max({ f.Bounds[1] - f.Bounds[0], f.Bounds[3] - f.Bounds[2],
+    f.Bounds[5] - f.Bounds[4] });
+  return f.Triangles.empty() || !(h > 0.0) || extent < h;
 }
 }
 

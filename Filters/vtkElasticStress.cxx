@@ -109,7 +109,8 @@ struct StressWorker
   const double* V;
   const double* CellYoung;
   const double* CellPoisson;
-  double Young, Poisson, Phi, Psi, MaterialScale, StrainScale;
+  double Young, Poisson, Phi, Psi;
+  double PaperScale; // 2 with the paper's strain convention: its strain and its constants
   fracture::MaterialLaw Law;
   // Cell outputs (null when off).
   double *F, *GreenStrain, *PK2, *Cauchy, *Principal, *MaxPrincipal, *MaxDirection, *VonMises,
@@ -208,10 +209,10 @@ struct StressWorker
         continue;
       }
       fracture::ElasticMaterial m = fracture::MaterialFromYoungPoisson(E, nu);
-      m.Lambda *= this->MaterialScale;
-      m.Mu *= this->MaterialScale;
-      m.Phi = this->Phi * this->MaterialScale;
-      m.Psi = this->Psi * this->MaterialScale;
+      m.Lambda *= this->PaperScale;
+      m.Mu *= this->PaperScale;
+      m.Phi = this->Phi * this->PaperScale;
+      m.Psi = this->Psi * this->PaperScale;
       fracture::EvaluateTet(DmInv, V0, xp, this->V ? vp : nullptr, m, this->Law, s);
       inverted += s.J <= 0.0 ? 1 : 0;
       this->Store(c, s);
@@ -245,7 +246,7 @@ struct StressWorker
     }
     if (this->GreenStrain)
     {
-      fracture::StoreSymmetric(this->StrainScale * s.GreenStrain, this->GreenStrain + 6 * c);
+      fracture::StoreSymmetric(this->PaperScale * s.GreenStrain, this->GreenStrain + 6 * c);
     }
     if (this->PK2)
     {
@@ -467,8 +468,7 @@ int vtkElasticStress::RequestData(
     w.Poisson = this->PoissonRatio;
     w.Phi = this->DampingPhi;
     w.Psi = this->DampingPsi;
-    w.MaterialScale = this->PaperStrainConvention ? 2.0 : 1.0;
-    w.StrainScale = this->PaperStrainConvention ? 2.0 : 1.0;
+    w.PaperScale = this->PaperStrainConvention ? 2.0 : 1.0;
     w.Law = static_cast<fracture::MaterialLaw>(this->MaterialLaw);
     w.F = Pointer(Fa);
     w.GreenStrain = Pointer(Ea);

@@ -67,9 +67,11 @@ int vtkFragmentLevelSet::RequestData(
   double voxels = 0.0;
   for (const auto& f : fragments)
   {
-    voxels += fracture::EstimateNarrowBandVoxels(
-      f.Area, fracture_vtk::FragmentVoxelSize(f, this->VoxelSize, this->RelativeVoxelSize),
-      this->HalfBandWidth);
+    const double h = fracture_vtk::FragmentVoxelSize(f, this->VoxelSize, this->RelativeVoxelSize);
+    if (!fracture_vtk::TooSmall(f, h))
+    {
+      voxels += fracture::EstimateNarrowBandVoxels(f.Area, h, this->HalfBandWidth);
+    }
   }
   if (voxels > this->MaxVoxels)
   {
@@ -99,17 +101,23 @@ int vtkFragmentLevelSet::RequestData(
   {
     const fracture_vtk::Fragment& f = fragments[i];
     const double h = fracture_vtk::FragmentVoxelSize(f, this->VoxelSize, this->RelativeVoxelSize);
-    const double extent = std::max({ f.Bounds[1] - f.Bounds[0], f.Bounds[3] - f.Bounds[2],
-      f.Bounds[5] - f.Bounds[4] });
     double lsVolume = 0.0;
-    if (extent < h || f.Triangles.empty())
+    if (fracture_vtk::TooSmall(f, h))
     {
       ++tiny;
     }
     else
     {
-      openvdb::FloatGrid::Ptr grid =
-        fracture::TrianglesToLevelSet(points.data(), f.Triangles, h, this->HalfBandWidth);
+      openvdb::FloatGrid::Ptr grid;
+      try
+      {
+        grid = fracture::TrianglesToLevelSet(points.data(), f.Triangles, h, this->HalfBandWidth);
+      }
+      catch (const std::exception& e)
+      {
+        vtkErrorMacro("OpenVDB could not voxelise fragment " << f.Id << ": " << e.what());
+        return 0;
+      }
       lsVolume = fracture::InteriorVolume(*grid);
       std::vector<double> sp;
       std::vector<std::int64_t> st;

@@ -49,7 +49,12 @@ def render_clipped_mesh(grid, png_path, size=(800, 600), colour=(0.85, 0.62, 0.4
     camera.SetViewUp(0, 0, 1)
     renderer.ResetCamera()
     window.Render()
+    write_png(window, png_path)
+    window.Finalize()
 
+
+def write_png(window, png_path):
+    """Write what `window` shows to a PNG file."""
     grab = vtkWindowToImageFilter()
     grab.SetInput(window)
     grab.Update()
@@ -57,4 +62,3 @@ def render_clipped_mesh(grid, png_path, size=(800, 600), colour=(0.85, 0.62, 0.4
     writer.SetFileName(str(png_path))
     writer.SetInputConnection(grab.GetOutputPort())
     writer.Write()
-    window.Finalize()

@@ -4,14 +4,13 @@
 #include "vtkElasticStress.h"
 #include "vtkTetGenTetrahedralize.h"
 
+#include "FractureTestRendering.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellCenters.h"
 #include "vtkCellData.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkDoubleArray.h"
-#include "vtkGlyph3D.h"
-#include "vtkLineSource.h"
 #include "vtkLookupTable.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -19,7 +18,6 @@
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
@@ -135,22 +133,7 @@ int TestElasticStressBentBar(int argc, char* argv[])
   vtkNew<vtkPolyData> glyphSeeds;
   glyphSeeds->SetPoints(glyphPoints);
   glyphSeeds->GetPointData()->SetVectors(glyphDirections);
-  vtkNew<vtkLineSource> line;
-  line->SetPoint1(-0.5, 0, 0);
-  line->SetPoint2(0.5, 0, 0);
-  vtkNew<vtkGlyph3D> glyphs;
-  glyphs->SetInputData(glyphSeeds);
-  glyphs->SetSourceConnection(line->GetOutputPort());
-  glyphs->SetVectorModeToUseVector();
-  glyphs->SetScaleModeToDataScalingOff();
-  glyphs->SetScaleFactor(0.0025);
-  glyphs->OrientOn();
-  vtkNew<vtkPolyDataMapper> glyphMapper;
-  glyphMapper->SetInputConnection(glyphs->GetOutputPort());
-  glyphMapper->ScalarVisibilityOff();
-  vtkNew<vtkActor> glyphActor;
-  glyphActor->SetMapper(glyphMapper);
-  glyphActor->GetProperty()->SetColor(0, 0, 0);
+  vtkSmartPointer<vtkActor> glyphActor = fracture_test::LineGlyphs(glyphSeeds, 0.0025, 1.0);
 
   vtkNew<vtkRenderer> renderer;
   renderer->AddActor(actor);
@@ -168,10 +151,5 @@ int TestElasticStressBentBar(int argc, char* argv[])
   renderer->ResetCamera();
   camera->Zoom(3.2);
   window->Render();
-  const int result = vtkRegressionTestImage(window);
-  if (result == vtkRegressionTester::DO_INTERACTOR)
-  {
-    interactor->Start();
-  }
-  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return fracture_test::CompareWithBaseline(argc, argv, window, interactor);
 }

@@ -7,13 +7,12 @@
 #include "vtkFractureCriterion.h"
 #include "vtkTetGenTetrahedralize.h"
 
+#include "FractureTestRendering.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkDoubleArray.h"
-#include "vtkGlyph3D.h"
-#include "vtkLineSource.h"
 #include "vtkLookupTable.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -21,7 +20,6 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
@@ -275,22 +273,7 @@ int TestFractureCriterionNotchedBar(int argc, char* argv[])
   vtkNew<vtkPolyData> seedData;
   seedData->SetPoints(seeds);
   seedData->GetPointData()->SetVectors(directions);
-  vtkNew<vtkLineSource> line;
-  line->SetPoint1(-0.5, 0, 0);
-  line->SetPoint2(0.5, 0, 0);
-  vtkNew<vtkGlyph3D> glyphs;
-  glyphs->SetInputData(seedData);
-  glyphs->SetSourceConnection(line->GetOutputPort());
-  glyphs->SetVectorModeToUseVector();
-  glyphs->SetScaleModeToDataScalingOff();
-  glyphs->SetScaleFactor(0.004);
-  vtkNew<vtkPolyDataMapper> glyphMapper;
-  glyphMapper->SetInputConnection(glyphs->GetOutputPort());
-  glyphMapper->ScalarVisibilityOff();
-  vtkNew<vtkActor> glyphActor;
-  glyphActor->SetMapper(glyphMapper);
-  glyphActor->GetProperty()->SetColor(0, 0, 0);
-  glyphActor->GetProperty()->SetLineWidth(2);
+  vtkSmartPointer<vtkActor> glyphActor = fracture_test::LineGlyphs(seedData, 0.004, 2.0);
 
   vtkNew<vtkRenderer> renderer;
   renderer->AddActor(actor);
@@ -307,10 +290,5 @@ int TestFractureCriterionNotchedBar(int argc, char* argv[])
   camera->SetViewUp(0, 0, 1);
   camera->SetViewAngle(30);
   window->Render();
-  const int result = vtkRegressionTestImage(window);
-  if (result == vtkRegressionTester::DO_INTERACTOR)
-  {
-    interactor->Start();
-  }
-  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return fracture_test::CompareWithBaseline(argc, argv, window, interactor);
 }

@@ -7,6 +7,7 @@
 #include "vtkFractureSplit.h"
 #include "vtkTetGenTetrahedralize.h"
 
+#include "FractureTestRendering.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
@@ -17,7 +18,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkProperty.h"
-#include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
@@ -207,10 +207,5 @@ int TestFractureSplitOneNode(int argc, char* argv[])
   before->GetActiveCamera()->Zoom(1.5);
   after->SetActiveCamera(before->GetActiveCamera());
   window->Render();
-  const int result = vtkRegressionTestImage(window);
-  if (result == vtkRegressionTester::DO_INTERACTOR)
-  {
-    interactor->Start();
-  }
-  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return fracture_test::CompareWithBaseline(argc, argv, window, interactor);
 }

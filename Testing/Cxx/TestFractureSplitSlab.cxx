@@ -4,6 +4,7 @@
 #include "FractureTestHelpers.h"
 #include "RadialPane.h"
 
+#include "FractureTestRendering.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
@@ -15,7 +16,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkProperty.h"
-#include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
@@ -102,10 +102,5 @@ int TestFractureSplitSlab(int argc, char* argv[])
   camera->SetViewUp(0, 1, 0);
   renderer->ResetCamera();
   window->Render();
-  const int result = vtkRegressionTestImage(window);
-  if (result == vtkRegressionTester::DO_INTERACTOR)
-  {
-    interactor->Start();
-  }
-  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return fracture_test::CompareWithBaseline(argc, argv, window, interactor);
 }

@@ -4,6 +4,7 @@
 #include "RadialPane.h"
 #include "vtkFragmentLevelSet.h"
 
+#include "FractureTestRendering.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
@@ -11,7 +12,6 @@
 #include "vtkLookupTable.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
-#include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
@@ -103,10 +103,5 @@ int TestFragmentLevelSetPane(int argc, char* argv[])
   camera->SetViewUp(0, 1, 0);
   renderer->ResetCamera();
   window->Render();
-  const int result = vtkRegressionTestImage(window);
-  if (result == vtkRegressionTester::DO_INTERACTOR)
-  {
-    interactor->Start();
-  }
-  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return fracture_test::CompareWithBaseline(argc, argv, window, interactor);
 }

@@ -89,6 +89,20 @@ def test_bad_input(halves):
         messages.clear()
         assert f.GetExecutive().Update() == 0
         assert any(message in m for m in messages), messages
+    nan = halves.NewInstance()
+    nan.DeepCopy(halves)
+    u = np.zeros((nan.GetNumberOfPoints(), 3))
+    u[5, 1] = np.nan
+    a = numpy_to_vtk(u, deep=1)
+    a.SetName("Displacement")
+    nan.GetPointData().AddArray(a)
+    f = vtkFragmentLevelSet()
+    f.AddObserver(vtkCommand.ErrorEvent, on_error)
+    f.GetExecutive().AddObserver(vtkCommand.ErrorEvent, on_error)
+    f.SetInputData(nan)
+    messages.clear()
+    assert f.GetExecutive().Update() == 0
+    assert any("Point 5 has a NaN or infinite position" in m for m in messages), messages
     plain = halves.NewInstance()
     plain.DeepCopy(halves)
     plain.GetCellData().RemoveArray("FragmentId")
