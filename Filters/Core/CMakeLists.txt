@@ -4,6 +4,7 @@ add_library(FractureCore STATIC
   CrackRemesher.cxx
   Elasticity.cxx
   FractureCriteria.cxx
+  FractureSimulation.cxx
   FragmentLevelSet.cxx
   SurfaceTopology.cxx)
 target_include_directories(FractureCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

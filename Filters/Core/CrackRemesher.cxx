@@ -236,6 +236,7 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
   {
     return false;
   }
+  this->Reshaped.clear();
 
   // Cut edges: vertex pairs of the star's tets on opposite sides, in a global order.
   std::vector<CutEdge> cuts;
@@ -251,6 +252,29 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
       cuts.end());
   };
   sortUnique();
+  // Both sides of an old crack can be cut directly (its front runs through the star): their
+  // points become one canonical point, so they must share one edge parameter, although the
+  // opened crack puts the two sides at different world distances.
+  std::vector<std::pair<std::pair<Id, Id>, double>> parameterOfEdge; // from lower canonical end
+  for (CutEdge& cut : cuts)
+  {
+    Id ca = this->Canonical[cut.A], cb = this->Canonical[cut.B];
+    const bool flip = ca > cb;
+    if (flip)
+    {
+      std::swap(ca, cb);
+    }
+    auto known = std::find_if(parameterOfEdge.begin(), parameterOfEdge.end(),
+      [&](const auto& e) { return e.first == std::make_pair(ca, cb); });
+    if (known == parameterOfEdge.end())
+    {
+      parameterOfEdge.push_back({ { ca, cb }, flip ? 1.0 - cut.T : cut.T });
+    }
+    else
+    {
+      cut.T = flip ? 1.0 - known->second : known->second;
+    }
+  }
   // A cut edge on a crack face has a twin edge on the crack's other side (the same canonical
   // end points): cut it too, at the same place, so the two sides stay face to face.
   const std::size_t direct = cuts.size();
@@ -356,12 +380,14 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
       list.erase(std::find(list.begin(), list.end(), t));
     }
     std::copy(pieces[0].begin(), pieces[0].end(), &this->Connectivity[4 * t]);
+    this->Reshaped.push_back(t);
     for (int k = 0; k < 4; ++k)
     {
       this->PointTets[pieces[0][k]].push_back(t);
     }
     for (std::size_t p = 1; p < pieces.size(); ++p)
     {
+      this->Reshaped.push_back(this->GetNumberOfTets());
       this->AddTet(pieces[p].data(), this->Parents[t]);
     }
   }

@@ -64,6 +64,9 @@ public:
   Id GetNumberOfOriginalPoints() const { return this->OriginalPoints; }
   const std::vector<double>& GetMaterialPoints() const { return this->Material; }
   const std::vector<double>& GetWorldPoints() const { return this->World; }
+  // World positions may move between splits (a simulation integrates them in place); the
+  // mesh's topology does not depend on them.
+  std::vector<double>& GetWorldPoints() { return this->World; }
   const std::vector<Id>& GetTets() const { return this->Connectivity; }
   // The input tet each tet descends from.
   const std::vector<Id>& GetParents() const { return this->Parents; }
@@ -72,6 +75,9 @@ public:
   // have the same canonical points.
   Id GetCanonical(Id p) const { return this->Canonical[p]; }
   const std::vector<Id>& GetPointTets(Id p) const { return this->PointTets[p]; }
+  // The tets whose material shape the last successful Split changed or created, so that a
+  // caller recomputes reference shapes and masses for them only.
+  const std::vector<Id>& GetReshapedTets() const { return this->Reshaped; }
 
   // Connected components through shared faces; returns the number of fragments. O(mesh).
   Id ComputeFragments(std::vector<Id>& fragmentOfTet) const;
@@ -86,7 +92,7 @@ private:
   void ReplaceVertex(Id tet, Id from, Id to);
 
   std::vector<double> Material, World;
-  std::vector<Id> Connectivity, Parents, Canonical;
+  std::vector<Id> Connectivity, Parents, Canonical, Reshaped;
   std::vector<PointOrigin> Origins;
   std::vector<std::vector<Id>> PointTets;
   std::vector<std::vector<Id>> Copies; // by canonical point: the points standing for it

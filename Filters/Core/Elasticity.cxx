@@ -103,19 +103,6 @@ void SymmetricEigen(const Matrix3& A, Vector3& values, Matrix3& vectors)
   vectors.col(1) = vectors.col(2).cross(vectors.col(0));
 }
 
-namespace
-{
-// cof(F) = det(F) F^-T, defined for every F: columns b x c, c x a, a x b of F = [a b c].
-Matrix3 Cofactor(const Matrix3& F)
-{
-  Matrix3 C;
-  C.col(0) = F.col(1).cross(F.col(2));
-  C.col(1) = F.col(2).cross(F.col(0));
-  C.col(2) = F.col(0).cross(F.col(1));
-  return C;
-}
-
-// The rotation of F's polar decomposition, a proper rotation even when F is inverted.
 Matrix3 PolarRotation(const Matrix3& F)
 {
   Eigen::JacobiSVD<Matrix3> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
@@ -128,6 +115,8 @@ Matrix3 PolarRotation(const Matrix3& F)
   return U * V.transpose();
 }
 
+namespace
+{
 // Keeps 1/J finite for flat or nearly flat tets.
 double SafeJ(double J)
 {
@@ -136,72 +125,83 @@ double SafeJ(double J)
 }
 }
 
-void EvaluateTet(const Matrix3& DmInverse, double volume, const double* const x[4],
-  const double* const v[4], const ElasticMaterial& m, MaterialLaw law, TetStress& out)
+Matrix3 FirstPiolaKirchhoff(const Matrix3& F, const Matrix3* Fdot, const ElasticMaterial& m,
+  MaterialLaw law, Matrix3* pk2)
 {
-  Matrix3 Ds;
-  for (int i = 0; i < 3; ++i)
-  {
-    Ds(i, 0) = x[1][i] - x[0][i];
-    Ds(i, 1) = x[2][i] - x[0][i];
-    Ds(i, 2) = x[3][i] - x[0][i];
-  }
   const Matrix3 I = Matrix3::Identity();
-  const Matrix3 F = Ds * DmInverse;
-  out.F = F;
-  out.J = F.determinant();
-  out.GreenStrain = 0.5 * (F.transpose() * F - I);
-  const Matrix3 cof = Cofactor(F);
-  const double Jsafe = SafeJ(out.J);
-
+  Matrix3 P;
   switch (law)
   {
     case MaterialLaw::Linear:
     {
       const Matrix3 eps = 0.5 * (F + F.transpose()) - I;
-      out.P = m.Lambda * eps.trace() * I + 2.0 * m.Mu * eps;
+      P = m.Lambda * eps.trace() * I + 2.0 * m.Mu * eps;
       break;
     }
     case MaterialLaw::Corotated:
-      out.P = 2.0 * m.Mu * (F - PolarRotation(F)) + m.Lambda * (out.J - 1.0) * cof;
+      P = 2.0 * m.Mu * (F - PolarRotation(F)) + m.Lambda * (F.determinant() - 1.0) * Cofactor(F);
       break;
     case MaterialLaw::StVenantKirchhoff:
     default:
     {
-      const Matrix3& E = out.GreenStrain;
-      out.PK2 = m.Lambda * E.trace() * I + 2.0 * m.Mu * E;
-      out.P = F * out.PK2;
+      const Matrix3 E = 0.5 * (F.transpose() * F - I);
+      const Matrix3 S = m.Lambda * E.trace() * I + 2.0 * m.Mu * E;
+      P = F * S;
+      if (pk2)
+      {
+        *pk2 = S;
+      }
       break;
     }
   }
 
   // Damping by the strain rate: zero for rigid motion (F^T dF/dt is then skew).
-  if (v && (m.Phi != 0.0 || m.Psi != 0.0))
+  if (Fdot && (m.Phi != 0.0 || m.Psi != 0.0))
   {
-    Matrix3 Dv;
-    for (int i = 0; i < 3; ++i)
+    if (law == MaterialLaw::Linear)
+    {
+      const Matrix3 rate = 0.5 * (*Fdot + Fdot->transpose());
+      P += m.Phi * rate.trace() * I + 2.0 * m.Psi * rate;
+    }
+    else
+    {
+      const Matrix3 rate = 0.5 * (F.transpose() * *Fdot + Fdot->transpose() * F);
+      const Matrix3 Sd = m.Phi * rate.trace() * I + 2.0 * m.Psi * rate;
+      P += F * Sd;
+      if (pk2 && law == MaterialLaw::StVenantKirchhoff)
+      {
+        *pk2 += Sd;
+      }
+    }
+  }
+  return P;
+}
+
+void EvaluateTet(const Matrix3& DmInverse, double volume, const double* const x[4],
+  const double* const v[4], const ElasticMaterial& m, MaterialLaw law, TetStress& out)
+{
+  Matrix3 Ds, Dv;
+  for (int i = 0; i < 3; ++i)
+  {
+    Ds(i, 0) = x[1][i] - x[0][i];
+    Ds(i, 1) = x[2][i] - x[0][i];
+    Ds(i, 2) = x[3][i] - x[0][i];
+    if (v)
     {
       Dv(i, 0) = v[1][i] - v[0][i];
       Dv(i, 1) = v[2][i] - v[0][i];
       Dv(i, 2) = v[3][i] - v[0][i];
     }
-    const Matrix3 Fdot = Dv * DmInverse;
-    if (law == MaterialLaw::Linear)
-    {
-      const Matrix3 rate = 0.5 * (Fdot + Fdot.transpose());
-      out.P += m.Phi * rate.trace() * I + 2.0 * m.Psi * rate;
-    }
-    else
-    {
-      const Matrix3 rate = 0.5 * (F.transpose() * Fdot + Fdot.transpose() * F);
-      const Matrix3 Sd = m.Phi * rate.trace() * I + 2.0 * m.Psi * rate;
-      out.P += F * Sd;
-      if (law == MaterialLaw::StVenantKirchhoff)
-      {
-        out.PK2 += Sd;
-      }
-    }
   }
+  const Matrix3 I = Matrix3::Identity();
+  const Matrix3 F = Ds * DmInverse;
+  const Matrix3 Fdot = v ? Matrix3(Dv * DmInverse) : Matrix3::Zero();
+  out.F = F;
+  out.J = F.determinant();
+  out.GreenStrain = 0.5 * (F.transpose() * F - I);
+  const Matrix3 cof = Cofactor(F);
+  const double Jsafe = SafeJ(out.J);
+  out.P = FirstPiolaKirchhoff(F, v ? &Fdot : nullptr, m, law, &out.PK2);
 
   // The force map G with P = sigma G: cof(F) for finite strain, the identity for small.
   Matrix3 G;

@@ -12,6 +12,7 @@
 #define fracture_Elasticity_h
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <cmath>
 
@@ -51,6 +52,24 @@ bool ReferenceShape(const double* X0, const double* X1, const double* X2, const 
 // Eigenvalues of a symmetric 3x3 matrix in descending order, with orthonormal eigenvectors
 // as the columns of `vectors` (right-handed). Exact for repeated eigenvalues.
 void SymmetricEigen(const Matrix3& A, Vector3& values, Matrix3& vectors);
+
+// cof(F) = det(F) F^-T, defined for every F: columns b x c, c x a, a x b of F = [a b c].
+inline Matrix3 Cofactor(const Matrix3& F)
+{
+  Matrix3 C;
+  C.col(0) = F.col(1).cross(F.col(2));
+  C.col(1) = F.col(2).cross(F.col(0));
+  C.col(2) = F.col(0).cross(F.col(1));
+  return C;
+}
+
+// The rotation of F's polar decomposition, a proper rotation even when F is inverted.
+Matrix3 PolarRotation(const Matrix3& F);
+
+// First Piola-Kirchhoff stress P of the law at F, plus the strain-rate damping stress when
+// the rate Fdot is given (null: no damping). For St. Venant-Kirchhoff, also S into *pk2.
+Matrix3 FirstPiolaKirchhoff(const Matrix3& F, const Matrix3* Fdot, const ElasticMaterial& material,
+  MaterialLaw law, Matrix3* pk2 = nullptr);
 
 // Everything evaluated for one tet.
 struct TetStress

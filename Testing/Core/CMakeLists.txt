@@ -1,5 +1,6 @@
 # Unit tests of the VTK-free kernels: plain executables on flat arrays.
-foreach (_test IN ITEMS TestCrackRemesher TestElasticity TestFractureCriteria TestFragmentLevelSet
+foreach (_test IN ITEMS TestCrackRemesher TestElasticity TestFractureCriteria TestFractureSimulation
+    TestFragmentLevelSet
     TestSurfaceTopology)
   add_executable(${_test} ${_test}.cxx)
   target_link_libraries(${_test} PRIVATE FractureCore)

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <unordered_map>
 #include <string>
 
@@ -108,9 +109,22 @@ inline std::string Measure(const fracture::CrackRemesher& mesh, MeshMeasures& m)
     Sub(&X[3 * f[2]], &X[3 * f[0]], e2);
     Cross(e1, e2, n);
     const double area = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    // Round-off of the cross product scales with the edges, not with the (maybe tiny) area.
-    const double scale = std::sqrt((e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]) *
-      (e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2]));
+    // Round-off of the cross product scales with the edges, not with the (maybe tiny) area,
+    // and the edges carry the round-off of the coordinates they are differences of (points
+    // interpolated from interpolated points, many generations deep after heavy
+    // fragmentation: up to 1e-11 of l1 l2 was measured). Twins of the same orientation
+    // would give |n1 + n2| = 4 area.
+    const double l1 = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+    const double l2 = std::sqrt(e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2]);
+    double coordinate = 0.0;
+    for (Id p : f)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        coordinate = std::max(coordinate, std::abs(X[3 * p + i]));
+      }
+    }
+    const double tolerance = 1e-10 * l1 * l2 + 1e-14 * coordinate * (l1 + l2);
     std::array<Id, 3> key = { mesh.GetCanonical(f[0]), mesh.GetCanonical(f[1]),
       mesh.GetCanonical(f[2]) };
     std::sort(key.begin(), key.end());
@@ -119,9 +133,14 @@ inline std::string Measure(const fracture::CrackRemesher& mesh, MeshMeasures& m)
     {
       const double s = std::abs(it->second[0] + n[0]) + std::abs(it->second[1] + n[1]) +
         std::abs(it->second[2] + n[2]);
-      if (s > 1e-12 * scale)
+      if (s > tolerance)
       {
-        return "two crack faces coincide but are not of opposite orientation";
+        return "two crack faces coincide but are not of opposite orientation: " + [&] {
+          char numbers[128];
+          std::snprintf(numbers, sizeof numbers, "|n1 + n2| = %g, tolerance %g, area %g", s,
+            tolerance, area);
+          return std::string(numbers);
+        }();
       }
       m.CrackArea += area + it->second[3];
       m.CrackFaces += 2;

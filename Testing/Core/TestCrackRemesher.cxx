@@ -4,6 +4,7 @@
 // and random splits keep every invariant.
 #include "CrackRemesher.h"
 #include "KernelTest.h"
+#include "KuhnBox.h"
 #include "RemesherInvariants.h"
 
 #include <cmath>
@@ -14,54 +15,11 @@ using Id = CrackRemesher::Id;
 
 namespace
 {
-// n^3 unit cubes, 6 tets each along the paths (0,0,0) -> (1,1,1) (conforming everywhere).
+// n^3 unit cubes in Kuhn tets.
 CrackRemesher Box(int n)
 {
-  std::vector<double> X;
-  auto id = [n](int i, int j, int k) { return Id(i + (n + 1) * (j + (n + 1) * k)); };
-  for (int k = 0; k <= n; ++k)
-  {
-    for (int j = 0; j <= n; ++j)
-    {
-      for (int i = 0; i <= n; ++i)
-      {
-        X.insert(X.end(), { double(i), double(j), double(k) });
-      }
-    }
-  }
-  std::vector<Id> tets;
-  const int permutations[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 },
-    { 2, 0, 1 }, { 2, 1, 0 } };
-  for (int k = 0; k < n; ++k)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      for (int i = 0; i < n; ++i)
-      {
-        for (const auto& p : permutations)
-        {
-          int c[3] = { i, j, k };
-          Id v[4];
-          v[0] = id(c[0], c[1], c[2]);
-          for (int s = 0; s < 3; ++s)
-          {
-            ++c[p[s]];
-            v[s + 1] = id(c[0], c[1], c[2]);
-          }
-          // Odd permutations give negative volume: swap two vertices.
-          const bool odd = (p[0] == 0 && p[1] == 2) || (p[0] == 1 && p[1] == 0) ||
-            (p[0] == 2 && p[1] == 1);
-          if (odd)
-          {
-            std::swap(v[2], v[3]);
-          }
-          tets.insert(tets.end(), v, v + 4);
-        }
-      }
-    }
-  }
-  std::vector<double> x = X;
-  return CrackRemesher(X, x, tets);
+  const fracture_test::KuhnBox box(n, n, n);
+  return CrackRemesher(box.Points, box.Points, box.Tets);
 }
 
 Id Node(int n, int i, int j, int k)

@@ -1,0 +1,588 @@
+#include "FractureSimulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace fracture
+{
+using Id = FractureSimulation::Id;
+
+namespace
+{
+void Require(bool condition, const std::string& message)
+{
+  if (!condition)
+  {
+    throw std::invalid_argument(message);
+  }
+}
+
+Matrix3 LoadRowMajor(const double* a)
+{
+  Matrix3 A;
+  A << a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8];
+  return A;
+}
+
+// Local index (0..3) of `point` in the tet's 4 ids.
+int LocalIndex(const Id* tet, Id point)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    if (tet[k] == point)
+    {
+      return k;
+    }
+  }
+  return 3;
+}
+}
+
+FractureSimulation::FractureSimulation(
+  std::vector<double> material, std::vector<Id> tets, const SimulationSettings& settings)
+  : Settings(settings)
+  , Mesh(material, material, std::move(tets))
+{
+  const ElasticMaterial& m = settings.Material;
+  Require(settings.Density > 0.0 && std::isfinite(settings.Density),
+    "the density must be positive and finite");
+  Require(m.Mu > 0.0 && std::isfinite(m.Mu) && std::isfinite(m.Lambda) &&
+      3.0 * m.Lambda + 2.0 * m.Mu > 0.0,
+    "the Lame constants must give a stable material: mu > 0 and 3 lambda + 2 mu > 0 "
+    "(Young's modulus > 0, Poisson's ratio in (-1, 0.5))");
+  Require(m.Phi >= 0.0 && m.Psi >= 0.0 && std::isfinite(m.Phi + m.Psi),
+    "the damping constants phi and psi must be non-negative");
+  Require(settings.CourantNumber > 0.0 && settings.CourantNumber <= 1.0,
+    "the Courant number must lie in (0, 1]");
+  Require(settings.TimeStep >= 0.0 && std::isfinite(settings.TimeStep),
+    "the time step must be non-negative (0 chooses it)");
+  Require(settings.ContactStiffness >= 0.0 && settings.ContactDamping >= 0.0 &&
+      settings.Friction >= 0.0,
+    "contact stiffness, contact damping and friction must be non-negative");
+  Require(settings.MaxSplitsPerStep >= 0, "the number of splits per step must be non-negative");
+  for (const RigidSphere& s : settings.Spheres)
+  {
+    Require(s.Radius > 0.0 && s.Mass > 0.0, "every sphere needs a positive radius and mass");
+  }
+  const Id numberOfTets = this->Mesh.GetNumberOfTets();
+  Require(numberOfTets > 0, "the mesh has no tets");
+  const Id numberOfPoints = this->Mesh.GetNumberOfPoints();
+  for (Id id : this->Mesh.GetTets())
+  {
+    Require(id >= 0 && id < numberOfPoints, "a tet names a point that does not exist");
+  }
+  for (double c : material)
+  {
+    Require(std::isfinite(c), "a material point is not finite (NaN or infinity)");
+  }
+
+  this->MinimumHeight = std::numeric_limits<double>::infinity();
+  std::vector<Id> all(numberOfTets);
+  for (Id t = 0; t < numberOfTets; ++t)
+  {
+    all[t] = t;
+  }
+  this->UpdateTets(all);
+  for (Id t = 0; t < numberOfTets; ++t)
+  {
+    if (!(this->Volume[t] > 0.0))
+    {
+      std::ostringstream message;
+      message << "tet " << t << " has " << (this->Volume[t] < 0.0 ? "negative" : "zero")
+              << " volume " << this->Volume[t]
+              << " (inverted or degenerate); remesh, or reorder its points";
+      throw std::invalid_argument(message.str());
+    }
+  }
+  this->Velocity.assign(3 * numberOfPoints, 0.0);
+  this->Force.assign(3 * numberOfPoints, 0.0);
+  this->Bound.assign(numberOfPoints, 0.0);
+  this->Fixed.assign(numberOfPoints, 0);
+  this->CrackTime.assign(numberOfPoints, std::numeric_limits<double>::infinity());
+  this->Mass.assign(numberOfPoints, 0.0);
+  std::vector<Id> points(numberOfPoints);
+  for (Id p = 0; p < numberOfPoints; ++p)
+  {
+    points[p] = p;
+  }
+  this->UpdateMasses(points);
+  this->WaveSpeed = std::sqrt((m.Lambda + 2.0 * m.Mu) / settings.Density);
+  this->Dt = settings.TimeStep > 0.0 ? settings.TimeStep
+                                     : settings.CourantNumber * this->GetStableTimeStep();
+  this->ParallelFor = [](Id count, const std::function<void(Id, Id)>& body) { body(0, count); };
+}
+
+void FractureSimulation::SetWorldPoints(const std::vector<double>& world)
+{
+  Require(world.size() == this->Mesh.GetWorldPoints().size(), "one world position per point");
+  this->Mesh.GetWorldPoints() = world;
+}
+
+void FractureSimulation::SetVelocities(const std::vector<double>& velocity)
+{
+  Require(velocity.size() == this->Velocity.size(), "one velocity per point");
+  this->Velocity = velocity;
+}
+
+void FractureSimulation::SetFixed(const std::vector<char>& fixed)
+{
+  Require(fixed.size() == this->Fixed.size(), "one fixed flag per point");
+  this->Fixed = fixed;
+}
+
+double FractureSimulation::GetStableTimeStep() const
+{
+  // A damped element's highest mode, omega = 2 c / h with damping ratio zeta, is stable under
+  // central differences for dt <= (2 / omega)(sqrt(1 + zeta^2) - zeta).
+  const ElasticMaterial& m = this->Settings.Material;
+  const double h = this->MinimumHeight;
+  const double omega = 2.0 * this->WaveSpeed / h;
+  const double zeta = (m.Phi + 2.0 * m.Psi) * omega / (2.0 * (m.Lambda + 2.0 * m.Mu));
+  return (2.0 / omega) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+}
+
+void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
+{
+  const Id n = this->Mesh.GetNumberOfTets();
+  this->DmInverse.resize(9 * n);
+  this->Volume.resize(n);
+  this->TetForces.resize(16 * n);
+  this->StressCacheSlot.resize(n, -1);
+  const std::vector<double>& X = this->Mesh.GetMaterialPoints();
+  const Id* connectivity = this->Mesh.GetTets().data();
+  for (Id t : tets)
+  {
+    const Id* v = connectivity + 4 * t;
+    Matrix3 inverse;
+    double volume;
+    ReferenceShape(&X[3 * v[0]], &X[3 * v[1]], &X[3 * v[2]], &X[3 * v[3]], inverse, volume);
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&this->DmInverse[9 * t]) = inverse;
+    this->Volume[t] = volume;
+    this->StressCacheSlot[t] = -1;
+    // Smallest altitude: 3 V / largest face area.
+    double largestArea = 0.0;
+    for (int f = 0; f < 4; ++f)
+    {
+      const Vector3 a(&X[3 * v[(f + 1) % 4]]), b(&X[3 * v[(f + 2) % 4]]), c(&X[3 * v[(f + 3) % 4]]);
+      largestArea = std::max(largestArea, 0.5 * (b - a).cross(c - a).norm());
+    }
+    if (volume > 0.0)
+    {
+      this->MinimumHeight = std::min(this->MinimumHeight, 3.0 * volume / largestArea);
+    }
+  }
+}
+
+void FractureSimulation::UpdateMasses(const std::vector<Id>& points)
+{
+  const double quarter = 0.25 * this->Settings.Density;
+  for (Id p : points)
+  {
+    double mass = 0.0;
+    for (Id t : this->Mesh.GetPointTets(p))
+    {
+      mass += quarter * this->Volume[t];
+    }
+    this->Mass[p] = mass;
+  }
+}
+
+void FractureSimulation::ComputeForces()
+{
+  const Id* connectivity = this->Mesh.GetTets().data();
+  const double* x = this->Mesh.GetWorldPoints().data();
+  const double* v = this->Velocity.data();
+  const ElasticMaterial& material = this->Settings.Material;
+  const MaterialLaw law = this->Settings.Law;
+  const bool damping = material.Phi != 0.0 || material.Psi != 0.0;
+  const bool bounds = this->Settings.Toughness > 0.0;
+  this->ParallelFor(this->Mesh.GetNumberOfTets(), [&](Id begin, Id end) {
+    for (Id t = begin; t < end; ++t)
+    {
+      const Id* ids = connectivity + 4 * t;
+      Matrix3 Ds, Dv;
+      for (int c = 0; c < 3; ++c)
+      {
+        const double* x0 = x + 3 * ids[0];
+        const double* xc = x + 3 * ids[c + 1];
+        const double* v0 = v + 3 * ids[0];
+        const double* vc = v + 3 * ids[c + 1];
+        for (int i = 0; i < 3; ++i)
+        {
+          Ds(i, c) = xc[i] - x0[i];
+          Dv(i, c) = vc[i] - v0[i];
+        }
+      }
+      const Matrix3 DmInv = LoadRowMajor(&this->DmInverse[9 * t]);
+      const Matrix3 F = Ds * DmInv;
+      const Matrix3 Fdot = Dv * DmInv;
+      const Matrix3 P = FirstPiolaKirchhoff(F, damping ? &Fdot : nullptr, material, law);
+      const double V0 = this->Volume[t];
+      const Matrix3 H = -V0 * P * DmInv.transpose();
+      double* out = &this->TetForces[16 * t];
+      const Vector3 f0 = -H.rowwise().sum();
+      for (int i = 0; i < 3; ++i)
+      {
+        out[i] = f0(i);
+        out[3 + i] = H(i, 0);
+        out[6 + i] = H(i, 1);
+        out[9 + i] = H(i, 2);
+      }
+      if (!bounds)
+      {
+        continue;
+      }
+      // |f+-_k| <= V0 |sigma|_F |cof F|_F |Dm^-T e_k|, with Dm^-T e_k row k of Dm^-1.
+      const double J = F.determinant();
+      double scale = std::numeric_limits<double>::infinity(); // inverted: always test
+      if (J > 1e-6)
+      {
+        const Matrix3 cof = Cofactor(F);
+        scale = V0 * (P * F.transpose()).norm() / J * cof.norm();
+      }
+      out[12] = scale * DmInv.colwise().sum().norm();
+      out[13] = scale * DmInv.row(0).norm();
+      out[14] = scale * DmInv.row(1).norm();
+      out[15] = scale * DmInv.row(2).norm();
+    }
+  });
+  this->ParallelFor(this->Mesh.GetNumberOfPoints(),
+    [this](Id begin, Id end) { this->GatherForces(begin, end); });
+}
+
+void FractureSimulation::GatherForces(Id begin, Id end)
+{
+  const Id* connectivity = this->Mesh.GetTets().data();
+  for (Id p = begin; p < end; ++p)
+  {
+    double f[3] = { 0.0, 0.0, 0.0 };
+    double bound = 0.0;
+    for (Id t : this->Mesh.GetPointTets(p))
+    {
+      const int k = LocalIndex(connectivity + 4 * t, p);
+      const double* in = &this->TetForces[16 * t];
+      f[0] += in[3 * k];
+      f[1] += in[3 * k + 1];
+      f[2] += in[3 * k + 2];
+      bound += in[12 + k];
+    }
+    std::copy(f, f + 3, &this->Force[3 * p]);
+    this->Bound[p] = bound; // 1/2 sum (|f+| + |f-|) <= sum of the per-tet bounds
+  }
+}
+
+void FractureSimulation::EvaluateTetCached(Id tet, TetStress& out)
+{
+  Id& slot = this->StressCacheSlot[tet];
+  if (slot < 0)
+  {
+    const Id* ids = &this->Mesh.GetTets()[4 * tet];
+    const double* x = this->Mesh.GetWorldPoints().data();
+    const double* xs[4] = { x + 3 * ids[0], x + 3 * ids[1], x + 3 * ids[2], x + 3 * ids[3] };
+    const double* vs[4] = { &this->Velocity[3 * ids[0]], &this->Velocity[3 * ids[1]],
+      &this->Velocity[3 * ids[2]], &this->Velocity[3 * ids[3]] };
+    this->StressCache.emplace_back();
+    this->StressCache.back().first = tet;
+    EvaluateTet(LoadRowMajor(&this->DmInverse[9 * tet]), this->Volume[tet], xs, vs,
+      this->Settings.Material, this->Settings.Law, this->StressCache.back().second);
+    slot = static_cast<Id>(this->StressCache.size()) - 1;
+  }
+  out = this->StressCache[slot].second;
+}
+
+double FractureSimulation::SeparationEigen(Id node, double direction[3])
+{
+  double tensile[3] = { 0, 0, 0 }, compressive[3] = { 0, 0, 0 }, mDifference[6] = { 0 };
+  TetStress stress;
+  for (Id t : this->Mesh.GetPointTets(node))
+  {
+    this->EvaluateTetCached(t, stress);
+    const int k = LocalIndex(&this->Mesh.GetTets()[4 * t], node);
+    const Vector3 fp = stress.Tensile.col(k), fm = stress.Compressive.col(k);
+    for (int i = 0; i < 3; ++i)
+    {
+      tensile[i] += fp(i);
+      compressive[i] += fm(i);
+    }
+    AddOuterOverNorm(fp.data(), 1.0, mDifference);
+    AddOuterOverNorm(fm.data(), -1.0, mDifference);
+  }
+  double separation[6];
+  SeparationTensor(tensile, compressive, mDifference, separation);
+  Vector3 values;
+  Matrix3 vectors;
+  SymmetricEigen(LoadSymmetric(separation), values, vectors);
+  for (int i = 0; i < 3; ++i)
+  {
+    direction[i] = vectors(i, 0);
+  }
+  return values(0);
+}
+
+int FractureSimulation::Fracture()
+{
+  const double toughness = this->Settings.Toughness;
+  if (!(toughness > 0.0) || this->Settings.MaxSplitsPerStep == 0)
+  {
+    return 0;
+  }
+  struct Candidate
+  {
+    double Margin;
+    Id Node;
+    double Normal[3];
+  };
+  std::vector<Candidate> candidates;
+  const Id numberOfPoints = this->Mesh.GetNumberOfPoints();
+  for (Id p = 0; p < numberOfPoints; ++p)
+  {
+    if (this->Bound[p] > toughness && !this->Mesh.GetPointTets(p).empty())
+    {
+      Candidate c;
+      const double largest = this->SeparationEigen(p, c.Normal);
+      if (largest > toughness)
+      {
+        c.Margin = largest - toughness;
+        c.Node = p;
+        candidates.push_back(c);
+      }
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+    [](const Candidate& a, const Candidate& b) { return a.Margin > b.Margin; });
+
+  int splits = 0;
+  std::vector<char> touched(numberOfPoints, 0);
+  for (Candidate& c : candidates)
+  {
+    if (splits >= this->Settings.MaxSplitsPerStep)
+    {
+      break;
+    }
+    // A split nearby changed this node's tets: test it again as it is now.
+    if (touched[c.Node] && this->SeparationEigen(c.Node, c.Normal) <= toughness)
+    {
+      continue;
+    }
+    const Id before = this->Mesh.GetNumberOfPoints();
+    if (!this->Mesh.Split(c.Node, c.Normal, this->Settings.Split))
+    {
+      continue;
+    }
+    ++splits;
+    ++this->FractureEvents;
+
+    // New points: velocity and fixedness by where they came from (a copy, or a point on an
+    // edge, interpolated like its position); cracked canonical points get the time.
+    const Id after = this->Mesh.GetNumberOfPoints();
+    this->Velocity.resize(3 * after);
+    this->Force.resize(3 * after, 0.0);
+    this->Bound.resize(after, 0.0);
+    this->Mass.resize(after, 0.0);
+    this->Fixed.resize(after, 0);
+    this->CrackTime.resize(after, std::numeric_limits<double>::infinity());
+    touched.resize(after, 1);
+    const std::vector<CrackRemesher::PointOrigin>& origins = this->Mesh.GetOrigins();
+    std::vector<Id> affected = { c.Node };
+    for (Id p = before; p < after; ++p)
+    {
+      const CrackRemesher::PointOrigin& o = origins[p];
+      for (int i = 0; i < 3; ++i)
+      {
+        const double a = this->Velocity[3 * o.A + i];
+        this->Velocity[3 * p + i] = o.B < 0 ? a : a + o.T * (this->Velocity[3 * o.B + i] - a);
+      }
+      this->Fixed[p] = this->Fixed[o.A] && (o.B < 0 || this->Fixed[o.B]);
+      if (o.B < 0)
+      {
+        double& when = this->CrackTime[this->Mesh.GetCanonical(p)];
+        when = std::min(when, this->Time);
+      }
+      affected.push_back(p);
+    }
+    const std::vector<Id> reshaped = this->Mesh.GetReshapedTets();
+    this->UpdateTets(reshaped);
+    const Id* connectivity = this->Mesh.GetTets().data();
+    for (Id t : reshaped)
+    {
+      affected.insert(affected.end(), connectivity + 4 * t, connectivity + 4 * t + 4);
+    }
+    std::sort(affected.begin(), affected.end());
+    affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
+    this->UpdateMasses(affected);
+    for (Id p : affected)
+    {
+      touched[p] = 1;
+    }
+  }
+  this->StressCache.clear();
+  std::fill(this->StressCacheSlot.begin(), this->StressCacheSlot.end(), -1);
+  return splits;
+}
+
+std::string FractureSimulation::Integrate()
+{
+  const SimulationSettings& s = this->Settings;
+  const double dt = this->Dt;
+  const double k = s.ContactStiffness > 0.0 ? s.ContactStiffness : (0.25 / (dt * dt));
+  const double damping = 2.0 * s.ContactDamping * std::sqrt(k);
+  double* x = this->Mesh.GetWorldPoints().data();
+  const Id n = this->Mesh.GetNumberOfPoints();
+  std::vector<Vector3> sphereForce(s.Spheres.size(), Vector3::Zero());
+  for (Id p = 0; p < n; ++p)
+  {
+    double* xp = x + 3 * p;
+    double* vp = &this->Velocity[3 * p];
+    const double m = this->Mass[p];
+    if (this->Fixed[p] || !(m > 0.0))
+    {
+      // Prescribed motion: a fixed node keeps its velocity (zero: clamped).
+      xp[0] += dt * vp[0];
+      xp[1] += dt * vp[1];
+      xp[2] += dt * vp[2];
+      continue;
+    }
+    Vector3 a(this->Force[3 * p] / m + s.Gravity[0], this->Force[3 * p + 1] / m + s.Gravity[1],
+      this->Force[3 * p + 2] / m + s.Gravity[2]);
+    Vector3 velocity(vp[0], vp[1], vp[2]);
+    for (std::size_t i = 0; i < s.Spheres.size(); ++i)
+    {
+      const RigidSphere& sphere = s.Spheres[i];
+      const Vector3 r = Vector3(xp[0], xp[1], xp[2]) - Vector3(sphere.Center);
+      const double distance = r.norm();
+      if (distance < sphere.Radius && distance > 0.0)
+      {
+        const Vector3 normal = r / distance;
+        const double approach = (velocity - Vector3(sphere.Velocity)).dot(normal);
+        const double push = std::max(0.0, k * (sphere.Radius - distance) - damping * approach);
+        a += push * normal;
+        sphereForce[i] -= m * push * normal;
+      }
+    }
+    velocity += dt * a;
+    const double depth = s.GroundHeight - xp[2];
+    if (s.Ground && depth > 0.0)
+    {
+      // Penalty spring and damper along z; Coulomb friction takes tangential speed away
+      // by at most Friction times the normal impulse.
+      const double push = std::max(0.0, k * depth - damping * vp[2]);
+      velocity(2) += dt * push;
+      const double tangential = std::hypot(velocity(0), velocity(1));
+      const double slowdown = s.Friction * push * dt;
+      const double keep = tangential > slowdown ? 1.0 - slowdown / tangential : 0.0;
+      velocity(0) *= keep;
+      velocity(1) *= keep;
+    }
+    if (!std::isfinite(velocity.squaredNorm()) || velocity.norm() > this->WaveSpeed)
+    {
+      std::ostringstream message;
+      message << "step " << this->Steps << " (t = " << this->Time << " s): node " << p
+              << (std::isfinite(velocity.squaredNorm()) ? " moves faster than the elastic waves ("
+                                                        : " has a non-finite velocity (")
+              << velocity.norm() << " m/s > " << this->WaveSpeed
+              << " m/s); the time step " << dt
+              << " s is likely too large for the material and mesh (lower the Courant number "
+                 "or the time step), or the material constants are wrong";
+      return message.str();
+    }
+    vp[0] = velocity(0);
+    vp[1] = velocity(1);
+    vp[2] = velocity(2);
+    xp[0] += dt * vp[0];
+    xp[1] += dt * vp[1];
+    xp[2] += dt * vp[2];
+  }
+  for (std::size_t i = 0; i < s.Spheres.size(); ++i)
+  {
+    RigidSphere& sphere = this->Settings.Spheres[i];
+    for (int c = 0; c < 3; ++c)
+    {
+      sphere.Velocity[c] +=
+        dt * (sphereForce[i](c) / sphere.Mass + (s.SphereGravity ? s.Gravity[c] : 0.0));
+      sphere.Center[c] += dt * sphere.Velocity[c];
+    }
+  }
+  this->Time += dt;
+  ++this->Steps;
+  return std::string();
+}
+
+std::string FractureSimulation::Step()
+{
+  this->ComputeForces();
+  if (this->Fracture() > 0)
+  {
+    this->ComputeForces();
+    if (!(this->Settings.TimeStep > 0.0))
+    {
+      this->Dt = this->Settings.CourantNumber * this->GetStableTimeStep();
+    }
+  }
+  return this->Integrate();
+}
+
+FractureSimulation::Energies FractureSimulation::ComputeEnergies() const
+{
+  Energies e;
+  const double* x = this->Mesh.GetWorldPoints().data();
+  const double* g = this->Settings.Gravity;
+  for (Id p = 0; p < this->Mesh.GetNumberOfPoints(); ++p)
+  {
+    const double* v = &this->Velocity[3 * p];
+    const double m = this->Mass[p];
+    e.Kinetic += 0.5 * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    e.Gravity -= m * (g[0] * x[3 * p] + g[1] * x[3 * p + 1] + g[2] * x[3 * p + 2]);
+  }
+  const Id* connectivity = this->Mesh.GetTets().data();
+  for (Id t = 0; t < this->Mesh.GetNumberOfTets(); ++t)
+  {
+    const Id* ids = connectivity + 4 * t;
+    Matrix3 Ds;
+    for (int c = 0; c < 3; ++c)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        Ds(i, c) = x[3 * ids[c + 1] + i] - x[3 * ids[0] + i];
+      }
+    }
+    const Matrix3 F = Ds * LoadRowMajor(&this->DmInverse[9 * t]);
+    e.Elastic += this->Volume[t] * StrainEnergyDensity(F, this->Settings.Material, this->Settings.Law);
+  }
+  for (const RigidSphere& s : this->Settings.Spheres)
+  {
+    const Vector3 V(s.Velocity);
+    e.Spheres += 0.5 * s.Mass * V.squaredNorm();
+    if (this->Settings.SphereGravity)
+    {
+      e.Spheres -= s.Mass * Vector3(g).dot(Vector3(s.Center));
+    }
+  }
+  return e;
+}
+
+void FractureSimulation::ComputeMomentum(double momentum[3]) const
+{
+  momentum[0] = momentum[1] = momentum[2] = 0.0;
+  for (Id p = 0; p < this->Mesh.GetNumberOfPoints(); ++p)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      momentum[i] += this->Mass[p] * this->Velocity[3 * p + i];
+    }
+  }
+}
+
+double FractureSimulation::GetTotalMass() const
+{
+  double total = 0.0;
+  for (double m : this->Mass)
+  {
+    total += m;
+  }
+  return total;
+}
+
+}

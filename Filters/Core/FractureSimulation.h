@@ -1,0 +1,151 @@
+// Explicit dynamics of a brittle tet mesh after O'Brien & Hodgins (SIGGRAPH 1999): elastic
+// and damping forces per tet, lumped masses, gravity, penalty contact with a ground plane
+// and with rigid spheres, symplectic Euler in time, and after every step the separation-
+// tensor fracture test with local remeshing (CrackRemesher), largest margin first.
+// Plain C++ on flat arrays; no VTK. Threads come from the caller through ParallelFor.
+//
+// One step:
+//  1. per tet (parallel): the nodal forces -V0 P Dm^-T, stored per tet, and a bound on what
+//     the tet can add to the separation tensor of each of its nodes;
+//  2. per node (parallel): the forces gathered from the node's tets (no races, and the same
+//     bits whatever the thread count);
+//  3. fracture: nodes whose bound passes the toughness get their exact separation tensor;
+//     the failing ones split largest margin first, a node near an earlier split of the same
+//     step being re-evaluated first; after splits the forces are recomputed;
+//  4. contact, then v += dt a, x += dt v (symplectic Euler).
+//
+// The separation tensor's largest eigenvalue at a node is at most 1/2 sum(|f+| + |f-|) over
+// its tets, and |f+-| <= V0 |sigma|_F |cof F|_F |Dm^-T e_k|: step 1's bound, which spares the
+// eigen-decompositions wherever the body is far from breaking.
+#ifndef fracture_FractureSimulation_h
+#define fracture_FractureSimulation_h
+
+#include "CrackRemesher.h"
+#include "Elasticity.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace fracture
+{
+
+// A rigid ball that hits the body (and is pushed back by it).
+struct RigidSphere
+{
+  double Center[3] = { 0.0, 0.0, 0.0 };
+  double Velocity[3] = { 0.0, 0.0, 0.0 };
+  double Radius = 0.0;
+  double Mass = 0.0;
+};
+
+struct SimulationSettings
+{
+  ElasticMaterial Material; // Lame constants and damping, Green strain E = (F^T F - I) / 2
+  MaterialLaw Law = MaterialLaw::StVenantKirchhoff;
+  double Density = 1000.0;
+  double Toughness = 0.0; // separation-tensor threshold (force); <= 0 turns fracture off
+  double Gravity[3] = { 0.0, 0.0, -9.81 };
+  double TimeStep = 0.0;      // 0: CourantNumber times the stable limit
+  double CourantNumber = 0.4; // fraction of the stable limit used by the automatic step
+  bool Ground = false;        // a ground plane z = GroundHeight
+  double GroundHeight = 0.0;
+  double Friction = 0.5; // Coulomb friction coefficient with the ground
+  // Penalty contact stiffness per unit nodal mass (1/s^2). 0: (0.5 / dt)^2, as stiff as the
+  // time step allows. ContactDamping is the fraction of critical damping of that spring.
+  double ContactStiffness = 0.0;
+  double ContactDamping = 0.5;
+  std::vector<RigidSphere> Spheres;
+  bool SphereGravity = true; // the spheres fall too
+  SplitOptions Split;
+  int MaxSplitsPerStep = 32;
+};
+
+class FractureSimulation
+{
+public:
+  using Id = CrackRemesher::Id;
+  // Runs body(begin, end) over [0, count), possibly in parallel; the default is a plain loop.
+  using ParallelForFunction =
+    std::function<void(Id count, const std::function<void(Id begin, Id end)>& body)>;
+
+  // material: xyz per point; tets: 4 ids per tet with positive volume. Throws
+  // std::invalid_argument with a message naming the problem for degenerate or inverted tets
+  // or impossible settings.
+  FractureSimulation(std::vector<double> material, std::vector<Id> tets, const SimulationSettings& settings);
+
+  void SetParallelFor(ParallelForFunction parallelFor) { this->ParallelFor = std::move(parallelFor); }
+  // Initial state (defaults: world = material, at rest, nothing fixed).
+  void SetWorldPoints(const std::vector<double>& world);
+  void SetVelocities(const std::vector<double>& velocity);
+  // Fixed nodes (1) move with their initial velocity, unaffected by forces: clamped when it
+  // is zero, pulled or pushed otherwise. Duplicates of a fixed node stay fixed.
+  void SetFixed(const std::vector<char>& fixed);
+
+  // One time step. Returns an empty string, or a message naming the step and the likely
+  // cause when the state became non-finite or faster than the elastic waves (a blow-up);
+  // the state is then left as it was before the step's integration.
+  std::string Step();
+
+  double GetTime() const { return this->Time; }
+  long GetNumberOfSteps() const { return this->Steps; }
+  long GetNumberOfFractureEvents() const { return this->FractureEvents; }
+  double GetTimeStep() const { return this->Dt; }
+  // The stable limit of the explicit scheme for the current mesh (before the Courant factor).
+  double GetStableTimeStep() const;
+  double GetWaveSpeed() const { return this->WaveSpeed; }
+
+  const CrackRemesher& GetMesh() const { return this->Mesh; }
+  const std::vector<double>& GetWorldPoints() const { return this->Mesh.GetWorldPoints(); }
+  const std::vector<double>& GetVelocities() const { return this->Velocity; }
+  const std::vector<double>& GetMasses() const { return this->Mass; }
+  const std::vector<char>& GetFixed() const { return this->Fixed; }
+  const std::vector<double>& GetReferenceVolumes() const { return this->Volume; }
+  const std::vector<RigidSphere>& GetSpheres() const { return this->Settings.Spheres; }
+  const SimulationSettings& GetSettings() const { return this->Settings; }
+  // When each canonical point was first duplicated by a crack (infinity if never).
+  double GetCrackTime(Id canonicalPoint) const { return this->CrackTime[canonicalPoint]; }
+
+  // Energies (J): kinetic of the body, elastic, gravitational potential of the body (zero at
+  // z = 0), kinetic of the spheres.
+  struct Energies
+  {
+    double Kinetic = 0.0, Elastic = 0.0, Gravity = 0.0, Spheres = 0.0;
+    double Total() const { return Kinetic + Elastic + Gravity + Spheres; }
+  };
+  Energies ComputeEnergies() const;
+  // Total momentum of the body (3) and its total mass.
+  void ComputeMomentum(double momentum[3]) const;
+  double GetTotalMass() const;
+
+private:
+  void UpdateTets(const std::vector<Id>& tets); // reference shapes of these tets
+  void UpdateMasses(const std::vector<Id>& points);
+  void ComputeForces(); // steps 1-2
+  void GatherForces(Id begin, Id end);
+  int Fracture();       // step 3; returns the number of splits
+  // Exact separation tensor of a node: its largest eigenvalue and unit eigenvector.
+  double SeparationEigen(Id node, double direction[3]);
+  void EvaluateTetCached(Id tet, TetStress& out);
+  std::string Integrate(); // step 4
+
+  SimulationSettings Settings;
+  CrackRemesher Mesh;
+  ParallelForFunction ParallelFor;
+  // Per tet: Dm^-1 (9, row-major), reference volume, and the step's 3x4 nodal forces
+  // followed by the 4 separation bounds (16).
+  std::vector<double> DmInverse, Volume, TetForces;
+  double MinimumHeight = 0.0; // smallest material altitude of any tet
+  // Per point.
+  std::vector<double> Velocity, Force, Bound, Mass, CrackTime;
+  std::vector<char> Fixed;
+  double WaveSpeed = 0.0, Dt = 0.0, Time = 0.0;
+  long Steps = 0, FractureEvents = 0;
+  // Tets evaluated in full during this step's fracture test.
+  std::vector<std::pair<Id, TetStress>> StressCache;
+  std::vector<Id> StressCacheSlot; // per tet: index into StressCache, or -1
+};
+
+}
+
+#endif

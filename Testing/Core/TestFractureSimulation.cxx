@@ -1,0 +1,421 @@
+// The explicit simulation kernel against numbers known without it: free fall, an undamped
+// vibrating bar keeps its energy and zero momentum, the ground stops a dropped block, a
+// uniform push never fractures, the fracture test agrees with the exact separation tensor,
+// splits conserve mass, volume and momentum, a notched bar pulled apart breaks in two at the
+// notch, and a too large time step is reported as a blow-up.
+#include "FractureSimulation.h"
+#include "KernelTest.h"
+#include "KuhnBox.h"
+#include "RemesherInvariants.h"
+
+#include <algorithm>
+#include <cmath>
+
+using fracture::FractureSimulation;
+using fracture::SimulationSettings;
+using Id = FractureSimulation::Id;
+
+namespace
+{
+SimulationSettings Glass()
+{
+  SimulationSettings s;
+  s.Material = fracture::MaterialFromYoungPoisson(1e8, 0.25);
+  s.Density = 2500.0;
+  return s;
+}
+
+double MinimumZ(const FractureSimulation& sim)
+{
+  double z = 1e300;
+  const std::vector<double>& x = sim.GetWorldPoints();
+  for (std::size_t p = 0; p < x.size() / 3; ++p)
+  {
+    z = std::min(z, x[3 * p + 2]);
+  }
+  return z;
+}
+
+// The largest eigenvalue of the exact separation tensor over all nodes, from EvaluateTet.
+double LargestSeparation(const FractureSimulation& sim)
+{
+  const fracture::CrackRemesher& mesh = sim.GetMesh();
+  const std::vector<double>& X = mesh.GetMaterialPoints();
+  const std::vector<double>& x = mesh.GetWorldPoints();
+  const std::vector<Id>& tets = mesh.GetTets();
+  const Id n = mesh.GetNumberOfPoints();
+  std::vector<double> plus(3 * n, 0.0), minus(3 * n, 0.0), m(6 * n, 0.0);
+  for (Id t = 0; t < mesh.GetNumberOfTets(); ++t)
+  {
+    const Id* v = &tets[4 * t];
+    fracture::Matrix3 DmInv;
+    double V0;
+    fracture::ReferenceShape(&X[3 * v[0]], &X[3 * v[1]], &X[3 * v[2]], &X[3 * v[3]], DmInv, V0);
+    const double* xs[4] = { &x[3 * v[0]], &x[3 * v[1]], &x[3 * v[2]], &x[3 * v[3]] };
+    const std::vector<double>& vel = sim.GetVelocities();
+    const double* vs[4] = { &vel[3 * v[0]], &vel[3 * v[1]], &vel[3 * v[2]], &vel[3 * v[3]] };
+    fracture::TetStress s;
+    fracture::EvaluateTet(DmInv, V0, xs, vs, sim.GetSettings().Material, sim.GetSettings().Law, s);
+    for (int k = 0; k < 4; ++k)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        plus[3 * v[k] + i] += s.Tensile(i, k);
+        minus[3 * v[k] + i] += s.Compressive(i, k);
+      }
+      const fracture::Vector3 fp = s.Tensile.col(k), fm = s.Compressive.col(k);
+      fracture::AddOuterOverNorm(fp.data(), 1.0, &m[6 * v[k]]);
+      fracture::AddOuterOverNorm(fm.data(), -1.0, &m[6 * v[k]]);
+    }
+  }
+  double largest = -1e300;
+  for (Id p = 0; p < n; ++p)
+  {
+    double sep[6];
+    fracture::SeparationTensor(&plus[3 * p], &minus[3 * p], &m[6 * p], sep);
+    fracture::Vector3 values;
+    fracture::Matrix3 vectors;
+    fracture::SymmetricEigen(fracture::LoadSymmetric(sep), values, vectors);
+    largest = std::max(largest, values(0));
+  }
+  return largest;
+}
+
+// A bar along x whose points move with v_x = rate * (x - centre): stretching at `rate`.
+std::vector<double> StretchVelocity(const std::vector<double>& X, double centre, double rate)
+{
+  std::vector<double> v(X.size(), 0.0);
+  for (std::size_t p = 0; p < X.size() / 3; ++p)
+  {
+    v[3 * p] = rate * (X[3 * p] - centre);
+  }
+  return v;
+}
+
+void TestFreeFall()
+{
+  const fracture_test::KuhnBox box(2, 2, 2, 0.05);
+  SimulationSettings s = Glass();
+  s.Toughness = 1.0;
+  FractureSimulation sim(box.Points, box.Tets, s);
+  while (sim.GetTime() < 0.05)
+  {
+    FRACTURE_CHECK(sim.Step().empty());
+  }
+  // Symplectic Euler: z = z0 - g t^2 / 2 - g dt t / 2, for every node alike.
+  const double t = sim.GetTime(), dt = sim.GetTimeStep(), g = 9.81;
+  const double expected = -0.5 * g * t * t - 0.5 * g * dt * t;
+  const std::vector<double>& x = sim.GetWorldPoints();
+  for (std::size_t p = 0; p < x.size() / 3; ++p)
+  {
+    FRACTURE_CHECK_NEAR(x[3 * p + 2] - box.Points[3 * p + 2], expected, 1e-9);
+    FRACTURE_CHECK_NEAR(x[3 * p], box.Points[3 * p], 1e-12);
+  }
+  FRACTURE_CHECK(sim.GetNumberOfFractureEvents() == 0);
+  FRACTURE_CHECK(sim.ComputeEnergies().Elastic < 1e-12);
+}
+
+void TestVibratingBar()
+{
+  // Undamped bar set into its first free-free longitudinal mode, u = A cos(pi x / L), and
+  // let go: it rings, its energy stays, its momentum stays zero.
+  const fracture_test::KuhnBox box(12, 2, 2, 0.02);
+  SimulationSettings s = Glass();
+  s.Gravity[2] = 0.0;
+  FractureSimulation sim(box.Points, box.Tets, s);
+  std::vector<double> x = box.Points;
+  const double length = 12 * 0.02, pi = std::acos(-1.0);
+  for (std::size_t p = 0; p < x.size() / 3; ++p)
+  {
+    x[3 * p] += 1e-4 * length * std::cos(pi * x[3 * p] / length);
+  }
+  sim.SetWorldPoints(x);
+  // Leapfrog (symplectic Euler) exactly conserves, for a linear system, the staggered energy
+  // U(x_n) + 1/2 sum m v_{n-1/2} . v_{n+1/2}; StVK at this amplitude is nearly linear.
+  const FractureSimulation::Energies start = sim.ComputeEnergies();
+  const double initial = start.Total();
+  FRACTURE_CHECK(initial > 0.0);
+  const double period = 2.0 * length / std::sqrt(1e8 / 2500.0);
+  double lowest = initial, highest = initial, lowestElastic = initial;
+  while (sim.GetTime() < 10.0 * period)
+  {
+    const double elastic = sim.ComputeEnergies().Elastic;
+    const std::vector<double> before = sim.GetVelocities();
+    FRACTURE_CHECK(sim.Step().empty());
+    double kinetic = 0.0;
+    for (std::size_t p = 0; p < before.size() / 3; ++p)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        kinetic += 0.5 * sim.GetMasses()[p] * before[3 * p + i] * sim.GetVelocities()[3 * p + i];
+      }
+    }
+    lowest = std::min(lowest, elastic + kinetic);
+    highest = std::max(highest, elastic + kinetic);
+    lowestElastic = std::min(lowestElastic, elastic);
+  }
+  std::cout << "vibrating bar: " << sim.GetNumberOfSteps() << " steps, staggered energy in ["
+            << lowest / initial << ", " << highest / initial << "] of the initial" << std::endl;
+  FRACTURE_CHECK(lowest > 0.995 * initial);
+  FRACTURE_CHECK(highest < 1.005 * initial);
+  FRACTURE_CHECK(lowestElastic < 0.05 * initial); // it did ring: energy went into motion
+  double momentum[3];
+  sim.ComputeMomentum(momentum);
+  FRACTURE_CHECK(std::abs(momentum[0]) + std::abs(momentum[1]) + std::abs(momentum[2]) < 1e-12);
+}
+
+void TestGround()
+{
+  // A block dropped from 5 cm lands, bounces a little and rests on the ground.
+  fracture_test::KuhnBox box(3, 3, 2, 0.02);
+  for (std::size_t p = 0; p < box.Points.size() / 3; ++p)
+  {
+    box.Points[3 * p + 2] += 0.05;
+  }
+  SimulationSettings s = Glass();
+  s.Material.Psi = 2e4; // damping, so that it settles
+  s.Ground = true;
+  s.ContactDamping = 1.0;
+  FractureSimulation sim(box.Points, box.Tets, s);
+  double deepest = 0.0;
+  while (sim.GetTime() < 0.3)
+  {
+    FRACTURE_CHECK(sim.Step().empty());
+    deepest = std::min(deepest, MinimumZ(sim));
+  }
+  std::cout << "ground: deepest penetration " << -deepest << " m" << std::endl;
+  FRACTURE_CHECK(deepest > -0.002); // under a tenth of an element
+  double momentum[3];
+  sim.ComputeMomentum(momentum);
+  const double speed = std::abs(momentum[2]) / sim.GetTotalMass();
+  std::cout << "ground: speed " << speed << ", lowest point " << MinimumZ(sim) << std::endl;
+  FRACTURE_CHECK(speed < 0.01); // at rest (free fall would be 2.9 m/s by now)
+  FRACTURE_CHECK(MinimumZ(sim) > -1e-4 && MinimumZ(sim) < 1e-3);
+}
+
+void TestUniformPushNeverFractures()
+{
+  // A body pushed as a whole (uniform velocity, no gravity) has no separation, even with a
+  // toughness near zero.
+  const fracture_test::KuhnBox box(3, 3, 3, 0.02);
+  SimulationSettings s = Glass();
+  s.Gravity[2] = 0.0;
+  s.Toughness = 1e-6;
+  FractureSimulation sim(box.Points, box.Tets, s);
+  std::vector<double> v(box.Points.size());
+  for (std::size_t p = 0; p < v.size() / 3; ++p)
+  {
+    v[3 * p] = 3.0;
+    v[3 * p + 1] = -1.0;
+    v[3 * p + 2] = 2.0;
+  }
+  sim.SetVelocities(v);
+  for (int i = 0; i < 200; ++i)
+  {
+    FRACTURE_CHECK(sim.Step().empty());
+  }
+  FRACTURE_CHECK(sim.GetNumberOfFractureEvents() == 0);
+}
+
+void TestFractureTestIsExact()
+{
+  // A stretched bar: fracture happens in the next step exactly when the toughness is below
+  // the largest separation eigenvalue computed independently, whatever the bound skips.
+  const fracture_test::KuhnBox box(8, 2, 2, 0.02);
+  SimulationSettings s = Glass();
+  s.Gravity[2] = 0.0;
+  std::vector<double> x = box.Points;
+  for (std::size_t p = 0; p < x.size() / 3; ++p)
+  {
+    x[3 * p] *= 1.002;
+    x[3 * p + 1] += 0.001 * x[3 * p] * x[3 * p] / 0.16; // a little bending too
+  }
+  FractureSimulation probe(box.Points, box.Tets, s);
+  probe.SetWorldPoints(x);
+  const double largest = LargestSeparation(probe);
+  FRACTURE_CHECK(largest > 0.0);
+  for (double factor : { 0.999, 1.001 })
+  {
+    s.Toughness = factor * largest;
+    FractureSimulation sim(box.Points, box.Tets, s);
+    sim.SetWorldPoints(x);
+    FRACTURE_CHECK(sim.Step().empty());
+    FRACTURE_CHECK((sim.GetNumberOfFractureEvents() > 0) == (factor < 1.0));
+  }
+}
+
+void TestSplitsConserve()
+{
+  // A bar torn apart fast, no gravity: many splits; mass and material volume stay exactly,
+  // momentum stays zero, and the mesh keeps the remesher's invariants.
+  const fracture_test::KuhnBox box(10, 2, 2, 0.02);
+  SimulationSettings s = Glass();
+  s.Gravity[2] = 0.0;
+  s.Toughness = 5.0;
+  FractureSimulation sim(box.Points, box.Tets, s);
+  const double length = 0.2;
+  sim.SetVelocities(StretchVelocity(box.Points, 0.5 * length, 20.0));
+  const double mass = sim.GetTotalMass();
+  for (int i = 0; i < 150; ++i)
+  {
+    FRACTURE_CHECK(sim.Step().empty());
+  }
+  std::cout << "torn bar: " << sim.GetNumberOfFractureEvents() << " fracture events, "
+            << sim.GetMesh().GetNumberOfTets() << " tets" << std::endl;
+  FRACTURE_CHECK(sim.GetNumberOfFractureEvents() > 10);
+  FRACTURE_CHECK_NEAR(sim.GetTotalMass(), mass, 1e-12 * mass);
+  double volume = 0.0;
+  for (double v : sim.GetReferenceVolumes())
+  {
+    volume += v;
+  }
+  FRACTURE_CHECK_NEAR(volume, 0.2 * 0.04 * 0.04, 1e-15);
+  double momentum[3];
+  sim.ComputeMomentum(momentum);
+  for (double p : momentum)
+  {
+    FRACTURE_CHECK(std::abs(p) < 1e-12 * mass * 2.0);
+  }
+  fracture_test::MeshMeasures measures;
+  const std::string problem = fracture_test::Measure(sim.GetMesh(), measures);
+  if (!problem.empty())
+  {
+    std::cerr << "torn bar: " << problem << std::endl;
+  }
+  FRACTURE_CHECK(problem.empty());
+}
+
+void TestNotchedBarBreaksInTwo()
+{
+  // A bar with a notch cut across its top at mid-length, its ends clamped and pulled apart
+  // slowly: one crack from the notch, two fragments.
+  const int nx = 20;
+  const double h = 0.01, pull = 0.05; // m/s at each end
+  const fracture_test::KuhnBox box(nx, 3, 4, h);
+  std::vector<Id> tets;
+  for (std::size_t t = 0; t < box.Tets.size() / 4; ++t)
+  {
+    const std::size_t cell = t / 6;
+    const int i = static_cast<int>(cell % nx), k = static_cast<int>(cell / (nx * 3));
+    if (i == nx / 2 && k >= 2)
+    {
+      continue; // the notch: the cells of column 10 in the top half
+    }
+    tets.insert(tets.end(), &box.Tets[4 * t], &box.Tets[4 * t] + 4);
+  }
+  SimulationSettings s = Glass();
+  s.Gravity[2] = 0.0;
+  s.Material.Psi = 2000.0;
+  s.Toughness = 30.0;
+  FractureSimulation sim(box.Points, tets, s);
+  std::vector<double> v(box.Points.size(), 0.0);
+  std::vector<char> fixed(box.Points.size() / 3, 0);
+  for (std::size_t p = 0; p < fixed.size(); ++p)
+  {
+    const double X = box.Points[3 * p];
+    if (X < 1e-9 || X > nx * h - 1e-9)
+    {
+      fixed[p] = 1;
+      v[3 * p] = X < 1e-9 ? -pull : pull;
+    }
+  }
+  sim.SetFixed(fixed);
+  sim.SetVelocities(v);
+  double firstCrackX = -1.0;
+  std::vector<Id> fragments;
+  Id count = 1;
+  while (sim.GetTime() < 0.05 && count < 2)
+  {
+    FRACTURE_CHECK(sim.Step().empty());
+    if (firstCrackX < 0.0 && sim.GetNumberOfFractureEvents() > 0)
+    {
+      for (Id p = 0; p < sim.GetMesh().GetNumberOfPoints(); ++p)
+      {
+        if (std::isfinite(sim.GetCrackTime(p)))
+        {
+          firstCrackX = sim.GetMesh().GetMaterialPoints()[3 * p];
+        }
+      }
+    }
+    if (sim.GetNumberOfSteps() % 20 == 0 && sim.GetNumberOfFractureEvents() > 0)
+    {
+      count = sim.GetMesh().ComputeFragments(fragments);
+    }
+  }
+  // Let the pieces fly apart a little: no more breaking.
+  for (int i = 0; i < 200; ++i)
+  {
+    FRACTURE_CHECK(sim.Step().empty());
+  }
+  count = sim.GetMesh().ComputeFragments(fragments);
+  std::cout << "notched bar: broke at t = " << sim.GetTime() << " s, "
+            << sim.GetNumberOfFractureEvents() << " fracture events, " << count
+            << " fragments, first crack at x = " << firstCrackX << std::endl;
+  FRACTURE_CHECK(count == 2);
+  FRACTURE_CHECK(std::abs(firstCrackX - 0.1) <= 0.011);
+}
+
+void TestBlowUpIsReported()
+{
+  const fracture_test::KuhnBox box(4, 2, 2, 0.02);
+  SimulationSettings s = Glass();
+  s.Gravity[2] = 0.0;
+  FractureSimulation probe(box.Points, box.Tets, s);
+  s.TimeStep = 5.0 * probe.GetStableTimeStep();
+  FractureSimulation sim(box.Points, box.Tets, s);
+  std::vector<double> x = box.Points;
+  x[0] -= 0.002;
+  sim.SetWorldPoints(x);
+  std::string message;
+  for (int i = 0; i < 2000 && message.empty(); ++i)
+  {
+    message = sim.Step();
+  }
+  std::cout << "blow-up: " << message << std::endl;
+  FRACTURE_CHECK(message.find("time step") != std::string::npos);
+  FRACTURE_CHECK(message.find("step ") == 0);
+}
+
+void TestBadSettings()
+{
+  const fracture_test::KuhnBox box(1, 1, 1);
+  SimulationSettings s = Glass();
+  s.Density = -1.0;
+  bool thrown = false;
+  try
+  {
+    FractureSimulation sim(box.Points, box.Tets, s);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    thrown = std::string(e.what()).find("density") != std::string::npos;
+  }
+  FRACTURE_CHECK(thrown);
+  std::vector<Id> inverted = box.Tets;
+  std::swap(inverted[0], inverted[1]);
+  thrown = false;
+  try
+  {
+    FractureSimulation sim(box.Points, inverted, Glass());
+  }
+  catch (const std::invalid_argument& e)
+  {
+    thrown = std::string(e.what()).find("tet 0 has negative volume") != std::string::npos;
+  }
+  FRACTURE_CHECK(thrown);
+}
+}
+
+int main()
+{
+  TestFreeFall();
+  TestVibratingBar();
+  TestGround();
+  TestUniformPushNeverFractures();
+  TestFractureTestIsExact();
+  TestSplitsConserve();
+  TestNotchedBarBreaksInTwo();
+  TestBlowUpIsReported();
+  TestBadSettings();
+  return FRACTURE_TEST_RESULT();
+}
