@@ -1,4 +1,5 @@
 set(classes
+  vtkBrittleFractureSimulation
   vtkElasticStress
   vtkFractureCriterion
   vtkFractureSplit

@@ -1,6 +1,7 @@
 #include "vtkFractureSplit.h"
 
 #include "CrackRemesher.h"
+#include "FractureCrackSurface.h"
 #include "FractureMeshAccess.h"
 
 #include "vtkCellArray.h"
@@ -280,71 +281,12 @@ int vtkFractureSplit::RequestData(
   outCD->AddArray(fragment);
   this->UpdateProgress(0.9);
 
-  // Output 1: crack faces, numbered by connected sheet (through canonical edges, so both
-  // sides of a crack share its id).
-  std::vector<Id> faces;
-  std::vector<char> isCrack;
-  mesh.ComputeBoundary(faces, isCrack);
-  vtkNew<vtkCellArray> polys;
-  std::vector<Id> crackFaces;
-  for (std::size_t f = 0; f < isCrack.size(); ++f)
-  {
-    if (isCrack[f])
-    {
-      crackFaces.push_back(static_cast<Id>(f));
-      polys->InsertNextCell({ faces[3 * f], faces[3 * f + 1], faces[3 * f + 2] });
-    }
-  }
-  std::vector<Id> parent(crackFaces.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto root = [&parent](Id i) {
-    while (parent[i] != i)
-    {
-      parent[i] = parent[parent[i]];
-      i = parent[i];
-    }
-    return i;
-  };
-  std::unordered_map<std::uint64_t, Id> edgeOwner;
-  for (std::size_t c = 0; c < crackFaces.size(); ++c)
-  {
-    const Id* f = &faces[3 * crackFaces[c]];
-    for (int k = 0; k < 3; ++k)
-    {
-      Id a = mesh.GetCanonical(f[k]), b = mesh.GetCanonical(f[(k + 1) % 3]);
-      if (a > b)
-      {
-        std::swap(a, b);
-      }
-      const std::uint64_t key = (static_cast<std::uint64_t>(a) << 32) ^ static_cast<std::uint64_t>(b);
-      auto [it, first] = edgeOwner.emplace(key, static_cast<Id>(c));
-      if (!first)
-      {
-        const Id ra = root(it->second), rb = root(static_cast<Id>(c));
-        parent[std::max(ra, rb)] = std::min(ra, rb);
-      }
-    }
-  }
-  vtkNew<vtkIdTypeArray> crackId;
-  crackId->SetName("CrackId");
-  crackId->SetNumberOfValues(static_cast<vtkIdType>(crackFaces.size()));
-  std::unordered_map<Id, Id> sheet;
-  for (std::size_t c = 0; c < crackFaces.size(); ++c)
-  {
-    crackId->SetValue(c, sheet.emplace(root(static_cast<Id>(c)), static_cast<Id>(sheet.size())).first->second);
-  }
+  // Output 1: crack faces, numbered by connected sheet, opened at the input's time.
   vtkInformation* dataInfo = input->GetInformation();
   const double time = dataInfo->Has(vtkDataObject::DATA_TIME_STEP())
     ? dataInfo->Get(vtkDataObject::DATA_TIME_STEP())
     : 0.0;
-  vtkNew<vtkDoubleArray> opening;
-  opening->SetName("OpeningTime");
-  opening->SetNumberOfValues(crackId->GetNumberOfValues());
-  opening->FillValue(time);
-  cracks->SetPoints(points);
-  cracks->SetPolys(polys);
-  cracks->GetCellData()->AddArray(crackId);
-  cracks->GetCellData()->AddArray(opening);
+  fracture_vtk::BuildCrackSurface(mesh, points, [time](const Id*) { return time; }, cracks);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -5,6 +5,7 @@ set(_fracture_python_files
   __main__.py
   cli.py
   render.py
+  scenes.py
   surfaces.py)
 set(_fracture_python_outputs)
 foreach (_file IN LISTS _fracture_python_files)

@@ -10,3 +10,8 @@ target_include_directories(FractureBenchSplitProperty PRIVATE
   "${PROJECT_SOURCE_DIR}/Testing/Cxx" "${PROJECT_SOURCE_DIR}/Testing/Core")
 target_compile_definitions(FractureBenchSplitProperty PRIVATE
   "FRACTURE_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
+
+# The bare step kernel of FractureSimulation (no fracture) against a naive C++ step; no VTK.
+find_package(Threads REQUIRED)
+add_executable(FractureBenchSimulationStep bench_simulation_step.cxx)
+target_link_libraries(FractureBenchSimulationStep PRIVATE FractureCore Threads::Threads)

@@ -62,6 +62,8 @@ FractureSimulation::FractureSimulation(
   Require(settings.ContactStiffness >= 0.0 && settings.ContactDamping >= 0.0 &&
       settings.Friction >= 0.0,
     "contact stiffness, contact damping and friction must be non-negative");
+  Require(settings.MinimumStepFraction >= 0.0 && settings.MinimumStepFraction <= 1.0,
+    "the minimum step fraction must lie in [0, 1]");
   Require(settings.MaxSplitsPerStep >= 0, "the number of splits per step must be non-negative");
   for (const RigidSphere& s : settings.Spheres)
   {
@@ -79,7 +81,7 @@ FractureSimulation::FractureSimulation(
     Require(std::isfinite(c), "a material point is not finite (NaN or infinity)");
   }
 
-  this->MinimumHeight = std::numeric_limits<double>::infinity();
+  this->StableStep = std::numeric_limits<double>::infinity();
   std::vector<Id> all(numberOfTets);
   for (Id t = 0; t < numberOfTets; ++t)
   {
@@ -110,8 +112,13 @@ FractureSimulation::FractureSimulation(
   }
   this->UpdateMasses(points);
   this->WaveSpeed = std::sqrt((m.Lambda + 2.0 * m.Mu) / settings.Density);
+  this->StepFloor = settings.MinimumStepFraction * this->StableStep;
   this->Dt = settings.TimeStep > 0.0 ? settings.TimeStep
                                      : settings.CourantNumber * this->GetStableTimeStep();
+  // Fixed once: a stiffer spring after a split shrank the step would kick the nodes that are
+  // already in contact.
+  this->ContactStiffness =
+    settings.ContactStiffness > 0.0 ? settings.ContactStiffness : 0.25 / (this->Dt * this->Dt);
   this->ParallelFor = [](Id count, const std::function<void(Id, Id)>& body) { body(0, count); };
 }
 
@@ -135,13 +142,7 @@ void FractureSimulation::SetFixed(const std::vector<char>& fixed)
 
 double FractureSimulation::GetStableTimeStep() const
 {
-  // A damped element's highest mode, omega = 2 c / h with damping ratio zeta, is stable under
-  // central differences for dt <= (2 / omega)(sqrt(1 + zeta^2) - zeta).
-  const ElasticMaterial& m = this->Settings.Material;
-  const double h = this->MinimumHeight;
-  const double omega = 2.0 * this->WaveSpeed / h;
-  const double zeta = (m.Phi + 2.0 * m.Psi) * omega / (2.0 * (m.Lambda + 2.0 * m.Mu));
-  return (2.0 / omega) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+  return this->StableStep;
 }
 
 void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
@@ -151,6 +152,7 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
   this->Volume.resize(n);
   this->TetForces.resize(16 * n);
   this->StressCacheSlot.resize(n, -1);
+  this->Softening.resize(n, 1.0);
   const std::vector<double>& X = this->Mesh.GetMaterialPoints();
   const Id* connectivity = this->Mesh.GetTets().data();
   for (Id t : tets)
@@ -162,18 +164,36 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
     Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&this->DmInverse[9 * t]) = inverse;
     this->Volume[t] = volume;
     this->StressCacheSlot[t] = -1;
-    // Smallest altitude: 3 V / largest face area.
-    double largestArea = 0.0;
-    for (int f = 0; f < 4; ++f)
-    {
-      const Vector3 a(&X[3 * v[(f + 1) % 4]]), b(&X[3 * v[(f + 2) % 4]]), c(&X[3 * v[(f + 3) % 4]]);
-      largestArea = std::max(largestArea, 0.5 * (b - a).cross(c - a).norm());
-    }
+    this->Softening[t] = 1.0;
     if (volume > 0.0)
     {
-      this->MinimumHeight = std::min(this->MinimumHeight, 3.0 * volume / largestArea);
+      // A sliver made by splits would force a tiny step on the whole mesh: soften it (its
+      // moduli and damping scaled by (step / floor)^2 <= 1) so that it keeps the floor.
+      const double step = this->ElementStableStep(inverse);
+      if (step < this->StepFloor)
+      {
+        this->Softening[t] = (step / this->StepFloor) * (step / this->StepFloor);
+        ++this->SoftenedTets;
+      }
+      this->StableStep = std::min(this->StableStep, std::max(step, this->StepFloor));
     }
   }
+}
+
+// The element's highest frequency with lumped masses rho V / 4 is at most
+// omega^2 = 4 M / rho * sum_k |grad N_k|^2, with M = 3 lambda + 2 mu the largest eigenvalue of
+// the elasticity tensor (grad N_k: the rows of Dm^-1 and minus their sum). With the damping
+// ratio zeta = D omega / (2 M) of the strain-rate stress (D = 3 phi + 2 psi), central
+// differences are stable for dt <= (2 / omega)(sqrt(1 + zeta^2) - zeta). The global limit
+// is at least the smallest element's (the element eigenvalue bound).
+double FractureSimulation::ElementStableStep(const Matrix3& DmInverse) const
+{
+  const ElasticMaterial& m = this->Settings.Material;
+  const double gradients = DmInverse.squaredNorm() + DmInverse.colwise().sum().squaredNorm();
+  const double modulus = 3.0 * m.Lambda + 2.0 * m.Mu;
+  const double omega = 2.0 * std::sqrt(modulus * gradients / this->Settings.Density);
+  const double zeta = (3.0 * m.Phi + 2.0 * m.Psi) * omega / (2.0 * modulus);
+  return (2.0 / omega) * (std::sqrt(1.0 + zeta * zeta) - zeta);
 }
 
 void FractureSimulation::UpdateMasses(const std::vector<Id>& points)
@@ -221,7 +241,7 @@ void FractureSimulation::ComputeForces()
       const Matrix3 Fdot = Dv * DmInv;
       const Matrix3 P = FirstPiolaKirchhoff(F, damping ? &Fdot : nullptr, material, law);
       const double V0 = this->Volume[t];
-      const Matrix3 H = -V0 * P * DmInv.transpose();
+      const Matrix3 H = -(V0 * this->Softening[t]) * P * DmInv.transpose();
       double* out = &this->TetForces[16 * t];
       const Vector3 f0 = -H.rowwise().sum();
       for (int i = 0; i < 3; ++i)
@@ -288,6 +308,8 @@ void FractureSimulation::EvaluateTetCached(Id tet, TetStress& out)
     this->StressCache.back().first = tet;
     EvaluateTet(LoadRowMajor(&this->DmInverse[9 * tet]), this->Volume[tet], xs, vs,
       this->Settings.Material, this->Settings.Law, this->StressCache.back().second);
+    this->StressCache.back().second.Tensile *= this->Softening[tet];
+    this->StressCache.back().second.Compressive *= this->Softening[tet];
     slot = static_cast<Id>(this->StressCache.size()) - 1;
   }
   out = this->StressCache[slot].second;
@@ -427,7 +449,7 @@ std::string FractureSimulation::Integrate()
 {
   const SimulationSettings& s = this->Settings;
   const double dt = this->Dt;
-  const double k = s.ContactStiffness > 0.0 ? s.ContactStiffness : (0.25 / (dt * dt));
+  const double k = this->ContactStiffness;
   const double damping = 2.0 * s.ContactDamping * std::sqrt(k);
   double* x = this->Mesh.GetWorldPoints().data();
   const Id n = this->Mesh.GetNumberOfPoints();
@@ -476,13 +498,13 @@ std::string FractureSimulation::Integrate()
       velocity(0) *= keep;
       velocity(1) *= keep;
     }
-    if (!std::isfinite(velocity.squaredNorm()) || velocity.norm() > this->WaveSpeed)
+    if (!std::isfinite(velocity.squaredNorm()) || velocity.norm() > 4.0 * this->WaveSpeed)
     {
       std::ostringstream message;
       message << "step " << this->Steps << " (t = " << this->Time << " s): node " << p
-              << (std::isfinite(velocity.squaredNorm()) ? " moves faster than the elastic waves ("
+              << (std::isfinite(velocity.squaredNorm()) ? " moves at over 4 times the elastic wave speed ("
                                                         : " has a non-finite velocity (")
-              << velocity.norm() << " m/s > " << this->WaveSpeed
+              << velocity.norm() << " m/s, wave speed " << this->WaveSpeed
               << " m/s); the time step " << dt
               << " s is likely too large for the material and mesh (lower the Courant number "
                  "or the time step), or the material constants are wrong";
@@ -549,7 +571,7 @@ FractureSimulation::Energies FractureSimulation::ComputeEnergies() const
       }
     }
     const Matrix3 F = Ds * LoadRowMajor(&this->DmInverse[9 * t]);
-    e.Elastic += this->Volume[t] * StrainEnergyDensity(F, this->Settings.Material, this->Settings.Law);
+    e.Elastic += this->Volume[t] * this->Softening[t] * StrainEnergyDensity(F, this->Settings.Material, this->Settings.Law);
   }
   for (const RigidSphere& s : this->Settings.Spheres)
   {

@@ -47,18 +47,22 @@ struct SimulationSettings
   double Toughness = 0.0; // separation-tensor threshold (force); <= 0 turns fracture off
   double Gravity[3] = { 0.0, 0.0, -9.81 };
   double TimeStep = 0.0;      // 0: CourantNumber times the stable limit
-  double CourantNumber = 0.4; // fraction of the stable limit used by the automatic step
+  double CourantNumber = 0.9; // fraction of the stable limit used by the automatic step
   bool Ground = false;        // a ground plane z = GroundHeight
   double GroundHeight = 0.0;
   double Friction = 0.5; // Coulomb friction coefficient with the ground
-  // Penalty contact stiffness per unit nodal mass (1/s^2). 0: (0.5 / dt)^2, as stiff as the
-  // time step allows. ContactDamping is the fraction of critical damping of that spring.
+  // Penalty contact stiffness per unit nodal mass (1/s^2). 0: (0.5 / dt)^2 with the initial
+  // time step, as stiff as that step allows. ContactDamping is the fraction of critical damping of that spring.
   double ContactStiffness = 0.0;
   double ContactDamping = 0.5;
   std::vector<RigidSphere> Spheres;
   bool SphereGravity = true; // the spheres fall too
   SplitOptions Split;
   int MaxSplitsPerStep = 32;
+  // Splits can leave slivers whose stable step is far below the mesh's: a tet whose step
+  // falls below this fraction of the initial one is softened (moduli and damping scaled down)
+  // to keep it. Mass and volume stay exact; 0 turns it off.
+  double MinimumStepFraction = 0.1;
 };
 
 class FractureSimulation
@@ -83,8 +87,8 @@ public:
   void SetFixed(const std::vector<char>& fixed);
 
   // One time step. Returns an empty string, or a message naming the step and the likely
-  // cause when the state became non-finite or faster than the elastic waves (a blow-up);
-  // the state is then left as it was before the step's integration.
+  // cause when the state became non-finite or a node moves at over 4 times the elastic wave
+  // speed (a blow-up); the state is then not meaningful.
   std::string Step();
 
   double GetTime() const { return this->Time; }
@@ -94,6 +98,8 @@ public:
   // The stable limit of the explicit scheme for the current mesh (before the Courant factor).
   double GetStableTimeStep() const;
   double GetWaveSpeed() const { return this->WaveSpeed; }
+  // How many tets were softened to keep the step floor (see MinimumStepFraction).
+  long GetNumberOfSoftenedTets() const { return this->SoftenedTets; }
 
   const CrackRemesher& GetMesh() const { return this->Mesh; }
   const std::vector<double>& GetWorldPoints() const { return this->Mesh.GetWorldPoints(); }
@@ -135,11 +141,15 @@ private:
   // Per tet: Dm^-1 (9, row-major), reference volume, and the step's 3x4 nodal forces
   // followed by the 4 separation bounds (16).
   std::vector<double> DmInverse, Volume, TetForces;
-  double MinimumHeight = 0.0; // smallest material altitude of any tet
+  double StableStep = 0.0; // the smallest element's stable step
+  double StepFloor = 0.0;  // MinimumStepFraction of the initial stable step
+  std::vector<double> Softening; // per tet: 1, or the scale of a softened sliver
+  long SoftenedTets = 0;
+  double ElementStableStep(const Matrix3& DmInverse) const;
   // Per point.
   std::vector<double> Velocity, Force, Bound, Mass, CrackTime;
   std::vector<char> Fixed;
-  double WaveSpeed = 0.0, Dt = 0.0, Time = 0.0;
+  double WaveSpeed = 0.0, Dt = 0.0, Time = 0.0, ContactStiffness = 0.0;
   long Steps = 0, FractureEvents = 0;
   // Tets evaluated in full during this step's fracture test.
   std::vector<std::pair<Id, TetStress>> StressCache;

@@ -6,6 +6,10 @@ Subcommands read and write files VTK can read:
     criterion DATA --out TAGGED.vtu [--tensor NAME --cells] [--criterion C] [--threshold T]
     split TAGGED.vtu --out PIECES.vtu [--cracks CRACKS.vtp] [--snap-distance D] [--snap-angle A]
     levelset PIECES.vtu --out FRAGMENTS.vdb [--surfaces SMOOTH.vtp] [--voxel-size H]
+    simulate SCENE --out DIR [--end-time SECONDS] [material and run options]
+SCENE is a scene of the paper (glass, wall, wall-heavy, bowl-1 .. bowl-4) or a surface or
+tet mesh file; `simulate` writes DIR/SCENE.pvd with its frames, DIR/summary.json, PNG
+pictures, an Ogg Theora animation and the last frame's fragments as OpenVDB level sets.
 SURFACE is a file (.stl .obj .ply .vtp .vtk .vtu) or the name of a bundled surface
 (glass_slab, wall, bowl, sphere, notched_bar).
 """
@@ -226,6 +230,154 @@ def cmd_levelset(args):
     return 0
 
 
+def _scene_for(args):
+    """The named scene, or one made from a user's file and the command-line materials."""
+    from . import scenes
+    if args.scene in scenes.SCENES:
+        return scenes.SCENES[args.scene], None
+    data = read_data(args.scene)
+    name = os.path.splitext(os.path.basename(args.scene))[0]
+    scene = scenes.Scene(name, f"the user's {args.scene}", lambda: data, args.max_volume,
+                         lam=args.lame[0], mu=args.lame[1], phi=args.damping[0],
+                         psi=args.damping[1], rho=args.density, tau=args.toughness,
+                         end_time=args.end_time or 0.05, frame_interval=args.frame_interval or 0.002,
+                         paper_minutes_per_second=float("nan"))
+    if args.ball:
+        x, y, z, r, m, vx, vy, vz = args.ball
+        scene.ball = dict(center=(x, y, z), radius=r, mass=m, velocity=(vx, vy, vz))
+    scene.initial_velocity = tuple(args.velocity)
+    bounds = data.GetBounds()
+    scene.camera = dict(focal_point=[(bounds[2 * i] + bounds[2 * i + 1]) / 2 for i in range(3)])
+    size = max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
+    f = scene.camera["focal_point"]
+    scene.camera["position"] = (f[0] + 1.5 * size, f[1] - 2.0 * size, f[2] + 1.5 * size)
+    return scene, data
+
+
+def _mesh_of(scene, data):
+    """The scene's tet mesh: TetGen on its surface, or the user's tet mesh as it is."""
+    from . import vtkTetGenTetrahedralize
+    if data is not None and not isinstance(data, vtkPolyData):
+        return data
+    tetgen = vtkTetGenTetrahedralize()
+    tetgen.SetInputData(scene.surface())
+    tetgen.SetMaxVolume(scene.max_volume)
+    tetgen.SetRadiusEdgeRatio(1.5)
+    tetgen.SetMinDihedralAngle(12.0)
+    if run_filter(tetgen, "tetrahedralize") is None:
+        raise SystemExit(1)
+    return tetgen.GetOutput()
+
+
+def _add_point_array(grid, name, values, components):
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    array = vtkDoubleArray()
+    array.SetName(name)
+    array.SetNumberOfComponents(components)
+    for value in values:
+        array.InsertNextTuple(value if components > 1 else (value,))
+    grid.GetPointData().AddArray(array)
+
+
+def cmd_simulate(args):
+    from . import vtkBrittleFractureSimulation, vtkOpenVDBWriter
+    from .render import FrameRenderer, write_png
+    scene, data = _scene_for(args)
+    os.makedirs(args.out, exist_ok=True)
+    grid = _mesh_of(scene, data)
+    points = [grid.GetPoint(p) for p in range(grid.GetNumberOfPoints())]
+    if scene.fixed_rim is not None:
+        b = grid.GetBounds()
+        rim = scene.fixed_rim
+        _add_point_array(grid, "Fixed", [float(x < b[0] + rim or x > b[1] - rim or
+                                                y < b[2] + rim or y > b[3] - rim)
+                                          for x, y, _ in points], 1)
+    if any(scene.initial_velocity):
+        _add_point_array(grid, "Velocity", [scene.initial_velocity] * len(points), 3)
+
+    sim = vtkBrittleFractureSimulation()
+    sim.SetInputData(grid)
+    sim.PaperStrainConventionOn()
+    sim.SetLameParameters(scene.lam, scene.mu)
+    sim.SetDampingPhi(scene.phi)
+    sim.SetDampingPsi(scene.psi)
+    sim.SetDensity(scene.rho)
+    sim.SetToughness(scene.tau)
+    sim.SetGroundHeight(scene.ground_height)
+    if scene.fixed_below is not None:
+        sim.FixNodesBelowOn()
+        sim.SetFixedHeight(scene.fixed_below)
+    if scene.ball:
+        sim.ObstacleOn()
+        sim.SetObstacleCenter(*scene.ball["center"])
+        sim.SetObstacleRadius(scene.ball["radius"])
+        sim.SetObstacleMass(scene.ball["mass"])
+        sim.SetObstacleVelocity(*scene.ball["velocity"])
+    sim.SetEndTime(args.end_time or scene.end_time)
+    sim.SetFrameInterval(args.frame_interval or scene.frame_interval)
+    if args.courant:
+        sim.SetCourantNumber(args.courant)
+    pvd = os.path.join(args.out, scene.name + ".pvd")
+    sim.SetFileName(pvd)
+
+    seconds = run_filter(sim, f"simulate {scene.name}")
+    failed = seconds is None
+    tets = sim.GetOutput().GetNumberOfCells()
+    summary = {
+        "scene": scene.name, "description": scene.description, "pvd": pvd,
+        "tets_initial": sim.GetNumberOfInitialTets(), "tets_final": tets,
+        "nodes_final": sim.GetOutput().GetNumberOfPoints(),
+        "fragments": sim.GetNumberOfFragments(),
+        "fracture_events": sim.GetNumberOfFractureEvents(), "steps": sim.GetNumberOfSteps(),
+        "simulated_time": sim.GetSimulatedTime(), "time_step": sim.GetCurrentTimeStep(),
+        "wall_time": round(seconds or 0.0, 3), "failed": failed,
+    }
+    if not failed and sim.GetSimulatedTime() > 0:
+        summary["minutes_per_simulated_second"] = seconds / 60 / sim.GetSimulatedTime()
+        summary["paper_minutes_per_simulated_second"] = scene.paper_minutes_per_second
+        summary["tet_steps_per_second"] = (sim.GetNumberOfSteps() * (tets + summary["tets_initial"])
+                                           / 2 / seconds)
+
+    if not failed and not args.no_pictures:
+        from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
+        times = sim.GetOutputInformation(0).Get(vtkStreamingDemandDrivenPipeline.TIME_STEPS())
+        renderer = FrameRenderer(scene.camera, scene.ground_height)
+        from vtkmodules.vtkIOOggTheora import vtkOggTheoraWriter
+        from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+        grab = vtkWindowToImageFilter()
+        grab.SetInput(renderer.window)
+        grab.ReadFrontBufferOff()
+        movie = vtkOggTheoraWriter()
+        movie.SetInputConnection(grab.GetOutputPort())
+        movie.SetFileName(os.path.join(args.out, scene.name + ".ogv"))
+        movie.SetRate(max(1, round(len(times) / 4)))
+        movie.Start()
+        pictures = {0, len(times) // 2, len(times) - 1}
+        for k, t in enumerate(times):
+            sim.UpdateTimeStep(t)
+            renderer.show(sim.GetOutput(), sim.GetCrackSurface(), sim.GetObstacleSurface())
+            grab.Modified()
+            movie.Write()
+            if k in pictures:
+                write_png(renderer.window, os.path.join(args.out, f"{scene.name}_{k:04d}.png"))
+        movie.End()
+        write_png(renderer.window, os.path.join(args.out, scene.name + ".png"))
+        renderer.close()
+        summary["png"] = os.path.join(args.out, scene.name + ".png")
+        summary["animation"] = movie.GetFileName()
+
+        vdb = vtkOpenVDBWriter()
+        vdb.SetInputData(sim.GetOutput())
+        vdb.SetFileName(os.path.join(args.out, scene.name + ".vdb"))
+        vdb.SetDensity(scene.rho)
+        if vdb.Write():
+            summary["vdb"] = vdb.GetFileName()
+    with open(os.path.join(args.out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    print(json.dumps(summary))
+    return 1 if failed else 0
+
+
 def build_parser():
     parser = argparse.ArgumentParser(prog="python3 -m fracture", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -284,6 +436,24 @@ def build_parser():
                    help="fraction of each fragment's bounding diagonal")
     v.add_argument("--density", type=float, default=1000.0)
     v.set_defaults(run=cmd_levelset)
+
+    m = sub.add_parser("simulate", help="run a fracture simulation (a paper scene or your mesh)")
+    m.add_argument("scene", help="glass, wall, wall-heavy, bowl-1 .. bowl-4, or a surface/tet file")
+    m.add_argument("--out", required=True, help="output folder")
+    m.add_argument("--end-time", type=float, help="simulated seconds (default: the scene's)")
+    m.add_argument("--frame-interval", type=float, help="seconds between frames")
+    m.add_argument("--courant", type=float, help="fraction of the stable time step")
+    m.add_argument("--no-pictures", action="store_true", help="skip PNG, animation and .vdb")
+    u = m.add_argument_group("for a user's file (paper convention, as Table 1)")
+    u.add_argument("--lame", type=float, nargs=2, default=(1.04e8, 1.04e8), metavar=("LAMBDA", "MU"))
+    u.add_argument("--damping", type=float, nargs=2, default=(0.0, 6760.0), metavar=("PHI", "PSI"))
+    u.add_argument("--density", type=float, default=2588.0)
+    u.add_argument("--toughness", type=float, default=10140.0)
+    u.add_argument("--max-volume", type=float, default=0.0, help="TetGen's largest tet for a surface")
+    u.add_argument("--velocity", type=float, nargs=3, default=(0.0, 0.0, 0.0), help="initial velocity")
+    u.add_argument("--ball", type=float, nargs=8, metavar=("X", "Y", "Z", "R", "MASS", "VX", "VY", "VZ"),
+                   help="a rigid ball obstacle")
+    m.set_defaults(run=cmd_simulate)
     return parser
 
 

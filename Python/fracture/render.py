@@ -62,3 +62,80 @@ def write_png(window, png_path):
     writer.SetFileName(str(png_path))
     writer.SetInputConnection(grab.GetOutputPort())
     writer.Write()
+
+
+class FrameRenderer:
+    """Off-screen pictures of simulation frames: fragments in colours, the crack faces dark,
+    the obstacle grey, on a ground plane. One window, reused for every frame."""
+
+    def __init__(self, camera, ground_height=0.0, size=(960, 720), ground_size=4.0):
+        from vtkmodules.vtkCommonCore import vtkLookupTable
+        from vtkmodules.vtkFiltersSources import vtkPlaneSource
+        self.surface = vtkDataSetSurfaceFilter()
+        self.mapper = vtkPolyDataMapper()
+        self.mapper.SetInputConnection(self.surface.GetOutputPort())
+        self.mapper.SetScalarModeToUseCellFieldData()
+        self.mapper.SelectColorArray("FragmentId")
+        lut = vtkLookupTable()
+        lut.SetNumberOfTableValues(12)
+        lut.Build()
+        palette = [(0.90, 0.62, 0.40), (0.40, 0.60, 0.85), (0.55, 0.80, 0.45), (0.85, 0.45, 0.50),
+                   (0.75, 0.65, 0.90), (0.95, 0.85, 0.45), (0.45, 0.80, 0.80), (0.80, 0.55, 0.75),
+                   (0.65, 0.75, 0.50), (0.95, 0.70, 0.60), (0.55, 0.55, 0.80), (0.70, 0.85, 0.65)]
+        for i, rgb in enumerate(palette):
+            lut.SetTableValue(i, *rgb, 1.0)
+        lut.SetIndexedLookup(False)
+        lut.SetTableRange(0, 11)
+        self.mapper.SetLookupTable(lut)
+        self.mapper.SetScalarRange(0, 11)
+        self.body = vtkActor()
+        self.body.SetMapper(self.mapper)
+        self.crack_mapper = vtkPolyDataMapper()
+        self.crack_mapper.ScalarVisibilityOff()
+        # Crack faces coincide with the body's boundary faces: draw them just in front.
+        self.crack_mapper.SetRelativeCoincidentTopologyPolygonOffsetParameters(-2, -2)
+        self.cracks = vtkActor()
+        self.cracks.SetMapper(self.crack_mapper)
+        self.cracks.GetProperty().SetColor(0.15, 0.1, 0.1)
+        self.ball_mapper = vtkPolyDataMapper()
+        self.ball_mapper.ScalarVisibilityOff()
+        self.ball = vtkActor()
+        self.ball.SetMapper(self.ball_mapper)
+        self.ball.GetProperty().SetColor(0.55, 0.55, 0.6)
+        self.ball.GetProperty().SetSpecular(0.4)
+        plane = vtkPlaneSource()
+        half = ground_size / 2
+        fx, fy = camera.get("focal_point", (0, 0, 0))[:2]
+        plane.SetOrigin(fx - half, fy - half, ground_height)
+        plane.SetPoint1(fx + half, fy - half, ground_height)
+        plane.SetPoint2(fx - half, fy + half, ground_height)
+        ground_mapper = vtkPolyDataMapper()
+        ground_mapper.SetInputConnection(plane.GetOutputPort())
+        ground = vtkActor()
+        ground.SetMapper(ground_mapper)
+        ground.GetProperty().SetColor(0.82, 0.82, 0.78)
+        self.renderer = vtkRenderer()
+        for actor in (ground, self.body, self.cracks, self.ball):
+            self.renderer.AddActor(actor)
+        self.renderer.SetBackground(1, 1, 1)
+        self.window = vtkRenderWindow()
+        self.window.SetOffScreenRendering(1)
+        self.window.SetSize(*size)
+        self.window.AddRenderer(self.renderer)
+        cam = self.renderer.GetActiveCamera()
+        cam.SetPosition(*camera.get("position", (1, -1, 1)))
+        cam.SetFocalPoint(*camera.get("focal_point", (0, 0, 0)))
+        cam.SetViewUp(*camera.get("view_up", (0, 0, 1)))
+        self.renderer.ResetCameraClippingRange()
+
+    def show(self, mesh, cracks, obstacle):
+        """Render one frame (copies of the data are not needed: rendering happens now)."""
+        self.surface.SetInputData(mesh)
+        self.crack_mapper.SetInputData(cracks)
+        self.ball_mapper.SetInputData(obstacle)
+        self.renderer.ResetCameraClippingRange()
+        self.window.Render()
+        return self.window
+
+    def close(self):
+        self.window.Finalize()

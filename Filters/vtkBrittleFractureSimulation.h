@@ -1,0 +1,263 @@
+/**
+ * @class   vtkBrittleFractureSimulation
+ * @brief   explicit dynamic simulation of brittle fracture on a tetrahedral mesh
+ *          (O'Brien & Hodgins, SIGGRAPH 1999), as a temporal source of frames
+ *
+ * The input is a vtkUnstructuredGrid of linear tetrahedra (e.g. vtkTetGenTetrahedralize's
+ * output) at rest in its material configuration. Optional point arrays: `Velocity` (3, the
+ * initial velocity) and `Fixed` (1, non-zero: the node moves with its initial velocity,
+ * unaffected by forces; zero velocity clamps it). FixNodesBelow fixes every node at or
+ * below FixedHeight as well (a wall standing on the ground).
+ *
+ * Every time step: elastic and damping forces per tet (St. Venant-Kirchhoff by default),
+ * lumped masses rho V0 / 4, gravity, penalty contact with a ground plane (with Coulomb
+ * friction) and with a rigid sphere (the obstacle, with its own mass and velocity),
+ * symplectic Euler; then the separation-tensor fracture test at every node, and the nodes
+ * whose largest eigenvalue exceeds the toughness are split along the plane normal to its
+ * eigenvector, largest margin first (see fracture::FractureSimulation and
+ * fracture::CrackRemesher). The time step is CourantNumber times the stable limit of the
+ * smallest tet (an upper bound of its highest frequency, damping included), re-checked after
+ * splits, unless TimeStep is set.
+ *
+ * Output frames are spaced FrameInterval apart from 0 to EndTime, advertised as
+ * TIME_STEPS so that ParaView's animation controls step through them. A request for a
+ * time runs the simulation up to the frame at or before it, keeping every frame on the way
+ * in memory (a later request for an earlier frame costs nothing); changing a parameter or
+ * the input starts over. When FileName is set (a .pvd path), every frame is written as it
+ * is computed: `<stem>/<stem>_<k>.vtu` and `<stem>/<stem>_cracks_<k>.vtp` beside the PVD,
+ * whose index is rewritten after each frame, so that a run stopped or failed midway keeps
+ * every frame written so far.
+ *
+ * Outputs:
+ * - port 0, the body (vtkUnstructuredGrid) at the frame's time: points at their world
+ *   positions; point `ReferencePosition`, `Displacement`, `Velocity`; cell `FragmentId`
+ *   and vtkElasticStress's `CauchyStress`, `PrincipalStresses`, `MaxPrincipalStress`,
+ *   `MaxPrincipalDirection`, `VonMisesStress`, `VolumeRatio`, point `SeparationTensor`;
+ * - port 1, the crack surfaces (vtkPolyData) with cell `CrackId` and `OpeningTime`;
+ * - port 2, the obstacle as a sphere surface (empty without an obstacle).
+ *
+ * Materials as vtkElasticStress (YoungsModulus, PoissonRatio or SetLameParameters, the
+ * damping phi and psi, PaperStrainConvention for the paper's Table 1 constants), plus
+ * Density and Toughness (a force: the separation tensor is one; 0 turns fracture off).
+ * The material is uniform: per-cell material arrays are not read here.
+ *
+ * A blow-up (a non-finite state, or a node faster than the elastic waves) stops the run with
+ * an error naming the step and the likely cause; the frames before it are kept.
+ */
+#ifndef vtkBrittleFractureSimulation_h
+#define vtkBrittleFractureSimulation_h
+
+#include "FractureFiltersModule.h" // for export macro
+#include "vtkUnstructuredGridAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
+#include <string> // for std::string
+
+class vtkPolyData;
+
+class FRACTUREFILTERS_EXPORT vtkBrittleFractureSimulation : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkBrittleFractureSimulation* New();
+  vtkTypeMacro(vtkBrittleFractureSimulation, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Elastic material: Young's modulus (Pa) and Poisson's ratio, defaults 1e9 and 0.3; or
+   * from Lame parameters, E = mu (3 lambda + 2 mu) / (lambda + mu),
+   * nu = lambda / (2 (lambda + mu)). The law is St. Venant-Kirchhoff unless set
+   * (vtkElasticStress::MaterialLaws).
+   */
+  vtkSetMacro(YoungsModulus, double);
+  vtkGetMacro(YoungsModulus, double);
+  vtkSetMacro(PoissonRatio, double);
+  vtkGetMacro(PoissonRatio, double);
+  void SetLameParameters(double lambda, double mu);
+  vtkSetClampMacro(MaterialLaw, int, 0, 2);
+  vtkGetMacro(MaterialLaw, int);
+  ///@}
+
+  ///@{
+  /**
+   * Damping phi and psi of the strain-rate stress phi tr(nu) I + 2 psi nu (Pa s), density
+   * (kg/m^3, default 1000) and toughness (N, default 0: no fracture).
+   */
+  vtkSetMacro(DampingPhi, double);
+  vtkGetMacro(DampingPhi, double);
+  vtkSetMacro(DampingPsi, double);
+  vtkGetMacro(DampingPsi, double);
+  vtkSetMacro(Density, double);
+  vtkGetMacro(Density, double);
+  vtkSetMacro(Toughness, double);
+  vtkGetMacro(Toughness, double);
+  ///@}
+
+  ///@{
+  /**
+   * Read lambda, mu, phi and psi in the 1999 paper's strain convention (its strain is
+   * F^T F - I, twice the Green strain): they are doubled internally. Default off.
+   */
+  vtkSetMacro(PaperStrainConvention, bool);
+  vtkGetMacro(PaperStrainConvention, bool);
+  vtkBooleanMacro(PaperStrainConvention, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Gravity (m/s^2), default (0, 0, -9.81).
+   */
+  vtkSetVector3Macro(Gravity, double);
+  vtkGetVector3Macro(Gravity, double);
+  ///@}
+
+  ///@{
+  /**
+   * Time: simulated end time (s, default 0.1), spacing of output frames (s, default 0.005),
+   * time step (s, 0 = automatic, the default) and the fraction of the stable limit the
+   * automatic step uses (default 0.9; the limit is a rigorous per-element bound).
+   */
+  vtkSetMacro(EndTime, double);
+  vtkGetMacro(EndTime, double);
+  vtkSetMacro(FrameInterval, double);
+  vtkGetMacro(FrameInterval, double);
+  vtkSetMacro(TimeStep, double);
+  vtkGetMacro(TimeStep, double);
+  vtkSetClampMacro(CourantNumber, double, 1e-3, 1.0);
+  vtkGetMacro(CourantNumber, double);
+  ///@}
+
+  ///@{
+  /**
+   * Ground plane z = GroundHeight (default on, at 0) with Coulomb friction (default 0.5).
+   */
+  vtkSetMacro(Ground, bool);
+  vtkGetMacro(Ground, bool);
+  vtkBooleanMacro(Ground, bool);
+  vtkSetMacro(GroundHeight, double);
+  vtkGetMacro(GroundHeight, double);
+  vtkSetMacro(Friction, double);
+  vtkGetMacro(Friction, double);
+  ///@}
+
+  ///@{
+  /**
+   * Fix every node at or below FixedHeight (default off).
+   */
+  vtkSetMacro(FixNodesBelow, bool);
+  vtkGetMacro(FixNodesBelow, bool);
+  vtkBooleanMacro(FixNodesBelow, bool);
+  vtkSetMacro(FixedHeight, double);
+  vtkGetMacro(FixedHeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * A rigid sphere obstacle (default off): centre, radius, mass and initial velocity. It
+   * falls under gravity and is pushed back by the body.
+   */
+  vtkSetMacro(Obstacle, bool);
+  vtkGetMacro(Obstacle, bool);
+  vtkBooleanMacro(Obstacle, bool);
+  vtkSetVector3Macro(ObstacleCenter, double);
+  vtkGetVector3Macro(ObstacleCenter, double);
+  vtkSetVector3Macro(ObstacleVelocity, double);
+  vtkGetVector3Macro(ObstacleVelocity, double);
+  vtkSetMacro(ObstacleRadius, double);
+  vtkGetMacro(ObstacleRadius, double);
+  vtkSetMacro(ObstacleMass, double);
+  vtkGetMacro(ObstacleMass, double);
+  ///@}
+
+  ///@{
+  /**
+   * Splitting: snapping as vtkFractureSplit (distance relative to the local edge length,
+   * default 0.05; angle in radians, default 0.1) and the most splits in one step
+   * (default 32).
+   */
+  vtkSetClampMacro(SnapDistance, double, 0.0, 0.5);
+  vtkGetMacro(SnapDistance, double);
+  vtkSetClampMacro(SnapAngle, double, 0.0, 1.5);
+  vtkGetMacro(SnapAngle, double);
+  vtkSetClampMacro(MaxSplitsPerStep, int, 0, VTK_INT_MAX);
+  vtkGetMacro(MaxSplitsPerStep, int);
+  ///@}
+
+  ///@{
+  /**
+   * When set, the PVD file that every computed frame is written to as it is computed.
+   */
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  /**
+   * The crack surfaces and the obstacle of the last frame produced.
+   */
+  vtkPolyData* GetCrackSurface();
+  vtkPolyData* GetObstacleSurface();
+
+  ///@{
+  /**
+   * Counters of the run so far: initial tets, steps, fracture events, simulated time,
+   * current time step, fragments of the last frame.
+   */
+  vtkIdType GetNumberOfInitialTets() const;
+  vtkIdType GetNumberOfSteps() const;
+  vtkIdType GetNumberOfFractureEvents() const;
+  double GetSimulatedTime() const;
+  double GetCurrentTimeStep() const;
+  vtkGetMacro(NumberOfFragments, vtkIdType);
+  ///@}
+
+protected:
+  vtkBrittleFractureSimulation();
+  ~vtkBrittleFractureSimulation() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double YoungsModulus = 1e9;
+  double PoissonRatio = 0.3;
+  int MaterialLaw = 0;
+  double DampingPhi = 0.0;
+  double DampingPsi = 0.0;
+  double Density = 1000.0;
+  double Toughness = 0.0;
+  bool PaperStrainConvention = false;
+  double Gravity[3] = { 0.0, 0.0, -9.81 };
+  double EndTime = 0.1;
+  double FrameInterval = 0.005;
+  double TimeStep = 0.0;
+  double CourantNumber = 0.9;
+  bool Ground = true;
+  double GroundHeight = 0.0;
+  double Friction = 0.5;
+  bool FixNodesBelow = false;
+  double FixedHeight = 0.0;
+  bool Obstacle = false;
+  double ObstacleCenter[3] = { 0.0, 0.0, 0.0 };
+  double ObstacleVelocity[3] = { 0.0, 0.0, 0.0 };
+  double ObstacleRadius = 0.1;
+  double ObstacleMass = 1.0;
+  double SnapDistance = 0.05;
+  double SnapAngle = 0.1;
+  int MaxSplitsPerStep = 32;
+  char* FileName = nullptr;
+  vtkIdType NumberOfFragments = 0;
+
+private:
+  vtkBrittleFractureSimulation(const vtkBrittleFractureSimulation&) = delete;
+  void operator=(const vtkBrittleFractureSimulation&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+  bool Start(vtkUnstructuredGrid* input);
+  void StoreFrame();
+  bool WriteFrame(std::size_t frame);
+};
+
+#endif

@@ -1,0 +1,103 @@
+"""The paper's scenes (O'Brien & Hodgins 1999, Table 1), runnable by name.
+
+Each scene gives its geometry (a bundled surface from `surfaces`, moved into place), the mesh
+size (TetGen's largest tet volume), the material as printed in Table 1 (lambda, mu, phi,
+psi, rho, tau in SI units) and the run (obstacle, fixed nodes, end time, frames, camera).
+Table 1 uses the paper's strain convention (F^T F - I, twice the Green strain), so every
+scene runs with PaperStrainConvention on: lambda, mu, phi and psi are doubled inside, the
+toughness (a force) is used as printed.
+
+The meshes are coarser than the paper's where the damping would otherwise force a tiny time
+step (an explicit step is limited by rho h^2 / (phi + 2 psi) as well as by h / c).
+"""
+from dataclasses import dataclass, field
+from typing import Callable, Optional, Tuple
+
+
+@dataclass
+class Scene:
+    name: str
+    description: str
+    surface: Callable            # returns the closed vtkPolyData, in place
+    max_volume: float            # TetGen's largest tet (m^3)
+    lam: float                   # Table 1, paper convention
+    mu: float
+    phi: float
+    psi: float
+    rho: float
+    tau: float
+    end_time: float              # simulated seconds
+    frame_interval: float
+    paper_minutes_per_second: float
+    ball: Optional[dict] = None  # center, radius, mass, velocity
+    fixed_below: Optional[float] = None  # fix nodes at or below this height
+    fixed_rim: Optional[float] = None    # fix nodes within this distance of the xy border
+    ground_height: float = 0.0
+    initial_velocity: Tuple[float, float, float] = (0.0, 0.0, 0.0)
+    camera: dict = field(default_factory=dict)  # position, focal point, view up
+
+
+def _moved(surface, dx=0.0, dy=0.0, dz=0.0):
+    from vtkmodules.vtkCommonTransforms import vtkTransform
+    from vtkmodules.vtkFiltersGeneral import vtkTransformFilter
+    transform = vtkTransform()
+    transform.Translate(dx, dy, dz)
+    move = vtkTransformFilter()
+    move.SetTransform(transform)
+    move.SetInputData(surface)
+    move.Update()
+    return move.GetOutput()
+
+
+def _glass():
+    from .surfaces import glass_slab
+    # A 60 x 60 x 5 cm glass slab held at its rim, 30 cm above the ground, centred on z.
+    return _moved(glass_slab(size=(0.6, 0.6), thickness=0.05), -0.3, -0.3, 0.3)
+
+
+def _wall():
+    from .surfaces import wall_on_ground
+    return wall_on_ground()
+
+
+def _bowl():
+    from .surfaces import bowl
+    # The bowl's foot 2 mm above the ground.
+    return _moved(bowl(), 0.0, 0.0, 0.002)
+
+
+GLASS = dict(lam=1.04e8, mu=1.04e8, phi=0.0, psi=6760.0, rho=2588.0, tau=10140.0)
+ADOBE = dict(lam=6.03e8, mu=1.21e8, phi=3015.0, psi=6030.0, rho=2309.0, tau=6030.0)
+ADOBE_HEAVY = dict(lam=0.0, mu=1.81e8, phi=0.0, psi=18090.0, rho=2309.0, tau=6030.0)
+BOWL = dict(lam=2.65e6, mu=3.97e6, phi=264.0, psi=397.0, rho=1013.0)
+
+WALL_CAMERA = dict(position=(4.0, -4.5, 2.2), focal_point=(1.0, 0.0, 0.5), view_up=(0, 0, 1))
+BOWL_CAMERA = dict(position=(0.35, -0.45, 0.35), focal_point=(0.0, 0.0, 0.04), view_up=(0, 0, 1))
+
+SCENES = {
+    "glass": Scene(
+        "glass", "a glass slab held at its rim, struck in the middle by a heavy weight (Fig. 1)",
+        _glass, max_volume=2e-5, **GLASS, end_time=0.004, frame_interval=0.0002,
+        paper_minutes_per_second=273.0,
+        ball=dict(center=(0.02, 0.01, 0.351 + 0.06), radius=0.06, mass=80.0,
+                  velocity=(0.0, 0.0, -12.0)),
+        fixed_rim=0.03,
+        camera=dict(position=(0.9, -1.1, 1.0), focal_point=(0.0, 0.0, 0.25), view_up=(0, 0, 1))),
+    "wall": Scene(
+        "wall", "an adobe wall fixed to the ground, hit by a wrecking ball (Fig. 7)",
+        _wall, max_volume=4e-3, **ADOBE, end_time=0.3, frame_interval=0.01,
+        paper_minutes_per_second=399.0,
+        ball=dict(center=(1.0, -0.36, 0.7), radius=0.25, mass=400.0, velocity=(0.0, 10.0, 0.0)),
+        fixed_below=0.0, ground_height=-0.1, camera=WALL_CAMERA),
+    "wall-heavy": Scene(
+        "wall-heavy", "the same wall hit by a wrecking ball of 50 times the mass (Fig. 8)",
+        _wall, max_volume=4e-3, **ADOBE_HEAVY, end_time=0.3, frame_interval=0.01,
+        paper_minutes_per_second=1098.0,
+        ball=dict(center=(1.0, -0.36, 0.7), radius=0.25, mass=20000.0, velocity=(0.0, 10.0, 0.0)),
+        fixed_below=0.0, ground_height=-0.1, camera=WALL_CAMERA),
+}
+for _k, (_tau, _minutes) in enumerate(zip((52.9, 39.6, 33.1, 13.2), (109.0, 115.0, 127.0, 156.0)), 1):
+    SCENES[f"bowl-{_k}"] = Scene(
+        f"bowl-{_k}", f"a bowl dropped on the ground, toughness {_tau} (Fig. 11, {_k} of 4)",
+        _bowl, max_volume=2e-6, **BOWL, tau=_tau, end_time=0.05, frame_interval=0.002,
+        paper_minutes_per_second=_minutes, initial_velocity=(0.0, 0.0, -5.0), camera=BOWL_CAMERA)

@@ -1,0 +1,188 @@
+"""vtkBrittleFractureSimulation as a VTK user meets it: a temporal source whose frames follow
+free fall and land on the ground, a PVD index readable by VTK after every frame, a notched bar
+pulled apart breaking in two at the notch, conservation across splits, bad input refused, and
+the command line's summary."""
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
+from vtkmodules.vtkFiltersSources import vtkCellTypeSource
+import xml.etree.ElementTree as ET
+
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+
+from fracture import vtkBrittleFractureSimulation
+
+
+def block(n=3, size=0.06, lift=0.0):
+    source = vtkCellTypeSource()
+    source.SetCellType(10)  # VTK_TETRA
+    source.SetBlocksDimensions(n, n, n)
+    source.SetOutputPrecision(1)
+    source.Update()
+    grid = source.GetOutput()
+    X = vtk_to_numpy(grid.GetPoints().GetData()) * (size / n)
+    X[:, 2] += lift
+    grid.GetPoints().SetData(numpy_to_vtk(X, deep=1))
+    return grid
+
+
+def frames(pvd):
+    """The times of a PVD's bodies (part 0), each file read back with VTK's reader."""
+    times = []
+    for entry in ET.parse(pvd).getroot().iter("DataSet"):
+        if entry.get("part") == "0":
+            reader = vtkXMLUnstructuredGridReader()
+            reader.SetFileName(str(pvd.parent / entry.get("file")))
+            reader.Update()
+            assert reader.GetOutput().GetNumberOfCells() > 0
+            times.append(round(float(entry.get("timestep")), 9))
+    return times
+
+
+def glass_like(sim):
+    sim.SetYoungsModulus(1e8)
+    sim.SetPoissonRatio(0.25)
+    sim.SetDensity(2500.0)
+
+
+def test_free_fall_frames_and_time_steps():
+    sim = vtkBrittleFractureSimulation()
+    sim.SetInputData(block(lift=1.0))
+    glass_like(sim)
+    sim.GroundOff()
+    sim.SetEndTime(0.02)
+    sim.SetFrameInterval(0.005)
+    sim.UpdateInformation()
+    times = sim.GetOutputInformation(0).Get(vtkStreamingDemandDrivenPipeline.TIME_STEPS())
+    assert list(times) == [0.0, 0.005, 0.01, 0.015, 0.02]
+    z0 = vtk_to_numpy(block(lift=1.0).GetPoints().GetData())[:, 2]
+    for t in times:
+        sim.UpdateTimeStep(t)
+        out = sim.GetOutput()
+        simulated = out.GetFieldData().GetArray("SimulationTime").GetValue(0)
+        dt = out.GetFieldData().GetArray("TimeStep").GetValue(0)
+        z = vtk_to_numpy(out.GetPoints().GetData())[:, 2]
+        # symplectic Euler: z = z0 - g t^2 / 2 - g dt t / 2
+        expected = -0.5 * 9.81 * simulated * (simulated + dt)
+        assert abs(simulated - t) <= dt
+        np.testing.assert_allclose(z - z0, expected, atol=1e-9)
+        assert out.GetCellData().GetArray("FragmentId").GetRange() == (0.0, 0.0)
+        assert out.GetCellData().GetArray("CauchyStress") is not None
+    # Asking again for an earlier frame is served from the cache (no more steps).
+    steps = sim.GetNumberOfSteps()
+    sim.UpdateTimeStep(0.005)
+    assert sim.GetNumberOfSteps() == steps
+
+
+def test_landing_and_pvd_written_frame_by_frame(tmp_path):
+    sim = vtkBrittleFractureSimulation()
+    sim.SetInputData(block(lift=0.02))
+    glass_like(sim)
+    sim.SetDampingPsi(2e4)
+    sim.SetEndTime(0.12)
+    sim.SetFrameInterval(0.03)
+    pvd = tmp_path / "drop.pvd"
+    sim.SetFileName(str(pvd))
+    sim.UpdateTimeStep(0.03)
+    assert frames(pvd) == [0.0, 0.03]  # valid after the frames asked for so far
+    sim.UpdateTimeStep(0.12)  # the rest
+    assert frames(pvd) == [0.0, 0.03, 0.06, 0.09, 0.12]
+    z = vtk_to_numpy(sim.GetOutput().GetPoints().GetData())[:, 2]
+    assert z.min() > -1e-4  # the ground held it
+    assert z.min() < 1e-3  # and it came down onto it
+
+
+def test_bad_input_is_refused():
+    from vtkmodules.vtkCommonCore import vtkPoints
+    sim = vtkBrittleFractureSimulation()
+    sim.SetInputData(vtkUnstructuredGrid())
+    sim.GetExecutive()  # an error, not a crash
+    assert sim.GetExecutive().Update() == 0
+    sim = vtkBrittleFractureSimulation()
+    sim.SetInputData(block())
+    sim.SetPoissonRatio(0.5)
+    assert sim.GetExecutive().Update() == 0
+    bad = block()
+    X = vtk_to_numpy(bad.GetPoints().GetData()).copy()
+    X[0, 0] = math.nan
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(X, deep=1))
+    bad.SetPoints(points)
+    sim = vtkBrittleFractureSimulation()
+    sim.SetInputData(bad)
+    assert sim.GetExecutive().Update() == 0
+
+
+def test_stretched_bar_breaks_and_conserves_mass():
+    # A bar 20 x 2 x 2 blocks, its ends fixed and pulled apart (Fixed + Velocity arrays).
+    source = vtkCellTypeSource()
+    source.SetCellType(10)
+    source.SetBlocksDimensions(20, 2, 2)
+    source.SetOutputPrecision(1)
+    source.Update()
+    grid = source.GetOutput()
+    X = vtk_to_numpy(grid.GetPoints().GetData()) * 0.01
+    grid.GetPoints().SetData(numpy_to_vtk(X, deep=1))
+    ends = (X[:, 0] < 1e-9) | (X[:, 0] > 0.2 - 1e-9)
+    fixed = numpy_to_vtk(ends.astype(float), deep=1)
+    fixed.SetName("Fixed")
+    v = np.zeros_like(X)
+    v[:, 0] = np.where(X[:, 0] < 0.1, -0.05, 0.05) * ends
+    velocity = numpy_to_vtk(v, deep=1)
+    velocity.SetName("Velocity")
+    grid.GetPointData().AddArray(fixed)
+    grid.GetPointData().AddArray(velocity)
+    sim = vtkBrittleFractureSimulation()
+    sim.SetInputData(grid)
+    glass_like(sim)
+    sim.SetDampingPsi(2000.0)
+    sim.SetToughness(20.0)
+    sim.GroundOff()
+    sim.SetGravity(0, 0, 0)
+    sim.SetEndTime(0.012)
+    sim.SetFrameInterval(0.004)
+    sim.Update()
+    out = sim.GetOutput()
+    assert sim.GetNumberOfFractureEvents() > 0
+    assert sim.GetNumberOfFragments() >= 2
+    assert out.GetNumberOfCells() > grid.GetNumberOfCells()
+    R = vtk_to_numpy(out.GetPointData().GetArray("ReferencePosition"))
+    c = vtk_to_numpy(out.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    e = np.stack([R[c[:, k]] - R[c[:, 0]] for k in (1, 2, 3)], axis=1)
+    vols = np.linalg.det(e) / 6.0
+    assert vols.min() > 0.0
+    assert abs(vols.sum() - 0.2 * 0.02 * 0.02) < 1e-15
+    cracks = sim.GetCrackSurface()
+    assert cracks.GetNumberOfCells() > 0
+    opening = vtk_to_numpy(cracks.GetCellData().GetArray("OpeningTime"))
+    assert opening.min() > 0.0 and opening.max() <= sim.GetSimulatedTime()
+
+
+def test_command_line_simulates_a_user_mesh(tmp_path):
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+    mesh = tmp_path / "cube.vtu"
+    writer = vtkXMLUnstructuredGridWriter()
+    writer.SetInputData(block(lift=0.01))
+    writer.SetFileName(str(mesh))
+    writer.Write()
+    out = tmp_path / "run"
+    result = subprocess.run(
+        [sys.executable, "-m", "fracture", "simulate", str(mesh), "--out", str(out),
+         "--end-time", "0.01", "--frame-interval", "0.005", "--no-pictures",
+         "--lame", "2e7", "2e7", "--density", "2500", "--toughness", "1e9"],
+        capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    summary = json.loads((out / "summary.json").read_text())
+    for key in ("tets_initial", "tets_final", "nodes_final", "fragments", "fracture_events",
+                "steps", "simulated_time", "wall_time"):
+        assert key in summary
+    assert summary["tets_initial"] == summary["tets_final"] == 12 * 27
+    assert summary["fragments"] == 1 and summary["fracture_events"] == 0
+    assert abs(summary["simulated_time"] - 0.01) < 1e-4
+    assert (out / "cube.pvd").exists()
