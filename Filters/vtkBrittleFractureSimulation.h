@@ -24,7 +24,8 @@
  * time runs the simulation up to the frame at or before it, keeping every frame on the way
  * in memory (a later request for an earlier frame costs nothing); changing a parameter or
  * the input starts over. When FileName is set (a .pvd path), every frame is written as it
- * is computed: `<stem>/<stem>_<k>.vtu` and `<stem>/<stem>_cracks_<k>.vtp` beside the PVD,
+ * is computed: `<stem>/<stem>_<k>.vtu`, `<stem>/<stem>_cracks_<k>.vtp` (and with an obstacle
+ * `<stem>/<stem>_obstacle_<k>.vtp`) beside the PVD,
  * whose index is rewritten after each frame, so that a run stopped or failed midway keeps
  * every frame written so far.
  *
@@ -115,7 +116,8 @@ public:
   /**
    * Time: simulated end time (s, default 0.1), spacing of output frames (s, default 0.005),
    * time step (s, 0 = automatic, the default) and the fraction of the stable limit the
-   * automatic step uses (default 0.9; the limit is a rigorous per-element bound).
+   * automatic step uses (default 0.8; the limit is a per-element bound, updated every step
+   * for the stiffening of stretched tets).
    */
   vtkSetMacro(EndTime, double);
   vtkGetMacro(EndTime, double);
@@ -232,7 +234,7 @@ protected:
   double EndTime = 0.1;
   double FrameInterval = 0.005;
   double TimeStep = 0.0;
-  double CourantNumber = 0.9;
+  double CourantNumber = 0.8;
   bool Ground = true;
   double GroundHeight = 0.0;
   double Friction = 0.5;

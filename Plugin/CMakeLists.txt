@@ -3,6 +3,7 @@ paraview_add_plugin(BrittleFracture
   VERSION "${PROJECT_VERSION}"
   MODULES Fracture::Filters
   SERVER_MANAGER_XML
+    BrittleFractureSimulation.xml
     ElasticStress.xml
     FractureCriterion.xml
     FractureSplit.xml

@@ -44,7 +44,6 @@
       </DoubleVectorProperty>
       <IdTypeVectorProperty name="MaxSplits" command="SetMaxSplits" number_of_elements="1"
                             default_values="1000000">
-        <IdTypeRangeDomain name="range" min="0" />
         <Documentation>At most this many splits per update, largest margins first.</Documentation>
       </IdTypeVectorProperty>
       <Hints>

@@ -144,14 +144,13 @@ Matrix3 FirstPiolaKirchhoff(const Matrix3& F, const Matrix3* Fdot, const Elastic
     case MaterialLaw::StVenantKirchhoff:
     default:
     {
-      const Matrix3 E = 0.5 * (F.transpose() * F - I);
-      const Matrix3 S = m.Lambda * E.trace() * I + 2.0 * m.Mu * E;
-      P = F * S;
+      const bool damped = Fdot && (m.Phi != 0.0 || m.Psi != 0.0);
+      const Matrix3 S = StVenantKirchhoffPK2(F, damped ? Fdot : nullptr, m);
       if (pk2)
       {
         *pk2 = S;
       }
-      break;
+      return F * S;
     }
   }
 
@@ -166,12 +165,7 @@ Matrix3 FirstPiolaKirchhoff(const Matrix3& F, const Matrix3* Fdot, const Elastic
     else
     {
       const Matrix3 rate = 0.5 * (F.transpose() * *Fdot + Fdot->transpose() * F);
-      const Matrix3 Sd = m.Phi * rate.trace() * I + 2.0 * m.Psi * rate;
-      P += F * Sd;
-      if (pk2 && law == MaterialLaw::StVenantKirchhoff)
-      {
-        *pk2 += Sd;
-      }
+      P += F * (m.Phi * rate.trace() * I + 2.0 * m.Psi * rate);
     }
   }
   return P;

@@ -66,6 +66,24 @@ inline Matrix3 Cofactor(const Matrix3& F)
 // The rotation of F's polar decomposition, a proper rotation even when F is inverted.
 Matrix3 PolarRotation(const Matrix3& F);
 
+// St. Venant-Kirchhoff's second Piola-Kirchhoff stress S = lambda tr(E) I + 2 mu E, plus the
+// damping phi tr(dE/dt) I + 2 psi dE/dt when the rate Fdot is given, with E = (F^T F - I) / 2.
+// Inline and fused (2 mu E = mu (C - I), 2 dE/dt = R + R^T with R = F^T Fdot): the hot path of
+// the simulation and of vtkElasticStress.
+inline Matrix3 StVenantKirchhoffPK2(const Matrix3& F, const Matrix3* Fdot, const ElasticMaterial& m)
+{
+  const Matrix3 C = F.transpose() * F;
+  Matrix3 S = m.Mu * C;
+  S.diagonal().array() += 0.5 * m.Lambda * (C.trace() - 3.0) - m.Mu;
+  if (Fdot)
+  {
+    const Matrix3 R = F.transpose() * *Fdot;
+    S += m.Psi * (R + R.transpose());
+    S.diagonal().array() += m.Phi * R.trace();
+  }
+  return S;
+}
+
 // First Piola-Kirchhoff stress P of the law at F, plus the strain-rate damping stress when
 // the rate Fdot is given (null: no damping). For St. Venant-Kirchhoff, also S into *pk2.
 Matrix3 FirstPiolaKirchhoff(const Matrix3& F, const Matrix3* Fdot, const ElasticMaterial& material,

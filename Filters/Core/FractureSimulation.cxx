@@ -153,6 +153,9 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
   this->TetForces.resize(16 * n);
   this->StressCacheSlot.resize(n, -1);
   this->Softening.resize(n, 1.0);
+  this->Frequency.resize(n, 0.0);
+  this->DampingRatio.resize(n, 0.0);
+  this->StepLimit.resize(n, std::numeric_limits<double>::infinity());
   const std::vector<double>& X = this->Mesh.GetMaterialPoints();
   const Id* connectivity = this->Mesh.GetTets().data();
   for (Id t : tets)
@@ -165,18 +168,24 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
     this->Volume[t] = volume;
     this->StressCacheSlot[t] = -1;
     this->Softening[t] = 1.0;
+    double omega = 0.0, zeta = 0.0;
     if (volume > 0.0)
     {
       // A sliver made by splits would force a tiny step on the whole mesh: soften it (its
       // moduli and damping scaled by (step / floor)^2 <= 1) so that it keeps the floor.
-      const double step = this->ElementStableStep(inverse);
+      const double step = this->ElementStableStep(inverse, omega, zeta);
       if (step < this->StepFloor)
       {
-        this->Softening[t] = (step / this->StepFloor) * (step / this->StepFloor);
+        const double s = (step / this->StepFloor) * (step / this->StepFloor);
+        this->Softening[t] = s;
+        omega *= std::sqrt(s);
+        zeta *= std::sqrt(s);
         ++this->SoftenedTets;
       }
       this->StableStep = std::min(this->StableStep, std::max(step, this->StepFloor));
     }
+    this->Frequency[t] = omega;
+    this->DampingRatio[t] = zeta;
   }
 }
 
@@ -185,14 +194,15 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
 // the elasticity tensor (grad N_k: the rows of Dm^-1 and minus their sum). With the damping
 // ratio zeta = D omega / (2 M) of the strain-rate stress (D = 3 phi + 2 psi), central
 // differences are stable for dt <= (2 / omega)(sqrt(1 + zeta^2) - zeta). The global limit
-// is at least the smallest element's (the element eigenvalue bound).
-double FractureSimulation::ElementStableStep(const Matrix3& DmInverse) const
+// is at least the smallest element's (the element eigenvalue bound). A deformed tet is
+// stiffer: ComputeForces scales omega and zeta by the square root of a stiffening bound.
+double FractureSimulation::ElementStableStep(const Matrix3& DmInverse, double& omega, double& zeta) const
 {
   const ElasticMaterial& m = this->Settings.Material;
   const double gradients = DmInverse.squaredNorm() + DmInverse.colwise().sum().squaredNorm();
   const double modulus = 3.0 * m.Lambda + 2.0 * m.Mu;
-  const double omega = 2.0 * std::sqrt(modulus * gradients / this->Settings.Density);
-  const double zeta = (3.0 * m.Phi + 2.0 * m.Psi) * omega / (2.0 * modulus);
+  omega = 2.0 * std::sqrt(modulus * gradients / this->Settings.Density);
+  zeta = (3.0 * m.Phi + 2.0 * m.Psi) * omega / (2.0 * modulus);
   return (2.0 / omega) * (std::sqrt(1.0 + zeta * zeta) - zeta);
 }
 
@@ -223,23 +233,37 @@ void FractureSimulation::ComputeForces()
     for (Id t = begin; t < end; ++t)
     {
       const Id* ids = connectivity + 4 * t;
-      Matrix3 Ds, Dv;
+      const double* x0 = x + 3 * ids[0];
+      Matrix3 Ds;
       for (int c = 0; c < 3; ++c)
       {
-        const double* x0 = x + 3 * ids[0];
         const double* xc = x + 3 * ids[c + 1];
-        const double* v0 = v + 3 * ids[0];
-        const double* vc = v + 3 * ids[c + 1];
-        for (int i = 0; i < 3; ++i)
-        {
-          Ds(i, c) = xc[i] - x0[i];
-          Dv(i, c) = vc[i] - v0[i];
-        }
+        Ds.col(c) << xc[0] - x0[0], xc[1] - x0[1], xc[2] - x0[2];
       }
       const Matrix3 DmInv = LoadRowMajor(&this->DmInverse[9 * t]);
       const Matrix3 F = Ds * DmInv;
-      const Matrix3 Fdot = Dv * DmInv;
-      const Matrix3 P = FirstPiolaKirchhoff(F, damping ? &Fdot : nullptr, material, law);
+      Matrix3 Fdot;
+      if (damping)
+      {
+        const double* v0 = v + 3 * ids[0];
+        Matrix3 Dv;
+        for (int c = 0; c < 3; ++c)
+        {
+          const double* vc = v + 3 * ids[c + 1];
+          Dv.col(c) << vc[0] - v0[0], vc[1] - v0[1], vc[2] - v0[2];
+        }
+        Fdot = Dv * DmInv;
+      }
+      // StVK stiffens with stretch: its tangent is at most (1.5 |F|^2 - 0.5) times the
+      // reference one, |F|^2 <= |F|_1 |F|_inf.
+      const double stretch = F.cwiseAbs().colwise().sum().maxCoeff() * F.cwiseAbs().rowwise().sum().maxCoeff();
+      const double root = std::sqrt(std::max(1.0, 1.5 * stretch - 0.5));
+      const double omega = root * this->Frequency[t], zeta = root * this->DampingRatio[t];
+      this->StepLimit[t] = (2.0 / omega) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+      const Matrix3* rate = damping ? &Fdot : nullptr;
+      const Matrix3 P = law == MaterialLaw::StVenantKirchhoff
+        ? Matrix3(F * StVenantKirchhoffPK2(F, rate, material))
+        : FirstPiolaKirchhoff(F, rate, material, law);
       const double V0 = this->Volume[t];
       const Matrix3 H = -(V0 * this->Softening[t]) * P * DmInv.transpose();
       double* out = &this->TetForces[16 * t];
@@ -255,35 +279,65 @@ void FractureSimulation::ComputeForces()
       {
         continue;
       }
-      // |f+-_k| <= V0 |sigma|_F |cof F|_F |Dm^-T e_k|, with Dm^-T e_k row k of Dm^-1.
+      // |f+-_k| <= V0 rho(sigma) |cof(F) grad N_k|, rho(sigma) <= the largest Gershgorin
+      // row sum; grad N_k is row k of Dm^-1 (k = 1..3) and minus their sum (k = 0).
       const double J = F.determinant();
-      double scale = std::numeric_limits<double>::infinity(); // inverted: always test
-      if (J > 1e-6)
+      if (!(J > 1e-6))
       {
-        const Matrix3 cof = Cofactor(F);
-        scale = V0 * (P * F.transpose()).norm() / J * cof.norm();
+        std::fill(out + 12, out + 16, std::numeric_limits<double>::infinity()); // always test
+        continue;
       }
-      out[12] = scale * DmInv.colwise().sum().norm();
-      out[13] = scale * DmInv.row(0).norm();
-      out[14] = scale * DmInv.row(1).norm();
-      out[15] = scale * DmInv.row(2).norm();
+      const Matrix3 sigma = (P * F.transpose()) / J;
+      const double radius = (0.5 * (sigma + sigma.transpose())).cwiseAbs().rowwise().sum().maxCoeff();
+      const Matrix3 g = Cofactor(F) * DmInv.transpose(); // columns: cof(F) grad N_k, k = 1..3
+      const double scale = V0 * this->Softening[t] * radius;
+      out[12] = scale * g.rowwise().sum().norm();
+      out[13] = scale * g.col(0).norm();
+      out[14] = scale * g.col(1).norm();
+      out[15] = scale * g.col(2).norm();
     }
   });
+  if (this->IncidenceStale)
+  {
+    this->UpdateIncidence();
+    this->IncidenceStale = false;
+  }
   this->ParallelFor(this->Mesh.GetNumberOfPoints(),
     [this](Id begin, Id end) { this->GatherForces(begin, end); });
 }
 
+void FractureSimulation::UpdateIncidence()
+{
+  // Per point, the offsets into TetForces of its columns (CSR): the gather then reads a flat
+  // list instead of searching every tet for the point.
+  const Id points = this->Mesh.GetNumberOfPoints();
+  this->IncidenceStart.resize(points + 1);
+  this->Incidence.clear();
+  this->Incidence.reserve(this->Mesh.GetTets().size());
+  const Id* connectivity = this->Mesh.GetTets().data();
+  for (Id p = 0; p < points; ++p)
+  {
+    this->IncidenceStart[p] = static_cast<Id>(this->Incidence.size());
+    for (Id t : this->Mesh.GetPointTets(p))
+    {
+      this->Incidence.push_back(16 * t + LocalIndex(connectivity + 4 * t, p));
+    }
+  }
+  this->IncidenceStart[points] = static_cast<Id>(this->Incidence.size());
+}
+
 void FractureSimulation::GatherForces(Id begin, Id end)
 {
-  const Id* connectivity = this->Mesh.GetTets().data();
+  const double* forces = this->TetForces.data();
   for (Id p = begin; p < end; ++p)
   {
     double f[3] = { 0.0, 0.0, 0.0 };
     double bound = 0.0;
-    for (Id t : this->Mesh.GetPointTets(p))
+    for (Id i = this->IncidenceStart[p]; i < this->IncidenceStart[p + 1]; ++i)
     {
-      const int k = LocalIndex(connectivity + 4 * t, p);
-      const double* in = &this->TetForces[16 * t];
+      const Id offset = this->Incidence[i]; // 16 t + k
+      const int k = static_cast<int>(offset & 15);
+      const double* in = forces + (offset - k);
       f[0] += in[3 * k];
       f[1] += in[3 * k + 1];
       f[2] += in[3 * k + 2];
@@ -294,7 +348,7 @@ void FractureSimulation::GatherForces(Id begin, Id end)
   }
 }
 
-void FractureSimulation::EvaluateTetCached(Id tet, TetStress& out)
+const TetStress& FractureSimulation::EvaluateTetCached(Id tet)
 {
   Id& slot = this->StressCacheSlot[tet];
   if (slot < 0)
@@ -305,23 +359,22 @@ void FractureSimulation::EvaluateTetCached(Id tet, TetStress& out)
     const double* vs[4] = { &this->Velocity[3 * ids[0]], &this->Velocity[3 * ids[1]],
       &this->Velocity[3 * ids[2]], &this->Velocity[3 * ids[3]] };
     this->StressCache.emplace_back();
-    this->StressCache.back().first = tet;
+    TetStress& out = this->StressCache.back();
     EvaluateTet(LoadRowMajor(&this->DmInverse[9 * tet]), this->Volume[tet], xs, vs,
-      this->Settings.Material, this->Settings.Law, this->StressCache.back().second);
-    this->StressCache.back().second.Tensile *= this->Softening[tet];
-    this->StressCache.back().second.Compressive *= this->Softening[tet];
+      this->Settings.Material, this->Settings.Law, out);
+    out.Tensile *= this->Softening[tet];
+    out.Compressive *= this->Softening[tet];
     slot = static_cast<Id>(this->StressCache.size()) - 1;
   }
-  out = this->StressCache[slot].second;
+  return this->StressCache[slot];
 }
 
 double FractureSimulation::SeparationEigen(Id node, double direction[3])
 {
   double tensile[3] = { 0, 0, 0 }, compressive[3] = { 0, 0, 0 }, mDifference[6] = { 0 };
-  TetStress stress;
   for (Id t : this->Mesh.GetPointTets(node))
   {
-    this->EvaluateTetCached(t, stress);
+    const TetStress& stress = this->EvaluateTetCached(t);
     const int k = LocalIndex(&this->Mesh.GetTets()[4 * t], node);
     const Vector3 fp = stress.Tensile.col(k), fm = stress.Compressive.col(k);
     for (int i = 0; i < 3; ++i)
@@ -442,6 +495,7 @@ int FractureSimulation::Fracture()
   }
   this->StressCache.clear();
   std::fill(this->StressCacheSlot.begin(), this->StressCacheSlot.end(), -1);
+  this->IncidenceStale |= splits > 0;
   return splits;
 }
 
@@ -538,10 +592,11 @@ std::string FractureSimulation::Step()
   if (this->Fracture() > 0)
   {
     this->ComputeForces();
-    if (!(this->Settings.TimeStep > 0.0))
-    {
-      this->Dt = this->Settings.CourantNumber * this->GetStableTimeStep();
-    }
+  }
+  if (!(this->Settings.TimeStep > 0.0))
+  {
+    this->Dt = this->Settings.CourantNumber *
+      *std::min_element(this->StepLimit.begin(), this->StepLimit.end());
   }
   return this->Integrate();
 }

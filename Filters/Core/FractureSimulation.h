@@ -15,7 +15,7 @@
 //  4. contact, then v += dt a, x += dt v (symplectic Euler).
 //
 // The separation tensor's largest eigenvalue at a node is at most 1/2 sum(|f+| + |f-|) over
-// its tets, and |f+-| <= V0 |sigma|_F |cof F|_F |Dm^-T e_k|: step 1's bound, which spares the
+// its tets, and |f+-| <= V0 rho(sigma) |cof(F) grad N_k|: step 1's bound, which spares the
 // eigen-decompositions wherever the body is far from breaking.
 #ifndef fracture_FractureSimulation_h
 #define fracture_FractureSimulation_h
@@ -47,7 +47,7 @@ struct SimulationSettings
   double Toughness = 0.0; // separation-tensor threshold (force); <= 0 turns fracture off
   double Gravity[3] = { 0.0, 0.0, -9.81 };
   double TimeStep = 0.0;      // 0: CourantNumber times the stable limit
-  double CourantNumber = 0.9; // fraction of the stable limit used by the automatic step
+  double CourantNumber = 0.8; // fraction of the stable limit used by the automatic step
   bool Ground = false;        // a ground plane z = GroundHeight
   double GroundHeight = 0.0;
   double Friction = 0.5; // Coulomb friction coefficient with the ground
@@ -62,7 +62,7 @@ struct SimulationSettings
   // Splits can leave slivers whose stable step is far below the mesh's: a tet whose step
   // falls below this fraction of the initial one is softened (moduli and damping scaled down)
   // to keep it. Mass and volume stay exact; 0 turns it off.
-  double MinimumStepFraction = 0.1;
+  double MinimumStepFraction = 0.5;
 };
 
 class FractureSimulation
@@ -95,7 +95,8 @@ public:
   long GetNumberOfSteps() const { return this->Steps; }
   long GetNumberOfFractureEvents() const { return this->FractureEvents; }
   double GetTimeStep() const { return this->Dt; }
-  // The stable limit of the explicit scheme for the current mesh (before the Courant factor).
+  // The stable limit of the explicit scheme for the mesh at its reference shape (before the
+  // Courant factor); each step also accounts for the stiffening of stretched tets.
   double GetStableTimeStep() const;
   double GetWaveSpeed() const { return this->WaveSpeed; }
   // How many tets were softened to keep the step floor (see MinimumStepFraction).
@@ -129,10 +130,11 @@ private:
   void UpdateMasses(const std::vector<Id>& points);
   void ComputeForces(); // steps 1-2
   void GatherForces(Id begin, Id end);
+  void UpdateIncidence();
   int Fracture();       // step 3; returns the number of splits
   // Exact separation tensor of a node: its largest eigenvalue and unit eigenvector.
   double SeparationEigen(Id node, double direction[3]);
-  void EvaluateTetCached(Id tet, TetStress& out);
+  const TetStress& EvaluateTetCached(Id tet);
   std::string Integrate(); // step 4
 
   SimulationSettings Settings;
@@ -145,14 +147,19 @@ private:
   double StepFloor = 0.0;  // MinimumStepFraction of the initial stable step
   std::vector<double> Softening; // per tet: 1, or the scale of a softened sliver
   long SoftenedTets = 0;
-  double ElementStableStep(const Matrix3& DmInverse) const;
+  double ElementStableStep(const Matrix3& DmInverse, double& omega, double& zeta) const;
+  // Per tet: highest frequency and damping ratio at the reference shape (softening
+  // included), and this step's stable step with the deformation's stiffening.
+  std::vector<double> Frequency, DampingRatio, StepLimit;
   // Per point.
   std::vector<double> Velocity, Force, Bound, Mass, CrackTime;
   std::vector<char> Fixed;
+  std::vector<Id> IncidenceStart, Incidence; // per point: offsets 16 t + k into TetForces
+  bool IncidenceStale = true;
   double WaveSpeed = 0.0, Dt = 0.0, Time = 0.0, ContactStiffness = 0.0;
   long Steps = 0, FractureEvents = 0;
   // Tets evaluated in full during this step's fracture test.
-  std::vector<std::pair<Id, TetStress>> StressCache;
+  std::vector<TetStress> StressCache;
   std::vector<Id> StressCacheSlot; // per tet: index into StressCache, or -1
 };
 

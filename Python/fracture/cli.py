@@ -81,7 +81,7 @@ def _progress_line(algorithm, label):
 
     def report(caller, event):
         progress = caller.GetProgress()
-        if progress == shown[0]:
+        if progress < 1.0 and progress - shown[0] < 0.005:  # every half percent is enough
             return
         shown[0] = progress
         sys.stderr.write(f"\r{label}: {100 * progress:5.1f} %" + ("\n" if progress >= 1.0 else ""))

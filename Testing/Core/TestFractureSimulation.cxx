@@ -272,9 +272,17 @@ void TestSplitsConserve()
   FRACTURE_CHECK_NEAR(volume, 0.2 * 0.04 * 0.04, 1e-15);
   double momentum[3];
   sim.ComputeMomentum(momentum);
+  // Round-off against the momentum's scale: mass times the largest speed.
+  double fastest = 0.0;
+  for (double v : sim.GetVelocities())
+  {
+    fastest = std::max(fastest, std::abs(v));
+  }
+  std::cout << "torn bar: momentum " << momentum[0] << " " << momentum[1] << " " << momentum[2]
+            << " kg m/s, scale " << mass * fastest << std::endl;
   for (double p : momentum)
   {
-    FRACTURE_CHECK(std::abs(p) < 1e-12 * mass * 2.0);
+    FRACTURE_CHECK(std::abs(p) < 1e-12 * mass * fastest);
   }
   fracture_test::MeshMeasures measures;
   const std::string problem = fracture_test::Measure(sim.GetMesh(), measures);

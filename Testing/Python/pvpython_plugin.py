@@ -121,4 +121,53 @@ if table.GetNumberOfRows() != fragments or smooth.GetNumberOfCells() == 0 or \
         os.path.getsize(vdb_path) < 1000:
     print("ERROR: the plugin's level sets or .vdb writer failed", file=sys.stderr)
     sys.exit(1)
-print("5 passed, 0 failed")
+
+# Brittle Fracture Simulation through its proxy: a short run of the tet sphere in free fall
+# (no ground, no fracture; a soft 10 MPa material for a large stable step: half a second,
+# where the default 1 GPa takes ten times as many steps). The proxy advertises the frames as
+# its time steps, a request for the last one runs up to it, all three ports arrive, and
+# FileName writes a PVD of the frames.
+import xml.etree.ElementTree as ET  # noqa: E402
+from paraview.simple import OutputPort  # noqa: E402
+
+pvd_path = os.path.join(tempfile.mkdtemp(), "run.pvd")
+sim = BrittleFractureSimulation(Input=tets)  # noqa: F821
+sim.EndTime = 0.004
+sim.FrameInterval = 0.002
+sim.Toughness = 0
+sim.YoungsModulus = 1e7
+sim.Ground = 0
+sim.MaterialLaw = "Corotated"
+sim.FileName = pvd_path
+sim.UpdatePipelineInformation()
+times = list(sim.TimestepValues)
+if len(times) != 3 or max(abs(t - e) for t, e in zip(times, (0.0, 0.002, 0.004))) > 1e-12:
+    print(f"ERROR: the simulation proxy advertises {times}, not [0, 0.002, 0.004]",
+          file=sys.stderr)
+    sys.exit(1)
+sim.UpdatePipeline(0.004)
+info = sim.GetDataInformation()
+body_time = info.DataInformation.GetTime() if info.DataInformation.GetHasTime() else None
+fragment_id = sim.GetCellDataInformation().GetArray("FragmentId")
+cracks_info = OutputPort(sim, 1).GetDataInformation()
+obstacle_info = OutputPort(sim, 2).GetDataInformation()
+body = servermanager.Fetch(sim)
+cracks = servermanager.Fetch(sim, idx=1)
+z = [body.GetPointData().GetArray("Displacement").GetComponent(p, 2)
+     for p in range(body.GetNumberOfPoints())]
+fall = 0.5 * 9.81 * 0.004 ** 2
+pvd_frames = [d for d in ET.parse(pvd_path).getroot().iter("DataSet") if d.get("part") == "0"]
+print(f"plugin BrittleFractureSimulation: times {times}, body {info.GetNumberOfCells()} cells "
+      f"at t = {body_time}, cracks {cracks_info.GetDataSetTypeAsString()} "
+      f"({cracks.GetNumberOfCells()} cells), obstacle {obstacle_info.GetDataSetTypeAsString()}, "
+      f"mean fall {-sum(z) / len(z):.6g} m (free fall {fall:.6g}), {len(pvd_frames)} frames "
+      "in the .pvd")
+if info.GetNumberOfCells() != grid.GetNumberOfCells() or fragment_id is None or \
+        body.GetCellData().GetArray("FragmentId") is None or body_time is None or \
+        abs(body_time - 0.004) > 1e-12 or sim.GetNumberOfOutputPorts() != 3 or \
+        cracks_info.GetDataSetTypeAsString() != "vtkPolyData" or \
+        obstacle_info.GetDataSetTypeAsString() != "vtkPolyData" or \
+        abs(-sum(z) / len(z) - fall) > 0.05 * fall or len(pvd_frames) != 3:
+    print("ERROR: the plugin's simulation did not produce the expected frame", file=sys.stderr)
+    sys.exit(1)
+print("6 passed, 0 failed")
