@@ -181,6 +181,9 @@ int main()
   settings.Toughness = 0.0;
   settings.Gravity[0] = settings.Gravity[1] = settings.Gravity[2] = 0.0;
   settings.Ground = false;
+  // A fixed step (0.75 of the stable one here), so that the peer takes the same steps; the
+  // automatic step adds a stretch bound per tet and a max over the tets to every step.
+  settings.TimeStep = 1e-5;
 
   // A small sinusoidal displacement (strains ~1e-3): stretch and shear everywhere.
   const double amplitude = 1e-4, lx = nx * h, ly = ny * h, lz = nz * h, pi = std::acos(-1.0);

@@ -154,8 +154,7 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
   this->StressCacheSlot.resize(n, -1);
   this->Softening.resize(n, 1.0);
   this->Frequency.resize(n, 0.0);
-  this->DampingRatio.resize(n, 0.0);
-  this->StepLimit.resize(n, std::numeric_limits<double>::infinity());
+  this->StepLimit.resize(n, 0.0);
   const std::vector<double>& X = this->Mesh.GetMaterialPoints();
   const Id* connectivity = this->Mesh.GetTets().data();
   for (Id t : tets)
@@ -168,24 +167,22 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
     this->Volume[t] = volume;
     this->StressCacheSlot[t] = -1;
     this->Softening[t] = 1.0;
-    double omega = 0.0, zeta = 0.0;
+    double omega = 0.0;
     if (volume > 0.0)
     {
       // A sliver made by splits would force a tiny step on the whole mesh: soften it (its
       // moduli and damping scaled by (step / floor)^2 <= 1) so that it keeps the floor.
-      const double step = this->ElementStableStep(inverse, omega, zeta);
+      const double step = this->ElementStableStep(inverse, omega);
       if (step < this->StepFloor)
       {
         const double s = (step / this->StepFloor) * (step / this->StepFloor);
         this->Softening[t] = s;
         omega *= std::sqrt(s);
-        zeta *= std::sqrt(s);
         ++this->SoftenedTets;
       }
       this->StableStep = std::min(this->StableStep, std::max(step, this->StepFloor));
     }
-    this->Frequency[t] = omega;
-    this->DampingRatio[t] = zeta;
+    this->Frequency[t] = omega * omega;
   }
 }
 
@@ -195,14 +192,14 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
 // ratio zeta = D omega / (2 M) of the strain-rate stress (D = 3 phi + 2 psi), central
 // differences are stable for dt <= (2 / omega)(sqrt(1 + zeta^2) - zeta). The global limit
 // is at least the smallest element's (the element eigenvalue bound). A deformed tet is
-// stiffer: ComputeForces scales omega and zeta by the square root of a stiffening bound.
-double FractureSimulation::ElementStableStep(const Matrix3& DmInverse, double& omega, double& zeta) const
+// stiffer: every step scales omega^2 by a stiffening bound (ComputeForces).
+double FractureSimulation::ElementStableStep(const Matrix3& DmInverse, double& omega) const
 {
   const ElasticMaterial& m = this->Settings.Material;
   const double gradients = DmInverse.squaredNorm() + DmInverse.colwise().sum().squaredNorm();
   const double modulus = 3.0 * m.Lambda + 2.0 * m.Mu;
   omega = 2.0 * std::sqrt(modulus * gradients / this->Settings.Density);
-  zeta = (3.0 * m.Phi + 2.0 * m.Psi) * omega / (2.0 * modulus);
+  const double zeta = (3.0 * m.Phi + 2.0 * m.Psi) * omega / (2.0 * modulus);
   return (2.0 / omega) * (std::sqrt(1.0 + zeta * zeta) - zeta);
 }
 
@@ -229,6 +226,7 @@ void FractureSimulation::ComputeForces()
   const MaterialLaw law = this->Settings.Law;
   const bool damping = material.Phi != 0.0 || material.Psi != 0.0;
   const bool bounds = this->Settings.Toughness > 0.0;
+  const bool adaptive = !(this->Settings.TimeStep > 0.0);
   this->ParallelFor(this->Mesh.GetNumberOfTets(), [&](Id begin, Id end) {
     for (Id t = begin; t < end; ++t)
     {
@@ -254,12 +252,14 @@ void FractureSimulation::ComputeForces()
         }
         Fdot = Dv * DmInv;
       }
-      // StVK stiffens with stretch: its tangent is at most (1.5 |F|^2 - 0.5) times the
-      // reference one, |F|^2 <= |F|_1 |F|_inf.
-      const double stretch = F.cwiseAbs().colwise().sum().maxCoeff() * F.cwiseAbs().rowwise().sum().maxCoeff();
-      const double root = std::sqrt(std::max(1.0, 1.5 * stretch - 0.5));
-      const double omega = root * this->Frequency[t], zeta = root * this->DampingRatio[t];
-      this->StepLimit[t] = (2.0 / omega) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+      if (adaptive)
+      {
+        // StVK stiffens with stretch: its tangent is at most (1.5 |F|^2 - 0.5) times the
+        // reference one, |F|^2 <= |F|_1 |F|_inf. The step limit falls as omega^2 grows.
+        const double stretch =
+          F.cwiseAbs().colwise().sum().maxCoeff() * F.cwiseAbs().rowwise().sum().maxCoeff();
+        this->StepLimit[t] = this->Frequency[t] * std::max(1.0, 1.5 * stretch - 0.5);
+      }
       const Matrix3* rate = damping ? &Fdot : nullptr;
       const Matrix3 P = law == MaterialLaw::StVenantKirchhoff
         ? Matrix3(F * StVenantKirchhoffPK2(F, rate, material))
@@ -595,8 +595,13 @@ std::string FractureSimulation::Step()
   }
   if (!(this->Settings.TimeStep > 0.0))
   {
-    this->Dt = this->Settings.CourantNumber *
-      *std::min_element(this->StepLimit.begin(), this->StepLimit.end());
+    // zeta / omega = (3 phi + 2 psi) / (2 (3 lambda + 2 mu)) for every tet (softening scales
+    // both alike), so the step limit falls with omega alone: the stiffest tet decides.
+    const ElasticMaterial& m = this->Settings.Material;
+    const double ratio = (3.0 * m.Phi + 2.0 * m.Psi) / (2.0 * (3.0 * m.Lambda + 2.0 * m.Mu));
+    const double omega = std::sqrt(*std::max_element(this->StepLimit.begin(), this->StepLimit.end()));
+    const double zeta = ratio * omega;
+    this->Dt = this->Settings.CourantNumber * (2.0 / omega) * (std::sqrt(1.0 + zeta * zeta) - zeta);
   }
   return this->Integrate();
 }

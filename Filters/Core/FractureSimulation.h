@@ -147,10 +147,10 @@ private:
   double StepFloor = 0.0;  // MinimumStepFraction of the initial stable step
   std::vector<double> Softening; // per tet: 1, or the scale of a softened sliver
   long SoftenedTets = 0;
-  double ElementStableStep(const Matrix3& DmInverse, double& omega, double& zeta) const;
-  // Per tet: highest frequency and damping ratio at the reference shape (softening
-  // included), and this step's stable step with the deformation's stiffening.
-  std::vector<double> Frequency, DampingRatio, StepLimit;
+  double ElementStableStep(const Matrix3& DmInverse, double& omega) const;
+  // Per tet: the square of the highest frequency at the reference shape (softening
+  // included), and this step's, with the deformation's stiffening.
+  std::vector<double> Frequency, StepLimit;
   // Per point.
   std::vector<double> Velocity, Force, Bound, Mass, CrackTime;
   std::vector<char> Fixed;
