@@ -113,7 +113,9 @@ class FrameRenderer:
         ground_mapper.SetInputConnection(plane.GetOutputPort())
         ground = vtkActor()
         ground.SetMapper(ground_mapper)
-        ground.GetProperty().SetColor(0.82, 0.82, 0.78)
+        ground.GetProperty().SetColor(0.85, 0.85, 0.8)
+        ground.GetProperty().SetAmbient(0.55)  # seen at a grazing angle: keep it light
+        ground.GetProperty().SetDiffuse(0.45)
         self.renderer = vtkRenderer()
         for actor in (ground, self.body, self.cracks, self.ball):
             self.renderer.AddActor(actor)
