@@ -118,12 +118,12 @@
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="CourantNumber" command="SetCourantNumber"
-                            number_of_elements="1" default_values="0.9"
+                            number_of_elements="1" default_values="0.8"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.001" max="1" />
         <Documentation>
-          Fraction of the stable limit of the smallest tet (a rigorous bound, damping
-          included) that the automatic time step uses; re-checked after splits.
+          Fraction of the stable limit that the automatic time step uses: a per-element
+          bound, damping included, re-evaluated every step for stretched tets.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Gravity" command="SetGravity" number_of_elements="3"
