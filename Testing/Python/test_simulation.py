@@ -119,8 +119,8 @@ def test_bad_input_is_refused():
     assert sim.GetExecutive().Update() == 0
 
 
-def test_stretched_bar_breaks_and_conserves_mass():
-    # A bar 20 x 2 x 2 blocks, its ends fixed and pulled apart (Fixed + Velocity arrays).
+def pulled_bar():
+    """A bar 20 x 2 x 2 blocks, its ends fixed and pulled apart (Fixed + Velocity arrays)."""
     source = vtkCellTypeSource()
     source.SetCellType(10)
     source.SetBlocksDimensions(20, 2, 2)
@@ -148,6 +148,11 @@ def test_stretched_bar_breaks_and_conserves_mass():
     sim.SetEndTime(0.012)
     sim.SetFrameInterval(0.004)
     sim.Update()
+    return sim, grid
+
+
+def test_stretched_bar_breaks_and_conserves_mass():
+    sim, grid = pulled_bar()
     out = sim.GetOutput()
     assert sim.GetNumberOfFractureEvents() > 0
     assert sim.GetNumberOfFragments() >= 2
@@ -162,6 +167,23 @@ def test_stretched_bar_breaks_and_conserves_mass():
     assert cracks.GetNumberOfCells() > 0
     opening = vtk_to_numpy(cracks.GetCellData().GetArray("OpeningTime"))
     assert opening.min() > 0.0 and opening.max() <= sim.GetSimulatedTime()
+
+
+def test_same_input_same_bits():
+    # Forces are gathered per node in a fixed order and the splits run in one thread: two
+    # runs agree to the bit, here with the STDThread backend against Sequential.
+    from vtkmodules.vtkCommonCore import vtkSMPTools
+    first, _ = pulled_bar()
+    a = vtk_to_numpy(first.GetOutput().GetPoints().GetData()).copy()
+    previous = vtkSMPTools.GetBackend()
+    vtkSMPTools.SetBackend("STDThread")
+    try:
+        second, _ = pulled_bar()
+    finally:
+        vtkSMPTools.SetBackend(previous)
+    b = vtk_to_numpy(second.GetOutput().GetPoints().GetData())
+    assert first.GetNumberOfFractureEvents() == second.GetNumberOfFractureEvents()
+    assert a.shape == b.shape and np.array_equal(a, b)
 
 
 def test_command_line_simulates_a_user_mesh(tmp_path):
