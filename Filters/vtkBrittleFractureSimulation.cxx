@@ -131,6 +131,12 @@ double vtkBrittleFractureSimulation::GetSimulatedTime() const
   return sim ? sim->GetTime() : 0.0;
 }
 
+vtkIdType vtkBrittleFractureSimulation::GetNumberOfSoftenedTets() const
+{
+  const auto& sim = this->Internal->Simulation;
+  return sim ? static_cast<vtkIdType>(sim->GetNumberOfSoftenedTets()) : 0;
+}
+
 double vtkBrittleFractureSimulation::GetCurrentTimeStep() const
 {
   const auto& sim = this->Internal->Simulation;

@@ -202,13 +202,16 @@ public:
   ///@{
   /**
    * Counters of the run so far: initial tets, steps, fracture events, simulated time,
-   * current time step, fragments of the last frame.
+   * current time step, tets softened so far (a tet whose stable step is under a tenth of
+   * the median tet's gets softer moduli and damping, so that it does not set the step of the
+   * whole mesh), fragments of the last frame.
    */
   vtkIdType GetNumberOfInitialTets() const;
   vtkIdType GetNumberOfSteps() const;
   vtkIdType GetNumberOfFractureEvents() const;
   double GetSimulatedTime() const;
   double GetCurrentTimeStep() const;
+  vtkIdType GetNumberOfSoftenedTets() const;
   vtkGetMacro(NumberOfFragments, vtkIdType);
   ///@}
 

@@ -112,7 +112,22 @@ FractureSimulation::FractureSimulation(
   }
   this->UpdateMasses(points);
   this->WaveSpeed = std::sqrt((m.Lambda + 2.0 * m.Mu) / settings.Density);
-  this->StepFloor = settings.MinimumStepFraction * this->StableStep;
+  // The floor: a fraction of the median tet's step, so that neither one bad tet of the input
+  // mesh nor the slivers of later splits set the step of the whole mesh. Tets under it,
+  // from the start on, are softened (see UpdateTets).
+  if (settings.MinimumStepFraction > 0.0)
+  {
+    std::vector<double> steps(numberOfTets);
+    for (Id t = 0; t < numberOfTets; ++t)
+    {
+      double omega;
+      steps[t] = this->ElementStableStep(LoadRowMajor(&this->DmInverse[9 * t]), omega);
+    }
+    std::nth_element(steps.begin(), steps.begin() + numberOfTets / 2, steps.end());
+    this->StepFloor = settings.MinimumStepFraction * steps[numberOfTets / 2];
+    this->StableStep = std::numeric_limits<double>::infinity();
+    this->UpdateTets(all);
+  }
   this->Dt = settings.TimeStep > 0.0 ? settings.TimeStep
                                      : settings.CourantNumber * this->GetStableTimeStep();
   // Fixed once: a stiffer spring after a split shrank the step would kick the nodes that are

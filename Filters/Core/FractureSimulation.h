@@ -59,10 +59,11 @@ struct SimulationSettings
   bool SphereGravity = true; // the spheres fall too
   SplitOptions Split;
   int MaxSplitsPerStep = 32;
-  // Splits can leave slivers whose stable step is far below the mesh's: a tet whose step
-  // falls below this fraction of the initial one is softened (moduli and damping scaled down)
-  // to keep it. Mass and volume stay exact; 0 turns it off.
-  double MinimumStepFraction = 0.5;
+  // A tet whose stable step is below this fraction of the median tet's (a bad tet of the
+  // input mesh, or a sliver left by splits) is softened, its moduli and damping scaled by
+  // (step / floor)^2, so that it does not set the step of the whole mesh. Mass and volume
+  // stay exact; 0 turns it off.
+  double MinimumStepFraction = 0.1;
 };
 
 class FractureSimulation
@@ -144,7 +145,7 @@ private:
   // followed by the 4 separation bounds (16).
   std::vector<double> DmInverse, Volume, TetForces;
   double StableStep = 0.0; // the smallest element's stable step
-  double StepFloor = 0.0;  // MinimumStepFraction of the initial stable step
+  double StepFloor = 0.0;  // MinimumStepFraction of the median tet's stable step
   std::vector<double> Softening; // per tet: 1, or the scale of a softened sliver
   long SoftenedTets = 0;
   double ElementStableStep(const Matrix3& DmInverse, double& omega) const;

@@ -14,6 +14,7 @@ SURFACE is a file (.stl .obj .ply .vtp .vtk .vtu) or the name of a bundled surfa
 (glass_slab, wall, bowl, sphere, notched_bar).
 """
 import argparse
+import dataclasses
 import json
 import os
 import sys
@@ -234,7 +235,10 @@ def _scene_for(args):
     """The named scene, or one made from a user's file and the command-line materials."""
     from . import scenes
     if args.scene in scenes.SCENES:
-        return scenes.SCENES[args.scene], None
+        scene = scenes.SCENES[args.scene]
+        if args.max_volume > 0:  # a coarser or finer mesh of the same scene
+            scene = dataclasses.replace(scene, max_volume=args.max_volume)
+        return scene, None
     data = read_data(args.scene)
     name = os.path.splitext(os.path.basename(args.scene))[0]
     scene = scenes.Scene(name, f"the user's {args.scene}", lambda: data, args.max_volume,
@@ -330,6 +334,7 @@ def cmd_simulate(args):
         "fragments": sim.GetNumberOfFragments(),
         "fracture_events": sim.GetNumberOfFractureEvents(), "steps": sim.GetNumberOfSteps(),
         "simulated_time": sim.GetSimulatedTime(), "time_step": sim.GetCurrentTimeStep(),
+        "softened_tets": sim.GetNumberOfSoftenedTets(),
         "wall_time": round(seconds or 0.0, 3), "failed": failed,
     }
     if not failed and sim.GetSimulatedTime() > 0:
@@ -449,7 +454,8 @@ def build_parser():
     u.add_argument("--damping", type=float, nargs=2, default=(0.0, 6760.0), metavar=("PHI", "PSI"))
     u.add_argument("--density", type=float, default=2588.0)
     u.add_argument("--toughness", type=float, default=10140.0)
-    u.add_argument("--max-volume", type=float, default=0.0, help="TetGen's largest tet for a surface")
+    u.add_argument("--max-volume", type=float, default=0.0,
+                   help="TetGen's largest tet (m^3) for a surface; also overrides a scene's")
     u.add_argument("--velocity", type=float, nargs=3, default=(0.0, 0.0, 0.0), help="initial velocity")
     u.add_argument("--ball", type=float, nargs=8, metavar=("X", "Y", "Z", "R", "MASS", "VX", "VY", "VZ"),
                    help="a rigid ball obstacle")

@@ -1,0 +1,205 @@
+#!/usr/bin/env python3
+"""The paper's scenes end to end: `python3 -m fracture simulate` on each, one table.
+
+Runs each named scene (default: all seven) in its own process,
+
+    python3 -m fracture simulate SCENE --out TMP/SCENE --no-pictures [--end-time T]
+
+reads TMP/SCENE/summary.json and prints the mesh before and after, fracture events,
+fragments, steps, simulated and wall time, tet-steps per second and the minutes of
+computation per simulated second beside Table 1 of O'Brien & Hodgins 1999 (an SGI O2,
+195 MHz R10000, one processor) with the ratio paper / ours. The wall time is the
+simulation's own (`summary.json`), without TetGen and the process start.
+
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/bench_scenes.py \
+        [SCENE ...] [--end-time T] [--timeout S] [--markdown] [--keep DIR]
+
+--end-time T  simulated seconds for every scene (default: each scene's own end time).
+--timeout S   wall seconds allowed per scene (default 1800); a scene over it is killed.
+--markdown    also print the table as Markdown.
+--keep DIR    write the scenes' output folders under DIR instead of a temporary folder.
+
+A scene whose run fails (non-zero exit, or over the timeout) gets a row saying "failed" with
+the last error line of its stderr ("fracture simulate X failed: ...").
+The SMP backend is the one VTK_SMP_BACKEND_IN_USE names (VTK's default: Sequential).
+"""
+import argparse
+import json
+import math
+import os
+import platform
+import re
+import subprocess
+import sys
+import tempfile
+import time
+
+from fracture.scenes import SCENES
+
+HEADERS = ["scene", "tets before -> after", "nodes after", "fracture events", "fragments",
+           "steps", "simulated time (s)", "wall time (s)", "tet-steps/s",
+           "min/sim s (ours)", "min/sim s (paper)", "paper/ours"]
+RIGHT = [False] + [True] * (len(HEADERS) - 1)  # numbers to the right
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def last_error_line(stderr):
+    """The CLI's "fracture ... failed: ..." line, else the last non-empty line of stderr.
+
+    Progress lines are rewritten in place with carriage returns: split on those too."""
+    lines = [l.strip() for l in stderr.replace("\r", "\n").split("\n") if l.strip()]
+    for i in range(len(lines) - 1, -1, -1):
+        line = lines[i]
+        if line.startswith("fracture:"):
+            return line
+        if " failed:" in line:
+            # A VTK error runs over two lines, "ERROR: In FILE, line N" then
+            # "vtkClass (0x...): text", and the CLI joins the next errors on with spaces.
+            location = re.compile(r"ERROR: In .*, line \d+$")
+            if location.search(line) and i + 1 < len(lines):
+                line = location.sub("", line) + lines[i + 1]
+            line = re.sub(r"\b\w+ \(0x[0-9a-fA-F]+\): ", "", line)
+            return line.split(" ERROR: In ")[0].strip()
+    return lines[-1] if lines else "(no message on stderr)"
+
+
+def run_scene(name, out, end_time, timeout):
+    """(summary dict or None, error message or None) of one scene's run."""
+    command = [sys.executable, "-m", "fracture", "simulate", name, "--out", out, "--no-pictures"]
+    if end_time is not None:
+        command += ["--end-time", repr(end_time)]
+    print(f"running {name}: {' '.join(command[1:])}", file=sys.stderr, flush=True)
+    start = time.perf_counter()
+    try:
+        done = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                              timeout=timeout)
+    except subprocess.TimeoutExpired:  # subprocess.run has killed the child
+        print(f"  {name}: timed out after {timeout:g} s", file=sys.stderr, flush=True)
+        return None, f"timed out after {timeout:g} s (killed)"
+    seconds = time.perf_counter() - start
+    summary = None
+    path = os.path.join(out, "summary.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            summary = json.load(f)
+    if done.returncode != 0:
+        message = last_error_line(done.stderr)
+        print(f"  {name}: exit {done.returncode} after {seconds:.1f} s: {message}",
+              file=sys.stderr, flush=True)
+        return summary, f"exit {done.returncode}: {message}"
+    if summary is None:
+        return None, "no summary.json written"
+    print(f"  {name}: done in {seconds:.1f} s", file=sys.stderr, flush=True)
+    return summary, None
+
+
+def number(value, digits=3):
+    """Compact: integers with thousands separators, others with `digits` significant digits."""
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "-"
+    if isinstance(value, int):
+        return f"{value:,}"
+    return f"{value:.{digits}g}" if abs(value) < 10 ** digits else f"{value:,.0f}"
+
+
+def row_of(name, summary, error):
+    """The table cells of one scene; a failed one holds its message in the second cell."""
+    paper = SCENES[name].paper_minutes_per_second
+    if error is not None:
+        partial = ""
+        if summary and summary.get("steps"):
+            partial = (f" (stopped after {summary['steps']:,} steps, "
+                       f"t = {number(summary.get('simulated_time'))} s)")
+        return [name, f"failed: {error}{partial}"], True
+    ours = summary.get("minutes_per_simulated_second")
+    ratio = paper / ours if ours and not math.isnan(paper) else None
+    return [name,
+            f"{summary['tets_initial']:,} -> {summary['tets_final']:,}",
+            number(summary["nodes_final"]),
+            number(summary["fracture_events"]),
+            number(summary["fragments"]),
+            number(summary["steps"]),
+            number(summary["simulated_time"]),
+            number(summary["wall_time"]),
+            number(summary.get("tet_steps_per_second")),
+            number(ours),
+            number(paper),
+            number(ratio)], False
+
+
+def plain_table(rows):
+    """Aligned columns; a failed row's message runs on past the columns, not widening them."""
+    widths = [len(h) for h in HEADERS]
+    for cells, failed in rows:
+        for k, cell in enumerate(cells if not failed else cells[:1]):
+            widths[k] = max(widths[k], len(cell))
+
+    def line(cells):
+        return "  ".join(c.rjust(w) if right else c.ljust(w)
+                         for c, w, right in zip(cells, widths, RIGHT)).rstrip()
+    out = [line(HEADERS), "  ".join("-" * w for w in widths)]
+    for cells, failed in rows:
+        out.append(line(cells[:1]) + "  " + cells[1] if failed else line(cells))
+    return "\n".join(out)
+
+
+def markdown_table(rows):
+    out = ["| " + " | ".join(HEADERS) + " |",
+           "|" + "|".join("---:" if right else ":---" for right in RIGHT) + "|"]
+    for cells, failed in rows:
+        if failed:
+            cells = cells + [""] * (len(HEADERS) - len(cells))
+        out.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
+    return "\n".join(out)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("scenes", nargs="*", metavar="SCENE",
+                        help=f"default: all ({', '.join(SCENES)})")
+    parser.add_argument("--end-time", type=float,
+                        help="simulated seconds for every scene (default: each scene's own)")
+    parser.add_argument("--timeout", type=float, default=1800.0, help="wall seconds per scene")
+    parser.add_argument("--markdown", action="store_true", help="also print a Markdown table")
+    parser.add_argument("--keep", metavar="DIR", help="keep the output folders under DIR")
+    args = parser.parse_args()
+    names = args.scenes or list(SCENES)
+    unknown = [n for n in names if n not in SCENES]
+    if unknown:
+        parser.error(f"unknown scene(s) {', '.join(unknown)}: use {', '.join(SCENES)}")
+
+    backend = os.environ.get("VTK_SMP_BACKEND_IN_USE") or "Sequential"
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="bench_scenes_") as tmp:
+        root = args.keep or tmp
+        for name in names:
+            summary, error = run_scene(name, os.path.join(root, name), args.end_time, args.timeout)
+            rows.append(row_of(name, summary, error))
+
+    print(f"machine: {os.cpu_count()} CPUs, {cpu_model()}, {platform.platform()}, "
+          f"Python {platform.python_version()}")
+    print(f"SMP backend: {backend}")
+    print("end time: " + (f"{args.end_time:g} s for every scene" if args.end_time is not None
+                          else "each scene's own"))
+    print("paper: O'Brien & Hodgins 1999, Table 1 (SGI O2, 195 MHz R10000)")
+    print()
+    print(plain_table(rows))
+    if args.markdown:
+        print()
+        print(markdown_table(rows))
+    return 1 if any(failed for _, failed in rows) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
