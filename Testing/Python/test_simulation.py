@@ -208,3 +208,37 @@ def test_command_line_simulates_a_user_mesh(tmp_path):
     assert summary["fragments"] == 1 and summary["fracture_events"] == 0
     assert abs(summary["simulated_time"] - 0.01) < 1e-4
     assert (out / "cube.pvd").exists()
+
+
+def test_weaker_bowl_breaks_more():
+    # The paper's Fig. 11 trend, short: a coarse bowl dropped at 5 m/s with Table 1's bowl
+    # material, at the strongest (52.9) and the weakest (13.2) toughness, 1.5 ms.
+    from fracture import scenes, surfaces, vtkTetGenTetrahedralize
+    tetgen = vtkTetGenTetrahedralize()
+    tetgen.SetInputData(scenes._moved(surfaces.bowl(arc_segments=4, segments=12), 0, 0, 0.001))
+    tetgen.SetMaxVolume(5e-5)
+    tetgen.SetRadiusEdgeRatio(1.5)
+    tetgen.SetMinDihedralAngle(12)
+    tetgen.Update()
+    bowl = tetgen.GetOutput()
+    velocity = numpy_to_vtk(np.tile([0.0, 0.0, -5.0], (bowl.GetNumberOfPoints(), 1)), deep=1)
+    velocity.SetName("Velocity")
+    bowl.GetPointData().AddArray(velocity)
+    results = {}
+    for tau in (52.9, 13.2):
+        sim = vtkBrittleFractureSimulation()
+        sim.SetInputData(bowl)
+        m = scenes.BOWL
+        sim.PaperStrainConventionOn()
+        sim.SetLameParameters(m["lam"], m["mu"])
+        sim.SetDampingPhi(m["phi"])
+        sim.SetDampingPsi(m["psi"])
+        sim.SetDensity(m["rho"])
+        sim.SetToughness(tau)
+        sim.SetEndTime(0.0015)
+        sim.SetFrameInterval(0.0015)
+        sim.Update()
+        results[tau] = (sim.GetNumberOfFractureEvents(), sim.GetNumberOfFragments())
+    print("bowl drop (events, fragments):", results)
+    assert results[13.2][0] > 3 * results[52.9][0]
+    assert results[13.2][1] > results[52.9][1]
