@@ -193,7 +193,6 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
         const double s = (step / this->StepFloor) * (step / this->StepFloor);
         this->Softening[t] = s;
         omega *= std::sqrt(s);
-        ++this->SoftenedTets;
       }
       this->StableStep = std::min(this->StableStep, std::max(step, this->StepFloor));
     }

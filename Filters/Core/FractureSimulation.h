@@ -23,6 +23,7 @@
 #include "CrackRemesher.h"
 #include "Elasticity.h"
 
+#include <algorithm>
 #include <functional>
 #include <string>
 #include <vector>
@@ -100,8 +101,12 @@ public:
   // Courant factor); each step also accounts for the stiffening of stretched tets.
   double GetStableTimeStep() const;
   double GetWaveSpeed() const { return this->WaveSpeed; }
-  // How many tets were softened to keep the step floor (see MinimumStepFraction).
-  long GetNumberOfSoftenedTets() const { return this->SoftenedTets; }
+  // How many tets are softened to keep the step floor (see MinimumStepFraction). O(tets).
+  long GetNumberOfSoftenedTets() const
+  {
+    return static_cast<long>(
+      std::count_if(this->Softening.begin(), this->Softening.end(), [](double s) { return s < 1.0; }));
+  }
 
   const CrackRemesher& GetMesh() const { return this->Mesh; }
   const std::vector<double>& GetWorldPoints() const { return this->Mesh.GetWorldPoints(); }
@@ -147,7 +152,6 @@ private:
   double StableStep = 0.0; // the smallest element's stable step
   double StepFloor = 0.0;  // MinimumStepFraction of the median tet's stable step
   std::vector<double> Softening; // per tet: 1, or the scale of a softened sliver
-  long SoftenedTets = 0;
   double ElementStableStep(const Matrix3& DmInverse, double& omega) const;
   // Per tet: the square of the highest frequency at the reference shape (softening
   // included), and this step's, with the deformation's stiffening.

@@ -74,27 +74,29 @@ BOWL = dict(lam=2.65e6, mu=3.97e6, phi=264.0, psi=397.0, rho=1013.0)
 WALL_CAMERA = dict(position=(4.0, -4.5, 2.2), focal_point=(1.0, 0.0, 0.5), view_up=(0, 0, 1))
 BOWL_CAMERA = dict(position=(0.35, -0.45, 0.35), focal_point=(0.0, 0.0, 0.04), view_up=(0, 0, 1))
 
+def _wall_scene(name, description, material, ball_mass, paper_minutes):
+    """The wall standing on its ground slab (fixed), a ball swung into it at mid-height."""
+    return Scene(name, description, _wall, max_volume=4e-3, **material, end_time=0.3,
+                 frame_interval=0.01, paper_minutes_per_second=paper_minutes,
+                 ball=dict(center=(1.0, -0.36, 0.7), radius=0.25, mass=ball_mass,
+                           velocity=(0.0, 10.0, 0.0)),
+                 fixed_below=0.0, ground_height=-0.1, camera=WALL_CAMERA)
+
+
 SCENES = {
     "glass": Scene(
         "glass", "a glass slab held at its rim, struck in the middle by a heavy weight (Fig. 1)",
-        _glass, max_volume=2e-5, **GLASS, end_time=0.004, frame_interval=0.0002,
+        _glass, max_volume=2e-5, **GLASS, end_time=0.01, frame_interval=0.0005,
         paper_minutes_per_second=273.0,
         ball=dict(center=(0.02, 0.01, 0.351 + 0.06), radius=0.06, mass=80.0,
                   velocity=(0.0, 0.0, -12.0)),
         fixed_rim=0.03,
         camera=dict(position=(0.9, -1.1, 1.0), focal_point=(0.0, 0.0, 0.25), view_up=(0, 0, 1))),
-    "wall": Scene(
-        "wall", "an adobe wall fixed to the ground, hit by a wrecking ball (Fig. 7)",
-        _wall, max_volume=4e-3, **ADOBE, end_time=0.3, frame_interval=0.01,
-        paper_minutes_per_second=399.0,
-        ball=dict(center=(1.0, -0.36, 0.7), radius=0.25, mass=400.0, velocity=(0.0, 10.0, 0.0)),
-        fixed_below=0.0, ground_height=-0.1, camera=WALL_CAMERA),
-    "wall-heavy": Scene(
-        "wall-heavy", "the same wall hit by a wrecking ball of 50 times the mass (Fig. 8)",
-        _wall, max_volume=4e-3, **ADOBE_HEAVY, end_time=0.3, frame_interval=0.01,
-        paper_minutes_per_second=1098.0,
-        ball=dict(center=(1.0, -0.36, 0.7), radius=0.25, mass=20000.0, velocity=(0.0, 10.0, 0.0)),
-        fixed_below=0.0, ground_height=-0.1, camera=WALL_CAMERA),
+    "wall": _wall_scene("wall", "an adobe wall fixed to the ground, hit by a wrecking ball (Fig. 7)",
+                        ADOBE, ball_mass=400.0, paper_minutes=399.0),
+    "wall-heavy": _wall_scene("wall-heavy",
+                              "the same wall hit by a wrecking ball of 50 times the mass (Fig. 8)",
+                              ADOBE_HEAVY, ball_mass=20000.0, paper_minutes=1098.0),
 }
 for _k, (_tau, _minutes) in enumerate(zip((52.9, 39.6, 33.1, 13.2), (109.0, 115.0, 127.0, 156.0)), 1):
     SCENES[f"bowl-{_k}"] = Scene(
