@@ -18,8 +18,14 @@ endif ()
 if (FRACTURE_BUILD_PLUGIN)
   list(APPEND _env "FRACTURE_PLUGIN=$<TARGET_FILE:BrittleFracture>")
 endif ()
+# Under the sanitizers the scene-sized simulations (marked slow) would take most of an hour;
+# the same code paths run there in the smaller simulation tests.
+set(_select)
+if (FRACTURE_ENABLE_SANITIZERS)
+  set(_select -m "not slow")
+endif ()
 add_test(NAME FracturePython-pytest
-  COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}")
+  COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider ${_select} "${CMAKE_CURRENT_SOURCE_DIR}")
 set_tests_properties(FracturePython-pytest PROPERTIES ENVIRONMENT "${_env}")
 
 # After `cmake --install`, the package imports from the install tree alone.

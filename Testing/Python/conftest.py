@@ -13,3 +13,8 @@ def data_dir():
 @pytest.fixture
 def tmp_out(tmp_path):
     return tmp_path
+
+
+def pytest_configure(config):
+    # Whole simulations: the sanitizer build (10-50x slower) leaves them out, see CMakeLists.txt.
+    config.addinivalue_line("markers", "slow: runs a scene-sized simulation")

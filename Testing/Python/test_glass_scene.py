@@ -17,6 +17,7 @@ from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not os.environ.get("DISPLAY"), reason="needs an X display (xvfb-run)")
 def test_glass_scene_short_run(tmp_path):
     from vtkmodules.vtkTestingRendering import vtkTesting

@@ -8,6 +8,7 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
@@ -210,6 +211,7 @@ def test_command_line_simulates_a_user_mesh(tmp_path):
     assert (out / "cube.pvd").exists()
 
 
+@pytest.mark.slow
 def test_weaker_bowl_breaks_more():
     # The paper's Fig. 11 trend, short: a coarse bowl dropped at 5 m/s with Table 1's bowl
     # material, at the strongest (52.9) and the weakest (13.2) toughness, 1.5 ms.
