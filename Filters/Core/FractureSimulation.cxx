@@ -373,6 +373,7 @@ const TetStress& FractureSimulation::EvaluateTetCached(Id tet)
     const double* vs[4] = { &this->Velocity[3 * ids[0]], &this->Velocity[3 * ids[1]],
       &this->Velocity[3 * ids[2]], &this->Velocity[3 * ids[3]] };
     this->StressCache.emplace_back();
+    this->StressCacheTets.push_back(tet);
     TetStress& out = this->StressCache.back();
     EvaluateTet(LoadRowMajor(&this->DmInverse[9 * tet]), this->Volume[tet], xs, vs,
       this->Settings.Material, this->Settings.Law, out);
@@ -381,6 +382,17 @@ const TetStress& FractureSimulation::EvaluateTetCached(Id tet)
     slot = static_cast<Id>(this->StressCache.size()) - 1;
   }
   return this->StressCache[slot];
+}
+
+void FractureSimulation::ClearStressCache()
+{
+  // Only the slots used this step: a fill over every tet would cost O(mesh) per step.
+  for (Id t : this->StressCacheTets)
+  {
+    this->StressCacheSlot[t] = -1;
+  }
+  this->StressCacheTets.clear();
+  this->StressCache.clear();
 }
 
 double FractureSimulation::SeparationEigen(Id node, double direction[3])
@@ -439,6 +451,11 @@ int FractureSimulation::Fracture()
         candidates.push_back(c);
       }
     }
+  }
+  if (candidates.empty())
+  {
+    this->ClearStressCache();
+    return 0;
   }
   std::stable_sort(candidates.begin(), candidates.end(),
     [](const Candidate& a, const Candidate& b) { return a.Margin > b.Margin; });
@@ -507,8 +524,7 @@ int FractureSimulation::Fracture()
       touched[p] = 1;
     }
   }
-  this->StressCache.clear();
-  std::fill(this->StressCacheSlot.begin(), this->StressCacheSlot.end(), -1);
+  this->ClearStressCache();
   this->IncidenceStale |= splits > 0;
   return splits;
 }

@@ -166,6 +166,8 @@ private:
   // Tets evaluated in full during this step's fracture test.
   std::vector<TetStress> StressCache;
   std::vector<Id> StressCacheSlot; // per tet: index into StressCache, or -1
+  std::vector<Id> StressCacheTets; // the tets evaluated this step
+  void ClearStressCache();
 };
 
 }

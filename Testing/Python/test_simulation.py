@@ -103,8 +103,7 @@ def test_bad_input_is_refused():
     from vtkmodules.vtkCommonCore import vtkPoints
     sim = vtkBrittleFractureSimulation()
     sim.SetInputData(vtkUnstructuredGrid())
-    sim.GetExecutive()  # an error, not a crash
-    assert sim.GetExecutive().Update() == 0
+    assert sim.GetExecutive().Update() == 0  # an error, not a crash
     sim = vtkBrittleFractureSimulation()
     sim.SetInputData(block())
     sim.SetPoissonRatio(0.5)
