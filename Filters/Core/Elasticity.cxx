@@ -117,6 +117,17 @@ Matrix3 PolarRotation(const Matrix3& F)
 
 namespace
 {
+// sum of lambda_k v_k v_k^T over the positive eigenvalues (descending).
+Matrix3 PositivePart(const Vector3& values, const Matrix3& vectors)
+{
+  Matrix3 positive = Matrix3::Zero();
+  for (int k = 0; k < 3 && values(k) > 0.0; ++k)
+  {
+    positive += values(k) * vectors.col(k) * vectors.col(k).transpose();
+  }
+  return positive;
+}
+
 // Keeps 1/J finite for flat or nearly flat tets.
 double SafeJ(double J)
 {
@@ -193,48 +204,66 @@ void EvaluateTet(const Matrix3& DmInverse, double volume, const double* const x[
   out.F = F;
   out.J = F.determinant();
   out.GreenStrain = 0.5 * (F.transpose() * F - I);
-  const Matrix3 cof = Cofactor(F);
-  const double Jsafe = SafeJ(out.J);
   out.P = FirstPiolaKirchhoff(F, v ? &Fdot : nullptr, m, law, &out.PK2);
-
-  // The force map G with P = sigma G: cof(F) for finite strain, the identity for small.
   Matrix3 G;
+  CauchyStress(out.P, F, law, out.Cauchy, G);
   if (law == MaterialLaw::Linear)
   {
-    out.Cauchy = 0.5 * (out.P + out.P.transpose());
     out.PK2 = out.Cauchy;
-    G = I;
   }
-  else
+  else if (law != MaterialLaw::StVenantKirchhoff)
   {
-    const Matrix3 sigma = out.P * F.transpose() / Jsafe;
-    out.Cauchy = 0.5 * (sigma + sigma.transpose());
-    if (law != MaterialLaw::StVenantKirchhoff)
-    {
-      const Matrix3 S = cof.transpose() * out.P / Jsafe; // F^-1 P
-      out.PK2 = 0.5 * (S + S.transpose());
-    }
-    G = cof;
+    const Matrix3 S = G.transpose() * out.P / SafeJ(out.J); // F^-1 P
+    out.PK2 = 0.5 * (S + S.transpose());
   }
 
   SymmetricEigen(out.Cauchy, out.Principal, out.Directions);
+  SplitNodalForces(out.Cauchy, PositivePart(out.Principal, out.Directions), G, DmInverse, volume,
+    out.Tensile, out.Compressive);
+}
 
-  // Split by the sign of the principal stresses: the tensile part keeps the positive ones.
-  Matrix3 tensile = Matrix3::Zero();
-  for (int k = 0; k < 3; ++k)
+void CauchyStress(const Matrix3& P, const Matrix3& F, MaterialLaw law, Matrix3& sigma, Matrix3& G)
+{
+  if (law == MaterialLaw::Linear)
   {
-    if (out.Principal(k) > 0.0)
-    {
-      tensile += out.Principal(k) * out.Directions.col(k) * out.Directions.col(k).transpose();
-    }
+    sigma = 0.5 * (P + P.transpose());
+    G.setIdentity();
+    return;
   }
+  const Matrix3 s = P * F.transpose() / SafeJ(F.determinant());
+  sigma = 0.5 * (s + s.transpose());
+  G = Cofactor(F);
+}
+
+Matrix3 PositivePart(const Matrix3& A)
+{
+  // Gershgorin: every eigenvalue lies within A_ii +- sum_j!=i |A_ij| for some i.
+  const Eigen::Array3d radius = A.cwiseAbs().rowwise().sum().array() - A.diagonal().cwiseAbs().array();
+  const Eigen::Array3d diagonal = A.diagonal().array();
+  if ((diagonal + radius).maxCoeff() <= 0.0)
+  {
+    return Matrix3::Zero();
+  }
+  if ((diagonal - radius).minCoeff() >= 0.0)
+  {
+    return A;
+  }
+  Vector3 values;
+  Matrix3 vectors;
+  SymmetricEigen(A, values, vectors);
+  return PositivePart(values, vectors);
+}
+
+void SplitNodalForces(const Matrix3& sigma, const Matrix3& positivePart, const Matrix3& G,
+  const Matrix3& DmInverse, double volume, NodalForces& tensile, NodalForces& compressive)
+{
   const Matrix3 B = -volume * G * DmInverse.transpose();
-  const Matrix3 Hp = tensile * B;
-  const Matrix3 Hm = out.Cauchy * B - Hp;
-  out.Tensile.rightCols<3>() = Hp;
-  out.Tensile.col(0) = -Hp.rowwise().sum();
-  out.Compressive.rightCols<3>() = Hm;
-  out.Compressive.col(0) = -Hm.rowwise().sum();
+  const Matrix3 Hp = positivePart * B;
+  const Matrix3 Hm = sigma * B - Hp;
+  tensile.rightCols<3>() = Hp;
+  tensile.col(0) = -Hp.rowwise().sum();
+  compressive.rightCols<3>() = Hm;
+  compressive.col(0) = -Hm.rowwise().sum();
 }
 
 double StrainEnergyDensity(const Matrix3& F, const ElasticMaterial& m, MaterialLaw law)

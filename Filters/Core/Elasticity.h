@@ -89,6 +89,23 @@ inline Matrix3 StVenantKirchhoffPK2(const Matrix3& F, const Matrix3* Fdot, const
 Matrix3 FirstPiolaKirchhoff(const Matrix3& F, const Matrix3* Fdot, const ElasticMaterial& material,
   MaterialLaw law, Matrix3* pk2 = nullptr);
 
+using NodalForces = Eigen::Matrix<double, 3, 4>; // one column per vertex of a tet
+
+// The Cauchy stress sigma (symmetrised) of a tet from P and F, and the force map G with
+// P = sigma G: cof(F) for finite strain, the identity for the linear law. 1/J is kept finite
+// for flat and inverted tets.
+void CauchyStress(const Matrix3& P, const Matrix3& F, MaterialLaw law, Matrix3& sigma, Matrix3& G);
+
+// The positive part of a symmetric matrix: its positive eigenvalues with their eigenvectors.
+// When Gershgorin's discs show it semi-definite (all tension, all compression) it needs no
+// eigen-decomposition.
+Matrix3 PositivePart(const Matrix3& A);
+
+// The nodal forces -V0 sigma G Dm^-T of a tet (vertex 0 gets minus the sum of the others),
+// split into the tensile part (sigma's positive part in place of sigma) and the rest.
+void SplitNodalForces(const Matrix3& sigma, const Matrix3& positivePart, const Matrix3& G,
+  const Matrix3& DmInverse, double volume, NodalForces& tensile, NodalForces& compressive);
+
 // Everything evaluated for one tet.
 struct TetStress
 {
@@ -102,7 +119,7 @@ struct TetStress
   Matrix3 Directions; // matching unit eigenvectors (columns)
   // Nodal forces of this tet on its 4 vertices (columns), split by the sign of the Cauchy
   // principal stresses: Tensile + Compressive is the elastic (+ damping) force.
-  Eigen::Matrix<double, 3, 4> Tensile, Compressive;
+  NodalForces Tensile, Compressive;
 };
 
 // Evaluate one tet from its reference shape and the world positions x (and velocities v,

@@ -27,6 +27,31 @@ Matrix3 LoadRowMajor(const double* a)
   return A;
 }
 
+// Edge matrix [a1 - a0, a2 - a0, a3 - a0] of a tet's per-point vectors (positions or velocities).
+Matrix3 EdgeMatrix(const double* a, const Id* ids)
+{
+  const double* a0 = a + 3 * ids[0];
+  Matrix3 D;
+  for (int c = 0; c < 3; ++c)
+  {
+    const double* ac = a + 3 * ids[c + 1];
+    D.col(c) << ac[0] - a0[0], ac[1] - a0[1], ac[2] - a0[2];
+  }
+  return D;
+}
+
+// Whether the largest eigenvalue of symmetric A (6 components) is below `threshold`, by
+// Sylvester's criterion on threshold I - A: no eigen-decomposition.
+bool LargestEigenvalueBelow(const double* a, double threshold)
+{
+  const double m00 = threshold - a[0], m11 = threshold - a[1], m22 = threshold - a[2];
+  const double m01 = -a[3], m12 = -a[4], m02 = -a[5];
+  const double minor2 = m00 * m11 - m01 * m01;
+  const double det = m00 * (m11 * m22 - m12 * m12) - m01 * (m01 * m22 - m12 * m02) +
+    m02 * (m01 * m12 - m11 * m02);
+  return m00 > 0.0 && minor2 > 0.0 && det > 0.0;
+}
+
 // Local index (0..3) of `point` in the tet's 4 ids.
 int LocalIndex(const Id* tet, Id point)
 {
@@ -245,26 +270,12 @@ void FractureSimulation::ComputeForces()
     for (Id t = begin; t < end; ++t)
     {
       const Id* ids = connectivity + 4 * t;
-      const double* x0 = x + 3 * ids[0];
-      Matrix3 Ds;
-      for (int c = 0; c < 3; ++c)
-      {
-        const double* xc = x + 3 * ids[c + 1];
-        Ds.col(c) << xc[0] - x0[0], xc[1] - x0[1], xc[2] - x0[2];
-      }
       const Matrix3 DmInv = LoadRowMajor(&this->DmInverse[9 * t]);
-      const Matrix3 F = Ds * DmInv;
+      const Matrix3 F = EdgeMatrix(x, ids) * DmInv;
       Matrix3 Fdot;
       if (damping)
       {
-        const double* v0 = v + 3 * ids[0];
-        Matrix3 Dv;
-        for (int c = 0; c < 3; ++c)
-        {
-          const double* vc = v + 3 * ids[c + 1];
-          Dv.col(c) << vc[0] - v0[0], vc[1] - v0[1], vc[2] - v0[2];
-        }
-        Fdot = Dv * DmInv;
+        Fdot = EdgeMatrix(v, ids) * DmInv;
       }
       if (adaptive)
       {
@@ -293,8 +304,9 @@ void FractureSimulation::ComputeForces()
       {
         continue;
       }
-      // |f+-_k| <= V0 rho(sigma) |cof(F) grad N_k|, rho(sigma) <= the largest Gershgorin
-      // row sum; grad N_k is row k of Dm^-1 (k = 1..3) and minus their sum (k = 0).
+      // |f+_k| <= V0 max(0, lambda_max(sigma)) |cof(F) grad N_k|, lambda_max(sigma) <= the
+      // largest Gershgorin row bound; grad N_k is row k of Dm^-1 (k = 1..3) and minus their
+      // sum (k = 0). Compressed tets add nothing: they cannot open a crack.
       const double J = F.determinant();
       if (!(J > 1e-6))
       {
@@ -302,9 +314,12 @@ void FractureSimulation::ComputeForces()
         continue;
       }
       const Matrix3 sigma = (P * F.transpose()) / J;
-      const double radius = (0.5 * (sigma + sigma.transpose())).cwiseAbs().rowwise().sum().maxCoeff();
+      const Matrix3 symmetric = 0.5 * (sigma + sigma.transpose());
+      const double tension = std::max(0.0,
+        (symmetric.cwiseAbs().rowwise().sum() - symmetric.diagonal().cwiseAbs() + symmetric.diagonal())
+          .maxCoeff());
       const Matrix3 g = Cofactor(F) * DmInv.transpose(); // columns: cof(F) grad N_k, k = 1..3
-      const double scale = V0 * this->Softening[t] * radius;
+      const double scale = V0 * this->Softening[t] * tension;
       out[12] = scale * g.rowwise().sum().norm();
       out[13] = scale * g.col(0).norm();
       out[14] = scale * g.col(1).norm();
@@ -358,27 +373,30 @@ void FractureSimulation::GatherForces(Id begin, Id end)
       bound += in[12 + k];
     }
     std::copy(f, f + 3, &this->Force[3 * p]);
-    this->Bound[p] = bound; // 1/2 sum (|f+| + |f-|) <= sum of the per-tet bounds
+    // lambda_max(separation) <= 1/2 (sum |f+| + |sum f-|) (the terms -m(sum f+) and
+    // -sum m(f-) are negative semi-definite), and sum f- = f - sum f+ with f the elastic
+    // force gathered here: so it is at most sum |f+| + |f| / 2.
+    this->Bound[p] = bound + 0.5 * std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
   }
 }
 
-const TetStress& FractureSimulation::EvaluateTetCached(Id tet)
+const FractureSimulation::TetSplit& FractureSimulation::SplitForcesCached(Id tet)
 {
   Id& slot = this->StressCacheSlot[tet];
   if (slot < 0)
   {
     const Id* ids = &this->Mesh.GetTets()[4 * tet];
-    const double* x = this->Mesh.GetWorldPoints().data();
-    const double* xs[4] = { x + 3 * ids[0], x + 3 * ids[1], x + 3 * ids[2], x + 3 * ids[3] };
-    const double* vs[4] = { &this->Velocity[3 * ids[0]], &this->Velocity[3 * ids[1]],
-      &this->Velocity[3 * ids[2]], &this->Velocity[3 * ids[3]] };
+    const Matrix3 DmInv = LoadRowMajor(&this->DmInverse[9 * tet]);
+    const Matrix3 F = EdgeMatrix(this->Mesh.GetWorldPoints().data(), ids) * DmInv;
+    const Matrix3 Fdot = EdgeMatrix(this->Velocity.data(), ids) * DmInv;
+    const Matrix3 P = FirstPiolaKirchhoff(F, &Fdot, this->Settings.Material, this->Settings.Law);
+    Matrix3 sigma, G;
+    CauchyStress(P, F, this->Settings.Law, sigma, G);
     this->StressCache.emplace_back();
     this->StressCacheTets.push_back(tet);
-    TetStress& out = this->StressCache.back();
-    EvaluateTet(LoadRowMajor(&this->DmInverse[9 * tet]), this->Volume[tet], xs, vs,
-      this->Settings.Material, this->Settings.Law, out);
-    out.Tensile *= this->Softening[tet];
-    out.Compressive *= this->Softening[tet];
+    TetSplit& out = this->StressCache.back();
+    SplitNodalForces(sigma, PositivePart(sigma), G, DmInv, this->Volume[tet] * this->Softening[tet],
+      out.Tensile, out.Compressive);
     slot = static_cast<Id>(this->StressCache.size()) - 1;
   }
   return this->StressCache[slot];
@@ -395,12 +413,12 @@ void FractureSimulation::ClearStressCache()
   this->StressCache.clear();
 }
 
-double FractureSimulation::SeparationEigen(Id node, double direction[3])
+double FractureSimulation::SeparationEigen(Id node, double threshold, double direction[3])
 {
   double tensile[3] = { 0, 0, 0 }, compressive[3] = { 0, 0, 0 }, mDifference[6] = { 0 };
   for (Id t : this->Mesh.GetPointTets(node))
   {
-    const TetStress& stress = this->EvaluateTetCached(t);
+    const TetSplit& stress = this->SplitForcesCached(t);
     const int k = LocalIndex(&this->Mesh.GetTets()[4 * t], node);
     const Vector3 fp = stress.Tensile.col(k), fm = stress.Compressive.col(k);
     for (int i = 0; i < 3; ++i)
@@ -413,6 +431,10 @@ double FractureSimulation::SeparationEigen(Id node, double direction[3])
   }
   double separation[6];
   SeparationTensor(tensile, compressive, mDifference, separation);
+  if (LargestEigenvalueBelow(separation, threshold))
+  {
+    return -std::numeric_limits<double>::infinity();
+  }
   Vector3 values;
   Matrix3 vectors;
   SymmetricEigen(LoadSymmetric(separation), values, vectors);
@@ -443,7 +465,7 @@ int FractureSimulation::Fracture()
     if (this->Bound[p] > toughness && !this->Mesh.GetPointTets(p).empty())
     {
       Candidate c;
-      const double largest = this->SeparationEigen(p, c.Normal);
+      const double largest = this->SeparationEigen(p, toughness, c.Normal);
       if (largest > toughness)
       {
         c.Margin = largest - toughness;
@@ -469,7 +491,7 @@ int FractureSimulation::Fracture()
       break;
     }
     // A split nearby changed this node's tets: test it again as it is now.
-    if (touched[c.Node] && this->SeparationEigen(c.Node, c.Normal) <= toughness)
+    if (touched[c.Node] && this->SeparationEigen(c.Node, toughness, c.Normal) <= toughness)
     {
       continue;
     }

@@ -14,9 +14,10 @@
 //     step being re-evaluated first; after splits the forces are recomputed;
 //  4. contact, then v += dt a, x += dt v (symplectic Euler).
 //
-// The separation tensor's largest eigenvalue at a node is at most 1/2 sum(|f+| + |f-|) over
-// its tets, and |f+-| <= V0 rho(sigma) |cof(F) grad N_k|: step 1's bound, which spares the
-// eigen-decompositions wherever the body is far from breaking.
+// The separation tensor's largest eigenvalue at a node is at most sum |f+| + |f| / 2 over its
+// tets (f the node's elastic force), and |f+| <= V0 max(0, lambda_max(sigma)) |cof(F) grad N_k|:
+// step 1's bound, which spares the eigen-decompositions wherever the body is far from
+// breaking, compressed regions included.
 #ifndef fracture_FractureSimulation_h
 #define fracture_FractureSimulation_h
 
@@ -138,9 +139,16 @@ private:
   void GatherForces(Id begin, Id end);
   void UpdateIncidence();
   int Fracture();       // step 3; returns the number of splits
-  // Exact separation tensor of a node: its largest eigenvalue and unit eigenvector.
-  double SeparationEigen(Id node, double direction[3]);
-  const TetStress& EvaluateTetCached(Id tet);
+  // Exact separation tensor of a node: its largest eigenvalue and unit eigenvector, or -inf
+  // when that eigenvalue is below `threshold` (decided without the eigen-decomposition).
+  double SeparationEigen(Id node, double threshold, double direction[3]);
+  // A tet's nodal forces split by the sign of its principal stresses (softening included),
+  // computed once per step.
+  struct TetSplit
+  {
+    NodalForces Tensile, Compressive;
+  };
+  const TetSplit& SplitForcesCached(Id tet);
   std::string Integrate(); // step 4
 
   SimulationSettings Settings;
@@ -164,7 +172,7 @@ private:
   double WaveSpeed = 0.0, Dt = 0.0, Time = 0.0, ContactStiffness = 0.0;
   long Steps = 0, FractureEvents = 0;
   // Tets evaluated in full during this step's fracture test.
-  std::vector<TetStress> StressCache;
+  std::vector<TetSplit> StressCache;
   std::vector<Id> StressCacheSlot; // per tet: index into StressCache, or -1
   std::vector<Id> StressCacheTets; // the tets evaluated this step
   void ClearStressCache();

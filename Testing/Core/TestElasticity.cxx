@@ -247,6 +247,23 @@ int main()
     }
   }
 
+  // The positive part: definite matrices (Gershgorin's shortcut: the matrix itself, or zero)
+  // and indefinite ones (through the eigen-decomposition) against Q max(D, 0) Q^T.
+  {
+    const Matrix3 Q = Eigen::AngleAxisd(0.7, Vector3(1, 2, 3).normalized()).toRotationMatrix();
+    for (const Vector3& d : { Vector3(3, 2, 1), Vector3(-1, -2, -5), Vector3(4, -1, -2),
+           Vector3(4, 1, -2), Vector3(2, 0, -3), Vector3(0, 0, 0) })
+    {
+      const Matrix3 expected = Q * d.cwiseMax(0.0).asDiagonal() * Q.transpose();
+      FRACTURE_CHECK_NEAR(RelativeError(PositivePart(Q * d.asDiagonal() * Q.transpose()), expected), 0.0, 1e-12);
+    }
+    // Diagonally dominant: decided by the discs alone, exactly.
+    Matrix3 A;
+    A << 5, 1, -1, 1, 4, 2, -1, 2, 6;
+    FRACTURE_CHECK(PositivePart(A) == A);
+    FRACTURE_CHECK(PositivePart(-A) == Matrix3::Zero());
+  }
+
   // Separation tensor: a node pulled by one element only (an unbalanced load) gets nothing;
   // two opposite tensile forces give their magnitude along their axis.
   {
