@@ -256,7 +256,7 @@ void FractureSimulation::UpdateMasses(const std::vector<Id>& points)
   }
 }
 
-void FractureSimulation::ComputeForces()
+void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
 {
   const Id* connectivity = this->Mesh.GetTets().data();
   const double* x = this->Mesh.GetWorldPoints().data();
@@ -266,9 +266,11 @@ void FractureSimulation::ComputeForces()
   const bool damping = material.Phi != 0.0 || material.Psi != 0.0;
   const bool bounds = this->Settings.Toughness > 0.0;
   const bool adaptive = !(this->Settings.TimeStep > 0.0);
-  this->ParallelFor(this->Mesh.GetNumberOfTets(), [&](Id begin, Id end) {
-    for (Id t = begin; t < end; ++t)
+  const Id count = tets ? static_cast<Id>(tets->size()) : this->Mesh.GetNumberOfTets();
+  this->ParallelFor(count, [&](Id begin, Id end) {
+    for (Id i = begin; i < end; ++i)
     {
+      const Id t = tets ? (*tets)[i] : i;
       const Id* ids = connectivity + 4 * t;
       const Matrix3 DmInv = LoadRowMajor(&this->DmInverse[9 * t]);
       const Matrix3 F = EdgeMatrix(x, ids) * DmInv;
@@ -533,6 +535,7 @@ int FractureSimulation::Fracture()
     }
     const std::vector<Id> reshaped = this->Mesh.GetReshapedTets();
     this->UpdateTets(reshaped);
+    this->Reshaped.insert(this->Reshaped.end(), reshaped.begin(), reshaped.end());
     const Id* connectivity = this->Mesh.GetTets().data();
     for (Id t : reshaped)
     {
@@ -643,8 +646,12 @@ std::string FractureSimulation::Step()
   this->ComputeForces();
   if (this->Fracture() > 0)
   {
-    this->ComputeForces();
+    // Only the tets the splits made or reshaped have new forces (nothing moved meanwhile).
+    std::sort(this->Reshaped.begin(), this->Reshaped.end());
+    this->Reshaped.erase(std::unique(this->Reshaped.begin(), this->Reshaped.end()), this->Reshaped.end());
+    this->ComputeForces(&this->Reshaped);
   }
+  this->Reshaped.clear();
   if (!(this->Settings.TimeStep > 0.0))
   {
     // zeta / omega = (3 phi + 2 psi) / (2 (3 lambda + 2 mu)) for every tet (softening scales

@@ -135,7 +135,9 @@ public:
 private:
   void UpdateTets(const std::vector<Id>& tets); // reference shapes of these tets
   void UpdateMasses(const std::vector<Id>& points);
-  void ComputeForces(); // steps 1-2
+  // Steps 1-2: the forces of every tet, or of these tets only, then the gather.
+  void ComputeForces(const std::vector<Id>* tets = nullptr);
+  std::vector<Id> Reshaped; // tets made or reshaped by this step's splits
   void GatherForces(Id begin, Id end);
   void UpdateIncidence();
   int Fracture();       // step 3; returns the number of splits
