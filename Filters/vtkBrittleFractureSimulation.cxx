@@ -137,6 +137,12 @@ vtkIdType vtkBrittleFractureSimulation::GetNumberOfSoftenedTets() const
   return sim ? static_cast<vtkIdType>(sim->GetNumberOfSoftenedTets()) : 0;
 }
 
+double vtkBrittleFractureSimulation::GetSoftenedVolumeFraction() const
+{
+  const auto& sim = this->Internal->Simulation;
+  return sim ? sim->GetSoftenedVolumeFraction() : 0.0;
+}
+
 double vtkBrittleFractureSimulation::GetCurrentTimeStep() const
 {
   const auto& sim = this->Internal->Simulation;
@@ -237,6 +243,7 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
   std::copy(this->Gravity, this->Gravity + 3, settings.Gravity);
   settings.TimeStep = this->TimeStep;
   settings.CourantNumber = this->CourantNumber;
+  settings.MinimumStepFraction = this->MinimumStepFraction;
   settings.Ground = this->Ground;
   settings.GroundHeight = this->GroundHeight;
   settings.Friction = this->Friction;
@@ -252,6 +259,7 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
   settings.Split.SnapDistance = this->SnapDistance;
   settings.Split.SnapAngle = this->SnapAngle;
   settings.MaxSplitsPerStep = this->MaxSplitsPerStep;
+  settings.MaximumCrackSpeed = this->MaximumCrackSpeed;
   try
   {
     in.Simulation.reset(new fracture::FractureSimulation(
@@ -580,6 +588,7 @@ void vtkBrittleFractureSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FrameInterval: " << this->FrameInterval << "\n";
   os << indent << "TimeStep: " << this->TimeStep << "\n";
   os << indent << "CourantNumber: " << this->CourantNumber << "\n";
+  os << indent << "MinimumStepFraction: " << this->MinimumStepFraction << "\n";
   os << indent << "Ground: " << this->Ground << " at " << this->GroundHeight
      << ", friction " << this->Friction << "\n";
   os << indent << "FixNodesBelow: " << this->FixNodesBelow << " " << this->FixedHeight << "\n";
@@ -588,5 +597,6 @@ void vtkBrittleFractureSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SnapDistance: " << this->SnapDistance << "\n";
   os << indent << "SnapAngle: " << this->SnapAngle << "\n";
   os << indent << "MaxSplitsPerStep: " << this->MaxSplitsPerStep << "\n";
+  os << indent << "MaximumCrackSpeed: " << this->MaximumCrackSpeed << "\n";
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
 }

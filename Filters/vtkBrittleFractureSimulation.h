@@ -131,6 +131,17 @@ public:
 
   ///@{
   /**
+   * Tets whose stable step is under this fraction of the median tet's (bad tets of the
+   * input, slivers left by splits) are softened, their moduli and damping scaled by
+   * (step / floor)^2, so that they do not set the step of the whole mesh; mass and volume
+   * stay exact. Default 0.1; 0 turns it off. GetNumberOfSoftenedTets() counts them.
+   */
+  vtkSetClampMacro(MinimumStepFraction, double, 0.0, 1.0);
+  vtkGetMacro(MinimumStepFraction, double);
+  ///@}
+
+  ///@{
+  /**
    * Ground plane z = GroundHeight (default on, at 0) with Coulomb friction (default 0.5).
    */
   vtkSetMacro(Ground, bool);
@@ -174,8 +185,11 @@ public:
   ///@{
   /**
    * Splitting: snapping as vtkFractureSplit (distance relative to the local edge length,
-   * default 0.05; angle in radians, default 0.1) and the most splits in one step
-   * (default 32).
+   * default 0.05; angle in radians, default 0.1), the most splits in one step (default 32)
+   * and the fastest a crack runs (m/s): after a split, the nodes around it may split only
+   * once a crack at that speed could have reached them. 0 (the default) is the material's
+   * Rayleigh wave speed, the limit of brittle cracks; without a limit (a huge value) a crack
+   * could cross an element per time step whatever the physics.
    */
   vtkSetClampMacro(SnapDistance, double, 0.0, 0.5);
   vtkGetMacro(SnapDistance, double);
@@ -183,6 +197,8 @@ public:
   vtkGetMacro(SnapAngle, double);
   vtkSetClampMacro(MaxSplitsPerStep, int, 0, VTK_INT_MAX);
   vtkGetMacro(MaxSplitsPerStep, int);
+  vtkSetClampMacro(MaximumCrackSpeed, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumCrackSpeed, double);
   ///@}
 
   ///@{
@@ -202,9 +218,8 @@ public:
   ///@{
   /**
    * Counters of the run so far: initial tets, steps, fracture events, simulated time,
-   * current time step, tets softened so far (a tet whose stable step is under a tenth of
-   * the median tet's gets softer moduli and damping, so that it does not set the step of the
-   * whole mesh), fragments of the last frame.
+   * current time step, tets softened now and the fraction of the volume they hold (see
+   * MinimumStepFraction), fragments of the last frame.
    */
   vtkIdType GetNumberOfInitialTets() const;
   vtkIdType GetNumberOfSteps() const;
@@ -212,6 +227,7 @@ public:
   double GetSimulatedTime() const;
   double GetCurrentTimeStep() const;
   vtkIdType GetNumberOfSoftenedTets() const;
+  double GetSoftenedVolumeFraction() const;
   vtkGetMacro(NumberOfFragments, vtkIdType);
   ///@}
 
@@ -238,6 +254,7 @@ protected:
   double FrameInterval = 0.005;
   double TimeStep = 0.0;
   double CourantNumber = 0.8;
+  double MinimumStepFraction = 0.1;
   bool Ground = true;
   double GroundHeight = 0.0;
   double Friction = 0.5;
@@ -251,6 +268,7 @@ protected:
   double SnapDistance = 0.05;
   double SnapAngle = 0.1;
   int MaxSplitsPerStep = 32;
+  double MaximumCrackSpeed = 0.0;
   char* FileName = nullptr;
   vtkIdType NumberOfFragments = 0;
 

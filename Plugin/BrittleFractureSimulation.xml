@@ -126,6 +126,16 @@
           bound, damping included, re-evaluated every step for stretched tets.
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumStepFraction" command="SetMinimumStepFraction"
+                            number_of_elements="1" default_values="0.1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Tets whose stable step is under this fraction of the median tet's (bad input tets,
+          slivers left by splits) are softened so that they do not set the step of the whole
+          mesh; mass and volume stay exact. 0 turns it off.
+        </Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="Gravity" command="SetGravity" number_of_elements="3"
                             default_values="0 0 -9.81">
         <Documentation>Gravity (m/s^2).</Documentation>
@@ -238,6 +248,16 @@
         <IntRangeDomain name="range" min="0" />
         <Documentation>At most this many node splits in one time step, largest margin first.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumCrackSpeed" command="SetMaximumCrackSpeed"
+                            number_of_elements="1" default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          The fastest a crack runs (m/s): after a split, the nodes around it may split only once
+          a crack at this speed could have reached them. 0 is the material's Rayleigh wave
+          speed, the limit of brittle cracks; a huge value removes the limit.
+        </Documentation>
+      </DoubleVectorProperty>
 
       <!-- Output -->
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
@@ -269,6 +289,7 @@
         <Property name="FrameInterval" />
         <Property name="TimeStep" />
         <Property name="CourantNumber" />
+        <Property name="MinimumStepFraction" />
         <Property name="Gravity" />
       </PropertyGroup>
       <PropertyGroup label="Contact">
@@ -289,6 +310,7 @@
         <Property name="SnapDistance" />
         <Property name="SnapAngle" />
         <Property name="MaxSplitsPerStep" />
+        <Property name="MaximumCrackSpeed" />
       </PropertyGroup>
       <PropertyGroup label="Output">
         <Property name="FileName" />

@@ -90,6 +90,8 @@ FractureSimulation::FractureSimulation(
   Require(settings.MinimumStepFraction >= 0.0 && settings.MinimumStepFraction <= 1.0,
     "the minimum step fraction must lie in [0, 1]");
   Require(settings.MaxSplitsPerStep >= 0, "the number of splits per step must be non-negative");
+  Require(settings.MaximumCrackSpeed >= 0.0,
+    "the maximum crack speed must be non-negative (0: the Rayleigh wave speed; infinity: no limit)");
   for (const RigidSphere& s : settings.Spheres)
   {
     Require(s.Radius > 0.0 && s.Mass > 0.0, "every sphere needs a positive radius and mass");
@@ -129,6 +131,7 @@ FractureSimulation::FractureSimulation(
   this->Bound.assign(numberOfPoints, 0.0);
   this->Fixed.assign(numberOfPoints, 0);
   this->CrackTime.assign(numberOfPoints, std::numeric_limits<double>::infinity());
+  this->ReadyTime.assign(numberOfPoints, 0.0);
   this->Mass.assign(numberOfPoints, 0.0);
   std::vector<Id> points(numberOfPoints);
   for (Id p = 0; p < numberOfPoints; ++p)
@@ -137,6 +140,10 @@ FractureSimulation::FractureSimulation(
   }
   this->UpdateMasses(points);
   this->WaveSpeed = std::sqrt((m.Lambda + 2.0 * m.Mu) / settings.Density);
+  // Viktorov's approximation of the Rayleigh wave speed: c_s (0.862 + 1.14 nu) / (1 + nu).
+  const double poisson = m.Lambda / (2.0 * (m.Lambda + m.Mu));
+  this->CrackSpeed = settings.MaximumCrackSpeed > 0.0 ? settings.MaximumCrackSpeed
+    : std::sqrt(m.Mu / settings.Density) * (0.862 + 1.14 * poisson) / (1.0 + poisson);
   // The floor: a fraction of the median tet's step, so that neither one bad tet of the input
   // mesh nor the slivers of later splits set the step of the whole mesh. Tets under it,
   // from the start on, are softened (see UpdateTets).
@@ -178,6 +185,17 @@ void FractureSimulation::SetFixed(const std::vector<char>& fixed)
 {
   Require(fixed.size() == this->Fixed.size(), "one fixed flag per point");
   this->Fixed = fixed;
+}
+
+double FractureSimulation::GetSoftenedVolumeFraction() const
+{
+  double softened = 0.0, total = 0.0;
+  for (std::size_t t = 0; t < this->Volume.size(); ++t)
+  {
+    total += this->Volume[t];
+    softened += this->Softening[t] < 1.0 ? this->Volume[t] : 0.0;
+  }
+  return total > 0.0 ? softened / total : 0.0;
 }
 
 double FractureSimulation::GetStableTimeStep() const
@@ -282,9 +300,13 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
       if (adaptive)
       {
         // StVK stiffens with stretch: its tangent is at most (1.5 |F|^2 - 0.5) times the
-        // reference one, |F|^2 <= |F|_1 |F|_inf. The step limit falls as omega^2 grows.
+        // reference one, with |F|^2 = lambda_max(C), C = F^T F, at most tr(C) / 3 +
+        // sqrt(2/3) |dev C| (exact for a rotation and for a uniaxial stretch). The step
+        // limit falls as omega^2 grows.
+        const Matrix3 C = F.transpose() * F;
+        const double mean = C.trace() / 3.0;
         const double stretch =
-          F.cwiseAbs().colwise().sum().maxCoeff() * F.cwiseAbs().rowwise().sum().maxCoeff();
+          mean + std::sqrt((2.0 / 3.0) * (C - mean * Matrix3::Identity()).squaredNorm());
         this->StepLimit[t] = this->Frequency[t] * std::max(1.0, 1.5 * stretch - 0.5);
       }
       const Matrix3* rate = damping ? &Fdot : nullptr;
@@ -464,7 +486,8 @@ int FractureSimulation::Fracture()
   const Id numberOfPoints = this->Mesh.GetNumberOfPoints();
   for (Id p = 0; p < numberOfPoints; ++p)
   {
-    if (this->Bound[p] > toughness && !this->Mesh.GetPointTets(p).empty())
+    if (this->Bound[p] > toughness && this->Time >= this->ReadyTime[p] &&
+      !this->Mesh.GetPointTets(p).empty())
     {
       Candidate c;
       const double largest = this->SeparationEigen(p, toughness, c.Normal);
@@ -492,10 +515,20 @@ int FractureSimulation::Fracture()
     {
       break;
     }
-    // A split nearby changed this node's tets: test it again as it is now.
-    if (touched[c.Node] && this->SeparationEigen(c.Node, toughness, c.Normal) <= toughness)
+    // A split nearby changed this node's tets: test it again as it is now, once a crack
+    // could have reached it.
+    if (touched[c.Node] && (this->Time < this->ReadyTime[c.Node] ||
+                             this->SeparationEigen(c.Node, toughness, c.Normal) <= toughness))
     {
       continue;
+    }
+    // The node's neighbours before the split: a crack from it reaches them no sooner than
+    // their distance allows.
+    std::vector<Id> affected;
+    for (Id t : this->Mesh.GetPointTets(c.Node))
+    {
+      const Id* v = &this->Mesh.GetTets()[4 * t];
+      affected.insert(affected.end(), v, v + 4);
     }
     const Id before = this->Mesh.GetNumberOfPoints();
     if (!this->Mesh.Split(c.Node, c.Normal, this->Settings.Split))
@@ -514,12 +547,14 @@ int FractureSimulation::Fracture()
     this->Mass.resize(after, 0.0);
     this->Fixed.resize(after, 0);
     this->CrackTime.resize(after, std::numeric_limits<double>::infinity());
+    this->ReadyTime.resize(after, 0.0);
     touched.resize(after, 1);
     const std::vector<CrackRemesher::PointOrigin>& origins = this->Mesh.GetOrigins();
-    std::vector<Id> affected = { c.Node };
     for (Id p = before; p < after; ++p)
     {
       const CrackRemesher::PointOrigin& o = origins[p];
+      this->ReadyTime[p] =
+        o.B < 0 ? this->ReadyTime[o.A] : std::max(this->ReadyTime[o.A], this->ReadyTime[o.B]);
       for (int i = 0; i < 3; ++i)
       {
         const double a = this->Velocity[3 * o.A + i];
@@ -544,9 +579,15 @@ int FractureSimulation::Fracture()
     std::sort(affected.begin(), affected.end());
     affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
     this->UpdateMasses(affected);
+    const double* X = this->Mesh.GetMaterialPoints().data();
+    const double* origin = X + 3 * c.Node;
     for (Id p : affected)
     {
       touched[p] = 1;
+      const double* Xp = X + 3 * p;
+      const double distance = std::sqrt((Xp[0] - origin[0]) * (Xp[0] - origin[0]) +
+        (Xp[1] - origin[1]) * (Xp[1] - origin[1]) + (Xp[2] - origin[2]) * (Xp[2] - origin[2]));
+      this->ReadyTime[p] = std::max(this->ReadyTime[p], this->Time + distance / this->CrackSpeed);
     }
   }
   this->ClearStressCache();

@@ -61,6 +61,11 @@ struct SimulationSettings
   bool SphereGravity = true; // the spheres fall too
   SplitOptions Split;
   int MaxSplitsPerStep = 32;
+  // The fastest a crack runs (m/s): after a split, the nodes of the tets it changed may split
+  // only once a crack at this speed could have reached them. Brittle cracks run at most at
+  // the Rayleigh wave speed (0, the default: that speed of the material); without a limit a
+  // crack can cross an element per step, at a speed set by the time step. Infinity: none.
+  double MaximumCrackSpeed = 0.0;
   // A tet whose stable step is below this fraction of the median tet's (a bad tet of the
   // input mesh, or a sliver left by splits) is softened, its moduli and damping scaled by
   // (step / floor)^2, so that it does not set the step of the whole mesh. Mass and volume
@@ -102,12 +107,15 @@ public:
   // Courant factor); each step also accounts for the stiffening of stretched tets.
   double GetStableTimeStep() const;
   double GetWaveSpeed() const { return this->WaveSpeed; }
-  // How many tets are softened to keep the step floor (see MinimumStepFraction). O(tets).
+  double GetCrackSpeed() const { return this->CrackSpeed; } // MaximumCrackSpeed in effect
+  // How many tets are softened to keep the step floor (see MinimumStepFraction), and the
+  // fraction of the body's volume they hold. O(tets).
   long GetNumberOfSoftenedTets() const
   {
     return static_cast<long>(
       std::count_if(this->Softening.begin(), this->Softening.end(), [](double s) { return s < 1.0; }));
   }
+  double GetSoftenedVolumeFraction() const;
 
   const CrackRemesher& GetMesh() const { return this->Mesh; }
   const std::vector<double>& GetWorldPoints() const { return this->Mesh.GetWorldPoints(); }
@@ -168,10 +176,11 @@ private:
   std::vector<double> Frequency, StepLimit;
   // Per point.
   std::vector<double> Velocity, Force, Bound, Mass, CrackTime;
+  std::vector<double> ReadyTime; // per point: the earliest time it may split (crack speed)
   std::vector<char> Fixed;
   std::vector<Id> IncidenceStart, Incidence; // per point: offsets 16 t + k into TetForces
   bool IncidenceStale = true;
-  double WaveSpeed = 0.0, Dt = 0.0, Time = 0.0, ContactStiffness = 0.0;
+  double WaveSpeed = 0.0, CrackSpeed = 0.0, Dt = 0.0, Time = 0.0, ContactStiffness = 0.0;
   long Steps = 0, FractureEvents = 0;
   // Tets evaluated in full during this step's fracture test.
   std::vector<TetSplit> StressCache;

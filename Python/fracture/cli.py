@@ -321,6 +321,11 @@ def cmd_simulate(args):
     sim.SetFrameInterval(args.frame_interval or scene.frame_interval)
     if args.courant:
         sim.SetCourantNumber(args.courant)
+    for value, setter in ((args.snap_distance, sim.SetSnapDistance), (args.snap_angle, sim.SetSnapAngle),
+                          (args.min_step_fraction, sim.SetMinimumStepFraction),
+                          (args.crack_speed, sim.SetMaximumCrackSpeed)):
+        if value is not None:
+            setter(value)
     pvd = os.path.join(args.out, scene.name + ".pvd")
     sim.SetFileName(pvd)
 
@@ -335,6 +340,7 @@ def cmd_simulate(args):
         "fracture_events": sim.GetNumberOfFractureEvents(), "steps": sim.GetNumberOfSteps(),
         "simulated_time": sim.GetSimulatedTime(), "time_step": sim.GetCurrentTimeStep(),
         "softened_tets": sim.GetNumberOfSoftenedTets(),
+        "softened_volume_fraction": sim.GetSoftenedVolumeFraction(),
         "wall_time": round(seconds or 0.0, 3), "failed": failed,
     }
     if not failed and sim.GetSimulatedTime() > 0:
@@ -448,6 +454,15 @@ def build_parser():
     m.add_argument("--end-time", type=float, help="simulated seconds (default: the scene's)")
     m.add_argument("--frame-interval", type=float, help="seconds between frames")
     m.add_argument("--courant", type=float, help="fraction of the stable time step")
+    m.add_argument("--snap-distance", type=float,
+                   help="cuts closer to a vertex than this fraction of the local edge length "
+                        "snap to it (default 0.05)")
+    m.add_argument("--snap-angle", type=float, help="radians (default 0.1)")
+    m.add_argument("--min-step-fraction", type=float,
+                   help="tets whose stable step is under this fraction of the median tet's are "
+                        "softened (default 0.1; 0 turns it off)")
+    m.add_argument("--crack-speed", type=float,
+                   help="the fastest a crack runs, m/s (default 0: the Rayleigh wave speed)")
     m.add_argument("--no-pictures", action="store_true", help="skip PNG, animation and .vdb")
     u = m.add_argument_group("for a user's file (paper convention, as Table 1)")
     u.add_argument("--lame", type=float, nargs=2, default=(1.04e8, 1.04e8), metavar=("LAMBDA", "MU"))

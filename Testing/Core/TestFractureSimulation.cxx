@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <limits>
 
 using fracture::FractureSimulation;
 using fracture::SimulationSettings;
@@ -244,6 +246,65 @@ void TestFractureTestIsExact()
   }
 }
 
+void TestCrackSpeedIsLimited()
+{
+  // A bar stretched beyond its toughness everywhere: without a limit, neighbouring nodes split
+  // in the same step (a crack crosses elements as fast as the steps go). With a crack speed
+  // far too slow to reach a neighbour within the run, no two nodes that shared a tet both split.
+  const fracture_test::KuhnBox box(8, 3, 3, 0.01);
+  SimulationSettings s = Glass();
+  s.Gravity[2] = 0.0;
+  s.MaxSplitsPerStep = 100000;
+  std::vector<double> x = box.Points;
+  for (std::size_t p = 0; p < x.size() / 3; ++p)
+  {
+    x[3 * p] *= 1.01;
+  }
+  FractureSimulation probe(box.Points, box.Tets, s);
+  probe.SetWorldPoints(x);
+  s.Toughness = 0.2 * LargestSeparation(probe);
+  const Id original = static_cast<Id>(box.Points.size() / 3);
+  auto neighboursBothCracked = [&](const FractureSimulation& sim) {
+    int pairs = 0;
+    for (std::size_t t = 0; t < box.Tets.size() / 4; ++t)
+    {
+      for (int a = 0; a < 4; ++a)
+      {
+        for (int b = a + 1; b < 4; ++b)
+        {
+          pairs += std::isfinite(sim.GetCrackTime(box.Tets[4 * t + a])) &&
+            std::isfinite(sim.GetCrackTime(box.Tets[4 * t + b]));
+        }
+      }
+    }
+    return pairs;
+  };
+  for (double speed : { std::numeric_limits<double>::infinity(), 1e-6 })
+  {
+    s.MaximumCrackSpeed = speed;
+    FractureSimulation sim(box.Points, box.Tets, s);
+    sim.SetWorldPoints(x);
+    for (int i = 0; i < 5; ++i)
+    {
+      FRACTURE_CHECK(sim.Step().empty());
+    }
+    Id cracked = 0;
+    for (Id p = 0; p < original; ++p)
+    {
+      cracked += std::isfinite(sim.GetCrackTime(p));
+    }
+    const int pairs = neighboursBothCracked(sim);
+    std::cout << "crack speed " << speed << " m/s: " << sim.GetNumberOfFractureEvents()
+              << " fracture events, " << cracked << " nodes cracked, " << pairs
+              << " neighbouring pairs cracked" << std::endl;
+    FRACTURE_CHECK(cracked > 1);
+    FRACTURE_CHECK(std::isfinite(speed) ? pairs == 0 : pairs > 0);
+  }
+  // The default is the Rayleigh wave speed: Viktorov's c_s (0.862 + 1.14 nu) / (1 + nu).
+  const double cs = std::sqrt(s.Material.Mu / s.Density);
+  FRACTURE_CHECK_NEAR(probe.GetCrackSpeed() / (cs * (0.862 + 1.14 * 0.25) / 1.25), 1.0, 1e-12);
+}
+
 void TestSplitsConserve()
 {
   // A bar torn apart fast, no gravity: many splits; mass and material volume stay exactly,
@@ -293,10 +354,18 @@ void TestSplitsConserve()
   FRACTURE_CHECK(problem.empty());
 }
 
-void TestNotchedBarBreaksInTwo()
+// A bar with a notch cut across its top at mid-length, its ends clamped and pulled apart
+// slowly. Returns the fragments after it broke (or after 0.05 s), with when and where the first
+// crack opened and when the bar came apart.
+struct NotchedBarRun
 {
-  // A bar with a notch cut across its top at mid-length, its ends clamped and pulled apart
-  // slowly: one crack from the notch, two fragments.
+  Id Fragments = 1;
+  long Events = 0;
+  double FirstCrackTime = -1.0, FirstCrackX = -1.0, BreakTime = -1.0;
+};
+
+NotchedBarRun PullNotchedBar(double maximumCrackSpeed)
+{
   const int nx = 20;
   const double h = 0.01, pull = 0.05; // m/s at each end
   const fracture_test::KuhnBox box(nx, 3, 4, h);
@@ -315,6 +384,7 @@ void TestNotchedBarBreaksInTwo()
   s.Gravity[2] = 0.0;
   s.Material.Psi = 2000.0;
   s.Toughness = 30.0;
+  s.MaximumCrackSpeed = maximumCrackSpeed;
   FractureSimulation sim(box.Points, tets, s);
   std::vector<double> v(box.Points.size(), 0.0);
   std::vector<char> fixed(box.Points.size() / 3, 0);
@@ -329,38 +399,47 @@ void TestNotchedBarBreaksInTwo()
   }
   sim.SetFixed(fixed);
   sim.SetVelocities(v);
-  double firstCrackX = -1.0;
+  NotchedBarRun run;
   std::vector<Id> fragments;
-  Id count = 1;
-  while (sim.GetTime() < 0.05 && count < 2)
+  while (sim.GetTime() < 0.05 && run.Fragments < 2)
   {
     FRACTURE_CHECK(sim.Step().empty());
-    if (firstCrackX < 0.0 && sim.GetNumberOfFractureEvents() > 0)
+    if (run.FirstCrackX < 0.0 && sim.GetNumberOfFractureEvents() > 0)
     {
       for (Id p = 0; p < sim.GetMesh().GetNumberOfPoints(); ++p)
       {
         if (std::isfinite(sim.GetCrackTime(p)))
         {
-          firstCrackX = sim.GetMesh().GetMaterialPoints()[3 * p];
+          run.FirstCrackX = sim.GetMesh().GetMaterialPoints()[3 * p];
+          run.FirstCrackTime = sim.GetCrackTime(p);
         }
       }
     }
-    if (sim.GetNumberOfSteps() % 20 == 0 && sim.GetNumberOfFractureEvents() > 0)
+    if (sim.GetNumberOfFractureEvents() > 0)
     {
-      count = sim.GetMesh().ComputeFragments(fragments);
+      run.Fragments = sim.GetMesh().ComputeFragments(fragments);
     }
   }
+  run.BreakTime = sim.GetTime();
   // Let the pieces fly apart a little: no more breaking.
   for (int i = 0; i < 200; ++i)
   {
     FRACTURE_CHECK(sim.Step().empty());
   }
-  count = sim.GetMesh().ComputeFragments(fragments);
-  std::cout << "notched bar: broke at t = " << sim.GetTime() << " s, "
-            << sim.GetNumberOfFractureEvents() << " fracture events, " << count
-            << " fragments, first crack at x = " << firstCrackX << std::endl;
-  FRACTURE_CHECK(count == 2);
-  FRACTURE_CHECK(std::abs(firstCrackX - 0.1) <= 0.011);
+  run.Fragments = sim.GetMesh().ComputeFragments(fragments);
+  run.Events = sim.GetNumberOfFractureEvents();
+  return run;
+}
+
+void TestNotchedBarBreaksInTwo()
+{
+  // One crack from the notch, two fragments.
+  const NotchedBarRun run = PullNotchedBar(0.0);
+  std::cout << "notched bar: first crack at t = " << run.FirstCrackTime << " s, x = "
+            << run.FirstCrackX << ", apart at t = " << run.BreakTime << " s, " << run.Events
+            << " fracture events, " << run.Fragments << " fragments" << std::endl;
+  FRACTURE_CHECK(run.Fragments == 2);
+  FRACTURE_CHECK(std::abs(run.FirstCrackX - 0.1) <= 0.011);
 }
 
 void TestBlowUpIsReported()
@@ -387,30 +466,27 @@ void TestBlowUpIsReported()
 void TestBadSettings()
 {
   const fracture_test::KuhnBox box(1, 1, 1);
+  // Whether constructing throws std::invalid_argument with `text` in its message.
+  auto throwsWith = [&](const SimulationSettings& s, const std::vector<Id>& tets, const char* text) {
+    try
+    {
+      FractureSimulation sim(box.Points, tets, s);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      return std::string(e.what()).find(text) != std::string::npos;
+    }
+    return false;
+  };
   SimulationSettings s = Glass();
   s.Density = -1.0;
-  bool thrown = false;
-  try
-  {
-    FractureSimulation sim(box.Points, box.Tets, s);
-  }
-  catch (const std::invalid_argument& e)
-  {
-    thrown = std::string(e.what()).find("density") != std::string::npos;
-  }
-  FRACTURE_CHECK(thrown);
+  FRACTURE_CHECK(throwsWith(s, box.Tets, "density"));
+  s = Glass();
+  s.MaximumCrackSpeed = -1.0;
+  FRACTURE_CHECK(throwsWith(s, box.Tets, "crack speed"));
   std::vector<Id> inverted = box.Tets;
   std::swap(inverted[0], inverted[1]);
-  thrown = false;
-  try
-  {
-    FractureSimulation sim(box.Points, inverted, Glass());
-  }
-  catch (const std::invalid_argument& e)
-  {
-    thrown = std::string(e.what()).find("tet 0 has negative volume") != std::string::npos;
-  }
-  FRACTURE_CHECK(thrown);
+  FRACTURE_CHECK(throwsWith(Glass(), inverted, "tet 0 has negative volume"));
 }
 }
 
@@ -421,6 +497,7 @@ int main()
   TestGround();
   TestUniformPushNeverFractures();
   TestFractureTestIsExact();
+  TestCrackSpeedIsLimited();
   TestSplitsConserve();
   TestNotchedBarBreaksInTwo();
   TestBlowUpIsReported();

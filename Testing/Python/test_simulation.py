@@ -197,7 +197,9 @@ def test_command_line_simulates_a_user_mesh(tmp_path):
     result = subprocess.run(
         [sys.executable, "-m", "fracture", "simulate", str(mesh), "--out", str(out),
          "--end-time", "0.01", "--frame-interval", "0.005", "--no-pictures",
-         "--lame", "2e7", "2e7", "--density", "2500", "--toughness", "1e9"],
+         "--lame", "2e7", "2e7", "--density", "2500", "--toughness", "1e9",
+         "--snap-distance", "0.1", "--snap-angle", "0.2", "--min-step-fraction", "0.2",
+         "--crack-speed", "100"],
         capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
     summary = json.loads((out / "summary.json").read_text())
@@ -207,6 +209,7 @@ def test_command_line_simulates_a_user_mesh(tmp_path):
     assert summary["tets_initial"] == summary["tets_final"] == 12 * 27
     assert summary["fragments"] == 1 and summary["fracture_events"] == 0
     assert abs(summary["simulated_time"] - 0.01) < 1e-4
+    assert 0.0 <= summary["softened_volume_fraction"] <= 1.0
     assert (out / "cube.pvd").exists()
 
 
