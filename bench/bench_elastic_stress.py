@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """vtkElasticStress against vtkCellDerivatives (Green-Lagrange strain only) and a NumPy
 vectorized F, E, S, Cauchy stress and eigh, on the same mesh of >= 2 million tets, for the
-Sequential and the STDThread vtkSMPTools backends; also the cost of the separation tensor
-and the filter's peak memory beyond its input and outputs.
+Sequential and the STDThread vtkSMPTools backends; also the cost of the separation tensor,
+the filter's peak memory beyond its input and outputs, and the output write floor: the time
+to allocate the default output arrays and write them once, without computing anything (fresh
+pages fault in on first write), which bounds any filter with these outputs.
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/bench_elastic_stress.py [--blocks N]
 
@@ -86,12 +88,36 @@ def run_one(method, backend, blocks, separation):
             f.Update()
             times.append(time.perf_counter() - t)
             del f
+        elif method == "floor":
+            times.append(write_floor(grid))
         else:
             times.append(numpy_stress(grid))
     print(json.dumps({"tets": tets, "seconds": min(times), "threads":
                       vtkSMPTools.GetEstimatedNumberOfThreads(),
                       "extra_mb": peak_mb() - before - out_mb, "input_mb": input_mb,
                       "output_mb": out_mb}))
+
+
+# The default outputs' components: cell F 9, E 6, S 6, sigma 6, principal 3 + 1 + 3, von Mises
+# 1, det F 1; point NodalForce, TensileForce, CompressiveForce 3 each, SeparationTensor 6.
+CELL_COMPONENTS, POINT_COMPONENTS = (9, 6, 6, 6, 3, 1, 3, 1, 1), (3, 3, 3, 6)
+
+
+def write_floor(grid):
+    """Seconds to allocate the default output arrays and write them once: what any filter with
+    these outputs pays before computing anything (memory bandwidth and first-touch faults)."""
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    t = time.perf_counter()
+    arrays = []
+    for components, tuples in ([(c, grid.GetNumberOfCells()) for c in CELL_COMPONENTS] +
+                               [(c, grid.GetNumberOfPoints()) for c in POINT_COMPONENTS]):
+        a = vtkDoubleArray()
+        a.SetNumberOfComponents(components)
+        a.SetNumberOfTuples(tuples)
+        vtk_to_numpy(a)[...] = 0.0  # one write at memset speed (vtkDataArray::Fill is per value)
+        arrays.append(a)
+    return time.perf_counter() - t
 
 
 def numpy_stress(grid):
@@ -138,9 +164,10 @@ def main():
         for name, method, separation in (("vtkElasticStress (default outputs)", "filter", True),
                                          ("vtkElasticStress, no separation tensor", "filter", False),
                                          ("vtkCellDerivatives (strain only)", "cellderivatives", False),
-                                         ("NumPy (F, E, S, sigma, eigh)", "numpy", False)):
-            if method == "numpy" and backend == "STDThread":
-                continue  # NumPy does not use vtkSMPTools
+                                         ("NumPy (F, E, S, sigma, eigh)", "numpy", False),
+                                         ("output write floor (no computation)", "floor", False)):
+            if method in ("numpy", "floor") and backend == "STDThread":
+                continue  # neither uses vtkSMPTools
             rows[(backend, name)] = child(method, backend, args.blocks, separation)
     tets = next(iter(rows.values()))["tets"]
     print(f"mesh: {tets} tets (vtkCellTypeSource, {args.blocks}^3 blocks), best of 3")
@@ -159,8 +186,10 @@ def main():
           f"(target >= 1.7x on 2 threads)")
     print(f"separation tensor cost: {seq['seconds'] - noSep['seconds']:.3f} s vs the rest "
           f"{noSep['seconds']:.3f} s (target: no more than the rest)")
+    floor = rows[("Sequential", "output write floor (no computation)")]
     print(f"target one thread: >= 20x vtkCellDerivatives (>= 12 M tets/s); measured "
-          f"{tets / seq['seconds'] / 1e6:.2f} M tets/s")
+          f"{tets / seq['seconds'] / 1e6:.2f} M tets/s; writing the default outputs alone "
+          f"(no computation) runs at {tets / floor['seconds'] / 1e6:.2f} M tets/s")
     for label, r in (("Sequential", seq), ("STDThread", par)):
         print(f"peak memory, {label}: input {r['input_mb']:.0f} MB + outputs {r['output_mb']:.0f} MB"
               f" + {r['extra_mb']:.0f} MB more ({100 * r['extra_mb'] / (r['input_mb'] + r['output_mb']):.1f} %,"
