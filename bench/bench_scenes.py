@@ -12,12 +12,13 @@ computation per simulated second beside Table 1 of O'Brien & Hodgins 1999 (an SG
 simulation's own (`summary.json`), without TetGen and the process start.
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/bench_scenes.py \
-        [SCENE ...] [--end-time T] [--timeout S] [--markdown] [--keep DIR]
+        [SCENE ...] [--end-time T] [--timeout S] [--markdown] [--keep DIR] [--pictures]
 
 --end-time T  simulated seconds for every scene (default: each scene's own end time).
 --timeout S   wall seconds allowed per scene (default 1800); a scene over it is killed.
 --markdown    also print the table as Markdown.
 --keep DIR    write the scenes' output folders under DIR instead of a temporary folder.
+--pictures    also render the pictures, animation and .vdb of each scene (with --keep, to see them).
 
 A scene whose run fails (non-zero exit, or over the timeout) gets a row saying "failed" with
 the last error line of its stderr ("fracture simulate X failed: ...").
@@ -73,9 +74,11 @@ def last_error_line(stderr):
     return lines[-1] if lines else "(no message on stderr)"
 
 
-def run_scene(name, out, end_time, timeout):
+def run_scene(name, out, end_time, timeout, pictures=False):
     """(summary dict or None, error message or None) of one scene's run."""
-    command = [sys.executable, "-m", "fracture", "simulate", name, "--out", out, "--no-pictures"]
+    command = [sys.executable, "-m", "fracture", "simulate", name, "--out", out]
+    if not pictures:
+        command.append("--no-pictures")
     if end_time is not None:
         command += ["--end-time", repr(end_time)]
     print(f"running {name}: {' '.join(command[1:])}", file=sys.stderr, flush=True)
@@ -173,6 +176,9 @@ def main():
     parser.add_argument("--timeout", type=float, default=1800.0, help="wall seconds per scene")
     parser.add_argument("--markdown", action="store_true", help="also print a Markdown table")
     parser.add_argument("--keep", metavar="DIR", help="keep the output folders under DIR")
+    parser.add_argument("--pictures", action="store_true",
+                        help="also render each scene's PNGs, animation and .vdb (needs a display, "
+                             "e.g. xvfb-run; not timed: wall time is the simulation's own)")
     args = parser.parse_args()
     names = args.scenes or list(SCENES)
     unknown = [n for n in names if n not in SCENES]
@@ -184,7 +190,8 @@ def main():
     with tempfile.TemporaryDirectory(prefix="bench_scenes_") as tmp:
         root = args.keep or tmp
         for name in names:
-            summary, error = run_scene(name, os.path.join(root, name), args.end_time, args.timeout)
+            summary, error = run_scene(name, os.path.join(root, name), args.end_time, args.timeout,
+                                       args.pictures)
             rows.append(row_of(name, summary, error))
 
     print(f"machine: {os.cpu_count()} CPUs, {cpu_model()}, {platform.platform()}, "

@@ -201,25 +201,62 @@ void EvaluateTet(const Matrix3& DmInverse, double volume, const double* const x[
   const Matrix3 I = Matrix3::Identity();
   const Matrix3 F = Ds * DmInverse;
   const Matrix3 Fdot = v ? Matrix3(Dv * DmInverse) : Matrix3::Zero();
+  const bool damped = v && (m.Phi != 0.0 || m.Psi != 0.0);
+  const Matrix3 C = F.transpose() * F;
   out.F = F;
-  out.J = F.determinant();
-  out.GreenStrain = 0.5 * (F.transpose() * F - I);
-  out.P = FirstPiolaKirchhoff(F, v ? &Fdot : nullptr, m, law, &out.PK2);
-  Matrix3 G;
-  CauchyStress(out.P, F, law, out.Cauchy, G);
-  if (law == MaterialLaw::Linear)
+  out.GreenStrain = 0.5 * (C - I);
+  Matrix3 G = Cofactor(F); // the force map: P = sigma G
+  out.J = F.col(0).dot(G.col(0));
+  switch (law)
   {
-    out.PK2 = out.Cauchy;
-  }
-  else if (law != MaterialLaw::StVenantKirchhoff)
-  {
-    const Matrix3 S = G.transpose() * out.P / SafeJ(out.J); // F^-1 P
-    out.PK2 = 0.5 * (S + S.transpose());
+    case MaterialLaw::StVenantKirchhoff:
+    {
+      out.PK2 = StVenantKirchhoffPK2(F, C, damped ? &Fdot : nullptr, m);
+      out.P = F * out.PK2;
+      const Matrix3 sigma = out.P * F.transpose() / SafeJ(out.J);
+      out.Cauchy = 0.5 * (sigma + sigma.transpose());
+      break;
+    }
+    case MaterialLaw::Linear:
+      out.P = FirstPiolaKirchhoff(F, v ? &Fdot : nullptr, m, law);
+      out.Cauchy = 0.5 * (out.P + out.P.transpose());
+      out.PK2 = out.Cauchy;
+      G = I;
+      break;
+    default:
+    {
+      out.P = FirstPiolaKirchhoff(F, v ? &Fdot : nullptr, m, law);
+      const double Jsafe = SafeJ(out.J);
+      const Matrix3 sigma = out.P * F.transpose() / Jsafe;
+      out.Cauchy = 0.5 * (sigma + sigma.transpose());
+      const Matrix3 S = G.transpose() * out.P / Jsafe; // F^-1 P
+      out.PK2 = 0.5 * (S + S.transpose());
+    }
   }
 
   SymmetricEigen(out.Cauchy, out.Principal, out.Directions);
-  SplitNodalForces(out.Cauchy, PositivePart(out.Principal, out.Directions), G, DmInverse, volume,
-    out.Tensile, out.Compressive);
+  // The tensile part sum over positive lambda_k of lambda_k v_k v_k^T, as a rank-one update
+  // when one eigenvalue is of the other sign than the rest.
+  const Matrix3 B = -volume * G * DmInverse.transpose();
+  const Matrix3 H = out.Cauchy * B; // the elastic (+ damping) nodal forces of vertices 1..3
+  const int positive = (out.Principal.array() > 0.0).count();
+  Matrix3 Hp;
+  if (positive == 0 || positive == 3)
+  {
+    Hp = positive == 3 ? H : Matrix3::Zero();
+  }
+  else
+  {
+    const int k = positive == 1 ? 0 : 2; // the lone eigenvalue of its sign
+    const Vector3 d = out.Directions.col(k);
+    const Matrix3 lone = (out.Principal(k) * d) * (d.transpose() * B);
+    Hp = positive == 1 ? lone : Matrix3(H - lone);
+  }
+  const Matrix3 Hm = H - Hp;
+  out.Tensile.rightCols<3>() = Hp;
+  out.Tensile.col(0) = -Hp.rowwise().sum();
+  out.Compressive.rightCols<3>() = Hm;
+  out.Compressive.col(0) = -Hm.rowwise().sum();
 }
 
 void CauchyStress(const Matrix3& P, const Matrix3& F, MaterialLaw law, Matrix3& sigma, Matrix3& G)

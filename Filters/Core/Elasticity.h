@@ -70,9 +70,9 @@ Matrix3 PolarRotation(const Matrix3& F);
 // damping phi tr(dE/dt) I + 2 psi dE/dt when the rate Fdot is given, with E = (F^T F - I) / 2.
 // Inline and fused (2 mu E = mu (C - I), 2 dE/dt = R + R^T with R = F^T Fdot): the hot path of
 // the simulation and of vtkElasticStress.
-inline Matrix3 StVenantKirchhoffPK2(const Matrix3& F, const Matrix3* Fdot, const ElasticMaterial& m)
+inline Matrix3 StVenantKirchhoffPK2(
+  const Matrix3& F, const Matrix3& C, const Matrix3* Fdot, const ElasticMaterial& m)
 {
-  const Matrix3 C = F.transpose() * F;
   Matrix3 S = m.Mu * C;
   S.diagonal().array() += 0.5 * m.Lambda * (C.trace() - 3.0) - m.Mu;
   if (Fdot)
@@ -82,6 +82,11 @@ inline Matrix3 StVenantKirchhoffPK2(const Matrix3& F, const Matrix3* Fdot, const
     S.diagonal().array() += m.Phi * R.trace();
   }
   return S;
+}
+// The same from F alone (C = F^T F).
+inline Matrix3 StVenantKirchhoffPK2(const Matrix3& F, const Matrix3* Fdot, const ElasticMaterial& m)
+{
+  return StVenantKirchhoffPK2(F, F.transpose() * F, Fdot, m);
 }
 
 // First Piola-Kirchhoff stress P of the law at F, plus the strain-rate damping stress when
