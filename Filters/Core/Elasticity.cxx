@@ -128,6 +128,13 @@ Matrix3 PositivePart(const Vector3& values, const Matrix3& vectors)
   return positive;
 }
 
+// The forces of vertices 1..3 are H's columns; vertex 0 gets minus their sum.
+void SetNodalForces(const Matrix3& H, NodalForces& forces)
+{
+  forces.rightCols<3>() = H;
+  forces.col(0) = -H.rowwise().sum();
+}
+
 // Keeps 1/J finite for flat or nearly flat tets.
 double SafeJ(double J)
 {
@@ -252,11 +259,8 @@ void EvaluateTet(const Matrix3& DmInverse, double volume, const double* const x[
     const Matrix3 lone = (out.Principal(k) * d) * (d.transpose() * B);
     Hp = positive == 1 ? lone : Matrix3(H - lone);
   }
-  const Matrix3 Hm = H - Hp;
-  out.Tensile.rightCols<3>() = Hp;
-  out.Tensile.col(0) = -Hp.rowwise().sum();
-  out.Compressive.rightCols<3>() = Hm;
-  out.Compressive.col(0) = -Hm.rowwise().sum();
+  SetNodalForces(Hp, out.Tensile);
+  SetNodalForces(H - Hp, out.Compressive);
 }
 
 void CauchyStress(const Matrix3& P, const Matrix3& F, MaterialLaw law, Matrix3& sigma, Matrix3& G)
@@ -296,11 +300,8 @@ void SplitNodalForces(const Matrix3& sigma, const Matrix3& positivePart, const M
 {
   const Matrix3 B = -volume * G * DmInverse.transpose();
   const Matrix3 Hp = positivePart * B;
-  const Matrix3 Hm = sigma * B - Hp;
-  tensile.rightCols<3>() = Hp;
-  tensile.col(0) = -Hp.rowwise().sum();
-  compressive.rightCols<3>() = Hm;
-  compressive.col(0) = -Hm.rowwise().sum();
+  SetNodalForces(Hp, tensile);
+  SetNodalForces(sigma * B - Hp, compressive);
 }
 
 double StrainEnergyDensity(const Matrix3& F, const ElasticMaterial& m, MaterialLaw law)
