@@ -104,20 +104,25 @@ CELL_COMPONENTS, POINT_COMPONENTS = (9, 6, 6, 6, 3, 1, 3, 1, 1), (3, 3, 3, 6)
 
 
 def write_floor(grid):
-    """Seconds to allocate the default output arrays and write them once: what any filter with
-    these outputs pays before computing anything (memory bandwidth and first-touch faults)."""
-    from vtkmodules.vtkCommonCore import vtkDoubleArray
-    from vtkmodules.util.numpy_support import vtk_to_numpy
+    """Seconds to allocate the default outputs and write them once: what any filter with these
+    outputs pays before computing anything (memory bandwidth and first-touch page faults).
+    Fresh anonymous memory advised for transparent huge pages where the kernel offers them, as
+    vtkElasticStress allocates its large outputs."""
+    import mmap
+    import numpy as np
     t = time.perf_counter()
-    arrays = []
+    blocks = []
     for components, tuples in ([(c, grid.GetNumberOfCells()) for c in CELL_COMPONENTS] +
                                [(c, grid.GetNumberOfPoints()) for c in POINT_COMPONENTS]):
-        a = vtkDoubleArray()
-        a.SetNumberOfComponents(components)
-        a.SetNumberOfTuples(tuples)
-        vtk_to_numpy(a)[...] = 0.0  # one write at memset speed (vtkDataArray::Fill is per value)
-        arrays.append(a)
-    return time.perf_counter() - t
+        block = mmap.mmap(-1, 8 * components * tuples, flags=mmap.MAP_PRIVATE | mmap.MAP_ANONYMOUS)
+        if hasattr(mmap, "MADV_HUGEPAGE"):
+            block.madvise(mmap.MADV_HUGEPAGE)
+        np.frombuffer(block, dtype=np.float64)[...] = 0.0  # one write, at memset speed
+        blocks.append(block)
+    seconds = time.perf_counter() - t
+    for block in blocks:
+        block.close()
+    return seconds
 
 
 def numpy_stress(grid):
