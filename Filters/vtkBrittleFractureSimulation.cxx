@@ -206,6 +206,73 @@ int vtkBrittleFractureSimulation::RequestUpdateExtent(
   return 1;
 }
 
+namespace
+{
+// The optional per-cell `YoungsModulus`, `PoissonRatio`, `Density` and `Toughness` into the
+// settings (they override the filter's parameters), each value checked.
+bool ReadCellMaterials(vtkBrittleFractureSimulation* self, vtkUnstructuredGrid* input,
+  fracture::SimulationSettings& settings)
+{
+  // A 1-component cell array by name into `values` (empty when absent), every value tested.
+  const vtkIdType cells = input->GetNumberOfCells();
+  auto read = [&](const char* name, bool (*valid)(double), const char* rule,
+                std::vector<double>& values) {
+    values.clear();
+    vtkDataArray* array = input->GetCellData()->GetArray(name);
+    if (!array)
+    {
+      return true;
+    }
+    if (array->GetNumberOfComponents() != 1)
+    {
+      vtkErrorWithObjectMacro(self, "The cell array " << name << " has " << array->GetNumberOfComponents()
+                                      << " components; it needs 1 (one value per tet).");
+      return false;
+    }
+    values.resize(cells);
+    for (vtkIdType c = 0; c < cells; ++c)
+    {
+      values[c] = array->GetComponent(c, 0);
+      if (!valid(values[c]))
+      {
+        vtkErrorWithObjectMacro(self, "The cell array " << name << " holds " << values[c] << " at cell " << c
+                                        << "; every value " << rule << ".");
+        return false;
+      }
+    }
+    return true;
+  };
+  std::vector<double> young, poisson;
+  if (!read("YoungsModulus", [](double v) { return v > 0.0 && std::isfinite(v); },
+        "must be positive and finite", young) ||
+    !read("PoissonRatio", [](double v) { return v > -1.0 && v < 0.5; }, "must lie in (-1, 0.5)",
+      poisson) ||
+    !read("Density", [](double v) { return v > 0.0 && std::isfinite(v); },
+      "must be positive and finite", settings.TetDensities) ||
+    !read("Toughness", [](double v) { return v > 0.0; },
+      "must be positive (infinity: the tet never breaks)", settings.TetToughnesses))
+  {
+    return false;
+  }
+  if (!young.empty() || !poisson.empty())
+  {
+    const double scale = self->GetPaperStrainConvention() ? 2.0 : 1.0;
+    settings.TetMaterials.resize(cells);
+    for (vtkIdType c = 0; c < cells; ++c)
+    {
+      fracture::ElasticMaterial& m = settings.TetMaterials[c];
+      m = fracture::MaterialFromYoungPoisson(young.empty() ? self->GetYoungsModulus() : young[c],
+        poisson.empty() ? self->GetPoissonRatio() : poisson[c]);
+      m.Lambda *= scale;
+      m.Mu *= scale;
+      m.Phi = settings.Material.Phi;
+      m.Psi = settings.Material.Psi;
+    }
+  }
+  return true;
+}
+}
+
 //------------------------------------------------------------------------------
 bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
 {
@@ -240,6 +307,10 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
   settings.Law = static_cast<fracture::MaterialLaw>(this->MaterialLaw);
   settings.Density = this->Density;
   settings.Toughness = this->Toughness;
+  if (!ReadCellMaterials(this, input, settings))
+  {
+    return false;
+  }
   std::copy(this->Gravity, this->Gravity + 3, settings.Gravity);
   settings.TimeStep = this->TimeStep;
   settings.CourantNumber = this->CourantNumber;

@@ -40,7 +40,10 @@
  * Materials as vtkElasticStress (YoungsModulus, PoissonRatio or SetLameParameters, the
  * damping phi and psi, PaperStrainConvention for the paper's Table 1 constants), plus
  * Density and Toughness (a force: the separation tensor is one; 0 turns fracture off).
- * The material is uniform: per-cell material arrays are not read here.
+ * Optional 1-component cell arrays `YoungsModulus`, `PoissonRatio`, `Density` and
+ * `Toughness` override them per tet (a heterogeneous body, e.g. bricks and mortar; the
+ * damping stays uniform); the tets that splits make keep their input tet's, and a node's
+ * toughness is the smallest of its tets'.
  *
  * A blow-up (a non-finite state, or a node faster than the elastic waves) stops the run with
  * an error naming the step and the likely cause; the frames before it are kept.

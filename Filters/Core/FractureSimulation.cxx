@@ -71,15 +71,17 @@ FractureSimulation::FractureSimulation(
   : Settings(settings)
   , Mesh(material, material, std::move(tets))
 {
-  const ElasticMaterial& m = settings.Material;
-  Require(settings.Density > 0.0 && std::isfinite(settings.Density),
-    "the density must be positive and finite");
-  Require(m.Mu > 0.0 && std::isfinite(m.Mu) && std::isfinite(m.Lambda) &&
-      3.0 * m.Lambda + 2.0 * m.Mu > 0.0,
-    "the Lame constants must give a stable material: mu > 0 and 3 lambda + 2 mu > 0 "
-    "(Young's modulus > 0, Poisson's ratio in (-1, 0.5))");
-  Require(m.Phi >= 0.0 && m.Psi >= 0.0 && std::isfinite(m.Phi + m.Psi),
-    "the damping constants phi and psi must be non-negative");
+  auto requireMaterial = [](const ElasticMaterial& m, double density, const std::string& where) {
+    Require(density > 0.0 && std::isfinite(density), "the density" + where + " must be positive and finite");
+    Require(m.Mu > 0.0 && std::isfinite(m.Mu) && std::isfinite(m.Lambda) &&
+        3.0 * m.Lambda + 2.0 * m.Mu > 0.0,
+      "the Lame constants" + where +
+        " must give a stable material: mu > 0 and 3 lambda + 2 mu > 0 "
+        "(Young's modulus > 0, Poisson's ratio in (-1, 0.5))");
+    Require(m.Phi >= 0.0 && m.Psi >= 0.0 && std::isfinite(m.Phi + m.Psi),
+      "the damping constants phi and psi" + where + " must be non-negative");
+  };
+  requireMaterial(settings.Material, settings.Density, "");
   Require(settings.CourantNumber > 0.0 && settings.CourantNumber <= 1.0,
     "the Courant number must lie in (0, 1]");
   Require(settings.TimeStep >= 0.0 && std::isfinite(settings.TimeStep),
@@ -98,6 +100,44 @@ FractureSimulation::FractureSimulation(
   }
   const Id numberOfTets = this->Mesh.GetNumberOfTets();
   Require(numberOfTets > 0, "the mesh has no tets");
+  for (const std::size_t size : { settings.TetMaterials.size(), settings.TetDensities.size(),
+         settings.TetToughnesses.size() })
+  {
+    Require(size == 0 || size == static_cast<std::size_t>(numberOfTets),
+      "per-tet materials, densities and toughnesses need one value per tet (or none)");
+  }
+  // The fastest and the slowest waves, and whether anything is damped or can break.
+  double fastest = 0.0, slowestRayleigh = std::numeric_limits<double>::infinity();
+  this->LeastToughness = settings.TetToughnesses.empty() ? settings.Toughness
+                                                         : std::numeric_limits<double>::infinity();
+  for (Id t = 0; t < numberOfTets; ++t)
+  {
+    const ElasticMaterial& m = settings.TetMaterials.empty() ? settings.Material : settings.TetMaterials[t];
+    const double rho = settings.TetDensities.empty() ? settings.Density : settings.TetDensities[t];
+    if (!settings.TetMaterials.empty() || !settings.TetDensities.empty())
+    {
+      requireMaterial(m, rho, " of tet " + std::to_string(t));
+    }
+    if (!settings.TetToughnesses.empty())
+    {
+      Require(settings.TetToughnesses[t] > 0.0, "the toughness of tet " + std::to_string(t) +
+          " must be positive (infinity: it never breaks)");
+      this->LeastToughness = std::min(this->LeastToughness, settings.TetToughnesses[t]);
+    }
+    this->Damped |= m.Phi != 0.0 || m.Psi != 0.0;
+    fastest = std::max(fastest, (m.Lambda + 2.0 * m.Mu) / rho);
+    // Viktorov's approximation of the Rayleigh wave speed: c_s (0.862 + 1.14 nu) / (1 + nu).
+    const double poisson = m.Lambda / (2.0 * (m.Lambda + m.Mu));
+    slowestRayleigh = std::min(slowestRayleigh,
+      std::sqrt(m.Mu / rho) * (0.862 + 1.14 * poisson) / (1.0 + poisson));
+    if (settings.TetMaterials.empty() && settings.TetDensities.empty() &&
+      settings.TetToughnesses.empty())
+    {
+      break; // one material: its first tet says it all
+    }
+  }
+  this->WaveSpeed = std::sqrt(fastest);
+  this->CrackSpeed = settings.MaximumCrackSpeed > 0.0 ? settings.MaximumCrackSpeed : slowestRayleigh;
   const Id numberOfPoints = this->Mesh.GetNumberOfPoints();
   for (Id id : this->Mesh.GetTets())
   {
@@ -139,11 +179,6 @@ FractureSimulation::FractureSimulation(
     points[p] = p;
   }
   this->UpdateMasses(points);
-  this->WaveSpeed = std::sqrt((m.Lambda + 2.0 * m.Mu) / settings.Density);
-  // Viktorov's approximation of the Rayleigh wave speed: c_s (0.862 + 1.14 nu) / (1 + nu).
-  const double poisson = m.Lambda / (2.0 * (m.Lambda + m.Mu));
-  this->CrackSpeed = settings.MaximumCrackSpeed > 0.0 ? settings.MaximumCrackSpeed
-    : std::sqrt(m.Mu / settings.Density) * (0.862 + 1.14 * poisson) / (1.0 + poisson);
   // The floor: a fraction of the median tet's step, so that neither one bad tet of the input
   // mesh nor the slivers of later splits set the step of the whole mesh. Tets under it,
   // from the start on, are softened (see UpdateTets).
@@ -153,7 +188,7 @@ FractureSimulation::FractureSimulation(
     for (Id t = 0; t < numberOfTets; ++t)
     {
       double omega;
-      steps[t] = this->ElementStableStep(LoadRowMajor(&this->DmInverse[9 * t]), omega);
+      steps[t] = this->ElementStableStep(t, LoadRowMajor(&this->DmInverse[9 * t]), omega);
     }
     std::nth_element(steps.begin(), steps.begin() + numberOfTets / 2, steps.end());
     this->StepFloor = settings.MinimumStepFraction * steps[numberOfTets / 2];
@@ -230,7 +265,7 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
     {
       // A sliver made by splits would force a tiny step on the whole mesh: soften it (its
       // moduli and damping scaled by (step / floor)^2 <= 1) so that it keeps the floor.
-      const double step = this->ElementStableStep(inverse, omega);
+      const double step = this->ElementStableStep(t, inverse, omega);
       if (step < this->StepFloor)
       {
         const double s = (step / this->StepFloor) * (step / this->StepFloor);
@@ -250,25 +285,24 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
 // differences are stable for dt <= (2 / omega)(sqrt(1 + zeta^2) - zeta). The global limit
 // is at least the smallest element's (the element eigenvalue bound). A deformed tet is
 // stiffer: every step scales omega^2 by a stiffening bound (ComputeForces).
-double FractureSimulation::ElementStableStep(const Matrix3& DmInverse, double& omega) const
+double FractureSimulation::ElementStableStep(Id tet, const Matrix3& DmInverse, double& omega) const
 {
-  const ElasticMaterial& m = this->Settings.Material;
+  const ElasticMaterial& m = this->MaterialOf(tet);
   const double gradients = DmInverse.squaredNorm() + DmInverse.colwise().sum().squaredNorm();
   const double modulus = 3.0 * m.Lambda + 2.0 * m.Mu;
-  omega = 2.0 * std::sqrt(modulus * gradients / this->Settings.Density);
+  omega = 2.0 * std::sqrt(modulus * gradients / this->DensityOf(tet));
   const double zeta = (3.0 * m.Phi + 2.0 * m.Psi) * omega / (2.0 * modulus);
   return (2.0 / omega) * (std::sqrt(1.0 + zeta * zeta) - zeta);
 }
 
 void FractureSimulation::UpdateMasses(const std::vector<Id>& points)
 {
-  const double quarter = 0.25 * this->Settings.Density;
   for (Id p : points)
   {
     double mass = 0.0;
     for (Id t : this->Mesh.GetPointTets(p))
     {
-      mass += quarter * this->Volume[t];
+      mass += 0.25 * this->DensityOf(t) * this->Volume[t];
     }
     this->Mass[p] = mass;
   }
@@ -279,10 +313,13 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
   const Id* connectivity = this->Mesh.GetTets().data();
   const double* x = this->Mesh.GetWorldPoints().data();
   const double* v = this->Velocity.data();
-  const ElasticMaterial& material = this->Settings.Material;
+  const ElasticMaterial& uniform = this->Settings.Material;
+  const ElasticMaterial* perTet =
+    this->Settings.TetMaterials.empty() ? nullptr : this->Settings.TetMaterials.data();
+  const Id* parents = this->Mesh.GetParents().data();
   const MaterialLaw law = this->Settings.Law;
-  const bool damping = material.Phi != 0.0 || material.Psi != 0.0;
-  const bool bounds = this->Settings.Toughness > 0.0;
+  const bool damping = this->Damped;
+  const bool bounds = this->LeastToughness > 0.0;
   const bool adaptive = !(this->Settings.TimeStep > 0.0);
   const Id count = tets ? static_cast<Id>(tets->size()) : this->Mesh.GetNumberOfTets();
   this->ParallelFor(count, [&](Id begin, Id end) {
@@ -297,21 +334,22 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
       {
         Fdot = EdgeMatrix(v, ids) * DmInv;
       }
+      const Matrix3 C = F.transpose() * F;
       if (adaptive)
       {
         // StVK stiffens with stretch: its tangent is at most (1.5 |F|^2 - 0.5) times the
         // reference one, with |F|^2 = lambda_max(C), C = F^T F, at most tr(C) / 3 +
         // sqrt(2/3) |dev C| (exact for a rotation and for a uniaxial stretch). The step
         // limit falls as omega^2 grows.
-        const Matrix3 C = F.transpose() * F;
         const double mean = C.trace() / 3.0;
         const double stretch =
           mean + std::sqrt((2.0 / 3.0) * (C - mean * Matrix3::Identity()).squaredNorm());
         this->StepLimit[t] = this->Frequency[t] * std::max(1.0, 1.5 * stretch - 0.5);
       }
       const Matrix3* rate = damping ? &Fdot : nullptr;
+      const ElasticMaterial& material = perTet ? perTet[parents[t]] : uniform;
       const Matrix3 P = law == MaterialLaw::StVenantKirchhoff
-        ? Matrix3(F * StVenantKirchhoffPK2(F, rate, material))
+        ? Matrix3(F * StVenantKirchhoffPK2(F, C, rate, material))
         : FirstPiolaKirchhoff(F, rate, material, law);
       const double V0 = this->Volume[t];
       const Matrix3 H = -(V0 * this->Softening[t]) * P * DmInv.transpose();
@@ -413,7 +451,7 @@ const FractureSimulation::TetSplit& FractureSimulation::SplitForcesCached(Id tet
     const Matrix3 DmInv = LoadRowMajor(&this->DmInverse[9 * tet]);
     const Matrix3 F = EdgeMatrix(this->Mesh.GetWorldPoints().data(), ids) * DmInv;
     const Matrix3 Fdot = EdgeMatrix(this->Velocity.data(), ids) * DmInv;
-    const Matrix3 P = FirstPiolaKirchhoff(F, &Fdot, this->Settings.Material, this->Settings.Law);
+    const Matrix3 P = FirstPiolaKirchhoff(F, &Fdot, this->MaterialOf(tet), this->Settings.Law);
     Matrix3 sigma, G;
     CauchyStress(P, F, this->Settings.Law, sigma, G);
     this->StressCache.emplace_back();
@@ -469,10 +507,23 @@ double FractureSimulation::SeparationEigen(Id node, double threshold, double dir
   return values(0);
 }
 
+double FractureSimulation::NodeToughness(Id node) const
+{
+  if (this->Settings.TetToughnesses.empty())
+  {
+    return this->Settings.Toughness;
+  }
+  double least = std::numeric_limits<double>::infinity();
+  for (Id t : this->Mesh.GetPointTets(node))
+  {
+    least = std::min(least, this->Settings.TetToughnesses[this->Mesh.GetParents()[t]]);
+  }
+  return least;
+}
+
 int FractureSimulation::Fracture()
 {
-  const double toughness = this->Settings.Toughness;
-  if (!(toughness > 0.0) || this->Settings.MaxSplitsPerStep == 0)
+  if (!(this->LeastToughness > 0.0) || this->Settings.MaxSplitsPerStep == 0)
   {
     return 0;
   }
@@ -486,11 +537,13 @@ int FractureSimulation::Fracture()
   const Id numberOfPoints = this->Mesh.GetNumberOfPoints();
   for (Id p = 0; p < numberOfPoints; ++p)
   {
-    if (this->Bound[p] > toughness && this->Time >= this->ReadyTime[p] &&
+    if (this->Bound[p] > this->LeastToughness && this->Time >= this->ReadyTime[p] &&
       !this->Mesh.GetPointTets(p).empty())
     {
+      const double toughness = this->NodeToughness(p);
       Candidate c;
-      const double largest = this->SeparationEigen(p, toughness, c.Normal);
+      const double largest = this->Bound[p] > toughness ? this->SeparationEigen(p, toughness, c.Normal)
+                                                       : -std::numeric_limits<double>::infinity();
       if (largest > toughness)
       {
         c.Margin = largest - toughness;
@@ -517,8 +570,10 @@ int FractureSimulation::Fracture()
     }
     // A split nearby changed this node's tets: test it again as it is now, once a crack
     // could have reached it.
-    if (touched[c.Node] && (this->Time < this->ReadyTime[c.Node] ||
-                             this->SeparationEigen(c.Node, toughness, c.Normal) <= toughness))
+    if (touched[c.Node] &&
+      (this->Time < this->ReadyTime[c.Node] ||
+        this->SeparationEigen(c.Node, this->NodeToughness(c.Node), c.Normal) <=
+          this->NodeToughness(c.Node)))
     {
       continue;
     }
@@ -695,13 +750,31 @@ std::string FractureSimulation::Step()
   this->Reshaped.clear();
   if (!(this->Settings.TimeStep > 0.0))
   {
-    // zeta / omega = (3 phi + 2 psi) / (2 (3 lambda + 2 mu)) for every tet (softening scales
-    // both alike), so the step limit falls with omega alone: the stiffest tet decides.
-    const ElasticMaterial& m = this->Settings.Material;
-    const double ratio = (3.0 * m.Phi + 2.0 * m.Psi) / (2.0 * (3.0 * m.Lambda + 2.0 * m.Mu));
-    const double omega = std::sqrt(*std::max_element(this->StepLimit.begin(), this->StepLimit.end()));
-    const double zeta = ratio * omega;
-    this->Dt = this->Settings.CourantNumber * (2.0 / omega) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+    // zeta / omega = (3 phi + 2 psi) / (2 (3 lambda + 2 mu)) for every tet of one material
+    // (softening scales both alike), so the step limit falls with omega alone: the stiffest
+    // tet decides. Several materials: each tet's own limit.
+    auto ratio = [](const ElasticMaterial& m) {
+      return (3.0 * m.Phi + 2.0 * m.Psi) / (2.0 * (3.0 * m.Lambda + 2.0 * m.Mu));
+    };
+    auto limit = [](double omega, double zeta) {
+      return (2.0 / omega) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+    };
+    double step;
+    if (this->Settings.TetMaterials.empty())
+    {
+      const double omega = std::sqrt(*std::max_element(this->StepLimit.begin(), this->StepLimit.end()));
+      step = limit(omega, ratio(this->Settings.Material) * omega);
+    }
+    else
+    {
+      step = std::numeric_limits<double>::infinity(); // the ratio differs by material
+      for (Id t = 0; t < this->Mesh.GetNumberOfTets(); ++t)
+      {
+        const double omega = std::sqrt(this->StepLimit[t]);
+        step = std::min(step, limit(omega, ratio(this->MaterialOf(t)) * omega));
+      }
+    }
+    this->Dt = this->Settings.CourantNumber * step;
   }
   return this->Integrate();
 }
@@ -731,7 +804,7 @@ FractureSimulation::Energies FractureSimulation::ComputeEnergies() const
       }
     }
     const Matrix3 F = Ds * LoadRowMajor(&this->DmInverse[9 * t]);
-    e.Elastic += this->Volume[t] * this->Softening[t] * StrainEnergyDensity(F, this->Settings.Material, this->Settings.Law);
+    e.Elastic += this->Volume[t] * this->Softening[t] * StrainEnergyDensity(F, this->MaterialOf(t), this->Settings.Law);
   }
   for (const RigidSphere& s : this->Settings.Spheres)
   {

@@ -57,6 +57,11 @@ struct SimulationSettings
   // time step, as stiff as that step allows. ContactDamping is the fraction of critical damping of that spring.
   double ContactStiffness = 0.0;
   double ContactDamping = 0.5;
+  // Optional, one value per input tet (empty: Material, Density and Toughness everywhere): a
+  // heterogeneous body, e.g. bricks and mortar. Tets made by splits take their input tet's;
+  // a node's toughness is the smallest of its tets'.
+  std::vector<ElasticMaterial> TetMaterials;
+  std::vector<double> TetDensities, TetToughnesses;
   std::vector<RigidSphere> Spheres;
   bool SphereGravity = true; // the spheres fall too
   SplitOptions Split;
@@ -170,7 +175,22 @@ private:
   double StableStep = 0.0; // the smallest element's stable step
   double StepFloor = 0.0;  // MinimumStepFraction of the median tet's stable step
   std::vector<double> Softening; // per tet: 1, or the scale of a softened sliver
-  double ElementStableStep(const Matrix3& DmInverse, double& omega) const;
+  double ElementStableStep(Id tet, const Matrix3& DmInverse, double& omega) const;
+  // The material, density and toughness of a tet (its input tet's), and a node's toughness.
+  const ElasticMaterial& MaterialOf(Id tet) const
+  {
+    return this->Settings.TetMaterials.empty()
+      ? this->Settings.Material
+      : this->Settings.TetMaterials[this->Mesh.GetParents()[tet]];
+  }
+  double DensityOf(Id tet) const
+  {
+    return this->Settings.TetDensities.empty() ? this->Settings.Density
+                                               : this->Settings.TetDensities[this->Mesh.GetParents()[tet]];
+  }
+  double NodeToughness(Id node) const;
+  bool Damped = false;               // some tet has damping
+  double LeastToughness = 0.0;       // the smallest toughness; <= 0: fracture off
   // Per tet: the square of the highest frequency at the reference shape (softening
   // included), and this step's, with the deformation's stiffening.
   std::vector<double> Frequency, StepLimit;

@@ -305,6 +305,101 @@ void TestCrackSpeedIsLimited()
   FRACTURE_CHECK_NEAR(probe.GetCrackSpeed() / (cs * (0.862 + 1.14 * 0.25) / 1.25), 1.0, 1e-12);
 }
 
+void TestHeterogeneousBar()
+{
+  // Two materials (bricks and mortar), given per tet: a soft dense left half, a stiff light
+  // right half. Uniformly stretched by eps and released, the nodes at the interface are pulled
+  // right by the jump of P_xx = (1 + eps)(lambda + 2 mu) e, e = ((1 + eps)^2 - 1) / 2, across
+  // it times the cross-section; after one step their momentum is dt times that force.
+  const int nx = 8;
+  const double h = 0.01, length = nx * h, area = 4 * h * h, eps = 1e-3;
+  const fracture_test::KuhnBox box(nx, 2, 2, h);
+  const Id tets = static_cast<Id>(box.Tets.size() / 4);
+  const fracture::ElasticMaterial soft = fracture::MaterialFromYoungPoisson(1e8, 0.25),
+                                  stiff = fracture::MaterialFromYoungPoisson(4e8, 0.3);
+  SimulationSettings s = Glass();
+  s.Gravity[2] = 0.0;
+  s.TimeStep = 1e-8;
+  std::vector<char> left(tets);
+  for (Id t = 0; t < tets; ++t)
+  {
+    double x = 0.0;
+    for (int k = 0; k < 4; ++k)
+    {
+      x += 0.25 * box.Points[3 * box.Tets[4 * t + k]];
+    }
+    left[t] = x < 0.5 * length;
+    s.TetMaterials.push_back(left[t] ? soft : stiff);
+    s.TetDensities.push_back(left[t] ? 3000.0 : 1000.0);
+  }
+  FractureSimulation sim(box.Points, box.Tets, s);
+  FRACTURE_CHECK_NEAR(sim.GetTotalMass() / (0.5 * length * area * (3000.0 + 1000.0)), 1.0, 1e-12);
+  std::vector<double> x = box.Points;
+  for (std::size_t p = 0; p < x.size() / 3; ++p)
+  {
+    x[3 * p] *= 1.0 + eps;
+  }
+  sim.SetWorldPoints(x);
+  FRACTURE_CHECK(sim.Step().empty());
+  auto stress = [&](const fracture::ElasticMaterial& m) {
+    return (1.0 + eps) * (m.Lambda + 2.0 * m.Mu) * 0.5 * ((1.0 + eps) * (1.0 + eps) - 1.0);
+  };
+  double interface = 0.0, leftEnd = 0.0;
+  for (std::size_t p = 0; p < x.size() / 3; ++p)
+  {
+    const double X = box.Points[3 * p];
+    const double momentum = sim.GetMasses()[p] * sim.GetVelocities()[3 * p];
+    interface += std::abs(X - 0.5 * length) < 1e-9 ? momentum : 0.0;
+    leftEnd += X < 1e-9 ? momentum : 0.0;
+  }
+  const double jump = (stress(stiff) - stress(soft)) * area * s.TimeStep;
+  std::cout << "two materials: interface momentum " << interface << ", expected " << jump
+            << std::endl;
+  FRACTURE_CHECK_NEAR(interface / jump, 1.0, 1e-9);
+  FRACTURE_CHECK_NEAR(leftEnd / (stress(soft) * area * s.TimeStep), 1.0, 1e-9);
+
+  // Toughness per tet: with the right half unbreakable only nodes touching the left half
+  // split; with one toughness everywhere the right half breaks too.
+  SimulationSettings f = Glass();
+  f.Gravity[2] = 0.0;
+  f.MaxSplitsPerStep = 100000;
+  std::vector<double> stretched = box.Points;
+  for (std::size_t p = 0; p < stretched.size() / 3; ++p)
+  {
+    stretched[3 * p] *= 1.01;
+  }
+  FractureSimulation probe(box.Points, box.Tets, f);
+  probe.SetWorldPoints(stretched);
+  const double weak = 0.2 * LargestSeparation(probe);
+  for (bool rightUnbreakable : { true, false })
+  {
+    f.TetToughnesses.clear();
+    for (Id t = 0; t < tets; ++t)
+    {
+      f.TetToughnesses.push_back(
+        left[t] || !rightUnbreakable ? weak : std::numeric_limits<double>::infinity());
+    }
+    FractureSimulation broken(box.Points, box.Tets, f);
+    broken.SetWorldPoints(stretched);
+    FRACTURE_CHECK(broken.Step().empty());
+    int cracked = 0, crackedOnlyRight = 0;
+    for (Id p = 0; p < static_cast<Id>(box.Points.size() / 3); ++p)
+    {
+      if (!std::isfinite(broken.GetCrackTime(p)))
+      {
+        continue;
+      }
+      ++cracked;
+      crackedOnlyRight += box.Points[3 * p] > 0.5 * length + 1e-9;
+    }
+    std::cout << "two toughnesses (right half " << (rightUnbreakable ? "unbreakable" : "as weak")
+              << "): " << cracked << " nodes cracked, " << crackedOnlyRight << " right of the interface"
+              << std::endl;
+    FRACTURE_CHECK(cracked > 0);
+    FRACTURE_CHECK(rightUnbreakable ? crackedOnlyRight == 0 : crackedOnlyRight > 0);
+  }
+}
+
 void TestSplitsConserve()
 {
   // A bar torn apart fast, no gravity: many splits; mass and material volume stay exactly,
@@ -484,6 +579,17 @@ void TestBadSettings()
   s = Glass();
   s.MaximumCrackSpeed = -1.0;
   FRACTURE_CHECK(throwsWith(s, box.Tets, "crack speed"));
+  s = Glass();
+  s.TetDensities.assign(box.Tets.size() / 4 - 1, 1000.0);
+  FRACTURE_CHECK(throwsWith(s, box.Tets, "one value per tet"));
+  s = Glass();
+  s.TetToughnesses.assign(box.Tets.size() / 4, 10.0);
+  s.TetToughnesses[2] = -1.0;
+  FRACTURE_CHECK(throwsWith(s, box.Tets, "toughness of tet 2"));
+  s = Glass();
+  s.TetMaterials.assign(box.Tets.size() / 4, s.Material);
+  s.TetMaterials[3].Mu = -1.0;
+  FRACTURE_CHECK(throwsWith(s, box.Tets, "Lame constants of tet 3"));
   std::vector<Id> inverted = box.Tets;
   std::swap(inverted[0], inverted[1]);
   FRACTURE_CHECK(throwsWith(Glass(), inverted, "tet 0 has negative volume"));
@@ -498,6 +604,7 @@ int main()
   TestUniformPushNeverFractures();
   TestFractureTestIsExact();
   TestCrackSpeedIsLimited();
+  TestHeterogeneousBar();
   TestSplitsConserve();
   TestNotchedBarBreaksInTwo();
   TestBlowUpIsReported();

@@ -119,8 +119,22 @@ def test_bad_input_is_refused():
     assert sim.GetExecutive().Update() == 0
 
 
-def pulled_bar():
-    """A bar 20 x 2 x 2 blocks, its ends fixed and pulled apart (Fixed + Velocity arrays)."""
+def cell_centres_x(grid):
+    X = vtk_to_numpy(grid.GetPoints().GetData())
+    c = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    return X[c][:, :, 0].mean(axis=1)
+
+
+def with_cell_array(grid, name, values):
+    a = numpy_to_vtk(np.asarray(values, dtype=float), deep=1)
+    a.SetName(name)
+    grid.GetCellData().AddArray(a)
+    return grid
+
+
+def pulled_bar(toughness_of_x=None):
+    """A bar 20 x 2 x 2 blocks, its ends fixed and pulled apart (Fixed + Velocity arrays);
+    with toughness_of_x, a per-cell Toughness array from the cells' centres."""
     source = vtkCellTypeSource()
     source.SetCellType(10)
     source.SetBlocksDimensions(20, 2, 2)
@@ -138,6 +152,8 @@ def pulled_bar():
     velocity.SetName("Velocity")
     grid.GetPointData().AddArray(fixed)
     grid.GetPointData().AddArray(velocity)
+    if toughness_of_x is not None:
+        with_cell_array(grid, "Toughness", toughness_of_x(cell_centres_x(grid)))
     sim = vtkBrittleFractureSimulation()
     sim.SetInputData(grid)
     glass_like(sim)
@@ -167,6 +183,48 @@ def test_stretched_bar_breaks_and_conserves_mass():
     assert cracks.GetNumberOfCells() > 0
     opening = vtk_to_numpy(cracks.GetCellData().GetArray("OpeningTime"))
     assert opening.min() > 0.0 and opening.max() <= sim.GetSimulatedTime()
+
+
+def crack_points_x(sim):
+    """World x of the points of the crack faces."""
+    cracks = sim.GetCrackSurface()
+    used = vtk_to_numpy(cracks.GetPolys().GetConnectivityArray())
+    return vtk_to_numpy(cracks.GetPoints().GetData())[used, 0]
+
+
+def test_per_cell_toughness():
+    # The right half unbreakable (cell array Toughness = inf there): every crack lies in the
+    # left half, or on the nodes of the interface, whose toughness is the smaller of their tets'.
+    sim, grid = pulled_bar(lambda x: np.where(x < 0.1, 20.0, np.inf))
+    assert sim.GetNumberOfFractureEvents() > 0
+    assert crack_points_x(sim).max() < 0.1 + 0.005  # world x: the ends moved 0.6 mm
+    uniform, _ = pulled_bar()
+    assert crack_points_x(uniform).max() > 0.1 + 0.005  # one toughness: cracks right too
+
+
+def test_per_cell_materials_refused_when_impossible():
+    from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand
+    errors = []
+
+    def on_error(caller, event, calldata):
+        errors.append(calldata)
+    on_error.CallDataType = VTK_STRING
+    n = block().GetNumberOfCells()
+    for name, value, message in (("Density", -1.0, "cell array Density holds -1"),
+                                 ("PoissonRatio", 0.5, "cell array PoissonRatio holds 0.5"),
+                                 ("Toughness", 0.0, "cell array Toughness holds 0"),
+                                 ("YoungsModulus", math.nan, "cell array YoungsModulus holds nan")):
+        values = np.full(n, {"Density": 2500.0, "PoissonRatio": 0.25, "Toughness": 10.0,
+                             "YoungsModulus": 1e8}[name])
+        values[n // 2] = value
+        sim = vtkBrittleFractureSimulation()
+        glass_like(sim)
+        sim.SetInputData(with_cell_array(block(), name, values))
+        sim.AddObserver(vtkCommand.ErrorEvent, on_error)
+        sim.GetExecutive().AddObserver(vtkCommand.ErrorEvent, on_error)
+        errors.clear()
+        assert sim.GetExecutive().Update() == 0
+        assert any(message in e and f"cell {n // 2}" in e for e in errors), (message, errors)
 
 
 def test_same_input_same_bits():
