@@ -83,6 +83,25 @@ double LargestSeparation(const FractureSimulation& sim)
   return largest;
 }
 
+// The points with x scaled by `factor`: a uniform stretch along x.
+std::vector<double> StretchedAlongX(std::vector<double> x, double factor)
+{
+  for (std::size_t p = 0; p < x.size() / 3; ++p)
+  {
+    x[3 * p] *= factor;
+  }
+  return x;
+}
+
+// Glass without gravity, and no cap on the splits of a step.
+SimulationSettings WeightlessGlass()
+{
+  SimulationSettings s = Glass();
+  s.Gravity[2] = 0.0;
+  s.MaxSplitsPerStep = 100000;
+  return s;
+}
+
 // A bar along x whose points move with v_x = rate * (x - centre): stretching at `rate`.
 std::vector<double> StretchVelocity(const std::vector<double>& X, double centre, double rate)
 {
@@ -252,14 +271,8 @@ void TestCrackSpeedIsLimited()
   // in the same step (a crack crosses elements as fast as the steps go). With a crack speed
   // far too slow to reach a neighbour within the run, no two nodes that shared a tet both split.
   const fracture_test::KuhnBox box(8, 3, 3, 0.01);
-  SimulationSettings s = Glass();
-  s.Gravity[2] = 0.0;
-  s.MaxSplitsPerStep = 100000;
-  std::vector<double> x = box.Points;
-  for (std::size_t p = 0; p < x.size() / 3; ++p)
-  {
-    x[3 * p] *= 1.01;
-  }
+  SimulationSettings s = WeightlessGlass();
+  const std::vector<double> x = StretchedAlongX(box.Points, 1.01);
   FractureSimulation probe(box.Points, box.Tets, s);
   probe.SetWorldPoints(x);
   s.Toughness = 0.2 * LargestSeparation(probe);
@@ -334,11 +347,7 @@ void TestHeterogeneousBar()
   }
   FractureSimulation sim(box.Points, box.Tets, s);
   FRACTURE_CHECK_NEAR(sim.GetTotalMass() / (0.5 * length * area * (3000.0 + 1000.0)), 1.0, 1e-12);
-  std::vector<double> x = box.Points;
-  for (std::size_t p = 0; p < x.size() / 3; ++p)
-  {
-    x[3 * p] *= 1.0 + eps;
-  }
+  const std::vector<double> x = StretchedAlongX(box.Points, 1.0 + eps);
   sim.SetWorldPoints(x);
   FRACTURE_CHECK(sim.Step().empty());
   auto stress = [&](const fracture::ElasticMaterial& m) {
@@ -360,14 +369,8 @@ void TestHeterogeneousBar()
 
   // Toughness per tet: with the right half unbreakable only nodes touching the left half
   // split; with one toughness everywhere the right half breaks too.
-  SimulationSettings f = Glass();
-  f.Gravity[2] = 0.0;
-  f.MaxSplitsPerStep = 100000;
-  std::vector<double> stretched = box.Points;
-  for (std::size_t p = 0; p < stretched.size() / 3; ++p)
-  {
-    stretched[3 * p] *= 1.01;
-  }
+  SimulationSettings f = WeightlessGlass();
+  const std::vector<double> stretched = StretchedAlongX(box.Points, 1.01);
   FractureSimulation probe(box.Points, box.Tets, f);
   probe.SetWorldPoints(stretched);
   const double weak = 0.2 * LargestSeparation(probe);
