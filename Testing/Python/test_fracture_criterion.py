@@ -116,7 +116,7 @@ def test_hand_fields_and_compression(plate):
     np.testing.assert_allclose(m, math.sqrt(3) * 2e6 - 3e6, rtol=1e-12)
 
 
-def test_default_array_toughness_nan_and_errors(plate):
+def test_default_array_toughness_nan_and_errors(plate, update_errors):
     n, nc = plate.GetNumberOfPoints(), plate.GetNumberOfCells()
     s6 = vtk_to_numpy(plate.GetCellData().GetArray("S")).astype(float)
     data = with_array(plate, "CauchyStress", s6, CELLS)
@@ -149,11 +149,6 @@ def test_default_array_toughness_nan_and_errors(plate):
     assert any("7 points have NaN" in w for w in warnings)
     assert vtk_to_numpy(f.GetOutput().GetPointData().GetArray("FractureCandidate"))[:7].sum() == 0
 
-    errors = []
-
-    def on_error(caller, event, calldata=None):
-        errors.append(calldata)
-    on_error.CallDataType = VTK_STRING
     for setup, message in (
             (lambda f: f.SetInputData(plate), "No tensor to evaluate"),
             (lambda f: (f.SetInputData(plate), f.SetInputArrayToProcess(0, 0, 0, POINTS, "nope")),
@@ -163,11 +158,9 @@ def test_default_array_toughness_nan_and_errors(plate):
             (lambda f: (f.SetInputData(plate), f.SetInputArrayToProcess(0, 0, 0, POINTS, "S"),
                         f.SetThreshold(-1.0)), "must be positive")):
         f = vtkFractureCriterion()
-        f.AddObserver(vtkCommand.ErrorEvent, on_error)
-        f.GetExecutive().AddObserver(vtkCommand.ErrorEvent, on_error)
         setup(f)
-        errors.clear()
-        assert f.GetExecutive().Update() == 0
+        result, errors = update_errors(f)
+        assert result == 0
         assert any(message in e for e in errors), (message, errors)
 
 

@@ -4,7 +4,6 @@ names, class and metadata."""
 import numpy as np
 import pytest
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand
 from vtkmodules.vtkFiltersSources import vtkCellTypeSource
 
 from fracture import vtkFractureSplit, vtkFragmentLevelSet, vtkOpenVDBWriter
@@ -72,23 +71,17 @@ def test_writer_read_back_with_pyopenvdb(halves, tmp_path):
         assert g["centroid"][0] in (pytest.approx(1.0), pytest.approx(3.0))
 
 
-def test_bad_input(halves):
-    messages = []
-
-    def on_error(caller, event, calldata=None):
-        messages.append(calldata)
-    on_error.CallDataType = VTK_STRING
-    for setup, message in (
-            (lambda f: f.SetVoxelSize(-1.0), "voxel size must be positive"),
-            (lambda f: f.SetVoxelSize(1e-4), "more than MaxVoxels")):
+def test_bad_input(halves, update_errors):
+    def refused(grid, message, setup=lambda f: None):
         f = vtkFragmentLevelSet()
-        f.AddObserver(vtkCommand.ErrorEvent, on_error)
-        f.GetExecutive().AddObserver(vtkCommand.ErrorEvent, on_error)
-        f.SetInputData(halves)
+        f.SetInputData(grid)
         setup(f)
-        messages.clear()
-        assert f.GetExecutive().Update() == 0
+        result, messages = update_errors(f)
+        assert result == 0
         assert any(message in m for m in messages), messages
+
+    refused(halves, "voxel size must be positive", lambda f: f.SetVoxelSize(-1.0))
+    refused(halves, "more than MaxVoxels", lambda f: f.SetVoxelSize(1e-4))
     nan = halves.NewInstance()
     nan.DeepCopy(halves)
     u = np.zeros((nan.GetNumberOfPoints(), 3))
@@ -96,23 +89,11 @@ def test_bad_input(halves):
     a = numpy_to_vtk(u, deep=1)
     a.SetName("Displacement")
     nan.GetPointData().AddArray(a)
-    f = vtkFragmentLevelSet()
-    f.AddObserver(vtkCommand.ErrorEvent, on_error)
-    f.GetExecutive().AddObserver(vtkCommand.ErrorEvent, on_error)
-    f.SetInputData(nan)
-    messages.clear()
-    assert f.GetExecutive().Update() == 0
-    assert any("Point 5 has a NaN or infinite position" in m for m in messages), messages
+    refused(nan, "Point 5 has a NaN or infinite position")
     plain = halves.NewInstance()
     plain.DeepCopy(halves)
     plain.GetCellData().RemoveArray("FragmentId")
-    f = vtkFragmentLevelSet()
-    f.AddObserver(vtkCommand.ErrorEvent, on_error)
-    f.GetExecutive().AddObserver(vtkCommand.ErrorEvent, on_error)
-    f.SetInputData(plain)
-    messages.clear()
-    assert f.GetExecutive().Update() == 0
-    assert any("no cell array FragmentId" in m for m in messages)
+    refused(plain, "no cell array FragmentId")
 
 
 def test_command_line(halves, tmp_path):

@@ -202,13 +202,7 @@ def test_per_cell_toughness():
     assert crack_points_x(uniform).max() > 0.1 + 0.005  # one toughness: cracks right too
 
 
-def test_per_cell_materials_refused_when_impossible():
-    from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand
-    errors = []
-
-    def on_error(caller, event, calldata):
-        errors.append(calldata)
-    on_error.CallDataType = VTK_STRING
+def test_per_cell_materials_refused_when_impossible(update_errors):
     n = block().GetNumberOfCells()
     for name, value, message in (("Density", -1.0, "cell array Density holds -1"),
                                  ("PoissonRatio", 0.5, "cell array PoissonRatio holds 0.5"),
@@ -220,10 +214,8 @@ def test_per_cell_materials_refused_when_impossible():
         sim = vtkBrittleFractureSimulation()
         glass_like(sim)
         sim.SetInputData(with_cell_array(block(), name, values))
-        sim.AddObserver(vtkCommand.ErrorEvent, on_error)
-        sim.GetExecutive().AddObserver(vtkCommand.ErrorEvent, on_error)
-        errors.clear()
-        assert sim.GetExecutive().Update() == 0
+        result, errors = update_errors(sim)
+        assert result == 0
         assert any(message in e and f"cell {n // 2}" in e for e in errors), (message, errors)
 
 
