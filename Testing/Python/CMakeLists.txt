@@ -27,6 +27,10 @@ endif ()
 add_test(NAME FracturePython-pytest
   COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider ${_select} "${CMAKE_CURRENT_SOURCE_DIR}")
 set_tests_properties(FracturePython-pytest PROPERTIES ENVIRONMENT "${_env}")
+if (FRACTURE_ENABLE_SANITIZERS)
+  # 21 min under the sanitizers (session 3), near ctest's default 25 min limit.
+  set_tests_properties(FracturePython-pytest PROPERTIES TIMEOUT 3600)
+endif ()
 
 # After `cmake --install`, the package imports from the install tree alone.
 add_test(NAME FractureInstall-import
