@@ -57,12 +57,13 @@ Vector3 EigenvectorOf(const Matrix3& A, double e)
 }
 }
 
-void SymmetricEigen(const Matrix3& A, Vector3& values, Matrix3& vectors)
+namespace
 {
-  // Closed form (trigonometric solution of the characteristic cubic): one acos and one
-  // sincos, eigenvectors from cross products. Where two eigenvalues are within 1e-6 of the
-  // spread their eigenvectors are ill-conditioned in that form, so Eigen's iterative solver
-  // takes over (exactly repeated states are common in tests, rare in real fields).
+// The eigenvalues of symmetric A, descending, in closed form (trigonometric solution of the
+// characteristic cubic: one acos and one sincos). Returns false when two lie within 1e-6 of
+// the spread (or all coincide): their eigenvectors are then ill-conditioned in closed form.
+bool ClosedFormEigenvalues(const Matrix3& A, Vector3& values)
+{
   const double offDiagonal = A(0, 1) * A(0, 1) + A(0, 2) * A(0, 2) + A(1, 2) * A(1, 2);
   const double q = A.trace() / 3.0;
   const double b00 = A(0, 0) - q, b11 = A(1, 1) - q, b22 = A(2, 2) - q;
@@ -70,8 +71,7 @@ void SymmetricEigen(const Matrix3& A, Vector3& values, Matrix3& vectors)
   if (p2 == 0.0)
   {
     values.setConstant(q);
-    vectors.setIdentity();
-    return;
+    return false;
   }
   const double p = std::sqrt(p2 / 6.0);
   // det((A - q I) / p) / 2, in [-1, 1] up to round-off.
@@ -84,8 +84,16 @@ void SymmetricEigen(const Matrix3& A, Vector3& values, Matrix3& vectors)
   const double e2 = q + 2.0 * p * (-0.5 * c - 0.8660254037844386 * s);      // smallest
   const double e1 = 3.0 * q - e0 - e2;
   values << e0, e1, e2;
-  const double scale = std::max(std::abs(e0), std::abs(e2));
-  if (std::min(e0 - e1, e1 - e2) <= 1e-6 * scale)
+  return std::min(e0 - e1, e1 - e2) > 1e-6 * std::max(std::abs(e0), std::abs(e2));
+}
+}
+
+void SymmetricEigen(const Matrix3& A, Vector3& values, Matrix3& vectors)
+{
+  // Eigenvectors from cross products; where two eigenvalues (nearly) coincide, Eigen's
+  // iterative solver takes over (exactly repeated states are common in tests, rare in real
+  // fields).
+  if (!ClosedFormEigenvalues(A, values))
   {
     Eigen::SelfAdjointEigenSolver<Matrix3> solver(A);
     const Matrix3& W = solver.eigenvectors();
@@ -96,8 +104,8 @@ void SymmetricEigen(const Matrix3& A, Vector3& values, Matrix3& vectors)
     vectors.col(2) = W.col(2).cross(W.col(1));
     return;
   }
-  vectors.col(0) = EigenvectorOf(A, e0);
-  vectors.col(2) = EigenvectorOf(A, e2);
+  vectors.col(0) = EigenvectorOf(A, values(0));
+  vectors.col(2) = EigenvectorOf(A, values(2));
   // Re-orthogonalise the smallest against the largest, then complete right-handed.
   vectors.col(2) = (vectors.col(2) - vectors.col(2).dot(vectors.col(0)) * vectors.col(0)).normalized();
   vectors.col(1) = vectors.col(2).cross(vectors.col(0));
@@ -289,7 +297,21 @@ Matrix3 PositivePart(const Matrix3& A)
   {
     return A;
   }
+  // Indefinite: one eigenvalue differs in sign from the other two, so one eigenvector says it
+  // all (lambda_0 v_0 v_0^T with one positive, A - lambda_2 v_2 v_2^T with two).
   Vector3 values;
+  if (ClosedFormEigenvalues(A, values))
+  {
+    const int positive = (values.array() > 0.0).count();
+    if (positive == 0 || positive == 3)
+    {
+      return positive == 3 ? A : Matrix3::Zero();
+    }
+    const int k = positive == 1 ? 0 : 2;
+    const Vector3 v = EigenvectorOf(A, values(k));
+    const Matrix3 lone = values(k) * v * v.transpose();
+    return positive == 1 ? lone : Matrix3(A - lone);
+  }
   Matrix3 vectors;
   SymmetricEigen(A, values, vectors);
   return PositivePart(values, vectors);
