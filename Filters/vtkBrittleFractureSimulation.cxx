@@ -343,6 +343,13 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
   }
   fracture::FractureSimulation& sim = *in.Simulation;
   sim.SetParallelFor([](Id count, const std::function<void(Id, Id)>& body) {
+    // Small loops in the calling thread: handing a few thousand tets to threads costs more
+    // than it saves (the glass scene, 3k tets: 3.3 s on one thread, 4.7 s on two).
+    if (count < 20000)
+    {
+      body(0, count);
+      return;
+    }
     vtkSMPTools::For(0, count, [&body](vtkIdType begin, vtkIdType end) { body(begin, end); });
   });
 
