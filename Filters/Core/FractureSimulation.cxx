@@ -295,6 +295,34 @@ double FractureSimulation::ElementStableStep(Id tet, const Matrix3& DmInverse, d
   return (2.0 / omega) * (std::sqrt(1.0 + zeta * zeta) - zeta);
 }
 
+double FractureSimulation::CurrentSoftening(Id tet, const Matrix3& C, double& frequency) const
+{
+  // StVK stiffens with stretch: its tangent is at most (1.5 |F|^2 - 0.5) times the reference
+  // one, with |F|^2 = lambda_max(C), C = F^T F, at most tr(C) / 3 + sqrt(2/3) |dev C| (exact
+  // for a rotation and for a uniaxial stretch). The step limit falls as omega^2 grows.
+  const double mean = C.trace() / 3.0;
+  const double stretch = mean + std::sqrt((2.0 / 3.0) * (C - mean * Matrix3::Identity()).squaredNorm());
+  frequency = this->Frequency[tet] * std::max(1.0, 1.5 * stretch - 0.5);
+  double softening = this->Softening[tet];
+  if (softening < 1.0)
+  {
+    // A softened tet stays at the floor when stretched: softer still, rather than setting the
+    // step of the whole mesh (a sliver stretched 10x forced a 13x smaller step in the glass
+    // run). omega^2 at the floor: the step (2 / omega)(sqrt(1 + zeta^2) - zeta), zeta = r omega,
+    // equals the floor 2a when omega^2 = 1 / (a (a + 2 r)).
+    const ElasticMaterial& m = this->MaterialOf(tet);
+    const double r = (3.0 * m.Phi + 2.0 * m.Psi) / (2.0 * (3.0 * m.Lambda + 2.0 * m.Mu));
+    const double a = 0.5 * this->StepFloor;
+    const double floor = 1.0 / (a * (a + 2.0 * r));
+    if (frequency > floor)
+    {
+      softening *= floor / frequency;
+      frequency = floor;
+    }
+  }
+  return softening;
+}
+
 void FractureSimulation::UpdateMasses(const std::vector<Id>& points)
 {
   for (Id p : points)
@@ -335,24 +363,15 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
         Fdot = EdgeMatrix(v, ids) * DmInv;
       }
       const Matrix3 C = F.transpose() * F;
-      if (adaptive)
-      {
-        // StVK stiffens with stretch: its tangent is at most (1.5 |F|^2 - 0.5) times the
-        // reference one, with |F|^2 = lambda_max(C), C = F^T F, at most tr(C) / 3 +
-        // sqrt(2/3) |dev C| (exact for a rotation and for a uniaxial stretch). The step
-        // limit falls as omega^2 grows.
-        const double mean = C.trace() / 3.0;
-        const double stretch =
-          mean + std::sqrt((2.0 / 3.0) * (C - mean * Matrix3::Identity()).squaredNorm());
-        this->StepLimit[t] = this->Frequency[t] * std::max(1.0, 1.5 * stretch - 0.5);
-      }
+      const double softening =
+        adaptive ? this->CurrentSoftening(t, C, this->StepLimit[t]) : this->Softening[t];
       const Matrix3* rate = damping ? &Fdot : nullptr;
       const ElasticMaterial& material = perTet ? perTet[parents[t]] : uniform;
       const Matrix3 P = law == MaterialLaw::StVenantKirchhoff
         ? Matrix3(F * StVenantKirchhoffPK2(F, C, rate, material))
         : FirstPiolaKirchhoff(F, rate, material, law);
       const double V0 = this->Volume[t];
-      const Matrix3 H = -(V0 * this->Softening[t]) * P * DmInv.transpose();
+      const Matrix3 H = -(V0 * softening) * P * DmInv.transpose();
       double* out = &this->TetForces[16 * t];
       const Vector3 f0 = -H.rowwise().sum();
       for (int i = 0; i < 3; ++i)
@@ -381,7 +400,7 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
         (symmetric.cwiseAbs().rowwise().sum() - symmetric.diagonal().cwiseAbs() + symmetric.diagonal())
           .maxCoeff());
       const Matrix3 g = Cofactor(F) * DmInv.transpose(); // columns: cof(F) grad N_k, k = 1..3
-      const double scale = V0 * this->Softening[t] * tension;
+      const double scale = V0 * softening * tension;
       out[12] = scale * g.rowwise().sum().norm();
       out[13] = scale * g.col(0).norm();
       out[14] = scale * g.col(1).norm();
@@ -454,10 +473,14 @@ const FractureSimulation::TetSplit& FractureSimulation::SplitForcesCached(Id tet
     const Matrix3 P = FirstPiolaKirchhoff(F, &Fdot, this->MaterialOf(tet), this->Settings.Law);
     Matrix3 sigma, G;
     CauchyStress(P, F, this->Settings.Law, sigma, G);
+    double frequency;
+    const double softening = this->Settings.TimeStep > 0.0
+      ? this->Softening[tet]
+      : this->CurrentSoftening(tet, F.transpose() * F, frequency); // as the force pass
     this->StressCache.emplace_back();
     this->StressCacheTets.push_back(tet);
     TetSplit& out = this->StressCache.back();
-    SplitNodalForces(sigma, PositivePart(sigma), G, DmInv, this->Volume[tet] * this->Softening[tet],
+    SplitNodalForces(sigma, PositivePart(sigma), G, DmInv, this->Volume[tet] * softening,
       out.Tensile, out.Compressive);
     slot = static_cast<Id>(this->StressCache.size()) - 1;
   }

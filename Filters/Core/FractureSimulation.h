@@ -176,6 +176,9 @@ private:
   double StepFloor = 0.0;  // MinimumStepFraction of the median tet's stable step
   std::vector<double> Softening; // per tet: 1, or the scale of a softened sliver
   double ElementStableStep(Id tet, const Matrix3& DmInverse, double& omega) const;
+  // A tet's softening at its current C = F^T F and its highest frequency squared there (the
+  // automatic step's limit): softened tets get softer when stretched past the floor.
+  double CurrentSoftening(Id tet, const Matrix3& C, double& frequency) const;
   // The material, density and toughness of a tet (its input tet's), and a node's toughness.
   const ElasticMaterial& MaterialOf(Id tet) const
   {
