@@ -136,8 +136,9 @@ public:
   /**
    * Tets whose stable step is under this fraction of the median tet's (bad tets of the
    * input, slivers left by splits) are softened, their moduli and damping scaled by
-   * (step / floor)^2, so that they do not set the step of the whole mesh; mass and volume
-   * stay exact. Default 0.1; 0 turns it off. GetNumberOfSoftenedTets() counts them.
+   * (step / floor)^2, so that they do not set the step of the whole mesh (and further when
+   * stretched past the floor again); mass and volume stay exact. Default 0.1; 0 turns it
+   * off. GetNumberOfSoftenedTets() counts them.
    */
   vtkSetClampMacro(MinimumStepFraction, double, 0.0, 1.0);
   vtkGetMacro(MinimumStepFraction, double);
