@@ -15,3 +15,7 @@ target_compile_definitions(FractureBenchSplitProperty PRIVATE
 find_package(Threads REQUIRED)
 add_executable(FractureBenchSimulationStep bench_simulation_step.cxx)
 target_link_libraries(FractureBenchSimulationStep PRIVATE FractureCore Threads::Threads)
+
+# The elasticity kernel behind vtkElasticStress, per tet, without VTK.
+add_executable(FractureBenchElasticityKernel bench_elasticity_kernel.cxx)
+target_link_libraries(FractureBenchElasticityKernel PRIVATE FractureCore)
