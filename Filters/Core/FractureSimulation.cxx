@@ -593,12 +593,14 @@ int FractureSimulation::Fracture()
     }
     // A split nearby changed this node's tets: test it again as it is now, once a crack
     // could have reached it.
-    if (touched[c.Node] &&
-      (this->Time < this->ReadyTime[c.Node] ||
-        this->SeparationEigen(c.Node, this->NodeToughness(c.Node), c.Normal) <=
-          this->NodeToughness(c.Node)))
+    if (touched[c.Node])
     {
-      continue;
+      const double toughness = this->NodeToughness(c.Node);
+      if (this->Time < this->ReadyTime[c.Node] ||
+        this->SeparationEigen(c.Node, toughness, c.Normal) <= toughness)
+      {
+        continue;
+      }
     }
     // The node's neighbours before the split: a crack from it reaches them no sooner than
     // their distance allows.

@@ -20,17 +20,23 @@ from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 from fracture import vtkBrittleFractureSimulation
 
 
-def block(n=3, size=0.06, lift=0.0):
+def tet_blocks(nx, ny, nz, edge, lift=0.0):
+    """nx x ny x nz blocks of 12 tets (vtkCellTypeSource) with the given block edge, raised by
+    lift; returns the grid and its points (a copy)."""
     source = vtkCellTypeSource()
     source.SetCellType(10)  # VTK_TETRA
-    source.SetBlocksDimensions(n, n, n)
+    source.SetBlocksDimensions(nx, ny, nz)
     source.SetOutputPrecision(1)
     source.Update()
     grid = source.GetOutput()
-    X = vtk_to_numpy(grid.GetPoints().GetData()) * (size / n)
+    X = vtk_to_numpy(grid.GetPoints().GetData()) * edge
     X[:, 2] += lift
     grid.GetPoints().SetData(numpy_to_vtk(X, deep=1))
-    return grid
+    return grid, X
+
+
+def block(n=3, size=0.06, lift=0.0):
+    return tet_blocks(n, n, n, size / n, lift)[0]
 
 
 def frames(pvd):
@@ -135,14 +141,7 @@ def with_cell_array(grid, name, values):
 def pulled_bar(toughness_of_x=None):
     """A bar 20 x 2 x 2 blocks, its ends fixed and pulled apart (Fixed + Velocity arrays);
     with toughness_of_x, a per-cell Toughness array from the cells' centres."""
-    source = vtkCellTypeSource()
-    source.SetCellType(10)
-    source.SetBlocksDimensions(20, 2, 2)
-    source.SetOutputPrecision(1)
-    source.Update()
-    grid = source.GetOutput()
-    X = vtk_to_numpy(grid.GetPoints().GetData()) * 0.01
-    grid.GetPoints().SetData(numpy_to_vtk(X, deep=1))
+    grid, X = tet_blocks(20, 2, 2, 0.01)
     ends = (X[:, 0] < 1e-9) | (X[:, 0] > 0.2 - 1e-9)
     fixed = numpy_to_vtk(ends.astype(float), deep=1)
     fixed.SetName("Fixed")
