@@ -5,6 +5,7 @@
 //
 //     build/bin/FractureBenchElasticityKernel
 #include "Elasticity.h"
+#include "ElasticityBatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -38,7 +39,8 @@ int main()
   auto nanoseconds = [n](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::nano>(b - a).count() / n;
   };
-  double evaluate = 1e300, eigen = 1e300, sink = 0.0;
+  double evaluate = 1e300, eigen = 1e300, batched = 1e300, sink = 0.0;
+  TetBatch batch;
   for (int run = 0; run < 3; ++run)
   {
     TetStress s;
@@ -60,12 +62,36 @@ int main()
       sink += values(0);
     }
     const Clock::time_point t2 = Clock::now();
+    for (int t0 = 0; t0 < n; t0 += TetBatchWidth)
+    {
+      const int count = std::min(TetBatchWidth, n - t0);
+      for (int l = 0; l < count; ++l)
+      {
+        for (int k = 0; k < 4; ++k)
+        {
+          for (int i = 0; i < 3; ++i)
+          {
+            batch.Reference[k][i][l] = X[12 * (t0 + l) + 3 * k + i];
+            batch.World[k][i][l] = x[12 * (t0 + l) + 3 * k + i];
+          }
+        }
+        batch.Lambda[l] = material.Lambda;
+        batch.Mu[l] = material.Mu;
+      }
+      EvaluateBatch(batch, count, MaterialLaw::StVenantKirchhoff, false, false);
+      sink += batch.Tensile[0][0][0] + batch.Principal[0][0];
+    }
+    const Clock::time_point t3 = Clock::now();
     evaluate = std::min(evaluate, nanoseconds(t0, t1));
     eigen = std::min(eigen, nanoseconds(t1, t2));
+    batched = std::min(batched, nanoseconds(t2, t3));
   }
   std::printf("EvaluateTet (StVK, no damping): %.0f ns per tet, of which SymmetricEigen %.0f ns "
               "(%d tets, 1 thread, best of 3; checksum %.3g)\n",
     evaluate, eigen, n, sink);
+  std::printf("EvaluateBatch (StVK, %d lanes, reference shape included): %.0f ns per "
+              "tet\n",
+    TetBatchWidth, batched);
   std::printf("for comparison, the 12 M tets/s target of vtkElasticStress is 83 ns per tet in all\n");
   return 0;
 }

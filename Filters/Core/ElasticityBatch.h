@@ -1,0 +1,64 @@
+// Elasticity for a batch of tets at once, vectorised across the tets:
+// every quantity is stored lane by lane (structure of arrays), and one loop over the lanes,
+// free of branches, evaluates the whole chain (reference shape, F, strain, stresses, the
+// closed-form eigen-decomposition of the Cauchy stress, the tensile/compressive nodal forces)
+// in SIMD registers. Lanes whose Cauchy stress has (nearly) repeated eigenvalues, where the
+// closed form loses its eigenvectors, are redone with the scalar EvaluateTet, so results
+// match it everywhere. No VTK here; vtkElasticStress gathers tets into batches and scatters
+// the results.
+#ifndef fracture_ElasticityBatch_h
+#define fracture_ElasticityBatch_h
+
+#include "Elasticity.h"
+
+namespace fracture
+{
+
+// Lanes per batch: one AVX-512 register of doubles (two AVX2 registers).
+constexpr int TetBatchWidth = 8;
+
+enum TetBatchStatus : int
+{
+  TetEvaluated = 0,
+  TetDegenerateReference = 1, // reference volume below 1e-12 of the cube of its edges
+  TetInvertedReference = 2    // negative reference volume in VTK's vertex order
+};
+
+struct TetBatch
+{
+  static constexpr int W = TetBatchWidth;
+  // Input, per vertex k and coordinate i: Reference[k][i][lane] (X), World[k][i][lane]
+  // (x = X + u), Velocity[k][i][lane] (read only when damped), and the material.
+  alignas(64) double Reference[4][3][W];
+  alignas(64) double World[4][3][W];
+  alignas(64) double Velocity[4][3][W];
+  alignas(64) double Lambda[W];
+  alignas(64) double Mu[W];
+  alignas(64) double Phi[W];
+  alignas(64) double Psi[W];
+
+  // Output. Full tensors row-major, symmetric ones XX, YY, ZZ, XY, YZ, XZ.
+  alignas(64) double F[9][W];
+  alignas(64) double GreenStrain[6][W];
+  alignas(64) double PK2[6][W];
+  alignas(64) double Cauchy[6][W];
+  alignas(64) double Principal[3][W]; // descending
+  alignas(64) double Direction[3][W]; // unit eigenvector of the largest
+  alignas(64) double J[W];            // det F
+  alignas(64) double Volume[W];       // reference volume
+  alignas(64) double Tensile[4][3][W];
+  alignas(64) double Compressive[4][3][W];
+  alignas(64) double MDifference[4][6][W]; // m(f+) - m(f-) per vertex, when asked for
+  alignas(64) int Status[W];               // TetBatchStatus; other outputs undefined unless 0
+};
+
+// Evaluates the first `count` lanes (count <= TetBatchWidth; the rest are ignored) of `batch`
+// with `law`, plus the strain-rate damping when `damped`; also m(f+) - m(f-) per vertex when
+// `mDifference` (the separation tensor's sums). St. Venant-Kirchhoff runs vectorised; the
+// other laws (and St. Venant-Kirchhoff lanes with repeated principal stresses) run the scalar
+// EvaluateTet lane by lane.
+void EvaluateBatch(TetBatch& batch, int count, MaterialLaw law, bool damped, bool mDifference);
+
+}
+
+#endif
