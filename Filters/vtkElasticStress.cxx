@@ -1,6 +1,7 @@
 #include "vtkElasticStress.h"
 
 #include "Elasticity.h"
+#include "ElasticityBatch.h"
 #include "FractureMeshAccess.h"
 
 #include "vtkCellArray.h"
@@ -174,131 +175,124 @@ struct StressWorker
     vtkIdType& degenerate = this->Degenerate.Local();
     vtkIdType& invertedReference = this->InvertedReference.Local();
     vtkIdType& badMaterial = this->BadMaterial.Local();
-    fracture::TetStress s;
-    for (vtkIdType c = begin; c < end; ++c)
+    constexpr int W = fracture::TetBatchWidth;
+    fracture::TetBatch b;
+    const bool damped = this->V && (this->Phi != 0.0 || this->Psi != 0.0);
+    fracture::ElasticMaterial uniform = fracture::MaterialFromYoungPoisson(this->Young, this->Poisson);
+    uniform.Lambda *= this->PaperScale;
+    uniform.Mu *= this->PaperScale;
+    for (vtkIdType c0 = begin; c0 < end; c0 += W)
     {
-      const TId* ids = this->Tets + 4 * c;
-      double x[4][3], v[4][3];
-      const double* xp[4];
-      const double* vp[4];
-      for (int k = 0; k < 4; ++k)
+      const int count = static_cast<int>(std::min<vtkIdType>(W, end - c0));
+      bool goodMaterial[W];
+      for (int l = 0; l < count; ++l)
       {
-        const double* X = this->X + 3 * ids[k];
-        const double* u = this->U + 3 * ids[k];
-        for (int i = 0; i < 3; ++i)
-        {
-          x[k][i] = X[i] + u[i];
-        }
-        xp[k] = x[k];
-        if (this->V)
-        {
-          const double* w = this->V + 3 * ids[k];
-          v[k][0] = w[0];
-          v[k][1] = w[1];
-          v[k][2] = w[2];
-        }
-        vp[k] = v[k];
-      }
-      Matrix3 DmInv;
-      double V0;
-      const double* X0 = this->X + 3 * ids[0];
-      const double* X1 = this->X + 3 * ids[1];
-      const double* X2 = this->X + 3 * ids[2];
-      const double* X3 = this->X + 3 * ids[3];
-      fracture::ReferenceShape(X0, X1, X2, X3, DmInv, V0);
-      // A reference tet below 1e-12 of its edges' cube has no usable shape.
-      double scale = 0.0;
-      for (const double* Y : { X1, X2, X3 })
-      {
-        scale = std::max(scale,
-          (Y[0] - X0[0]) * (Y[0] - X0[0]) + (Y[1] - X0[1]) * (Y[1] - X0[1]) +
-            (Y[2] - X0[2]) * (Y[2] - X0[2]));
-      }
-      if (!(std::abs(6.0 * V0) > 1e-12 * scale * std::sqrt(scale)))
-      {
-        ++degenerate;
-        continue;
-      }
-      if (V0 < 0.0)
-      {
-        ++invertedReference;
-        continue;
-      }
-      const double E = this->CellYoung ? this->CellYoung[c] : this->Young;
-      const double nu = this->CellPoisson ? this->CellPoisson[c] : this->Poisson;
-      if (!(E > 0.0) || !(nu > -1.0 && nu < 0.5))
-      {
-        ++badMaterial;
-        continue;
-      }
-      fracture::ElasticMaterial m = fracture::MaterialFromYoungPoisson(E, nu);
-      m.Lambda *= this->PaperScale;
-      m.Mu *= this->PaperScale;
-      m.Phi = this->Phi * this->PaperScale;
-      m.Psi = this->Psi * this->PaperScale;
-      fracture::EvaluateTet(DmInv, V0, xp, this->V ? vp : nullptr, m, this->Law, s);
-      inverted += s.J <= 0.0 ? 1 : 0;
-      this->Store(c, s);
-      if (sums)
-      {
+        const vtkIdType c = c0 + l;
+        const TId* ids = this->Tets + 4 * c;
         for (int k = 0; k < 4; ++k)
         {
-          const vtkIdType p = ids[k];
-          const double* fp = s.Tensile.col(k).data();
-          const double* fm = s.Compressive.col(k).data();
+          const double* X = this->X + 3 * ids[k];
+          const double* u = this->U + 3 * ids[k];
           for (int i = 0; i < 3; ++i)
           {
-            sums->Tensile[3 * p + i] += fp[i];
-            sums->Compressive[3 * p + i] += fm[i];
+            b.Reference[k][i][l] = X[i];
+            b.World[k][i][l] = X[i] + u[i];
           }
-          if (sums->MDifference)
+          if (damped)
           {
-            fracture::AddOuterOverNorm(fp, 1.0, sums->MDifference + 6 * p);
-            fracture::AddOuterOverNorm(fm, -1.0, sums->MDifference + 6 * p);
+            const double* v = this->V + 3 * ids[k];
+            for (int i = 0; i < 3; ++i)
+            {
+              b.Velocity[k][i][l] = v[i];
+            }
+          }
+        }
+        fracture::ElasticMaterial m = uniform;
+        goodMaterial[l] = true;
+        if (this->CellYoung || this->CellPoisson)
+        {
+          const double E = this->CellYoung ? this->CellYoung[c] : this->Young;
+          const double nu = this->CellPoisson ? this->CellPoisson[c] : this->Poisson;
+          goodMaterial[l] = E > 0.0 && nu > -1.0 && nu < 0.5;
+          if (goodMaterial[l])
+          {
+            m = fracture::MaterialFromYoungPoisson(E, nu);
+            m.Lambda *= this->PaperScale;
+            m.Mu *= this->PaperScale;
+          }
+        }
+        b.Lambda[l] = m.Lambda;
+        b.Mu[l] = m.Mu;
+        b.Phi[l] = this->Phi * this->PaperScale;
+        b.Psi[l] = this->Psi * this->PaperScale;
+      }
+      fracture::EvaluateBatch(b, count, this->Law, damped, sums && sums->MDifference);
+      for (int l = 0; l < count; ++l)
+      {
+        if (!goodMaterial[l])
+        {
+          ++badMaterial;
+          continue;
+        }
+        if (b.Status[l] != fracture::TetEvaluated)
+        {
+          ++(b.Status[l] == fracture::TetDegenerateReference ? degenerate : invertedReference);
+          continue;
+        }
+        const vtkIdType c = c0 + l;
+        inverted += b.J[l] <= 0.0 ? 1 : 0;
+        this->Store(c, b, l);
+        if (sums)
+        {
+          const TId* ids = this->Tets + 4 * c;
+          for (int k = 0; k < 4; ++k)
+          {
+            const vtkIdType p = ids[k];
+            for (int i = 0; i < 3; ++i)
+            {
+              sums->Tensile[3 * p + i] += b.Tensile[k][i][l];
+              sums->Compressive[3 * p + i] += b.Compressive[k][i][l];
+            }
+            if (sums->MDifference)
+            {
+              for (int i = 0; i < 6; ++i)
+              {
+                sums->MDifference[6 * p + i] += b.MDifference[k][i][l];
+              }
+            }
           }
         }
       }
     }
   }
 
-  void Store(vtkIdType c, const fracture::TetStress& s) const
+  // The outputs of tet c from lane l.
+  void Store(vtkIdType c, const fracture::TetBatch& b, int l) const
   {
-    if (this->F)
-    {
-      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(this->F + 9 * c) = s.F;
-    }
-    if (this->GreenStrain)
-    {
-      fracture::StoreSymmetric(this->PaperScale * s.GreenStrain, this->GreenStrain + 6 * c);
-    }
-    if (this->PK2)
-    {
-      fracture::StoreSymmetric(s.PK2, this->PK2 + 6 * c);
-    }
-    if (this->Cauchy)
-    {
-      fracture::StoreSymmetric(s.Cauchy, this->Cauchy + 6 * c);
-    }
-    if (this->Principal)
-    {
-      for (int k = 0; k < 3; ++k)
+    const auto put = [c, l](double* out, const double(*lanes)[fracture::TetBatchWidth], int n,
+                       double scale = 1.0) {
+      if (out)
       {
-        this->Principal[3 * c + k] = s.Principal(k);
-        this->MaxDirection[3 * c + k] = s.Directions(k, 0);
+        for (int k = 0; k < n; ++k)
+        {
+          out[n * c + k] = scale * lanes[k][l];
+        }
       }
-      this->MaxPrincipal[c] = s.Principal(0);
-    }
+    };
+    put(this->F, b.F, 9);
+    put(this->GreenStrain, b.GreenStrain, 6, this->PaperScale);
+    put(this->PK2, b.PK2, 6);
+    put(this->Cauchy, b.Cauchy, 6);
+    put(this->Principal, b.Principal, 3);
+    put(this->MaxDirection, b.Direction, 3);
+    put(this->MaxPrincipal, b.Principal, 1);
     if (this->VonMises)
     {
-      const fracture::Vector3& p = s.Principal;
-      this->VonMises[c] = std::sqrt(0.5 *
-        ((p(0) - p(1)) * (p(0) - p(1)) + (p(1) - p(2)) * (p(1) - p(2)) +
-          (p(2) - p(0)) * (p(2) - p(0))));
+      const double p0 = b.Principal[0][l], p1 = b.Principal[1][l], p2 = b.Principal[2][l];
+      this->VonMises[c] =
+        std::sqrt(0.5 * ((p0 - p1) * (p0 - p1) + (p1 - p2) * (p1 - p2) + (p2 - p0) * (p2 - p0)));
     }
-    if (this->VolumeRatio)
-    {
-      this->VolumeRatio[c] = s.J;
-    }
+    put(this->VolumeRatio, &b.J, 1);
   }
 
   void ReduceSums()
