@@ -78,7 +78,7 @@ int main()
         batch.Lambda[l] = material.Lambda;
         batch.Mu[l] = material.Mu;
       }
-      EvaluateBatch(batch, count, MaterialLaw::StVenantKirchhoff, false, false);
+      EvaluateBatch(batch, count, MaterialLaw::StVenantKirchhoff, false, true);
       sink += batch.Tensile[0][0][0] + batch.Principal[0][0];
     }
     const Clock::time_point t3 = Clock::now();
@@ -89,8 +89,8 @@ int main()
   std::printf("EvaluateTet (StVK, no damping): %.0f ns per tet, of which SymmetricEigen %.0f ns "
               "(%d tets, 1 thread, best of 3; checksum %.3g)\n",
     evaluate, eigen, n, sink);
-  std::printf("EvaluateBatch (StVK, %d lanes, reference shape included): %.0f ns per "
-              "tet\n",
+  std::printf("EvaluateBatch (StVK, %d lanes, reference shape and m(f+) - m(f-) included): "
+              "%.0f ns per tet\n",
     TetBatchWidth, batched);
   std::printf("for comparison, the 12 M tets/s target of vtkElasticStress is 83 ns per tet in all\n");
   return 0;
