@@ -84,7 +84,7 @@ FRACTURE_TARGET_CLONES void EvaluateLanes(TetBatch& b, double* flag)
     const double lb = bb[0] * bb[0] + bb[1] * bb[1] + bb[2] * bb[2];
     const double lc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
     const double scale = la > lb ? (la > lc ? la : lc) : (lb > lc ? lb : lc);
-    const bool degenerate = !(std::abs(det) > 1e-12 * scale * std::sqrt(scale));
+    const bool degenerate = !(det * det > 1e-24 * scale * scale * scale); // |det| > 1e-12 |edge|^3
     const double invDet = 1.0 / (degenerate ? 1.0 : det);
     double Dmi[3][3]; // Dm^-1: row j is cof(Dm) column j over det
     for (int i = 0; i < 3; ++i)
@@ -93,7 +93,7 @@ FRACTURE_TARGET_CLONES void EvaluateLanes(TetBatch& b, double* flag)
       Dmi[1][i] = ca[i] * invDet;
       Dmi[2][i] = ab[i] * invDet;
     }
-    const double V0 = det / 6.0;
+    const double V0 = det * (1.0 / 6.0); // constants multiply: a division costs a sqrt
 
     // F = Ds Dm^-1.
     double F[3][3], Ds[3][3];
@@ -208,16 +208,16 @@ FRACTURE_TARGET_CLONES void EvaluateLanes(TetBatch& b, double* flag)
     // Eigenvalues of sigma in closed form (as ClosedFormEigenvalues in Elasticity.cxx).
     const double s00 = sigma[0][0], s11 = sigma[1][1], s22 = sigma[2][2];
     const double s01 = sigma[0][1], s12 = sigma[1][2], s02 = sigma[0][2];
-    const double q = (s00 + s11 + s22) / 3.0;
+    const double q = (s00 + s11 + s22) * (1.0 / 3.0);
     const double b00 = s00 - q, b11 = s11 - q, b22 = s22 - q;
     const double p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (s01 * s01 + s02 * s02 + s12 * s12);
-    const double p = std::sqrt((p2 > 0.0 ? p2 : 6.0) / 6.0);
+    const double p = std::sqrt((p2 > 0.0 ? p2 : 6.0) * (1.0 / 6.0));
     const double detB = b00 * (b11 * b22 - s12 * s12) - s01 * (s01 * b22 - s12 * s02) +
       s02 * (s01 * s12 - b11 * s02);
     double r = detB / (2.0 * p * p * p);
     r = r > 1.0 ? 1.0 : r;
     r = r < -1.0 ? -1.0 : r;
-    const double phi = std::acos(r) / 3.0;
+    const double phi = std::acos(r) * (1.0 / 3.0);
     const double e0 = q + 2.0 * p * std::cos(phi);
     const double e2 = q + 2.0 * p * std::cos(phi + 2.0943951023931957); // + 2 pi / 3
     const double e1 = 3.0 * q - e0 - e2;
