@@ -68,8 +68,10 @@ struct DoubleView
 // An output array. Large ones get memory that the kernel may back with transparent huge
 // pages (Linux, THP in `madvise` mode): fresh output memory then faults in 2 MB at a time
 // instead of 4 kB, which halved the cost of its first write here (605 MB: 0.11 s, not 0.22 s).
+// `zeroed` arrays come from calloc: fresh pages are zero already, so they are not written
+// twice, and they fault in where the threads first add to them instead of in a serial fill.
 vtkSmartPointer<vtkDoubleArray> NewArray(
-  bool wanted, const char* name, int components, vtkIdType tuples)
+  bool wanted, const char* name, int components, vtkIdType tuples, bool zeroed = false)
 {
   if (!wanted)
   {
@@ -78,17 +80,25 @@ vtkSmartPointer<vtkDoubleArray> NewArray(
   auto a = vtkSmartPointer<vtkDoubleArray>::New();
   a->SetName(name);
   a->SetNumberOfComponents(components);
+  const vtkIdType values = static_cast<vtkIdType>(components) * tuples;
+  if (zeroed)
+  {
+    if (void* memory = std::calloc(static_cast<std::size_t>(values) + 1, sizeof(double)))
+    {
+      a->SetArray(static_cast<double*>(memory), values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+      return a;
+    }
+  }
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   constexpr std::size_t hugePage = std::size_t(2) << 20;
-  const std::size_t values = static_cast<std::size_t>(components) * tuples;
-  const std::size_t bytes = (values * sizeof(double) + hugePage - 1) / hugePage * hugePage;
+  const std::size_t bytes =
+    (static_cast<std::size_t>(values) * sizeof(double) + hugePage - 1) / hugePage * hugePage;
   if (bytes >= 8 * hugePage)
   {
     if (void* memory = std::aligned_alloc(hugePage, bytes))
     {
       madvise(memory, bytes, MADV_HUGEPAGE); // advice only: failure leaves normal pages
-      a->SetArray(static_cast<double*>(memory), static_cast<vtkIdType>(values), 0,
-        vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+      a->SetArray(static_cast<double*>(memory), values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
       return a;
     }
   }
@@ -295,31 +305,42 @@ struct StressWorker
     put(this->VolumeRatio, &b.J, 1);
   }
 
+  // Adds the other threads' buffers into the outputs, in parallel over the nodes.
   void ReduceSums()
   {
     if (!this->Scatter)
     {
       return;
     }
-    const vtkIdType n = this->Targets.NumberOfPoints;
+    std::vector<const NodalSums*> buffers;
     for (NodalSums& sums : this->Sums)
     {
-      if (sums.Own.empty())
+      if (!sums.Own.empty())
       {
-        continue;
+        buffers.push_back(&sums);
       }
-      for (vtkIdType i = 0; i < 3 * n; ++i)
+    }
+    if (buffers.empty())
+    {
+      return;
+    }
+    const NodalTargets& t = this->Targets;
+    vtkSMPTools::For(0, t.NumberOfPoints, [&](vtkIdType begin, vtkIdType end) {
+      for (const NodalSums* sums : buffers)
       {
-        this->Targets.Tensile[i] += sums.Tensile[i];
-        this->Targets.Compressive[i] += sums.Compressive[i];
-      }
-      if (this->Targets.MDifference)
-      {
-        for (vtkIdType i = 0; i < 6 * n; ++i)
+        for (vtkIdType i = 3 * begin; i < 3 * end; ++i)
         {
-          this->Targets.MDifference[i] += sums.MDifference[i];
+          t.Tensile[i] += sums->Tensile[i];
+          t.Compressive[i] += sums->Compressive[i];
+        }
+        for (vtkIdType i = 6 * begin; t.MDifference && i < 6 * end; ++i)
+        {
+          t.MDifference[i] += sums->MDifference[i];
         }
       }
+    });
+    for (NodalSums& sums : this->Sums)
+    {
       std::vector<double>().swap(sums.Own);
     }
   }
@@ -461,16 +482,9 @@ int vtkElasticStress::RequestData(
   auto Fn = NewArray(forces, "NodalForce", 3, numberOfPoints);
   // Tensile and compressive sums are needed for the separation tensor even when their own
   // outputs are off: then they live in scratch arrays that are not added to the output.
-  auto Tn = NewArray(scatter, "TensileForce", 3, numberOfPoints);
-  auto Cn = NewArray(scatter, "CompressiveForce", 3, numberOfPoints);
-  auto Sn = NewArray(separation, "SeparationTensor", 6, numberOfPoints);
-  for (vtkDoubleArray* a : { Tn.Get(), Cn.Get(), Sn.Get() })
-  {
-    if (a)
-    {
-      a->FillValue(0.0);
-    }
-  }
+  auto Tn = NewArray(scatter, "TensileForce", 3, numberOfPoints, true);
+  auto Cn = NewArray(scatter, "CompressiveForce", 3, numberOfPoints, true);
+  auto Sn = NewArray(separation, "SeparationTensor", 6, numberOfPoints, true);
 
   auto run = [&](auto* tets) {
     using TId = std::remove_const_t<std::remove_pointer_t<decltype(tets)>>;
