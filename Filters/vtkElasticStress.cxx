@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdlib>
+#include <cstring>
 #include <atomic>
 #include <cmath>
 #include <vector>
@@ -65,17 +66,44 @@ struct DoubleView
   }
 };
 
-// An output array. Large ones get memory that the kernel may back with transparent huge
-// pages (Linux, THP in `madvise` mode): fresh output memory then faults in 2 MB at a time
-// instead of 4 kB, which halved the cost of its first write here (605 MB: 0.11 s, not 0.22 s).
-// `zeroed` arrays come from calloc: fresh pages are zero already, so they are not written
-// twice, and they fault in where the threads first add to them instead of in a serial fill.
-vtkSmartPointer<vtkDoubleArray> NewArray(
-  bool wanted, const char* name, int components, vtkIdType tuples, bool zeroed = false)
+// An array of the previous output (see vtkElasticStress::ProcessRequest) with this name and
+// shape that nothing else holds any more, taken out of `previous`; else null. Re-executing on
+// a mesh of the same size (a new displacement, a time step in ParaView) then writes into
+// memory already mapped instead of faulting in fresh pages, whose zeroing by the kernel is
+// the largest single cost of a first execution.
+vtkSmartPointer<vtkDoubleArray> TakePrevious(
+  vtkFieldData* previous, const char* name, int components, vtkIdType tuples)
+{
+  vtkSmartPointer<vtkDoubleArray> a = vtkDoubleArray::SafeDownCast(previous->GetAbstractArray(name));
+  if (!a || a->GetReferenceCount() != 2 || a->GetNumberOfComponents() != components ||
+    a->GetNumberOfTuples() != tuples)
+  {
+    return nullptr; // 2: `previous` and `a`; more means someone else still uses it
+  }
+  previous->RemoveArray(name);
+  return a;
+}
+
+// An output array: a recycled one, else new. Large new ones get memory that the kernel may
+// back with transparent huge pages (Linux, THP in `madvise` mode): fresh output memory then
+// faults in 2 MB at a time instead of 4 kB, which halved the cost of its first write here
+// (605 MB: 0.11 s, not 0.22 s). `zeroed` arrays start at zero; new ones come from calloc
+// (fresh pages are zero already, and they fault in where the threads first add to them
+// instead of in a serial fill).
+vtkSmartPointer<vtkDoubleArray> NewArray(bool wanted, const char* name, int components,
+  vtkIdType tuples, vtkFieldData* previous, bool zeroed = false)
 {
   if (!wanted)
   {
     return nullptr;
+  }
+  if (auto a = TakePrevious(previous, name, components, tuples))
+  {
+    if (zeroed)
+    {
+      a->FillValue(0.0);
+    }
+    return a;
   }
   auto a = vtkSmartPointer<vtkDoubleArray>::New();
   a->SetName(name);
@@ -387,6 +415,28 @@ void vtkElasticStress::SetLameParameters(double lambda, double mu)
 }
 
 //------------------------------------------------------------------------------
+int vtkElasticStress::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inInfo, vtkInformationVector* outInfo)
+{
+  this->PreviousOutputArrays->Initialize();
+  if (vtkDataSet* previous = vtkDataSet::GetData(outInfo))
+  {
+    for (vtkFieldData* data : { static_cast<vtkFieldData*>(previous->GetCellData()),
+           static_cast<vtkFieldData*>(previous->GetPointData()) })
+    {
+      for (int i = 0; i < data->GetNumberOfArrays(); ++i)
+      {
+        if (vtkDoubleArray* a = vtkDoubleArray::SafeDownCast(data->GetAbstractArray(i)))
+        {
+          this->PreviousOutputArrays->AddArray(a);
+        }
+      }
+    }
+  }
+  return this->Superclass::RequestUpdateExtent(request, inInfo, outInfo);
+}
+
+//------------------------------------------------------------------------------
 int vtkElasticStress::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
@@ -400,6 +450,12 @@ int vtkElasticStress::RequestData(
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   this->NumberOfInvertedTets = 0;
+  // The previous results are not kept past this execution, whatever its outcome.
+  struct ReleasePrevious
+  {
+    vtkFieldData* Arrays;
+    ~ReleasePrevious() { this->Arrays->Initialize(); }
+  } releasePrevious{ this->PreviousOutputArrays };
   const vtkIdType numberOfTets = input ? input->GetNumberOfCells() : 0;
   const vtkIdType numberOfPoints = input ? input->GetNumberOfPoints() : 0;
   if (numberOfTets == 0 || numberOfPoints == 0)
@@ -464,27 +520,28 @@ int vtkElasticStress::RequestData(
   }
 
   output->ShallowCopy(input);
+  vtkFieldData* recycler = this->PreviousOutputArrays;
   vtkCellData* outCD = output->GetCellData();
   vtkPointData* outPD = output->GetPointData();
   const bool principal = this->ComputePrincipalStresses;
-  auto Fa = NewArray(this->ComputeDeformationGradient, "DeformationGradient", 9, numberOfTets);
-  auto Ea = NewArray(this->ComputeGreenStrain, "GreenStrain", 6, numberOfTets);
-  auto Sa = NewArray(this->ComputePK2Stress, "PK2Stress", 6, numberOfTets);
-  auto Ca = NewArray(this->ComputeCauchyStress, "CauchyStress", 6, numberOfTets);
-  auto Pa = NewArray(principal, "PrincipalStresses", 3, numberOfTets);
-  auto Ma = NewArray(principal, "MaxPrincipalStress", 1, numberOfTets);
-  auto Da = NewArray(principal, "MaxPrincipalDirection", 3, numberOfTets);
-  auto Va = NewArray(this->ComputeVonMisesStress, "VonMisesStress", 1, numberOfTets);
-  auto Ja = NewArray(this->ComputeVolumeRatio, "VolumeRatio", 1, numberOfTets);
+  auto Fa = NewArray(this->ComputeDeformationGradient, "DeformationGradient", 9, numberOfTets, recycler);
+  auto Ea = NewArray(this->ComputeGreenStrain, "GreenStrain", 6, numberOfTets, recycler);
+  auto Sa = NewArray(this->ComputePK2Stress, "PK2Stress", 6, numberOfTets, recycler);
+  auto Ca = NewArray(this->ComputeCauchyStress, "CauchyStress", 6, numberOfTets, recycler);
+  auto Pa = NewArray(principal, "PrincipalStresses", 3, numberOfTets, recycler);
+  auto Ma = NewArray(principal, "MaxPrincipalStress", 1, numberOfTets, recycler);
+  auto Da = NewArray(principal, "MaxPrincipalDirection", 3, numberOfTets, recycler);
+  auto Va = NewArray(this->ComputeVonMisesStress, "VonMisesStress", 1, numberOfTets, recycler);
+  auto Ja = NewArray(this->ComputeVolumeRatio, "VolumeRatio", 1, numberOfTets, recycler);
   const bool forces = this->ComputeNodalForces;
   const bool separation = this->ComputeSeparationTensor;
   const bool scatter = forces || separation;
-  auto Fn = NewArray(forces, "NodalForce", 3, numberOfPoints);
+  auto Fn = NewArray(forces, "NodalForce", 3, numberOfPoints, recycler);
   // Tensile and compressive sums are needed for the separation tensor even when their own
   // outputs are off: then they live in scratch arrays that are not added to the output.
-  auto Tn = NewArray(scatter, "TensileForce", 3, numberOfPoints, true);
-  auto Cn = NewArray(scatter, "CompressiveForce", 3, numberOfPoints, true);
-  auto Sn = NewArray(separation, "SeparationTensor", 6, numberOfPoints, true);
+  auto Tn = NewArray(scatter, "TensileForce", 3, numberOfPoints, recycler, true);
+  auto Cn = NewArray(scatter, "CompressiveForce", 3, numberOfPoints, recycler, true);
+  auto Sn = NewArray(separation, "SeparationTensor", 6, numberOfPoints, recycler, true);
 
   auto run = [&](auto* tets) {
     using TId = std::remove_const_t<std::remove_pointer_t<decltype(tets)>>;

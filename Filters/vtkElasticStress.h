@@ -53,6 +53,8 @@
 #define vtkElasticStress_h
 
 #include "FractureFiltersModule.h" // for export macro
+#include "vtkFieldData.h" // for PreviousOutputArrays
+#include "vtkNew.h"       // for PreviousOutputArrays
 #include "vtkUnstructuredGridAlgorithm.h"
 
 class FRACTUREFILTERS_EXPORT vtkElasticStress : public vtkUnstructuredGridAlgorithm
@@ -165,6 +167,9 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  // Runs just before an execution, while the output still holds the previous results: keeps
+  // their arrays for RequestData to write into (the executive empties the output in between).
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double YoungsModulus = 1e9;
   double PoissonRatio = 0.3;
@@ -182,6 +187,8 @@ protected:
   bool ComputeNodalForces = true;
   bool ComputeSeparationTensor = true;
   vtkIdType NumberOfInvertedTets = 0;
+  // The previous output's double arrays, held only while an execution runs.
+  vtkNew<vtkFieldData> PreviousOutputArrays;
 
 private:
   vtkElasticStress(const vtkElasticStress&) = delete;

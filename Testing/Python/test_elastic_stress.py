@@ -77,6 +77,48 @@ def test_homogeneous_deformation_matches_numpy(mesh, law):
     assert np.abs(force.sum(axis=0)).max() < 1e-9 * np.abs(force).max()
 
 
+def test_re_execution_reuses_only_arrays_nobody_holds(mesh):
+    """A second execution (new displacement) writes into the previous output arrays that
+    nothing else references, starts the nodal sums from zero again, and leaves an array the
+    caller still holds untouched."""
+    X = vtk_to_numpy(mesh.GetPoints().GetData())
+    grid = mesh.NewInstance()
+    grid.ShallowCopy(mesh)
+    u = numpy_to_vtk(np.zeros_like(X), deep=1)
+    u.SetName("Displacement")
+    grid.GetPointData().AddArray(u)
+    f = vtkElasticStress()
+    f.SetInputData(grid)
+
+    def run(F):
+        vtk_to_numpy(u)[:] = X @ F.T - X
+        u.Modified()
+        assert f.GetExecutive().Update() == 1
+        return f.GetOutput()
+
+    def address(a):
+        return vtk_to_numpy(a).__array_interface__["data"][0]
+
+    F1, F2 = np.diag([1.01, 1.0, 1.0]), np.diag([1.0, 0.98, 1.0])
+    out = run(F1)
+    held = out.GetCellData().GetArray("CauchyStress")  # the caller keeps this one
+    held_values = vtk_to_numpy(held).copy()
+    volume_ratio = address(out.GetCellData().GetArray("VolumeRatio"))
+    tensile = vtk_to_numpy(out.GetPointData().GetArray("TensileForce")).copy()
+
+    out = run(F2)
+    assert address(out.GetCellData().GetArray("VolumeRatio")) == volume_ratio  # reused
+    np.testing.assert_allclose(vtk_to_numpy(out.GetCellData().GetArray("VolumeRatio")), 0.98,
+                               rtol=1e-12)
+    np.testing.assert_array_equal(vtk_to_numpy(held), held_values)  # not overwritten
+    assert out.GetCellData().GetArray("CauchyStress") is not held
+    assert vtk_to_numpy(out.GetCellData().GetArray("CauchyStress"))[:, 1].max() < 0  # F2 compresses
+
+    out = run(F1)  # the nodal sums restart from zero: the same forces as the first time
+    np.testing.assert_allclose(vtk_to_numpy(out.GetPointData().GetArray("TensileForce")), tensile,
+                               rtol=1e-12, atol=1e-12 * np.abs(tensile).max())
+
+
 def test_paper_convention_doubles_strain_and_constants(mesh):
     X = vtk_to_numpy(mesh.GetPoints().GetData())
     grid = mesh.NewInstance()
