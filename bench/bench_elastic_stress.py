@@ -78,6 +78,24 @@ def run_one(method, backend, blocks, separation):
                          for a in (d.GetArray(i) for i in range(d.GetNumberOfArrays()))
                          if a.GetName() != "Displacement") / 1024.0
             del f, out
+        elif method == "reexecute":
+            # One filter, the displacement changed between executions (a time series): the
+            # filter writes into its previous output arrays. Its first execution is not timed.
+            import numpy as np
+            from fracture import vtkElasticStress
+            from vtkmodules.util.numpy_support import vtk_to_numpy
+            if not times:
+                f = vtkElasticStress()
+                f.SetYoungsModulus(E)
+                f.SetPoissonRatio(NU)
+                f.SetInputData(grid)
+                f.Update()
+            u = grid.GetPointData().GetArray("Displacement")
+            vtk_to_numpy(u)[:] *= 1.001
+            u.Modified()
+            t = time.perf_counter()
+            f.Update()
+            times.append(time.perf_counter() - t)
         elif method == "cellderivatives":
             from vtkmodules.vtkFiltersGeneral import vtkCellDerivatives
             f = vtkCellDerivatives()
@@ -90,6 +108,8 @@ def run_one(method, backend, blocks, separation):
             del f
         elif method == "floor":
             times.append(write_floor(grid))
+        elif method == "refloor":
+            times.append(write_floor(grid, again=True))
         else:
             times.append(numpy_stress(grid))
     print(json.dumps({"tets": tets, "seconds": min(times), "threads":
@@ -103,11 +123,12 @@ def run_one(method, backend, blocks, separation):
 CELL_COMPONENTS, POINT_COMPONENTS = (9, 6, 6, 6, 3, 1, 3, 1, 1), (3, 3, 3, 6)
 
 
-def write_floor(grid):
+def write_floor(grid, again=False):
     """Seconds to allocate the default outputs and write them once: what any filter with these
     outputs pays before computing anything (memory bandwidth and first-touch page faults).
     Fresh anonymous memory advised for transparent huge pages where the kernel offers them, as
-    vtkElasticStress allocates its large outputs."""
+    vtkElasticStress allocates its large outputs. With `again`, the seconds of a second write
+    into the same, already mapped memory (what a re-execution pays)."""
     import mmap
     import numpy as np
     t = time.perf_counter()
@@ -120,6 +141,11 @@ def write_floor(grid):
         np.frombuffer(block, dtype=np.float64)[...] = 0.0  # one write, at memset speed
         blocks.append(block)
     seconds = time.perf_counter() - t
+    if again:
+        t = time.perf_counter()
+        for block in blocks:
+            np.frombuffer(block, dtype=np.float64)[...] = 1.0
+        seconds = time.perf_counter() - t
     for block in blocks:
         block.close()
     return seconds
@@ -168,33 +194,40 @@ def main():
     for backend in ("Sequential", "STDThread"):
         for name, method, separation in (("vtkElasticStress (default outputs)", "filter", True),
                                          ("vtkElasticStress, no separation tensor", "filter", False),
+                                         ("vtkElasticStress re-executed (new displacement)", "reexecute", True),
                                          ("vtkCellDerivatives (strain only)", "cellderivatives", False),
                                          ("NumPy (F, E, S, sigma, eigh)", "numpy", False),
-                                         ("output write floor (no computation)", "floor", False)):
-            if method in ("numpy", "floor") and backend == "STDThread":
+                                         ("output write floor (no computation)", "floor", False),
+                                         ("output rewrite floor (memory mapped)", "refloor", False)):
+            if method in ("numpy", "floor", "refloor") and backend == "STDThread":
                 continue  # neither uses vtkSMPTools
             rows[(backend, name)] = child(method, backend, args.blocks, separation)
     tets = next(iter(rows.values()))["tets"]
     print(f"mesh: {tets} tets (vtkCellTypeSource, {args.blocks}^3 blocks), best of 3")
-    print(f"{'backend':11} {'threads':>7} {'method':42} {'M tets/s':>9} {'vs CellDerivatives':>19}")
+    print(f"{'backend':11} {'threads':>7} {'method':48} {'M tets/s':>9} {'vs CellDerivatives':>19}")
     for backend in ("Sequential", "STDThread"):
         ref = rows[(backend, "vtkCellDerivatives (strain only)")]["seconds"]
         for (b, name), r in rows.items():
             if b != backend:
                 continue
-            print(f"{backend:11} {r['threads']:7d} {name:42} {tets / r['seconds'] / 1e6:9.2f} "
+            print(f"{backend:11} {r['threads']:7d} {name:48} {tets / r['seconds'] / 1e6:9.2f} "
                   f"{ref / r['seconds']:18.2f}x")
     seq = rows[("Sequential", "vtkElasticStress (default outputs)")]
     par = rows[("STDThread", "vtkElasticStress (default outputs)")]
     noSep = rows[("Sequential", "vtkElasticStress, no separation tensor")]
-    print(f"speed-up STDThread / Sequential: {seq['seconds'] / par['seconds']:.2f}x "
+    again = {b: rows[(b, "vtkElasticStress re-executed (new displacement)")] for b in ("Sequential", "STDThread")}
+    print(f"speed-up STDThread / Sequential: {seq['seconds'] / par['seconds']:.2f}x, re-executed "
+          f"{again['Sequential']['seconds'] / again['STDThread']['seconds']:.2f}x "
           f"(target >= 1.7x on 2 threads)")
     print(f"separation tensor cost: {seq['seconds'] - noSep['seconds']:.3f} s vs the rest "
           f"{noSep['seconds']:.3f} s (target: no more than the rest)")
     floor = rows[("Sequential", "output write floor (no computation)")]
+    refloor = rows[("Sequential", "output rewrite floor (memory mapped)")]
     print(f"target one thread: >= 20x vtkCellDerivatives (>= 12 M tets/s); measured "
-          f"{tets / seq['seconds'] / 1e6:.2f} M tets/s; writing the default outputs alone "
-          f"(no computation) runs at {tets / floor['seconds'] / 1e6:.2f} M tets/s")
+          f"{tets / seq['seconds'] / 1e6:.2f} M tets/s, re-executed "
+          f"{tets / again['Sequential']['seconds'] / 1e6:.2f}; writing the default outputs alone "
+          f"(no computation) runs at {tets / floor['seconds'] / 1e6:.2f} M tets/s "
+          f"({tets / refloor['seconds'] / 1e6:.2f} into mapped memory)")
     for label, r in (("Sequential", seq), ("STDThread", par)):
         print(f"peak memory, {label}: input {r['input_mb']:.0f} MB + outputs {r['output_mb']:.0f} MB"
               f" + {r['extra_mb']:.0f} MB more ({100 * r['extra_mb'] / (r['input_mb'] + r['output_mb']):.1f} %,"
