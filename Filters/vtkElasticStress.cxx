@@ -23,9 +23,13 @@
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <atomic>
@@ -135,6 +139,22 @@ vtkSmartPointer<vtkDoubleArray> NewArray(bool wanted, const char* name, int comp
   return a;
 }
 
+// Copies n doubles to `out` with non-temporal stores where it is 16-byte aligned.
+inline void StreamCopy(const double* in, int n, double* out)
+{
+#if defined(__SSE2__)
+  if (reinterpret_cast<std::uintptr_t>(out) % 16 == 0 && n % 2 == 0)
+  {
+    for (int i = 0; i < n; i += 2)
+    {
+      _mm_stream_pd(out + i, _mm_load_pd(in + i));
+    }
+    return;
+  }
+#endif
+  std::copy(in, in + n, out);
+}
+
 double* Pointer(vtkDoubleArray* a)
 {
   return a ? a->GetPointer(0) : nullptr;
@@ -219,9 +239,11 @@ struct StressWorker
     fracture::ElasticMaterial uniform = fracture::MaterialFromYoungPoisson(this->Young, this->Poisson);
     uniform.Lambda *= this->PaperScale;
     uniform.Mu *= this->PaperScale;
-    for (vtkIdType c0 = begin; c0 < end; c0 += W)
+    // Batches start at multiples of W, so whole batches cover whole cache lines of the outputs.
+    for (vtkIdType c0 = begin, c1; c0 < end; c0 = c1)
     {
-      const int count = static_cast<int>(std::min<vtkIdType>(W, end - c0));
+      c1 = std::min(end, (c0 / W + 1) * W);
+      const int count = static_cast<int>(c1 - c0);
       bool goodMaterial[W];
       for (int l = 0; l < count; ++l)
       {
@@ -265,6 +287,13 @@ struct StressWorker
         b.Psi[l] = this->Psi * this->PaperScale;
       }
       fracture::EvaluateBatch(b, count, this->Law, damped, sums && sums->MDifference);
+      const bool streamed = count == W &&
+        std::all_of(b.Status, b.Status + W, [](int s) { return s == fracture::TetEvaluated; }) &&
+        std::all_of(goodMaterial, goodMaterial + W, [](bool g) { return g; });
+      if (streamed)
+      {
+        this->StreamBatch(c0, b);
+      }
       for (int l = 0; l < count; ++l)
       {
         if (!goodMaterial[l])
@@ -279,7 +308,10 @@ struct StressWorker
         }
         const vtkIdType c = c0 + l;
         inverted += b.J[l] <= 0.0 ? 1 : 0;
-        this->Store(c, b, l);
+        if (!streamed)
+        {
+          this->Store(c, b, l);
+        }
         if (sums)
         {
           const TId* ids = this->Tets + 4 * c;
@@ -302,6 +334,55 @@ struct StressWorker
         }
       }
     }
+#if defined(__SSE2__)
+    _mm_sfence(); // streamed stores become visible before the threads are joined
+#endif
+  }
+
+  // The outputs of the W tets from c0 (a multiple of W) on, each array's block written whole
+  // with non-temporal stores: outputs are not read back here, and streaming skips reading
+  // every cache line before writing it.
+  void StreamBatch(vtkIdType c0, const fracture::TetBatch& b) const
+  {
+    constexpr int W = fracture::TetBatchWidth;
+    alignas(64) double block[9 * W];
+    const auto put = [c0, &block](double* out, const double(*lanes)[W], int n, double scale = 1.0) {
+      if (!out)
+      {
+        return;
+      }
+      for (int l = 0; l < W; ++l)
+      {
+        for (int k = 0; k < n; ++k)
+        {
+          block[n * l + k] = scale * lanes[k][l];
+        }
+      }
+      StreamCopy(block, n * W, out + n * c0);
+    };
+    put(this->F, b.F, 9);
+    put(this->GreenStrain, b.GreenStrain, 6, this->PaperScale);
+    put(this->PK2, b.PK2, 6);
+    put(this->Cauchy, b.Cauchy, 6);
+    put(this->Principal, b.Principal, 3);
+    put(this->MaxDirection, b.Direction, 3);
+    put(this->MaxPrincipal, b.Principal, 1);
+    if (this->VonMises)
+    {
+      double vonMises[1][W];
+      for (int l = 0; l < W; ++l)
+      {
+        vonMises[0][l] = VonMisesOf(b, l);
+      }
+      put(this->VonMises, vonMises, 1);
+    }
+    put(this->VolumeRatio, &b.J, 1);
+  }
+
+  static double VonMisesOf(const fracture::TetBatch& b, int l)
+  {
+    const double p0 = b.Principal[0][l], p1 = b.Principal[1][l], p2 = b.Principal[2][l];
+    return std::sqrt(0.5 * ((p0 - p1) * (p0 - p1) + (p1 - p2) * (p1 - p2) + (p2 - p0) * (p2 - p0)));
   }
 
   // The outputs of tet c from lane l.
@@ -326,9 +407,7 @@ struct StressWorker
     put(this->MaxPrincipal, b.Principal, 1);
     if (this->VonMises)
     {
-      const double p0 = b.Principal[0][l], p1 = b.Principal[1][l], p2 = b.Principal[2][l];
-      this->VonMises[c] =
-        std::sqrt(0.5 * ((p0 - p1) * (p0 - p1) + (p1 - p2) * (p1 - p2) + (p2 - p0) * (p2 - p0)));
+      this->VonMises[c] = VonMisesOf(b, l);
     }
     put(this->VolumeRatio, &b.J, 1);
   }

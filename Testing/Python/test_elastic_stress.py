@@ -77,6 +77,58 @@ def test_homogeneous_deformation_matches_numpy(mesh, law):
     assert np.abs(force.sum(axis=0)).max() < 1e-9 * np.abs(force).max()
 
 
+def test_threads_give_the_same_results(mesh):
+    """Every cell of a non-homogeneous field matches NumPy's F, Cauchy and principal stresses
+    of that cell; STDThread, whose chunks start anywhere (partial batches at both ends), gives
+    the same cell outputs exactly and the nodal sums to round-off."""
+    from vtkmodules.vtkCommonCore import vtkSMPTools
+    X = vtk_to_numpy(mesh.GetPoints().GetData())
+    grid = mesh.NewInstance()
+    grid.ShallowCopy(mesh)
+    u = numpy_to_vtk(1e-3 * np.sin(3 * X) * X[:, [1, 2, 0]], deep=1)  # non-homogeneous
+    u.SetName("Displacement")
+    grid.GetPointData().AddArray(u)
+    results = []
+    previous = vtkSMPTools.GetBackend()
+    try:
+        for backend in ("Sequential", "STDThread"):
+            vtkSMPTools.SetBackend(backend)
+            f = vtkElasticStress()
+            f.SetInputData(grid)
+            assert f.GetExecutive().Update() == 1
+            out = f.GetOutput()
+            results.append({data.GetArrayName(i): vtk_to_numpy(data.GetArray(i)).copy()
+                            for data in (out.GetCellData(), out.GetPointData())
+                            for i in range(data.GetNumberOfArrays())})
+    finally:
+        vtkSMPTools.SetBackend(previous)
+    sequential, threaded = results
+    # Every cell against NumPy's F, Cauchy stress and principal stresses of that cell.
+    cells = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    x = X + vtk_to_numpy(u)
+    Dm = np.stack([X[cells[:, k]] - X[cells[:, 0]] for k in (1, 2, 3)], axis=2)
+    Ds = np.stack([x[cells[:, k]] - x[cells[:, 0]] for k in (1, 2, 3)], axis=2)
+    F = Ds @ np.linalg.inv(Dm)
+    I = np.eye(3)
+    Eg = 0.5 * (np.transpose(F, (0, 2, 1)) @ F - I)
+    lam, mu = 1e9 * 0.3 / (1.3 * 0.4), 1e9 / 2.6  # the filter's defaults
+    S = lam * np.trace(Eg, axis1=1, axis2=2)[:, None, None] * I + 2 * mu * Eg
+    sigma = F @ S @ np.transpose(F, (0, 2, 1)) / np.linalg.det(F)[:, None, None]
+    scale = np.abs(sigma).max()
+    np.testing.assert_allclose(sequential["DeformationGradient"], F.reshape(-1, 9), atol=1e-12)
+    np.testing.assert_allclose(sequential["CauchyStress"] / scale,
+                               np.stack([sigma[:, 0, 0], sigma[:, 1, 1], sigma[:, 2, 2],
+                                         sigma[:, 0, 1], sigma[:, 1, 2], sigma[:, 0, 2]], 1) / scale,
+                               atol=1e-9)
+    np.testing.assert_allclose(sequential["PrincipalStresses"] / scale,
+                               np.linalg.eigvalsh(sigma)[:, ::-1] / scale, atol=1e-9)
+    for name in ("DeformationGradient", "CauchyStress", "PrincipalStresses", "VonMisesStress"):
+        np.testing.assert_array_equal(threaded[name], sequential[name])
+    for name in ("NodalForce", "TensileForce", "SeparationTensor"):
+        scale = np.abs(sequential[name]).max()
+        np.testing.assert_allclose(threaded[name], sequential[name], atol=1e-12 * scale)
+
+
 def test_re_execution_reuses_only_arrays_nobody_holds(mesh):
     """A second execution (new displacement) writes into the previous output arrays that
     nothing else references, starts the nodal sums from zero again, and leaves an array the
