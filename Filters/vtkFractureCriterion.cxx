@@ -240,12 +240,12 @@ int vtkFractureCriterion::RequestData(
   const double fixedThreshold = this->Threshold;
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     vtkIdType& nans = nanCount.Local();
+    fracture::EvaluateCriteria(tensors + 6 * begin, end - begin, parameters, m + begin, nrm + 3 * begin);
     for (vtkIdType i = begin; i < end; ++i)
     {
-      const double value = fracture::EvaluateCriterion(tensors + 6 * i, parameters, nrm + 3 * i);
-      m[i] = value - (threshold.empty() ? fixedThreshold : threshold[i]);
+      nans += std::isnan(m[i]) ? 1 : 0;
+      m[i] -= threshold.empty() ? fixedThreshold : threshold[i]; // the value, then the margin
       f[i] = m[i] > 0.0 ? 1 : 0; // false for NaN
-      nans += std::isnan(value) ? 1 : 0;
     }
   });
   vtkIdType nans = 0;

@@ -37,6 +37,9 @@ constexpr double LaneEvaluated = 0.0, LaneDegenerate = 1.0, LaneInverted = 2.0, 
 
 // The unit eigenvector of symmetric A (a00, a11, a22, a01, a12, a02) for its simple eigenvalue
 // e: the longest cross product of two rows of A - e I (as EigenvectorOf in Elasticity.cxx).
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
 inline void LaneEigenvector(double a00, double a11, double a22, double a01, double a12,
   double a02, double e, double& v0, double& v1, double& v2)
 {
@@ -57,6 +60,48 @@ inline void LaneEigenvector(double a00, double a11, double a22, double a01, doub
   v0 = x * s;
   v1 = y * s;
   v2 = z * s;
+}
+
+// Eigenvalues of symmetric A (a00, a11, a22, a01, a12, a02) in closed form (as
+// ClosedFormEigenvalues in Elasticity.cxx), descending, with the unit eigenvectors of the
+// largest (v0) and of the smallest (v2, orthogonalised against v0). Returns false when two
+// eigenvalues lie within 1e-6 of the largest magnitude: the eigenvectors are then
+// ill-conditioned in closed form.
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline bool LaneEigen(double s00, double s11, double s22, double s01, double s12, double s02,
+  double& e0, double& e1, double& e2, double& x0, double& y0, double& z0, double& x2, double& y2,
+  double& z2)
+{
+  const double q = (s00 + s11 + s22) * (1.0 / 3.0);
+  const double b00 = s00 - q, b11 = s11 - q, b22 = s22 - q;
+  const double p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (s01 * s01 + s02 * s02 + s12 * s12);
+  const double p = std::sqrt((p2 > 0.0 ? p2 : 6.0) * (1.0 / 6.0));
+  const double detB = b00 * (b11 * b22 - s12 * s12) - s01 * (s01 * b22 - s12 * s02) +
+    s02 * (s01 * s12 - b11 * s02);
+  double r = detB / (2.0 * p * p * p);
+  r = r > 1.0 ? 1.0 : r;
+  r = r < -1.0 ? -1.0 : r;
+  const double phi = std::acos(r) * (1.0 / 3.0);
+  e0 = q + 2.0 * p * std::cos(phi);
+  e2 = q + 2.0 * p * std::cos(phi + 2.0943951023931957); // + 2 pi / 3
+  e1 = 3.0 * q - e0 - e2;
+  const double gap = (e0 - e1) < (e1 - e2) ? (e0 - e1) : (e1 - e2);
+  const double largest = std::abs(e0) > std::abs(e2) ? std::abs(e0) : std::abs(e2);
+  LaneEigenvector(s00, s11, s22, s01, s12, s02, e0, x0, y0, z0);
+  double u0, u1, u2;
+  LaneEigenvector(s00, s11, s22, s01, s12, s02, e2, u0, u1, u2);
+  const double dot = u0 * x0 + u1 * y0 + u2 * z0;
+  u0 -= dot * x0;
+  u1 -= dot * y0;
+  u2 -= dot * z0;
+  const double n2 = u0 * u0 + u1 * u1 + u2 * u2;
+  const double inv2 = 1.0 / std::sqrt(n2 > 0.0 ? n2 : 1.0);
+  x2 = u0 * inv2;
+  y2 = u1 * inv2;
+  z2 = u2 * inv2;
+  return (p2 > 0.0) & (gap > 1e-6 * largest);
 }
 
 template <bool Damped>
@@ -205,41 +250,12 @@ FRACTURE_TARGET_CLONES void EvaluateLanes(TetBatch& b, double* flag)
       }
     }
 
-    // Eigenvalues of sigma in closed form (as ClosedFormEigenvalues in Elasticity.cxx).
+    // Eigen-decomposition of sigma.
     const double s00 = sigma[0][0], s11 = sigma[1][1], s22 = sigma[2][2];
     const double s01 = sigma[0][1], s12 = sigma[1][2], s02 = sigma[0][2];
-    const double q = (s00 + s11 + s22) * (1.0 / 3.0);
-    const double b00 = s00 - q, b11 = s11 - q, b22 = s22 - q;
-    const double p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (s01 * s01 + s02 * s02 + s12 * s12);
-    const double p = std::sqrt((p2 > 0.0 ? p2 : 6.0) * (1.0 / 6.0));
-    const double detB = b00 * (b11 * b22 - s12 * s12) - s01 * (s01 * b22 - s12 * s02) +
-      s02 * (s01 * s12 - b11 * s02);
-    double r = detB / (2.0 * p * p * p);
-    r = r > 1.0 ? 1.0 : r;
-    r = r < -1.0 ? -1.0 : r;
-    const double phi = std::acos(r) * (1.0 / 3.0);
-    const double e0 = q + 2.0 * p * std::cos(phi);
-    const double e2 = q + 2.0 * p * std::cos(phi + 2.0943951023931957); // + 2 pi / 3
-    const double e1 = 3.0 * q - e0 - e2;
-    const double gap = (e0 - e1) < (e1 - e2) ? (e0 - e1) : (e1 - e2);
-    const double largest = std::abs(e0) > std::abs(e2) ? std::abs(e0) : std::abs(e2);
-    const bool separated = (p2 > 0.0) & (gap > 1e-6 * largest);
-
-    // Eigenvectors of the largest and the smallest, the latter re-orthogonalised.
-    double v0[3], v2[3];
-    LaneEigenvector(s00, s11, s22, s01, s12, s02, e0, v0[0], v0[1], v0[2]);
-    LaneEigenvector(s00, s11, s22, s01, s12, s02, e2, v2[0], v2[1], v2[2]);
-    const double dot = v2[0] * v0[0] + v2[1] * v0[1] + v2[2] * v0[2];
-    for (int i = 0; i < 3; ++i)
-    {
-      v2[i] -= dot * v0[i];
-    }
-    const double n2 = v2[0] * v2[0] + v2[1] * v2[1] + v2[2] * v2[2];
-    const double inv2 = 1.0 / std::sqrt(n2 > 0.0 ? n2 : 1.0);
-    for (int i = 0; i < 3; ++i)
-    {
-      v2[i] *= inv2;
-    }
+    double e0, e1, e2, v0[3], v2[3];
+    const bool separated =
+      LaneEigen(s00, s11, s22, s01, s12, s02, e0, e1, e2, v0[0], v0[1], v0[2], v2[0], v2[1], v2[2]);
 
     // Nodal forces of vertices 1..3: H = sigma B with B = -V0 cof(F) Dm^-T; the tensile part
     // keeps sigma's positive eigenvalues, a rank-one update when one differs in sign.
@@ -423,6 +439,29 @@ int EvaluateLaneScalar(TetBatch& b, int l, MaterialLaw law, bool damped)
   return TetEvaluated;
 }
 
+FRACTURE_TARGET_CLONES
+void EigenLanes(EigenBatch& b, double* separated)
+{
+#pragma omp simd
+  for (int l = 0; l < W; ++l)
+  {
+    double e0, e1, e2, v0[3], v2[3];
+    separated[l] = LaneEigen(b.Tensor[0][l], b.Tensor[1][l], b.Tensor[2][l], b.Tensor[3][l],
+                     b.Tensor[4][l], b.Tensor[5][l], e0, e1, e2, v0[0], v0[1], v0[2], v2[0], v2[1],
+                     v2[2])
+      ? 1.0
+      : 0.0;
+    b.Values[0][l] = e0;
+    b.Values[1][l] = e1;
+    b.Values[2][l] = e2;
+    for (int i = 0; i < 3; ++i)
+    {
+      b.Largest[i][l] = v0[i];
+      b.Smallest[i][l] = v2[i];
+    }
+  }
+}
+
 // Lanes past `count` copy lane 0, so the lane loop never reads unset memory.
 void FillUnusedLanes(TetBatch& b, int count, bool damped)
 {
@@ -490,6 +529,39 @@ void EvaluateBatch(TetBatch& b, int count, MaterialLaw law, bool damped, bool mD
   if (mDifference)
   {
     MDifferenceLanes(b);
+  }
+}
+
+void SymmetricEigenBatch(EigenBatch& b, int count)
+{
+  for (int l = count; l < W; ++l)
+  {
+    for (int k = 0; k < 6; ++k)
+    {
+      b.Tensor[k][l] = b.Tensor[k][0];
+    }
+  }
+  alignas(64) double separated[W];
+  EigenLanes(b, separated);
+  for (int l = 0; l < count; ++l)
+  {
+    if (separated[l] == 0.0)
+    {
+      double t[6];
+      for (int k = 0; k < 6; ++k)
+      {
+        t[k] = b.Tensor[k][l];
+      }
+      Vector3 values;
+      Matrix3 vectors;
+      SymmetricEigen(LoadSymmetric(t), values, vectors);
+      for (int i = 0; i < 3; ++i)
+      {
+        b.Values[i][l] = values(i);
+        b.Largest[i][l] = vectors(i, 0);
+        b.Smallest[i][l] = vectors(i, 2);
+      }
+    }
   }
 }
 

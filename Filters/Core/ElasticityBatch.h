@@ -59,6 +59,21 @@ struct TetBatch
 // EvaluateTet lane by lane.
 void EvaluateBatch(TetBatch& batch, int count, MaterialLaw law, bool damped, bool mDifference);
 
+// Symmetric 3x3 tensors, lane by lane, and their eigen-decomposition.
+struct EigenBatch
+{
+  static constexpr int W = TetBatchWidth;
+  alignas(64) double Tensor[6][W];   // input: XX, YY, ZZ, XY, YZ, XZ
+  alignas(64) double Values[3][W];   // eigenvalues, descending
+  alignas(64) double Largest[3][W];  // unit eigenvector of the largest
+  alignas(64) double Smallest[3][W]; // unit eigenvector of the smallest, orthogonal to it
+};
+
+// The eigen-decomposition of the first `count` lanes of finite tensors, as SymmetricEigen:
+// in closed form, vectorised, and with SymmetricEigen itself for (nearly) repeated
+// eigenvalues.
+void SymmetricEigenBatch(EigenBatch& batch, int count);
+
 }
 
 #endif

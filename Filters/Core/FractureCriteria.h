@@ -15,6 +15,8 @@
 #ifndef fracture_FractureCriteria_h
 #define fracture_FractureCriteria_h
 
+#include <cstddef>
+
 namespace fracture
 {
 
@@ -36,6 +38,11 @@ struct CriterionParameters
 // Evaluate a symmetric tensor `t` (XX, YY, ZZ, XY, YZ, XZ). Writes the unit plane normal.
 // Returns the criterion value; NaN when the tensor holds NaN.
 double EvaluateCriterion(const double* t, const CriterionParameters& p, double normal[3]);
+
+// The same for `count` consecutive tensors (6 doubles each) into values[i] and normals[3 i],
+// with the eigen-decompositions vectorised across tensors (SymmetricEigenBatch).
+void EvaluateCriteria(const double* tensors, std::ptrdiff_t count, const CriterionParameters& p,
+  double* values, double* normals);
 
 // A 9-component row-major tensor as its symmetric part (6 components).
 inline void SymmetricPart(const double* full, double* sym)

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
+#include <vector>
 
 using namespace fracture;
 
@@ -84,5 +86,59 @@ int main()
   const double bad[6] = { std::numeric_limits<double>::quiet_NaN(), 0, 0, 0, 0, 0 };
   FRACTURE_CHECK(std::isnan(Evaluate(Criterion::MaxPrincipalStress, bad, n)));
   FRACTURE_CHECK(n[0] == 0 && n[1] == 0 && n[2] == 0);
+  // The vectorised EvaluateCriteria equals EvaluateCriterion tensor by tensor: random states,
+  // repeated eigenvalues (hydrostatic, uniaxial, zero), a NaN, and a count that leaves a
+  // partial batch.
+  {
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::vector<double> tensors;
+    for (int i = 0; i < 45; ++i)
+    {
+      for (int k = 0; k < 6; ++k)
+      {
+        tensors.push_back(1e6 * unit(random));
+      }
+    }
+    const double special[5][6] = { { 2e6, 2e6, 2e6, 0, 0, 0 }, { 3e6, 0, 0, 0, 0, 0 },
+      { 0, 0, 0, 0, 0, 0 }, { -1e6, 2e6, 2e6, 0, 0, 0 },
+      { std::numeric_limits<double>::quiet_NaN(), 0, 0, 0, 0, 0 } };
+    for (const auto& t : special)
+    {
+      tensors.insert(tensors.begin() + 6 * 9, t, t + 6); // inside a batch, not at its start
+    }
+    const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(tensors.size() / 6);
+    for (const Criterion kind : { Criterion::SeparationTensor, Criterion::MaxPrincipalStress,
+           Criterion::VonMises, Criterion::Tresca, Criterion::MohrCoulomb })
+    {
+      CriterionParameters p;
+      p.Kind = kind;
+      p.TensileToCompressive = 0.1;
+      std::vector<double> values(count), normals(3 * count);
+      EvaluateCriteria(tensors.data(), count, p, values.data(), normals.data());
+      for (std::ptrdiff_t i = 0; i < count; ++i)
+      {
+        double normal[3];
+        const double expected = EvaluateCriterion(&tensors[6 * i], p, normal);
+        if (std::isnan(expected))
+        {
+          FRACTURE_CHECK(std::isnan(values[i]));
+          continue;
+        }
+        FRACTURE_CHECK_NEAR(values[i], expected, 1e-9 * 1e6);
+        // Normals up to sign where the plane is defined (distinct eigenvalues).
+        const double dot = std::abs(normals[3 * i] * normal[0] + normals[3 * i + 1] * normal[1] +
+          normals[3 * i + 2] * normal[2]);
+        if (i >= 9 && i < 14)
+        {
+          FRACTURE_CHECK_NEAR(normals[3 * i] * normals[3 * i] + normals[3 * i + 1] * normals[3 * i + 1] +
+              normals[3 * i + 2] * normals[3 * i + 2],
+            1.0, 1e-12);
+          continue;
+        }
+        FRACTURE_CHECK_NEAR(dot, 1.0, 1e-9);
+      }
+    }
+  }
   return FRACTURE_TEST_RESULT();
 }
