@@ -48,6 +48,11 @@
  * nu outside (-1, 0.5)) gives an error and a failed request.
  *
  * The work runs in parallel with vtkSMPTools; nodal sums use one buffer per extra thread.
+ * St. Venant-Kirchhoff tets are evaluated 8 at a time in vector registers
+ * (fracture::EvaluateBatch). Re-executing on a mesh of the same size writes into the previous
+ * output arrays that nothing else references any more (saving the page faults of fresh
+ * memory); an array you still hold (e.g. from GetOutput()->GetCellData()->GetArray()) keeps
+ * its values and a new one is allocated.
  */
 #ifndef vtkElasticStress_h
 #define vtkElasticStress_h
