@@ -18,4 +18,4 @@ target_link_libraries(FractureBenchSimulationStep PRIVATE FractureCore Threads::
 
 # The elasticity kernel behind vtkElasticStress, per tet, without VTK.
 add_executable(FractureBenchElasticityKernel bench_elasticity_kernel.cxx)
-target_link_libraries(FractureBenchElasticityKernel PRIVATE FractureCore)
+target_link_libraries(FractureBenchElasticityKernel PRIVATE FractureCore Threads::Threads)
