@@ -34,9 +34,6 @@
 #include <cstring>
 #include <atomic>
 #include <cmath>
-#include <limits>
-#include <memory>
-#include <new>
 #include <vector>
 
 vtkStandardNewMacro(vtkElasticStress);
@@ -169,10 +166,7 @@ struct NodalSums
   double* Tensile = nullptr;
   double* Compressive = nullptr;
   double* MDifference = nullptr;
-  // A thread's own buffer: calloc'd, so pages of nodes the thread never touches are never
-  // written (nor, on most meshes, faulted in); [First, Last] is the range it touched.
-  std::shared_ptr<double> Own; // copyable, as vtkSMPThreadLocal needs; only ever null there
-  vtkIdType First = std::numeric_limits<vtkIdType>::max(), Last = -1;
+  std::vector<double> Own;
   bool Ready = false;
 };
 
@@ -222,14 +216,8 @@ struct StressWorker
       return;
     }
     const vtkIdType n = this->Targets.NumberOfPoints;
-    sums.Own.reset(static_cast<double*>(std::calloc(
-                     static_cast<std::size_t>((this->Targets.MDifference ? 12 : 6) * n), sizeof(double))),
-      std::free);
-    if (!sums.Own)
-    {
-      throw std::bad_alloc();
-    }
-    sums.Tensile = sums.Own.get();
+    sums.Own.assign((this->Targets.MDifference ? 12 : 6) * n, 0.0);
+    sums.Tensile = sums.Own.data();
     sums.Compressive = sums.Tensile + 3 * n;
     sums.MDifference = this->Targets.MDifference ? sums.Compressive + 3 * n : nullptr;
   }
@@ -245,7 +233,6 @@ struct StressWorker
     vtkIdType& degenerate = this->Degenerate.Local();
     vtkIdType& invertedReference = this->InvertedReference.Local();
     vtkIdType& badMaterial = this->BadMaterial.Local();
-    vtkIdType first = std::numeric_limits<vtkIdType>::max(), last = -1; // nodes touched
     constexpr int W = fracture::TetBatchWidth;
     fracture::TetBatch b;
     const bool damped = this->V && (this->Phi != 0.0 || this->Psi != 0.0);
@@ -331,8 +318,6 @@ struct StressWorker
           for (int k = 0; k < 4; ++k)
           {
             const vtkIdType p = ids[k];
-            first = std::min(first, p);
-            last = std::max(last, p);
             for (int i = 0; i < 3; ++i)
             {
               sums->Tensile[3 * p + i] += b.Tensile[k][i][l];
@@ -352,11 +337,6 @@ struct StressWorker
 #if defined(__SSE2__)
     _mm_sfence(); // streamed stores become visible before the threads are joined
 #endif
-    if (sums)
-    {
-      sums->First = std::min(sums->First, first);
-      sums->Last = std::max(sums->Last, last);
-    }
   }
 
   // The outputs of the W tets from c0 (a multiple of W) on, each array's block written whole
@@ -440,21 +420,21 @@ struct StressWorker
       return;
     }
     std::vector<const NodalSums*> buffers;
-    vtkIdType first = std::numeric_limits<vtkIdType>::max(), last = -1;
     for (NodalSums& sums : this->Sums)
     {
-      if (sums.Own && sums.First <= sums.Last)
+      if (!sums.Own.empty())
       {
         buffers.push_back(&sums);
-        first = std::min(first, sums.First);
-        last = std::max(last, sums.Last);
       }
     }
+    if (buffers.empty())
+    {
+      return;
+    }
     const NodalTargets& t = this->Targets;
-    vtkSMPTools::For(first, last + 1, [&](vtkIdType from, vtkIdType to) {
+    vtkSMPTools::For(0, t.NumberOfPoints, [&](vtkIdType begin, vtkIdType end) {
       for (const NodalSums* sums : buffers)
       {
-        const vtkIdType begin = std::max(from, sums->First), end = std::min(to, sums->Last + 1);
         for (vtkIdType i = 3 * begin; i < 3 * end; ++i)
         {
           t.Tensile[i] += sums->Tensile[i];
@@ -468,7 +448,7 @@ struct StressWorker
     });
     for (NodalSums& sums : this->Sums)
     {
-      sums.Own.reset();
+      std::vector<double>().swap(sums.Own);
     }
   }
 
