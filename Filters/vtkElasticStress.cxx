@@ -287,13 +287,12 @@ struct StressWorker
         b.Psi[l] = this->Psi * this->PaperScale;
       }
       fracture::EvaluateBatch(b, count, this->Law, damped, sums && sums->MDifference);
-      const bool streamed = count == W &&
-        std::all_of(b.Status, b.Status + W, [](int s) { return s == fracture::TetEvaluated; }) &&
-        std::all_of(goodMaterial, goodMaterial + W, [](bool g) { return g; });
-      if (streamed)
+      bool keep[W];
+      for (int l = 0; l < W; ++l)
       {
-        this->StreamBatch(c0, b);
+        keep[l] = l < count && goodMaterial[l] && b.Status[l] == fracture::TetEvaluated;
       }
+      this->StoreBatch(c0, b, keep, count == W && std::all_of(keep, keep + W, [](bool k) { return k; }));
       for (int l = 0; l < count; ++l)
       {
         if (!goodMaterial[l])
@@ -308,10 +307,6 @@ struct StressWorker
         }
         const vtkIdType c = c0 + l;
         inverted += b.J[l] <= 0.0 ? 1 : 0;
-        if (!streamed)
-        {
-          this->Store(c, b, l);
-        }
         if (sums)
         {
           const TId* ids = this->Tets + 4 * c;
@@ -339,14 +334,15 @@ struct StressWorker
 #endif
   }
 
-  // The outputs of the W tets from c0 (a multiple of W) on, each array's block written whole
-  // with non-temporal stores: outputs are not read back here, and streaming skips reading
-  // every cache line before writing it.
-  void StreamBatch(vtkIdType c0, const fracture::TetBatch& b) const
+  // The outputs of the lanes `keep` marks, lane l being tet c0 + l. `stream`: all W lanes
+  // are kept and c0 is a multiple of W, so each array's block is written whole with
+  // non-temporal stores (outputs are not read back here, and streaming skips reading every
+  // cache line before writing it).
+  void StoreBatch(vtkIdType c0, const fracture::TetBatch& b, const bool* keep, bool stream) const
   {
     constexpr int W = fracture::TetBatchWidth;
     alignas(64) double block[9 * W];
-    const auto put = [c0, &block](double* out, const double(*lanes)[W], int n, double scale = 1.0) {
+    const auto put = [&](double* out, const double(*lanes)[W], int n, double scale = 1.0) {
       if (!out)
       {
         return;
@@ -358,7 +354,18 @@ struct StressWorker
           block[n * l + k] = scale * lanes[k][l];
         }
       }
-      StreamCopy(block, n * W, out + n * c0);
+      if (stream)
+      {
+        StreamCopy(block, n * W, out + n * c0);
+        return;
+      }
+      for (int l = 0; l < W; ++l)
+      {
+        if (keep[l])
+        {
+          std::copy(block + n * l, block + n * (l + 1), out + n * (c0 + l));
+        }
+      }
     };
     put(this->F, b.F, 9);
     put(this->GreenStrain, b.GreenStrain, 6, this->PaperScale);
@@ -372,42 +379,11 @@ struct StressWorker
       double vonMises[1][W];
       for (int l = 0; l < W; ++l)
       {
-        vonMises[0][l] = VonMisesOf(b, l);
+        const double p0 = b.Principal[0][l], p1 = b.Principal[1][l], p2 = b.Principal[2][l];
+        vonMises[0][l] =
+          std::sqrt(0.5 * ((p0 - p1) * (p0 - p1) + (p1 - p2) * (p1 - p2) + (p2 - p0) * (p2 - p0)));
       }
       put(this->VonMises, vonMises, 1);
-    }
-    put(this->VolumeRatio, &b.J, 1);
-  }
-
-  static double VonMisesOf(const fracture::TetBatch& b, int l)
-  {
-    const double p0 = b.Principal[0][l], p1 = b.Principal[1][l], p2 = b.Principal[2][l];
-    return std::sqrt(0.5 * ((p0 - p1) * (p0 - p1) + (p1 - p2) * (p1 - p2) + (p2 - p0) * (p2 - p0)));
-  }
-
-  // The outputs of tet c from lane l.
-  void Store(vtkIdType c, const fracture::TetBatch& b, int l) const
-  {
-    const auto put = [c, l](double* out, const double(*lanes)[fracture::TetBatchWidth], int n,
-                       double scale = 1.0) {
-      if (out)
-      {
-        for (int k = 0; k < n; ++k)
-        {
-          out[n * c + k] = scale * lanes[k][l];
-        }
-      }
-    };
-    put(this->F, b.F, 9);
-    put(this->GreenStrain, b.GreenStrain, 6, this->PaperScale);
-    put(this->PK2, b.PK2, 6);
-    put(this->Cauchy, b.Cauchy, 6);
-    put(this->Principal, b.Principal, 3);
-    put(this->MaxDirection, b.Direction, 3);
-    put(this->MaxPrincipal, b.Principal, 1);
-    if (this->VonMises)
-    {
-      this->VonMises[c] = VonMisesOf(b, l);
     }
     put(this->VolumeRatio, &b.J, 1);
   }
