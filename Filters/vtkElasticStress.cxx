@@ -40,8 +40,6 @@ vtkStandardNewMacro(vtkElasticStress);
 
 namespace
 {
-using fracture::Matrix3;
-
 // A flat double view of an array: its own memory when it is a vtkDoubleArray, a copy
 // otherwise (float input, or another layout).
 struct DoubleView
