@@ -1,5 +1,7 @@
 #include "FractureSimulation.h"
 
+#include "ElasticityBatch.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -487,6 +489,88 @@ const FractureSimulation::TetSplit& FractureSimulation::SplitForcesCached(Id tet
   return this->StressCache[slot];
 }
 
+void FractureSimulation::PrecomputeSplitForces(const std::vector<Id>& nodes)
+{
+  std::vector<Id> tets;
+  for (Id p : nodes)
+  {
+    for (Id t : this->Mesh.GetPointTets(p))
+    {
+      Id& slot = this->StressCacheSlot[t];
+      if (slot == -1)
+      {
+        slot = -2; // queued
+        tets.push_back(t);
+      }
+    }
+  }
+  const bool batched = this->Settings.Law == MaterialLaw::StVenantKirchhoff;
+  const Id* connectivity = this->Mesh.GetTets().data();
+  const double* X = this->Mesh.GetMaterialPoints().data();
+  const double* x = this->Mesh.GetWorldPoints().data();
+  const double* v = this->Velocity.data();
+  TetBatch b;
+  for (std::size_t i0 = 0; i0 < tets.size(); i0 += TetBatchWidth)
+  {
+    const int count = static_cast<int>(std::min<std::size_t>(TetBatchWidth, tets.size() - i0));
+    if (batched)
+    {
+      for (int l = 0; l < count; ++l)
+      {
+        const Id* ids = connectivity + 4 * tets[i0 + l];
+        for (int k = 0; k < 4; ++k)
+        {
+          for (int i = 0; i < 3; ++i)
+          {
+            b.Reference[k][i][l] = X[3 * ids[k] + i];
+            b.World[k][i][l] = x[3 * ids[k] + i];
+            b.Velocity[k][i][l] = v[3 * ids[k] + i];
+          }
+        }
+        const ElasticMaterial& m = this->MaterialOf(tets[i0 + l]);
+        b.Lambda[l] = m.Lambda;
+        b.Mu[l] = m.Mu;
+        b.Phi[l] = m.Phi;
+        b.Psi[l] = m.Psi;
+      }
+      EvaluateBatch(b, count, MaterialLaw::StVenantKirchhoff, this->Damped, false);
+    }
+    for (int l = 0; l < count; ++l)
+    {
+      const Id t = tets[i0 + l];
+      this->StressCacheSlot[t] = -1;
+      if (!batched || b.Status[l] != TetEvaluated)
+      {
+        this->SplitForcesCached(t);
+        continue;
+      }
+      double softening = this->Softening[t];
+      if (!(this->Settings.TimeStep > 0.0)) // as SplitForcesCached
+      {
+        Matrix3 F;
+        for (int k = 0; k < 9; ++k)
+        {
+          F(k / 3, k % 3) = b.F[k][l];
+        }
+        double frequency;
+        softening = this->CurrentSoftening(t, F.transpose() * F, frequency);
+      }
+      TetSplit split;
+      for (int k = 0; k < 4; ++k)
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          split.Tensile(i, k) = softening * b.Tensile[k][i][l];
+          split.Compressive(i, k) = softening * b.Compressive[k][i][l];
+        }
+      }
+      this->StressCacheSlot[t] = static_cast<Id>(this->StressCache.size());
+      this->StressCache.push_back(split);
+      this->StressCacheTets.push_back(t);
+    }
+  }
+}
+
 void FractureSimulation::ClearStressCache()
 {
   // Only the slots used this step: a fill over every tet would cost O(mesh) per step.
@@ -558,6 +642,17 @@ int FractureSimulation::Fracture()
   };
   std::vector<Candidate> candidates;
   const Id numberOfPoints = this->Mesh.GetNumberOfPoints();
+  // The nodes whose bound passes their toughness need their tets' exact split: all at once.
+  std::vector<Id> tested;
+  for (Id p = 0; p < numberOfPoints; ++p)
+  {
+    if (this->Bound[p] > this->LeastToughness && this->Time >= this->ReadyTime[p] &&
+      !this->Mesh.GetPointTets(p).empty() && this->Bound[p] > this->NodeToughness(p))
+    {
+      tested.push_back(p);
+    }
+  }
+  this->PrecomputeSplitForces(tested);
   for (Id p = 0; p < numberOfPoints; ++p)
   {
     if (this->Bound[p] > this->LeastToughness && this->Time >= this->ReadyTime[p] &&

@@ -165,6 +165,9 @@ private:
     NodalForces Tensile, Compressive;
   };
   const TetSplit& SplitForcesCached(Id tet);
+  // Fills the cache for the tets around `nodes` at once, 8 St. Venant-Kirchhoff tets at a
+  // time with the vectorised EvaluateBatch (the other laws, and tets it flags, one by one).
+  void PrecomputeSplitForces(const std::vector<Id>& nodes);
   std::string Integrate(); // step 4
 
   SimulationSettings Settings;
