@@ -35,12 +35,67 @@ constexpr int W = TetBatchWidth;
 // What the lane loop found, kept as doubles so the loop stays in one vector type.
 constexpr double LaneEvaluated = 0.0, LaneDegenerate = 1.0, LaneInverted = 2.0, LaneNeedsScalar = 3.0;
 
+#if defined(__GNUC__)
+#define FRACTURE_INLINE __attribute__((always_inline)) inline
+#else
+#define FRACTURE_INLINE inline
+#endif
+using Lane3x3 = double[3][3];
+
+// out = A B, out = A^T B and out = A B^T for 3x3 matrices of one lane.
+FRACTURE_INLINE void Multiply(const Lane3x3& A, const Lane3x3& B, Lane3x3& out)
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      out[i][j] = A[i][0] * B[0][j] + A[i][1] * B[1][j] + A[i][2] * B[2][j];
+    }
+  }
+}
+FRACTURE_INLINE void TransposeMultiply(const Lane3x3& A, const Lane3x3& B, Lane3x3& out)
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      out[i][j] = A[0][i] * B[0][j] + A[1][i] * B[1][j] + A[2][i] * B[2][j];
+    }
+  }
+}
+FRACTURE_INLINE void MultiplyTranspose(const Lane3x3& A, const Lane3x3& B, Lane3x3& out)
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      out[i][j] = A[i][0] * B[j][0] + A[i][1] * B[j][1] + A[i][2] * B[j][2];
+    }
+  }
+}
+
+// The edge matrix [p1 - p0, p2 - p0, p3 - p0] of lane l's vertices p.
+FRACTURE_INLINE void LaneEdges(const double (&p)[4][3][W], int l, Lane3x3& D)
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      D[i][j] = p[j + 1][i][l] - p[0][i][l];
+    }
+  }
+}
+
+// A reference tet is unusable when |det Dm| <= 1e-12 of the cube of its longest edge from
+// vertex 0 (`scale` its square); squared, so the lane loop needs no square root.
+inline bool DegenerateReference(double det, double scale)
+{
+  return !(det * det > 1e-24 * scale * scale * scale);
+}
+
 // The unit eigenvector of symmetric A (a00, a11, a22, a01, a12, a02) for its simple eigenvalue
 // e: the longest cross product of two rows of A - e I (as EigenvectorOf in Elasticity.cxx).
-#if defined(__GNUC__)
-__attribute__((always_inline))
-#endif
-inline void LaneEigenvector(double a00, double a11, double a22, double a01, double a12,
+FRACTURE_INLINE void LaneEigenvector(double a00, double a11, double a22, double a01, double a12,
   double a02, double e, double& v0, double& v1, double& v2)
 {
   const double r00 = a00 - e, r11 = a11 - e, r22 = a22 - e;
@@ -67,10 +122,7 @@ inline void LaneEigenvector(double a00, double a11, double a22, double a01, doub
 // largest (v0) and of the smallest (v2, orthogonalised against v0). Returns false when two
 // eigenvalues lie within 1e-6 of the largest magnitude: the eigenvectors are then
 // ill-conditioned in closed form.
-#if defined(__GNUC__)
-__attribute__((always_inline))
-#endif
-inline bool LaneEigen(double s00, double s11, double s22, double s01, double s12, double s02,
+FRACTURE_INLINE bool LaneEigen(double s00, double s11, double s22, double s01, double s12, double s02,
   double& e0, double& e1, double& e2, double& x0, double& y0, double& z0, double& x2, double& y2,
   double& z2)
 {
@@ -129,7 +181,7 @@ FRACTURE_TARGET_CLONES void EvaluateLanes(TetBatch& b, double* flag)
     const double lb = bb[0] * bb[0] + bb[1] * bb[1] + bb[2] * bb[2];
     const double lc = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
     const double scale = la > lb ? (la > lc ? la : lc) : (lb > lc ? lb : lc);
-    const bool degenerate = !(det * det > 1e-24 * scale * scale * scale); // |det| > 1e-12 |edge|^3
+    const bool degenerate = DegenerateReference(det, scale);
     const double invDet = 1.0 / (degenerate ? 1.0 : det);
     double Dmi[3][3]; // Dm^-1: row j is cof(Dm) column j over det
     for (int i = 0; i < 3; ++i)
@@ -140,31 +192,11 @@ FRACTURE_TARGET_CLONES void EvaluateLanes(TetBatch& b, double* flag)
     }
     const double V0 = det * (1.0 / 6.0); // constants multiply: a division costs a sqrt
 
-    // F = Ds Dm^-1.
-    double F[3][3], Ds[3][3];
-    for (int i = 0; i < 3; ++i)
-    {
-      for (int j = 0; j < 3; ++j)
-      {
-        Ds[i][j] = b.World[j + 1][i][l] - b.World[0][i][l];
-      }
-    }
-    for (int i = 0; i < 3; ++i)
-    {
-      for (int m = 0; m < 3; ++m)
-      {
-        F[i][m] = Ds[i][0] * Dmi[0][m] + Ds[i][1] * Dmi[1][m] + Ds[i][2] * Dmi[2][m];
-      }
-    }
-    // C = F^T F, cof(F) (columns F1 x F2, F2 x F0, F0 x F1), J = det F.
-    double C[3][3];
-    for (int m = 0; m < 3; ++m)
-    {
-      for (int n = 0; n < 3; ++n)
-      {
-        C[m][n] = F[0][m] * F[0][n] + F[1][m] * F[1][n] + F[2][m] * F[2][n];
-      }
-    }
+    // F = Ds Dm^-1, C = F^T F, cof(F) (columns F1 x F2, F2 x F0, F0 x F1), J = det F.
+    double F[3][3], Ds[3][3], C[3][3];
+    LaneEdges(b.World, l, Ds);
+    Multiply(Ds, Dmi, F);
+    TransposeMultiply(F, F, C);
     double G[3][3];
     for (int k = 0; k < 3; ++k)
     {
@@ -189,29 +221,10 @@ FRACTURE_TARGET_CLONES void EvaluateLanes(TetBatch& b, double* flag)
     if (Damped)
     {
       // 2 dE/dt = R + R^T with R = F^T Fdot, Fdot = Dv Dm^-1.
-      double Fdot[3][3], Dv[3][3];
-      for (int i = 0; i < 3; ++i)
-      {
-        for (int j = 0; j < 3; ++j)
-        {
-          Dv[i][j] = b.Velocity[j + 1][i][l] - b.Velocity[0][i][l];
-        }
-      }
-      for (int i = 0; i < 3; ++i)
-      {
-        for (int m = 0; m < 3; ++m)
-        {
-          Fdot[i][m] = Dv[i][0] * Dmi[0][m] + Dv[i][1] * Dmi[1][m] + Dv[i][2] * Dmi[2][m];
-        }
-      }
-      double R[3][3];
-      for (int m = 0; m < 3; ++m)
-      {
-        for (int n = 0; n < 3; ++n)
-        {
-          R[m][n] = F[0][m] * Fdot[0][n] + F[1][m] * Fdot[1][n] + F[2][m] * Fdot[2][n];
-        }
-      }
+      double Fdot[3][3], Dv[3][3], R[3][3];
+      LaneEdges(b.Velocity, l, Dv);
+      Multiply(Dv, Dmi, Fdot);
+      TransposeMultiply(F, Fdot, R);
       const double trace = b.Phi[l] * (R[0][0] + R[1][1] + R[2][2]);
       for (int m = 0; m < 3; ++m)
       {
@@ -223,22 +236,9 @@ FRACTURE_TARGET_CLONES void EvaluateLanes(TetBatch& b, double* flag)
     }
 
     // P = F S; sigma = sym(P F^T) / J, with J kept away from zero as in EvaluateTet.
-    double P[3][3];
-    for (int i = 0; i < 3; ++i)
-    {
-      for (int n = 0; n < 3; ++n)
-      {
-        P[i][n] = F[i][0] * S[0][n] + F[i][1] * S[1][n] + F[i][2] * S[2][n];
-      }
-    }
-    double PFt[3][3];
-    for (int i = 0; i < 3; ++i)
-    {
-      for (int j = 0; j < 3; ++j)
-      {
-        PFt[i][j] = P[i][0] * F[j][0] + P[i][1] * F[j][1] + P[i][2] * F[j][2];
-      }
-    }
+    double P[3][3], PFt[3][3];
+    Multiply(F, S, P);
+    MultiplyTranspose(P, F, PFt);
     const double Jsafe = std::abs(J) >= 1e-12 ? J : (J < 0.0 ? -1e-12 : 1e-12);
     const double invJ = 1.0 / Jsafe;
     double sigma[3][3];
@@ -260,20 +260,15 @@ FRACTURE_TARGET_CLONES void EvaluateLanes(TetBatch& b, double* flag)
     // Nodal forces of vertices 1..3: H = sigma B with B = -V0 cof(F) Dm^-T; the tensile part
     // keeps sigma's positive eigenvalues, a rank-one update when one differs in sign.
     double B[3][3], H[3][3];
+    MultiplyTranspose(G, Dmi, B);
     for (int i = 0; i < 3; ++i)
     {
       for (int j = 0; j < 3; ++j)
       {
-        B[i][j] = -V0 * (G[i][0] * Dmi[j][0] + G[i][1] * Dmi[j][1] + G[i][2] * Dmi[j][2]);
+        B[i][j] *= -V0;
       }
     }
-    for (int i = 0; i < 3; ++i)
-    {
-      for (int j = 0; j < 3; ++j)
-      {
-        H[i][j] = sigma[i][0] * B[0][j] + sigma[i][1] * B[1][j] + sigma[i][2] * B[2][j];
-      }
-    }
+    Multiply(sigma, B, H);
     const double positive = (e0 > 0.0 ? 1.0 : 0.0) + (e1 > 0.0 ? 1.0 : 0.0) + (e2 > 0.0 ? 1.0 : 0.0);
     const bool loneLargest = positive == 1.0;
     const double lambdaK = loneLargest ? e0 : e2;
@@ -389,7 +384,7 @@ int EvaluateLaneScalar(TetBatch& b, int l, MaterialLaw law, bool damped)
   {
     scale = std::max(scale, (Vector3(X[k][0], X[k][1], X[k][2]) - Vector3(X[0][0], X[0][1], X[0][2])).squaredNorm());
   }
-  if (!(std::abs(6.0 * volume) > 1e-12 * scale * std::sqrt(scale)))
+  if (DegenerateReference(6.0 * volume, scale))
   {
     return TetDegenerateReference;
   }
@@ -489,6 +484,10 @@ void FillUnusedLanes(TetBatch& b, int count, bool damped)
 
 void EvaluateBatch(TetBatch& b, int count, MaterialLaw law, bool damped, bool mDifference)
 {
+  if (count <= 0)
+  {
+    return;
+  }
   if (law != MaterialLaw::StVenantKirchhoff)
   {
     for (int l = 0; l < W; ++l)
@@ -534,6 +533,10 @@ void EvaluateBatch(TetBatch& b, int count, MaterialLaw law, bool damped, bool mD
 
 void SymmetricEigenBatch(EigenBatch& b, int count)
 {
+  if (count <= 0)
+  {
+    return; // lane 0 would be copied unset
+  }
   for (int l = count; l < W; ++l)
   {
     for (int k = 0; k < 6; ++k)

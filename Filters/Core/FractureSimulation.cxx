@@ -524,7 +524,7 @@ void FractureSimulation::PrecomputeSplitForces(const std::vector<Id>& nodes)
           {
             b.Reference[k][i][l] = X[3 * ids[k] + i];
             b.World[k][i][l] = x[3 * ids[k] + i];
-            b.Velocity[k][i][l] = v[3 * ids[k] + i];
+            b.Velocity[k][i][l] = this->Damped ? v[3 * ids[k] + i] : 0.0;
           }
         }
         const ElasticMaterial& m = this->MaterialOf(tets[i0 + l]);
@@ -644,30 +644,30 @@ int FractureSimulation::Fracture()
   const Id numberOfPoints = this->Mesh.GetNumberOfPoints();
   // The nodes whose bound passes their toughness need their tets' exact split: all at once.
   std::vector<Id> tested;
-  for (Id p = 0; p < numberOfPoints; ++p)
-  {
-    if (this->Bound[p] > this->LeastToughness && this->Time >= this->ReadyTime[p] &&
-      !this->Mesh.GetPointTets(p).empty() && this->Bound[p] > this->NodeToughness(p))
-    {
-      tested.push_back(p);
-    }
-  }
-  this->PrecomputeSplitForces(tested);
+  std::vector<double> toughnesses;
   for (Id p = 0; p < numberOfPoints; ++p)
   {
     if (this->Bound[p] > this->LeastToughness && this->Time >= this->ReadyTime[p] &&
       !this->Mesh.GetPointTets(p).empty())
     {
       const double toughness = this->NodeToughness(p);
-      Candidate c;
-      const double largest = this->Bound[p] > toughness ? this->SeparationEigen(p, toughness, c.Normal)
-                                                       : -std::numeric_limits<double>::infinity();
-      if (largest > toughness)
+      if (this->Bound[p] > toughness)
       {
-        c.Margin = largest - toughness;
-        c.Node = p;
-        candidates.push_back(c);
+        tested.push_back(p);
+        toughnesses.push_back(toughness);
       }
+    }
+  }
+  this->PrecomputeSplitForces(tested);
+  for (std::size_t i = 0; i < tested.size(); ++i)
+  {
+    Candidate c;
+    const double largest = this->SeparationEigen(tested[i], toughnesses[i], c.Normal);
+    if (largest > toughnesses[i])
+    {
+      c.Margin = largest - toughnesses[i];
+      c.Node = tested[i];
+      candidates.push_back(c);
     }
   }
   if (candidates.empty())
