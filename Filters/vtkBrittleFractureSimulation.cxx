@@ -143,6 +143,24 @@ double vtkBrittleFractureSimulation::GetSoftenedVolumeFraction() const
   return sim ? sim->GetSoftenedVolumeFraction() : 0.0;
 }
 
+double vtkBrittleFractureSimulation::GetMedianTetStep() const
+{
+  const auto& sim = this->Internal->Simulation;
+  return sim ? sim->GetMedianTetStep() : 0.0;
+}
+
+double vtkBrittleFractureSimulation::GetMinimumTetStep() const
+{
+  const auto& sim = this->Internal->Simulation;
+  return sim ? sim->GetMinimumTetStep() : 0.0;
+}
+
+vtkIdType vtkBrittleFractureSimulation::GetNumberOfDampingIterations() const
+{
+  const auto& sim = this->Internal->Simulation;
+  return sim ? static_cast<vtkIdType>(sim->GetDampingIterations()) : 0;
+}
+
 double vtkBrittleFractureSimulation::GetCurrentTimeStep() const
 {
   const auto& sim = this->Internal->Simulation;
@@ -256,15 +274,12 @@ bool ReadCellMaterials(vtkBrittleFractureSimulation* self, vtkUnstructuredGrid* 
   }
   if (!young.empty() || !poisson.empty())
   {
-    const double scale = self->GetPaperStrainConvention() ? 2.0 : 1.0;
     settings.TetMaterials.resize(cells);
     for (vtkIdType c = 0; c < cells; ++c)
     {
       fracture::ElasticMaterial& m = settings.TetMaterials[c];
       m = fracture::MaterialFromYoungPoisson(young.empty() ? self->GetYoungsModulus() : young[c],
         poisson.empty() ? self->GetPoissonRatio() : poisson[c]);
-      m.Lambda *= scale;
-      m.Mu *= scale;
       m.Phi = settings.Material.Phi;
       m.Psi = settings.Material.Psi;
     }
@@ -297,13 +312,6 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
   settings.Material = fracture::MaterialFromYoungPoisson(this->YoungsModulus, this->PoissonRatio);
   settings.Material.Phi = this->DampingPhi;
   settings.Material.Psi = this->DampingPsi;
-  if (this->PaperStrainConvention)
-  {
-    settings.Material.Lambda *= 2.0;
-    settings.Material.Mu *= 2.0;
-    settings.Material.Phi *= 2.0;
-    settings.Material.Psi *= 2.0;
-  }
   settings.Law = static_cast<fracture::MaterialLaw>(this->MaterialLaw);
   settings.Density = this->Density;
   settings.Toughness = this->Toughness;
@@ -315,6 +323,8 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
   settings.TimeStep = this->TimeStep;
   settings.CourantNumber = this->CourantNumber;
   settings.MinimumStepFraction = this->MinimumStepFraction;
+  settings.ImplicitDamping = this->ImplicitDamping;
+  settings.DampingTolerance = this->DampingTolerance;
   settings.Ground = this->Ground;
   settings.GroundHeight = this->GroundHeight;
   settings.Friction = this->Friction;
@@ -667,6 +677,8 @@ void vtkBrittleFractureSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TimeStep: " << this->TimeStep << "\n";
   os << indent << "CourantNumber: " << this->CourantNumber << "\n";
   os << indent << "MinimumStepFraction: " << this->MinimumStepFraction << "\n";
+  os << indent << "ImplicitDamping: " << this->ImplicitDamping << "\n";
+  os << indent << "DampingTolerance: " << this->DampingTolerance << "\n";
   os << indent << "Ground: " << this->Ground << " at " << this->GroundHeight
      << ", friction " << this->Friction << "\n";
   os << indent << "FixNodesBelow: " << this->FixNodesBelow << " " << this->FixedHeight << "\n";

@@ -38,7 +38,7 @@
  * - port 2, the obstacle as a sphere surface (empty without an obstacle).
  *
  * Materials as vtkElasticStress (YoungsModulus, PoissonRatio or SetLameParameters, the
- * damping phi and psi, PaperStrainConvention for the paper's Table 1 constants), plus
+ * damping phi and psi; the paper's Table 1 constants are entered as printed), plus
  * Density and Toughness (a force: the separation tensor is one; 0 turns fracture off).
  * Optional 1-component cell arrays `YoungsModulus`, `PoissonRatio`, `Density` and
  * `Toughness` override them per tet (a heterogeneous body, e.g. bricks and mortar; the
@@ -99,8 +99,9 @@ public:
 
   ///@{
   /**
-   * Read lambda, mu, phi and psi in the 1999 paper's strain convention (its strain is
-   * F^T F - I, twice the Green strain): they are doubled internally. Default off.
+   * Report the frames' strains in the 1999 paper's convention (F^T F - I, twice the Green
+   * strain). The forces do not change: Table 1's lambda, mu, phi and psi act on the Green
+   * strain and its rate as printed (see vtkElasticStress). Default off.
    */
   vtkSetMacro(PaperStrainConvention, bool);
   vtkGetMacro(PaperStrainConvention, bool);
@@ -130,6 +131,21 @@ public:
   vtkGetMacro(TimeStep, double);
   vtkSetClampMacro(CourantNumber, double, 1e-3, 1.0);
   vtkGetMacro(CourantNumber, double);
+  ///@}
+
+  ///@{
+  /**
+   * Integrate the damping (phi, psi) implicitly (default on): each step solves
+   * (M + dt C) dv = dt f by preconditioned conjugate gradients, so the step is bounded by
+   * elasticity alone (dt <= CourantNumber * 2 / omega_max). Off: the damping is an explicit
+   * force and also bounds the step (about rho h^2 / (16 (3 phi + 2 psi))).
+   * DampingTolerance is the solve's relative residual (default 1e-4).
+   */
+  vtkSetMacro(ImplicitDamping, bool);
+  vtkGetMacro(ImplicitDamping, bool);
+  vtkBooleanMacro(ImplicitDamping, bool);
+  vtkSetClampMacro(DampingTolerance, double, 1e-15, 0.5);
+  vtkGetMacro(DampingTolerance, double);
   ///@}
 
   ///@{
@@ -235,6 +251,17 @@ public:
   vtkGetMacro(NumberOfFragments, vtkIdType);
   ///@}
 
+  ///@{
+  /**
+   * The stable steps of the initial mesh's tets (before the Courant factor; tets whose
+   * nodes are all fixed do not count): the median and the smallest. And the conjugate-
+   * gradient iterations of the implicit damping over the run so far.
+   */
+  double GetMedianTetStep() const;
+  double GetMinimumTetStep() const;
+  vtkIdType GetNumberOfDampingIterations() const;
+  ///@}
+
 protected:
   vtkBrittleFractureSimulation();
   ~vtkBrittleFractureSimulation() override;
@@ -258,6 +285,8 @@ protected:
   double FrameInterval = 0.005;
   double TimeStep = 0.0;
   double CourantNumber = 0.8;
+  bool ImplicitDamping = true;
+  double DampingTolerance = 1e-4;
   double MinimumStepFraction = 0.1;
   bool Ground = true;
   double GroundHeight = 0.0;

@@ -190,7 +190,7 @@ struct StressWorker
   const double* CellYoung;
   const double* CellPoisson;
   double Young, Poisson, Phi, Psi;
-  double PaperScale; // 2 with the paper's strain convention: its strain and its constants
+  double PaperScale; // 2 with the paper's strain convention: it scales the reported strain only
   fracture::MaterialLaw Law;
   // Cell outputs (null when off).
   double *F, *GreenStrain, *PK2, *Cauchy, *Principal, *MaxPrincipal, *MaxDirection, *VonMises,
@@ -235,8 +235,6 @@ struct StressWorker
     fracture::TetBatch b;
     const bool damped = this->V && (this->Phi != 0.0 || this->Psi != 0.0);
     fracture::ElasticMaterial uniform = fracture::MaterialFromYoungPoisson(this->Young, this->Poisson);
-    uniform.Lambda *= this->PaperScale;
-    uniform.Mu *= this->PaperScale;
     // Batches start at multiples of W, so whole batches cover whole cache lines of the outputs.
     for (vtkIdType c0 = begin, c1; c0 < end; c0 = c1)
     {
@@ -275,14 +273,12 @@ struct StressWorker
           if (goodMaterial[l])
           {
             m = fracture::MaterialFromYoungPoisson(E, nu);
-            m.Lambda *= this->PaperScale;
-            m.Mu *= this->PaperScale;
           }
         }
         b.Lambda[l] = m.Lambda;
         b.Mu[l] = m.Mu;
-        b.Phi[l] = this->Phi * this->PaperScale;
-        b.Psi[l] = this->Psi * this->PaperScale;
+        b.Phi[l] = this->Phi;
+        b.Psi[l] = this->Psi;
       }
       fracture::EvaluateBatch(b, count, this->Law, damped, sums && sums->MDifference);
       bool keep[W];

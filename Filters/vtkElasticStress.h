@@ -37,10 +37,12 @@
  * (P = 2 mu (F - R) + lambda (J - 1) J F^-T with F = R U), which stays well behaved under
  * large compression and inversion.
  *
- * PaperStrainConvention: the 1999 paper writes the strain as F^T F - I (twice the Green
- * strain) with sigma = lambda tr I + 2 mu on it. With the switch on, GreenStrain holds the
- * paper's strain and the stress uses 2 lambda, 2 mu (and 2 phi, 2 psi), so that the paper's
- * Table 1 constants can be entered as they are printed (SetLameParameters).
+ * PaperStrainConvention: the 1999 paper writes its strain as F^T F - I (twice the Green
+ * strain). With the switch on, GreenStrain reports that strain; nothing else changes. Its
+ * Table 1 constants are entered as printed: its nodal force (eq. 27) carries a factor
+ * vol / 2, f_i = -V0 F (sigma / 2) grad N_i, and sigma / 2 = lambda tr(E) I + 2 mu E, so the
+ * paper simulated the standard St. Venant-Kirchhoff forces with lambda and mu as printed
+ * (and phi, psi acting on the Green strain rate as printed).
  *
  * Inverted deformed tets (J <= 0) are not an error: VolumeRatio shows them, a warning
  * counts them, and every output stays finite. Bad input (non-tet cells, a missing or
@@ -118,7 +120,8 @@ public:
 
   ///@{
   /**
-   * Use the 1999 paper's strain convention (see the class description). Default off.
+   * Report GreenStrain in the 1999 paper's convention, F^T F - I (see the class
+   * description); stresses and forces do not change. Default off.
    */
   vtkSetMacro(PaperStrainConvention, bool);
   vtkGetMacro(PaperStrainConvention, bool);

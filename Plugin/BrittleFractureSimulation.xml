@@ -93,9 +93,9 @@
                          number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>
-          Read the Lame constants, phi and psi in the 1999 paper's strain convention (its
-          strain F^T F - I is twice the Green strain): they are doubled internally, so the
-          paper's Table 1 values can be entered as printed.
+          Report the frames' strains in the 1999 paper's convention, F^T F - I (twice the
+          Green strain). Forces and stresses do not change: the paper's Table 1 constants
+          act on the Green strain and its rate as printed (its eq. 27 carries a factor 1/2).
         </Documentation>
       </IntVectorProperty>
 
@@ -123,7 +123,26 @@
         <DoubleRangeDomain name="range" min="0.001" max="1" />
         <Documentation>
           Fraction of the stable limit that the automatic time step uses: a per-element
-          bound, damping included, re-evaluated every step for stretched tets.
+          bound, re-evaluated every step for stretched tets (the damping counts only when
+          it is explicit).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ImplicitDamping" command="SetImplicitDamping"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Integrate the damping (phi, psi) implicitly: every step solves (M + dt C) dv = dt f
+          by preconditioned conjugate gradients, so the time step is bounded by elasticity
+          alone. Off: the damping is an explicit force and also bounds the step (10-100
+          times smaller on the paper's scenes).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="DampingTolerance" command="SetDampingTolerance"
+                            number_of_elements="1" default_values="1e-4"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-15" max="0.5" />
+        <Documentation>
+          Relative residual at which the implicit damping solve stops.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MinimumStepFraction" command="SetMinimumStepFraction"
@@ -289,6 +308,8 @@
         <Property name="FrameInterval" />
         <Property name="TimeStep" />
         <Property name="CourantNumber" />
+        <Property name="ImplicitDamping" />
+        <Property name="DampingTolerance" />
         <Property name="MinimumStepFraction" />
         <Property name="Gravity" />
       </PropertyGroup>

@@ -84,8 +84,9 @@
                          number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>
-          Use the 1999 paper's strain F^T F - I (twice the Green strain); the stress then uses
-          twice the Lame constants, so the paper's Table 1 values can be entered as printed.
+          Report GreenStrain in the 1999 paper's convention, F^T F - I (twice the Green
+          strain). Stresses and forces do not change: the paper's Table 1 constants act on
+          the Green strain as printed (its eq. 27 carries a factor 1/2).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ComputeSeparationTensor" command="SetComputeSeparationTensor"

@@ -93,6 +93,9 @@ FractureSimulation::FractureSimulation(
     "contact stiffness, contact damping and friction must be non-negative");
   Require(settings.MinimumStepFraction >= 0.0 && settings.MinimumStepFraction <= 1.0,
     "the minimum step fraction must lie in [0, 1]");
+  Require(settings.DampingTolerance > 0.0 && settings.DampingTolerance < 1.0 &&
+      settings.MaxDampingIterations >= 1,
+    "the damping solve needs a tolerance in (0, 1) and at least one iteration");
   Require(settings.MaxSplitsPerStep >= 0, "the number of splits per step must be non-negative");
   Require(settings.MaximumCrackSpeed >= 0.0,
     "the maximum crack speed must be non-negative (0: the Rayleigh wave speed; infinity: no limit)");
@@ -150,6 +153,7 @@ FractureSimulation::FractureSimulation(
     Require(std::isfinite(c), "a material point is not finite (NaN or infinity)");
   }
 
+  this->Fixed.assign(numberOfPoints, 0);
   this->StableStep = std::numeric_limits<double>::infinity();
   std::vector<Id> all(numberOfTets);
   for (Id t = 0; t < numberOfTets; ++t)
@@ -171,7 +175,6 @@ FractureSimulation::FractureSimulation(
   this->Velocity.assign(3 * numberOfPoints, 0.0);
   this->Force.assign(3 * numberOfPoints, 0.0);
   this->Bound.assign(numberOfPoints, 0.0);
-  this->Fixed.assign(numberOfPoints, 0);
   this->CrackTime.assign(numberOfPoints, std::numeric_limits<double>::infinity());
   this->ReadyTime.assign(numberOfPoints, 0.0);
   this->Mass.assign(numberOfPoints, 0.0);
@@ -181,29 +184,66 @@ FractureSimulation::FractureSimulation(
     points[p] = p;
   }
   this->UpdateMasses(points);
+  this->ParallelFor = [](Id count, const std::function<void(Id, Id)>& body) { body(0, count); };
+  this->InitializeStep();
+}
+
+bool FractureSimulation::AllFixed(Id tet) const
+{
+  const Id* v = &this->Mesh.GetTets()[4 * tet];
+  return this->Fixed[v[0]] && this->Fixed[v[1]] && this->Fixed[v[2]] && this->Fixed[v[3]];
+}
+
+double FractureSimulation::ExplicitDampingRatio(const ElasticMaterial& m) const
+{
+  return this->Settings.ImplicitDamping
+    ? 0.0
+    : (3.0 * m.Phi + 2.0 * m.Psi) / (2.0 * (3.0 * m.Lambda + 2.0 * m.Mu));
+}
+
+void FractureSimulation::InitializeStep()
+{
+  // The stable steps of the tets that move (a tet of fixed nodes only never deforms).
+  const Id numberOfTets = this->Mesh.GetNumberOfTets();
+  std::vector<double> steps;
+  steps.reserve(numberOfTets);
+  for (Id t = 0; t < numberOfTets; ++t)
+  {
+    if (!this->AllFixed(t))
+    {
+      double omega;
+      steps.push_back(this->ElementStableStep(t, LoadRowMajor(&this->DmInverse[9 * t]), omega));
+    }
+  }
+  if (steps.empty())
+  {
+    steps.push_back(std::numeric_limits<double>::infinity()); // nothing moves by itself
+  }
+  const std::size_t middle = steps.size() / 2;
+  std::nth_element(steps.begin(), steps.begin() + middle, steps.end());
+  this->MedianTetStep = steps[middle];
+  this->MinimumTetStep = *std::min_element(steps.begin(), steps.end());
   // The floor: a fraction of the median tet's step, so that neither one bad tet of the input
   // mesh nor the slivers of later splits set the step of the whole mesh. Tets under it,
   // from the start on, are softened (see UpdateTets).
-  if (settings.MinimumStepFraction > 0.0)
+  this->StepFloor = this->Settings.MinimumStepFraction * this->MedianTetStep;
+  this->StableStep = std::numeric_limits<double>::infinity();
+  std::vector<Id> all(numberOfTets);
+  for (Id t = 0; t < numberOfTets; ++t)
   {
-    std::vector<double> steps(numberOfTets);
-    for (Id t = 0; t < numberOfTets; ++t)
-    {
-      double omega;
-      steps[t] = this->ElementStableStep(t, LoadRowMajor(&this->DmInverse[9 * t]), omega);
-    }
-    std::nth_element(steps.begin(), steps.begin() + numberOfTets / 2, steps.end());
-    this->StepFloor = settings.MinimumStepFraction * steps[numberOfTets / 2];
-    this->StableStep = std::numeric_limits<double>::infinity();
-    this->UpdateTets(all);
+    all[t] = t;
   }
-  this->Dt = settings.TimeStep > 0.0 ? settings.TimeStep
-                                     : settings.CourantNumber * this->GetStableTimeStep();
-  // Fixed once: a stiffer spring after a split shrank the step would kick the nodes that are
-  // already in contact.
+  this->UpdateTets(all);
+  if (!std::isfinite(this->StableStep))
+  {
+    this->StableStep = this->MedianTetStep;
+  }
+  const SimulationSettings& s = this->Settings;
+  this->Dt = s.TimeStep > 0.0 ? s.TimeStep : s.CourantNumber * this->GetStableTimeStep();
+  // Fixed from the start: a stiffer spring after a split shrank the step would kick the nodes
+  // that are already in contact.
   this->ContactStiffness =
-    settings.ContactStiffness > 0.0 ? settings.ContactStiffness : 0.25 / (this->Dt * this->Dt);
-  this->ParallelFor = [](Id count, const std::function<void(Id, Id)>& body) { body(0, count); };
+    s.ContactStiffness > 0.0 ? s.ContactStiffness : 0.25 / (this->Dt * this->Dt);
 }
 
 void FractureSimulation::SetWorldPoints(const std::vector<double>& world)
@@ -222,6 +262,10 @@ void FractureSimulation::SetFixed(const std::vector<char>& fixed)
 {
   Require(fixed.size() == this->Fixed.size(), "one fixed flag per point");
   this->Fixed = fixed;
+  if (this->Steps == 0)
+  {
+    this->InitializeStep();
+  }
 }
 
 double FractureSimulation::GetSoftenedVolumeFraction() const
@@ -274,7 +318,10 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
         this->Softening[t] = s;
         omega *= std::sqrt(s);
       }
-      this->StableStep = std::min(this->StableStep, std::max(step, this->StepFloor));
+      if (!this->AllFixed(t))
+      {
+        this->StableStep = std::min(this->StableStep, std::max(step, this->StepFloor));
+      }
     }
     this->Frequency[t] = omega * omega;
   }
@@ -293,7 +340,7 @@ double FractureSimulation::ElementStableStep(Id tet, const Matrix3& DmInverse, d
   const double gradients = DmInverse.squaredNorm() + DmInverse.colwise().sum().squaredNorm();
   const double modulus = 3.0 * m.Lambda + 2.0 * m.Mu;
   omega = 2.0 * std::sqrt(modulus * gradients / this->DensityOf(tet));
-  const double zeta = (3.0 * m.Phi + 2.0 * m.Psi) * omega / (2.0 * modulus);
+  const double zeta = this->ExplicitDampingRatio(m) * omega;
   return (2.0 / omega) * (std::sqrt(1.0 + zeta * zeta) - zeta);
 }
 
@@ -313,7 +360,7 @@ double FractureSimulation::CurrentSoftening(Id tet, const Matrix3& C, double& fr
     // run). omega^2 at the floor: the step (2 / omega)(sqrt(1 + zeta^2) - zeta), zeta = r omega,
     // equals the floor 2a when omega^2 = 1 / (a (a + 2 r)).
     const ElasticMaterial& m = this->MaterialOf(tet);
-    const double r = (3.0 * m.Phi + 2.0 * m.Psi) / (2.0 * (3.0 * m.Lambda + 2.0 * m.Mu));
+    const double r = this->ExplicitDampingRatio(m);
     const double a = 0.5 * this->StepFloor;
     const double floor = 1.0 / (a * (a + 2.0 * r));
     if (frequency > floor)
@@ -351,6 +398,7 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
   const bool damping = this->Damped;
   const bool bounds = this->LeastToughness > 0.0;
   const bool adaptive = !(this->Settings.TimeStep > 0.0);
+  const char* fixed = this->Fixed.data();
   const Id count = tets ? static_cast<Id>(tets->size()) : this->Mesh.GetNumberOfTets();
   this->ParallelFor(count, [&](Id begin, Id end) {
     for (Id i = begin; i < end; ++i)
@@ -367,6 +415,10 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
       const Matrix3 C = F.transpose() * F;
       const double softening =
         adaptive ? this->CurrentSoftening(t, C, this->StepLimit[t]) : this->Softening[t];
+      if (adaptive && fixed[ids[0]] && fixed[ids[1]] && fixed[ids[2]] && fixed[ids[3]])
+      {
+        this->StepLimit[t] = 0.0; // never deforms: no part in the step
+      }
       const Matrix3* rate = damping ? &Fdot : nullptr;
       const ElasticMaterial& material = perTet ? perTet[parents[t]] : uniform;
       const Matrix3 P = law == MaterialLaw::StVenantKirchhoff
@@ -778,18 +830,20 @@ std::string FractureSimulation::Integrate()
   const double damping = 2.0 * s.ContactDamping * std::sqrt(k);
   double* x = this->Mesh.GetWorldPoints().data();
   const Id n = this->Mesh.GetNumberOfPoints();
+  // The trial velocities v + dt a, every force explicit (contact, friction and the damping
+  // at the current velocity included): the new velocities without damping.
+  this->Trial.resize(3 * n);
   std::vector<Vector3> sphereForce(s.Spheres.size(), Vector3::Zero());
   for (Id p = 0; p < n; ++p)
   {
-    double* xp = x + 3 * p;
-    double* vp = &this->Velocity[3 * p];
+    const double* xp = x + 3 * p;
+    const double* vp = &this->Velocity[3 * p];
+    double* trial = &this->Trial[3 * p];
     const double m = this->Mass[p];
     if (this->Fixed[p] || !(m > 0.0))
     {
       // Prescribed motion: a fixed node keeps its velocity (zero: clamped).
-      xp[0] += dt * vp[0];
-      xp[1] += dt * vp[1];
-      xp[2] += dt * vp[2];
+      std::copy(vp, vp + 3, trial);
       continue;
     }
     Vector3 a(this->Force[3 * p] / m + s.Gravity[0], this->Force[3 * p + 1] / m + s.Gravity[1],
@@ -823,24 +877,47 @@ std::string FractureSimulation::Integrate()
       velocity(0) *= keep;
       velocity(1) *= keep;
     }
-    if (!std::isfinite(velocity.squaredNorm()) || velocity.norm() > 4.0 * this->WaveSpeed)
+    trial[0] = velocity(0);
+    trial[1] = velocity(1);
+    trial[2] = velocity(2);
+  }
+  if (this->Damped && s.ImplicitDamping)
+  {
+    // M (trial - v) = dt f: solve (M + dt C) dv = dt f instead (see the header).
+    this->DampingRhs.resize(3 * n);
+    for (Id i = 0; i < 3 * n; ++i)
+    {
+      this->DampingRhs[i] = this->Mass[i / 3] * (this->Trial[i] - this->Velocity[i]);
+    }
+    this->SolveDamping(this->DampingRhs, this->DeltaV);
+    for (Id i = 0; i < 3 * n; ++i)
+    {
+      this->Trial[i] = this->Velocity[i] + this->DeltaV[i];
+    }
+  }
+  for (Id p = 0; p < n; ++p)
+  {
+    const double* trial = &this->Trial[3 * p];
+    const double speed2 = trial[0] * trial[0] + trial[1] * trial[1] + trial[2] * trial[2];
+    if (!std::isfinite(speed2) || speed2 > 16.0 * this->WaveSpeed * this->WaveSpeed)
     {
       std::ostringstream message;
       message << "step " << this->Steps << " (t = " << this->Time << " s): node " << p
-              << (std::isfinite(velocity.squaredNorm()) ? " moves at over 4 times the elastic wave speed ("
-                                                        : " has a non-finite velocity (")
-              << velocity.norm() << " m/s, wave speed " << this->WaveSpeed
+              << (std::isfinite(speed2) ? " moves at over 4 times the elastic wave speed ("
+                                        : " has a non-finite velocity (")
+              << std::sqrt(speed2) << " m/s, wave speed " << this->WaveSpeed
               << " m/s); the time step " << dt
               << " s is likely too large for the material and mesh (lower the Courant number "
                  "or the time step), or the material constants are wrong";
       return message.str();
     }
-    vp[0] = velocity(0);
-    vp[1] = velocity(1);
-    vp[2] = velocity(2);
-    xp[0] += dt * vp[0];
-    xp[1] += dt * vp[1];
-    xp[2] += dt * vp[2];
+    double* vp = &this->Velocity[3 * p];
+    double* xp = x + 3 * p;
+    for (int i = 0; i < 3; ++i)
+    {
+      vp[i] = trial[i];
+      xp[i] += dt * vp[i];
+    }
   }
   for (std::size_t i = 0; i < s.Spheres.size(); ++i)
   {
@@ -857,6 +934,210 @@ std::string FractureSimulation::Integrate()
   return std::string();
 }
 
+void FractureSimulation::GatherColumns(std::vector<double>& out)
+{
+  out.resize(3 * static_cast<std::size_t>(this->Mesh.GetNumberOfPoints()));
+  const double* columns = this->TetForces.data();
+  this->ParallelFor(this->Mesh.GetNumberOfPoints(), [&](Id begin, Id end) {
+    for (Id p = begin; p < end; ++p)
+    {
+      double f[3] = { 0.0, 0.0, 0.0 };
+      for (Id i = this->IncidenceStart[p]; i < this->IncidenceStart[p + 1]; ++i)
+      {
+        const Id offset = this->Incidence[i]; // 16 t + k
+        const double* in = columns + (offset - (offset & 15)) + 3 * (offset & 15);
+        f[0] += in[0];
+        f[1] += in[1];
+        f[2] += in[2];
+      }
+      std::copy(f, f + 3, &out[3 * p]);
+    }
+  });
+}
+
+void FractureSimulation::ApplyDamping(const std::vector<double>& w, std::vector<double>& out)
+{
+  // C w = sum over tets of V0 Fd S(w) grad N_k at vertex k, S(w) = phi tr(R) I + psi (R + R^T),
+  // R = Fd^T (dF/dt for velocities w), Fd = F (the identity for the linear law): minus the
+  // damping force the velocities w would feel. TetForces' columns are free by now.
+  const Id* connectivity = this->Mesh.GetTets().data();
+  const double* x = this->Mesh.GetWorldPoints().data();
+  const bool linear = this->Settings.Law == MaterialLaw::Linear;
+  this->ParallelFor(this->Mesh.GetNumberOfTets(), [&](Id begin, Id end) {
+    for (Id t = begin; t < end; ++t)
+    {
+      const Id* ids = connectivity + 4 * t;
+      const Matrix3 DmInv = LoadRowMajor(&this->DmInverse[9 * t]);
+      const Matrix3 F = linear ? Matrix3::Identity() : Matrix3(EdgeMatrix(x, ids) * DmInv);
+      const Matrix3 R = F.transpose() * (EdgeMatrix(w.data(), ids) * DmInv);
+      const ElasticMaterial& m = this->MaterialOf(t);
+      Matrix3 S = m.Psi * (R + R.transpose());
+      S.diagonal().array() += m.Phi * R.trace();
+      const Matrix3 H = (this->Volume[t] * this->Softening[t]) * F * S * DmInv.transpose();
+      double* column = &this->TetForces[16 * t];
+      const Vector3 h0 = -H.rowwise().sum();
+      for (int i = 0; i < 3; ++i)
+      {
+        column[i] = h0(i);
+        column[3 + i] = H(i, 0);
+        column[6 + i] = H(i, 1);
+        column[9 + i] = H(i, 2);
+      }
+    }
+  });
+  this->GatherColumns(out);
+}
+
+void FractureSimulation::UpdateDampingPreconditioner()
+{
+  // Block k of C for one tet: V0 Fd ((phi + psi) g g^T + psi |g|^2 I) Fd^T, g = grad N_k.
+  // Stored per tet as a = sqrt(dt V0 (phi + psi)) Fd g (3 per vertex) and
+  // dt V0 psi |g|^2 tr(Fd Fd^T) / 3 (one per vertex) in TetForces' 16 slots.
+  const Id* connectivity = this->Mesh.GetTets().data();
+  const double* x = this->Mesh.GetWorldPoints().data();
+  const bool linear = this->Settings.Law == MaterialLaw::Linear;
+  const double dt = this->Dt;
+  this->ParallelFor(this->Mesh.GetNumberOfTets(), [&](Id begin, Id end) {
+    for (Id t = begin; t < end; ++t)
+    {
+      const Id* ids = connectivity + 4 * t;
+      const Matrix3 DmInv = LoadRowMajor(&this->DmInverse[9 * t]);
+      const Matrix3 F = linear ? Matrix3::Identity() : Matrix3(EdgeMatrix(x, ids) * DmInv);
+      const ElasticMaterial& m = this->MaterialOf(t);
+      const double scale = dt * this->Volume[t] * this->Softening[t];
+      const double rank = std::sqrt(scale * (m.Phi + m.Psi));
+      const double isotropic = scale * m.Psi * F.squaredNorm() / 3.0;
+      double* slots = &this->TetForces[16 * t];
+      Vector3 g0 = Vector3::Zero();
+      for (int k = 0; k < 4; ++k)
+      {
+        Vector3 g;
+        if (k < 3)
+        {
+          g = DmInv.row(k).transpose();
+          g0 -= g;
+        }
+        else
+        {
+          g = g0;
+        }
+        const int vertex = k < 3 ? k + 1 : 0;
+        const Vector3 a = rank * (F * g);
+        std::copy(a.data(), a.data() + 3, slots + 3 * vertex);
+        slots[12 + vertex] = isotropic * g.squaredNorm();
+      }
+    }
+  });
+  const Id n = this->Mesh.GetNumberOfPoints();
+  this->BlockInverse.resize(6 * n);
+  const double* slots = this->TetForces.data();
+  this->ParallelFor(n, [&](Id begin, Id end) {
+    for (Id p = begin; p < end; ++p)
+    {
+      Matrix3 B = this->Mass[p] * Matrix3::Identity();
+      for (Id i = this->IncidenceStart[p]; i < this->IncidenceStart[p + 1]; ++i)
+      {
+        const Id offset = this->Incidence[i]; // 16 t + k
+        const int k = static_cast<int>(offset & 15);
+        const double* tet = slots + (offset - k);
+        const Eigen::Map<const Vector3> a(tet + 3 * k);
+        B += a * a.transpose();
+        B.diagonal().array() += tet[12 + k];
+      }
+      const Matrix3 inverse = B(0, 0) > 0.0 ? Matrix3(B.inverse()) : Matrix3::Identity();
+      StoreSymmetric(inverse, &this->BlockInverse[6 * p]);
+    }
+  });
+}
+
+void FractureSimulation::SolveDamping(const std::vector<double>& rhs, std::vector<double>& dv)
+{
+  // Preconditioned conjugate gradients on the free nodes (fixed and massless nodes keep
+  // dv = 0), A = M + dt C, started from the last step's dv.
+  const Id n = this->Mesh.GetNumberOfPoints();
+  const double dt = this->Dt;
+  std::vector<char> free(n);
+  for (Id p = 0; p < n; ++p)
+  {
+    free[p] = !this->Fixed[p] && this->Mass[p] > 0.0;
+  }
+  dv.resize(3 * n, 0.0);
+  std::vector<double>& r = this->Residual;
+  std::vector<double>& z = this->Preconditioned;
+  std::vector<double>& d = this->Search;
+  std::vector<double>& q = this->Product;
+  r.resize(3 * n);
+  z.resize(3 * n);
+  d.resize(3 * n);
+  this->UpdateDampingPreconditioner();
+  auto precondition = [&](const std::vector<double>& in, std::vector<double>& out) {
+    double dot = 0.0;
+    for (Id p = 0; p < n; ++p)
+    {
+      const double* B = &this->BlockInverse[6 * p];
+      const double* u = &in[3 * p];
+      double* o = &out[3 * p];
+      o[0] = B[0] * u[0] + B[3] * u[1] + B[5] * u[2];
+      o[1] = B[3] * u[0] + B[1] * u[1] + B[4] * u[2];
+      o[2] = B[5] * u[0] + B[4] * u[1] + B[2] * u[2];
+      dot += u[0] * o[0] + u[1] * o[1] + u[2] * o[2];
+    }
+    return dot;
+  };
+  // q = A u over the free nodes.
+  auto apply = [&](std::vector<double>& u) {
+    this->ApplyDamping(u, q);
+    for (Id i = 0; i < 3 * n; ++i)
+    {
+      q[i] = free[i / 3] ? this->Mass[i / 3] * u[i] + dt * q[i] : 0.0;
+    }
+  };
+  for (Id i = 0; i < 3 * n; ++i)
+  {
+    dv[i] = free[i / 3] ? dv[i] : 0.0;
+    r[i] = free[i / 3] ? rhs[i] : 0.0;
+  }
+  const double target = this->Settings.DampingTolerance *
+    this->Settings.DampingTolerance * precondition(r, z);
+  apply(dv);
+  for (Id i = 0; i < 3 * n; ++i)
+  {
+    r[i] -= q[i];
+  }
+  double rz = precondition(r, z);
+  d = z;
+  int iteration = 0;
+  while (rz > target && iteration < this->Settings.MaxDampingIterations)
+  {
+    apply(d);
+    double dq = 0.0;
+    for (Id i = 0; i < 3 * n; ++i)
+    {
+      dq += d[i] * q[i];
+    }
+    if (!(dq > 0.0))
+    {
+      break; // nothing left to reduce (or a non-finite state, which the caller reports)
+    }
+    const double alpha = rz / dq;
+    for (Id i = 0; i < 3 * n; ++i)
+    {
+      dv[i] += alpha * d[i];
+      r[i] -= alpha * q[i];
+    }
+    const double next = precondition(r, z);
+    const double beta = next / rz;
+    rz = next;
+    for (Id i = 0; i < 3 * n; ++i)
+    {
+      d[i] = z[i] + beta * d[i];
+    }
+    ++iteration;
+  }
+  this->LastDampingIterations = iteration;
+  this->DampingIterations += iteration;
+}
+
 std::string FractureSimulation::Step()
 {
   this->ComputeForces();
@@ -871,11 +1152,8 @@ std::string FractureSimulation::Step()
   if (!(this->Settings.TimeStep > 0.0))
   {
     // zeta / omega = (3 phi + 2 psi) / (2 (3 lambda + 2 mu)) for every tet of one material
-    // (softening scales both alike), so the step limit falls with omega alone: the stiffest
-    // tet decides. Several materials: each tet's own limit.
-    auto ratio = [](const ElasticMaterial& m) {
-      return (3.0 * m.Phi + 2.0 * m.Psi) / (2.0 * (3.0 * m.Lambda + 2.0 * m.Mu));
-    };
+    // (softening scales both alike; 0 with implicit damping), so the step limit falls with
+    // omega alone: the stiffest tet decides. Several materials: each tet's own limit.
     auto limit = [](double omega, double zeta) {
       return (2.0 / omega) * (std::sqrt(1.0 + zeta * zeta) - zeta);
     };
@@ -883,7 +1161,7 @@ std::string FractureSimulation::Step()
     if (this->Settings.TetMaterials.empty())
     {
       const double omega = std::sqrt(*std::max_element(this->StepLimit.begin(), this->StepLimit.end()));
-      step = limit(omega, ratio(this->Settings.Material) * omega);
+      step = limit(omega, this->ExplicitDampingRatio(this->Settings.Material) * omega);
     }
     else
     {
@@ -891,8 +1169,12 @@ std::string FractureSimulation::Step()
       for (Id t = 0; t < this->Mesh.GetNumberOfTets(); ++t)
       {
         const double omega = std::sqrt(this->StepLimit[t]);
-        step = std::min(step, limit(omega, ratio(this->MaterialOf(t)) * omega));
+        step = std::min(step, limit(omega, this->ExplicitDampingRatio(this->MaterialOf(t)) * omega));
       }
+    }
+    if (!std::isfinite(step))
+    {
+      step = this->StableStep; // every tet is fixed
     }
     this->Dt = this->Settings.CourantNumber * step;
   }

@@ -1,7 +1,8 @@
-// Explicit dynamics of a brittle tet mesh after O'Brien & Hodgins (SIGGRAPH 1999): elastic
-// and damping forces per tet, lumped masses, gravity, penalty contact with a ground plane
-// and with rigid spheres, symplectic Euler in time, and after every step the separation-
-// tensor fracture test with local remeshing (CrackRemesher), largest margin first.
+// Dynamics of a brittle tet mesh after O'Brien & Hodgins (SIGGRAPH 1999): elastic and
+// damping forces per tet, lumped masses, gravity, penalty contact with a ground plane and
+// with rigid spheres, symplectic Euler in time with the (linear) damping force implicit,
+// and after every step the separation-tensor fracture test with local remeshing
+// (CrackRemesher), largest margin first.
 // Plain C++ on flat arrays; no VTK. Threads come from the caller through ParallelFor.
 //
 // One step:
@@ -12,7 +13,14 @@
 //  3. fracture: nodes whose bound passes the toughness get their exact separation tensor;
 //     the failing ones split largest margin first, a node near an earlier split of the same
 //     step being re-evaluated first; after splits the forces are recomputed;
-//  4. contact, then v += dt a, x += dt v (symplectic Euler).
+//  4. contact, then v += dt a, x += dt v (symplectic Euler). With damping, the velocity change
+//     dv solves (M + dt C) dv = dt f instead, f every force at the step's start (damping at
+//     the current velocity included) and C the damping's matrix at the current positions:
+//     backward Euler for the damping, the same system as (M + dt C) v+ = M v + dt f_other.
+//     C is symmetric positive semi-definite (v . C v = sum V0 (phi tr(nu)^2 + 2 psi nu : nu),
+//     nu = sym(F^T dF/dt)); a matrix-free conjugate gradient preconditioned by the 3x3
+//     diagonal blocks of M + dt C solves it. The damping then no longer bounds the step:
+//     dt <= Courant * 2 / omega_max, the undamped elastic bound.
 //
 // The separation tensor's largest eigenvalue at a node is at most sum |f+| + |f| / 2 over its
 // tets (f the node's elastic force), and |f+| <= V0 max(0, lambda_max(sigma)) |cof(F) grad N_k|:
@@ -50,6 +58,16 @@ struct SimulationSettings
   double Gravity[3] = { 0.0, 0.0, -9.81 };
   double TimeStep = 0.0;      // 0: CourantNumber times the stable limit
   double CourantNumber = 0.8; // fraction of the stable limit used by the automatic step
+  // The damping force integrated implicitly (backward Euler, see step 4): the step is bounded
+  // by elasticity alone. Off: explicit, like the other forces, and the step bounded by the
+  // damping too (about rho h^2 / (16 (3 phi + 2 psi)), 10-100 times smaller on the paper's
+  // scenes).
+  bool ImplicitDamping = true;
+  // The damping solve stops when its residual, in the preconditioner's norm, falls below this
+  // fraction of the right-hand side's (or after MaxDampingIterations, counted in
+  // GetDampingIterations).
+  double DampingTolerance = 1e-4;
+  int MaxDampingIterations = 200;
   bool Ground = false;        // a ground plane z = GroundHeight
   double GroundHeight = 0.0;
   double Friction = 0.5; // Coulomb friction coefficient with the ground
@@ -97,7 +115,8 @@ public:
   void SetWorldPoints(const std::vector<double>& world);
   void SetVelocities(const std::vector<double>& velocity);
   // Fixed nodes (1) move with their initial velocity, unaffected by forces: clamped when it
-  // is zero, pulled or pushed otherwise. Duplicates of a fixed node stay fixed.
+  // is zero, pulled or pushed otherwise. Duplicates of a fixed node stay fixed. Tets whose
+  // nodes are all fixed do not count in the time step.
   void SetFixed(const std::vector<char>& fixed);
 
   // One time step. Returns an empty string, or a message naming the step and the likely
@@ -112,6 +131,13 @@ public:
   // The stable limit of the explicit scheme for the mesh at its reference shape (before the
   // Courant factor); each step also accounts for the stiffening of stretched tets.
   double GetStableTimeStep() const;
+  // The stable steps of the initial mesh's tets (not counting tets whose nodes are all fixed,
+  // before the Courant factor and any softening): the median and the smallest.
+  double GetMedianTetStep() const { return this->MedianTetStep; }
+  double GetMinimumTetStep() const { return this->MinimumTetStep; }
+  // Conjugate-gradient iterations of the implicit damping: all steps', and the last step's.
+  long GetDampingIterations() const { return this->DampingIterations; }
+  int GetLastDampingIterations() const { return this->LastDampingIterations; }
   double GetWaveSpeed() const { return this->WaveSpeed; }
   double GetCrackSpeed() const { return this->CrackSpeed; } // MaximumCrackSpeed in effect
   // How many tets are softened to keep the step floor (see MinimumStepFraction), and the
@@ -169,6 +195,23 @@ private:
   // time with the vectorised EvaluateBatch (the other laws, and tets it flags, one by one).
   void PrecomputeSplitForces(const std::vector<Id>& nodes);
   std::string Integrate(); // step 4
+  // The damping solve of step 4: (M + dt C) dv = rhs over the free nodes, dv warm-started
+  // from the last step's.
+  void SolveDamping(const std::vector<double>& rhs, std::vector<double>& dv);
+  // out = C w (3 per point), C the damping matrix at the current positions.
+  void ApplyDamping(const std::vector<double>& w, std::vector<double>& out);
+  // Inverses of the 3x3 diagonal blocks of M + dt C (6 per point, symmetric storage), C's
+  // blocks with F F^T replaced by its mean eigenvalue (exact for rotations).
+  void UpdateDampingPreconditioner();
+  // Gathers the 3 x 4 per-tet columns of TetForces into 3 values per point.
+  void GatherColumns(std::vector<double>& out);
+  // Median and smallest tet steps, the floor, the softening and the step; again when the
+  // fixed nodes change (tets of fixed nodes only do not count).
+  void InitializeStep();
+  bool AllFixed(Id tet) const;
+  // (3 phi + 2 psi) / (2 (3 lambda + 2 mu)): the damping ratio per unit of frequency that an
+  // explicit step must respect; 0 when the damping is implicit.
+  double ExplicitDampingRatio(const ElasticMaterial& m) const;
 
   SimulationSettings Settings;
   CrackRemesher Mesh;
@@ -203,6 +246,12 @@ private:
   std::vector<double> Frequency, StepLimit;
   // Per point.
   std::vector<double> Velocity, Force, Bound, Mass, CrackTime;
+  // Step 4's trial velocities, and the damping solve's unknown, right-hand side, work vectors
+  // and block-Jacobi preconditioner.
+  std::vector<double> Trial, DeltaV, DampingRhs, Residual, Search, Product, Preconditioned, BlockInverse;
+  long DampingIterations = 0;
+  int LastDampingIterations = 0;
+  double MedianTetStep = 0.0, MinimumTetStep = 0.0;
   std::vector<double> ReadyTime; // per point: the earliest time it may split (crack speed)
   std::vector<char> Fixed;
   std::vector<Id> IncidenceStart, Incidence; // per point: offsets 16 t + k into TetForces

@@ -301,7 +301,6 @@ def cmd_simulate(args):
 
     sim = vtkBrittleFractureSimulation()
     sim.SetInputData(grid)
-    sim.PaperStrainConventionOn()
     sim.SetLameParameters(scene.lam, scene.mu)
     sim.SetDampingPhi(scene.phi)
     sim.SetDampingPsi(scene.psi)
@@ -321,6 +320,8 @@ def cmd_simulate(args):
     sim.SetFrameInterval(args.frame_interval or scene.frame_interval)
     if args.courant:
         sim.SetCourantNumber(args.courant)
+    if args.explicit_damping:
+        sim.ImplicitDampingOff()
     for value, setter in ((args.snap_distance, sim.SetSnapDistance), (args.snap_angle, sim.SetSnapAngle),
                           (args.min_step_fraction, sim.SetMinimumStepFraction),
                           (args.crack_speed, sim.SetMaximumCrackSpeed)):
@@ -339,6 +340,9 @@ def cmd_simulate(args):
         "fragments": sim.GetNumberOfFragments(),
         "fracture_events": sim.GetNumberOfFractureEvents(), "steps": sim.GetNumberOfSteps(),
         "simulated_time": sim.GetSimulatedTime(), "time_step": sim.GetCurrentTimeStep(),
+        "median_tet_step": sim.GetMedianTetStep(), "min_tet_step": sim.GetMinimumTetStep(),
+        "implicit_damping": bool(sim.GetImplicitDamping()),
+        "damping_iterations": sim.GetNumberOfDampingIterations(),
         "softened_tets": sim.GetNumberOfSoftenedTets(),
         "softened_volume_fraction": sim.GetSoftenedVolumeFraction(),
         "wall_time": round(seconds or 0.0, 3), "failed": failed,
@@ -414,7 +418,7 @@ def build_parser():
     s.add_argument("--poisson-ratio", type=float, default=0.3)
     s.add_argument("--law", choices=sorted(LAWS), default="stvk")
     s.add_argument("--paper-strain", action="store_true",
-                   help="the 1999 paper's strain F^T F - I (doubles the Lame constants)")
+                   help="report the 1999 paper's strain F^T F - I (the stresses do not change)")
     s.set_defaults(run=cmd_stress)
 
     c = sub.add_parser("criterion", help="tag the nodes that fail, with the fracture plane")
@@ -454,6 +458,8 @@ def build_parser():
     m.add_argument("--end-time", type=float, help="simulated seconds (default: the scene's)")
     m.add_argument("--frame-interval", type=float, help="seconds between frames")
     m.add_argument("--courant", type=float, help="fraction of the stable time step")
+    m.add_argument("--explicit-damping", action="store_true",
+                   help="integrate the damping explicitly (its own, much smaller, step limit)")
     m.add_argument("--snap-distance", type=float,
                    help="cuts closer to a vertex than this fraction of the local edge length "
                         "snap to it (default 0.05)")
@@ -464,7 +470,7 @@ def build_parser():
     m.add_argument("--crack-speed", type=float,
                    help="the fastest a crack runs, m/s (default 0: the Rayleigh wave speed)")
     m.add_argument("--no-pictures", action="store_true", help="skip PNG, animation and .vdb")
-    u = m.add_argument_group("for a user's file (paper convention, as Table 1)")
+    u = m.add_argument_group("for a user's file (constants as in the paper's Table 1)")
     u.add_argument("--lame", type=float, nargs=2, default=(1.04e8, 1.04e8), metavar=("LAMBDA", "MU"))
     u.add_argument("--damping", type=float, nargs=2, default=(0.0, 6760.0), metavar=("PHI", "PSI"))
     u.add_argument("--density", type=float, default=2588.0)

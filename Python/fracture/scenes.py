@@ -3,12 +3,9 @@
 Each scene gives its geometry (a bundled surface from `surfaces`, moved into place), the mesh
 size (TetGen's largest tet volume), the material as printed in Table 1 (lambda, mu, phi,
 psi, rho, tau in SI units) and the run (obstacle, fixed nodes, end time, frames, camera).
-Table 1 uses the paper's strain convention (F^T F - I, twice the Green strain), so every
-scene runs with PaperStrainConvention on: lambda, mu, phi and psi are doubled inside, the
-toughness (a force) is used as printed.
-
-The meshes are coarser than the paper's where the damping would otherwise force a tiny time
-step (an explicit step is limited by rho h^2 / (phi + 2 psi) as well as by h / c).
+Table 1's constants act as printed on the Green strain and its rate: the paper's nodal force
+(eq. 27) carries a factor 1/2 that undoes its strain convention (F^T F - I), so its forces are
+the standard St. Venant-Kirchhoff ones with lambda and mu as printed.
 """
 from dataclasses import dataclass, field
 from typing import Callable, Optional, Tuple

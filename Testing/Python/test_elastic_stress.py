@@ -171,7 +171,8 @@ def test_re_execution_reuses_only_arrays_nobody_holds(mesh):
                                rtol=1e-12, atol=1e-12 * np.abs(tensile).max())
 
 
-def test_paper_convention_doubles_strain_and_constants(mesh):
+def test_paper_convention_reports_strain_only(mesh):
+    # The paper's strain is F^T F - I: the switch doubles the reported strain, and nothing else.
     X = vtk_to_numpy(mesh.GetPoints().GetData())
     grid = mesh.NewInstance()
     grid.ShallowCopy(mesh)
@@ -187,11 +188,75 @@ def test_paper_convention_doubles_strain_and_constants(mesh):
         f.Update()
         out[paper] = {n: vtk_to_numpy(f.GetOutput().GetCellData().GetArray(n)).copy()
                       for n in ("GreenStrain", "CauchyStress")}
+        out[paper]["NodalForce"] = vtk_to_numpy(f.GetOutput().GetPointData().GetArray("NodalForce")).copy()
     assert f.GetYoungsModulus() == pytest.approx(E)
     assert f.GetPoissonRatio() == pytest.approx(NU)
     np.testing.assert_allclose(out[True]["GreenStrain"], 2 * out[False]["GreenStrain"], rtol=1e-12)
-    np.testing.assert_allclose(out[True]["CauchyStress"], 2 * out[False]["CauchyStress"], rtol=1e-9,
-                               atol=1e-9 * np.abs(out[False]["CauchyStress"]).max())
+    np.testing.assert_array_equal(out[True]["CauchyStress"], out[False]["CauchyStress"])
+    np.testing.assert_array_equal(out[True]["NodalForce"], out[False]["NodalForce"])
+    e = (1.001 ** 2 - 1) / 2  # uniaxial stretch: sigma_xx = (1 + eps)(lambda + 2 mu) E_xx
+    np.testing.assert_allclose(out[True]["CauchyStress"][:, 0], 1.001 * (LAM + 2 * MU) * e, rtol=1e-9)
+
+
+def paper_eq27_forces(m, p, lam, mu):
+    """O'Brien & Hodgins 1999, eq. 27, as printed: f_i = -(vol/2) sum_j p_j sum_kl beta_jl
+    beta_ik sigma_kl, beta the inverse of [m_1..m_4; 1 1 1 1] (barycentric coordinates),
+    sigma = lambda tr(eps) I + 2 mu eps with the paper's strain eps = F^T F - I (its eq. 3),
+    F = dx/du = P beta[:, :3] (its eqs. 1-2). m, p: material and world corners (4 x 3)."""
+    beta = np.linalg.inv(np.vstack([m.T, np.ones(4)]))
+    F = p.T @ beta[:, :3]
+    eps = F.T @ F - np.eye(3)
+    sigma = lam * np.trace(eps) * np.eye(3) + 2 * mu * eps
+    vol = abs(np.linalg.det(np.column_stack([m[1] - m[0], m[2] - m[0], m[3] - m[0]]))) / 6
+    f = np.zeros((4, 3))
+    for i in range(4):
+        for j in range(4):
+            f[i] -= vol / 2 * p[j] * sum(beta[j, l] * beta[i, k] * sigma[k, l]
+                                         for k in range(3) for l in range(3))
+    return f
+
+
+def test_nodal_force_is_paper_eq27_with_table1_constants():
+    # Random tets, each deformed by its own F (stretch, shear, rotation): NodalForce with the
+    # glass's Table 1 constants entered as printed equals the paper's eq. 27 written out.
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
+    rng = np.random.default_rng(27)
+    lam, mu = 1.04e8, 1.04e8
+    corners = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)
+    tets, worlds = [], []
+    for _ in range(20):
+        m = 0.01 * (corners + 0.2 * rng.standard_normal((4, 3)))
+        if np.linalg.det(np.column_stack([m[1] - m[0], m[2] - m[0], m[3] - m[0]])) <= 0:
+            m[[1, 2]] = m[[2, 1]]
+        Q, _ = np.linalg.qr(rng.standard_normal((3, 3)))
+        Q *= np.sign(np.linalg.det(Q))
+        F = Q @ (np.eye(3) + 0.05 * rng.standard_normal((3, 3)))
+        tets.append(m)
+        worlds.append(m @ F.T + rng.standard_normal(3))
+    X = np.vstack(tets)
+    grid = vtkUnstructuredGrid()
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(X, deep=1))
+    grid.SetPoints(points)
+    for t in range(len(tets)):
+        grid.InsertNextCell(10, 4, list(range(4 * t, 4 * t + 4)))
+    u = numpy_to_vtk(np.vstack(worlds) - X, deep=1)
+    u.SetName("Displacement")
+    grid.GetPointData().AddArray(u)
+    f = vtkElasticStress()
+    f.SetLameParameters(lam, mu)
+    f.PaperStrainConventionOn()  # reports the paper's strain; the forces stay the same
+    f.SetInputData(grid)
+    f.Update()
+    force = vtk_to_numpy(f.GetOutput().GetPointData().GetArray("NodalForce"))
+    expected = np.vstack([paper_eq27_forces(m, p, lam, mu) for m, p in zip(tets, worlds)])
+    np.testing.assert_allclose(force, expected, rtol=1e-9, atol=1e-9 * np.abs(expected).max())
+    strain = vtk_to_numpy(f.GetOutput().GetCellData().GetArray("GreenStrain"))
+    for t, (m, p) in enumerate(zip(tets, worlds)):
+        beta = np.linalg.inv(np.vstack([m.T, np.ones(4)]))
+        F = p.T @ beta[:, :3]
+        np.testing.assert_allclose(strain[t], sym6(F.T @ F - np.eye(3)), atol=1e-12)
 
 
 def test_command_line(tmp_path, mesh):

@@ -265,7 +265,7 @@ def test_command_line_simulates_a_user_mesh(tmp_path):
 @pytest.mark.slow
 def test_weaker_bowl_breaks_more():
     # The paper's Fig. 11 trend, short: a coarse bowl dropped at 5 m/s with Table 1's bowl
-    # material, at the strongest (52.9) and the weakest (13.2) toughness, 1.5 ms.
+    # material, at the strongest (52.9) and the weakest (13.2) toughness, 3 ms.
     from fracture import scenes, surfaces, vtkTetGenTetrahedralize
     tetgen = vtkTetGenTetrahedralize()
     tetgen.SetInputData(scenes._moved(surfaces.bowl(arc_segments=4, segments=12), 0, 0, 0.001))
@@ -282,16 +282,45 @@ def test_weaker_bowl_breaks_more():
         sim = vtkBrittleFractureSimulation()
         sim.SetInputData(bowl)
         m = scenes.BOWL
-        sim.PaperStrainConventionOn()
         sim.SetLameParameters(m["lam"], m["mu"])
         sim.SetDampingPhi(m["phi"])
         sim.SetDampingPsi(m["psi"])
         sim.SetDensity(m["rho"])
         sim.SetToughness(tau)
-        sim.SetEndTime(0.0015)
-        sim.SetFrameInterval(0.0015)
+        sim.SetEndTime(0.003)
+        sim.SetFrameInterval(0.003)
         sim.Update()
         results[tau] = (sim.GetNumberOfFractureEvents(), sim.GetNumberOfFragments())
     print("bowl drop (events, fragments):", results)
     assert results[13.2][0] > 3 * results[52.9][0]
     assert results[13.2][1] > results[52.9][1]
+
+
+def test_column_settles_under_its_weight_with_table1_constants_as_printed():
+    # A column on a clamped base, lambda = 0 (no lateral stress: a 1D bar, E = 2 mu), damped
+    # near critically for its first mode, with the paper's strain convention switched on:
+    # its top settles at rho g L^2 / (2 E), E from mu as entered (the convention changes only
+    # how strains are reported). Linear elements are exact at the nodes for this 1D problem.
+    length, rho, mu = 0.2, 1000.0, 1e6
+    grid, X = tet_blocks(2, 2, 10, length / 10)
+    sim = vtkBrittleFractureSimulation()
+    sim.SetInputData(grid)
+    sim.PaperStrainConventionOn()
+    sim.SetLameParameters(0.0, mu)
+    k = math.pi / (2 * length)  # first mode of a fixed-free bar
+    sim.SetDampingPsi(rho * math.sqrt(2 * mu / rho) / k)  # gamma = psi k^2 / rho = omega_1
+    sim.SetDensity(rho)
+    sim.GroundOff()
+    sim.FixNodesBelowOn()
+    sim.SetFixedHeight(1e-9)
+    sim.SetEndTime(0.05)
+    sim.SetFrameInterval(0.05)
+    sim.Update()
+    top = X[:, 2] > length - 1e-9
+    z = vtk_to_numpy(sim.GetOutput().GetPoints().GetData())[:, 2]
+    settled = np.mean(z[top] - X[top, 2])
+    expected = -rho * 9.81 * length ** 2 / (2 * 2 * mu)
+    print("column: top moved", settled, "expected", expected, "in", sim.GetNumberOfSteps(), "steps")
+    assert settled == pytest.approx(expected, rel=0.01)
+    # Implicit damping: the step is elastic, not the viscous limit rho h^2 / (16 (2 psi)).
+    assert sim.GetNumberOfSteps() < 1000

@@ -1,0 +1,285 @@
+// The implicit damping of FractureSimulation against numbers known without it: a damped bar's
+// first mode decays at the analytic rate at steps 10 and 50 times the explicit viscous limit,
+// halving the solve's tolerance changes nothing visible, the energy never grows, rigid motion
+// is not damped (a stretching motion is), and undamped runs are symplectic Euler bit for bit.
+#include "FractureSimulation.h"
+#include "KernelTest.h"
+#include "KuhnBox.h"
+
+#include <cmath>
+#include <iostream>
+#include <vector>
+
+using fracture::FractureSimulation;
+using fracture::SimulationSettings;
+
+namespace
+{
+const double Pi = std::acos(-1.0);
+
+// A thin bar along x (n cubes of 1 cm) with lambda = 0 and phi = 0, so that a longitudinal
+// motion stays uniaxial with no lateral stress: rho u_tt = E u_xx + 2 psi u_xxt, E = 2 mu.
+struct DampedBar
+{
+  static constexpr int Cells = 50;
+  static constexpr double H = 0.01, Rho = 1000.0, Young = 1e6, Psi = 3000.0;
+  fracture_test::KuhnBox Box{ Cells, 1, 1, H };
+  double Length() const { return Cells * H; }
+
+  SimulationSettings Settings(bool implicit, double step) const
+  {
+    SimulationSettings s;
+    s.Material.Lambda = 0.0;
+    s.Material.Mu = 0.5 * Young;
+    s.Material.Psi = Psi;
+    s.Density = Rho;
+    s.Gravity[2] = 0.0;
+    s.MinimumStepFraction = 0.0;
+    s.ImplicitDamping = implicit;
+    s.TimeStep = step;
+    return s;
+  }
+
+  // Set into its first free-free mode u = A cos(pi x / L), at rest.
+  void Excite(FractureSimulation& sim, double amplitude) const
+  {
+    std::vector<double> x = this->Box.Points;
+    for (std::size_t p = 0; p < x.size() / 3; ++p)
+    {
+      x[3 * p] += amplitude * std::cos(Pi * x[3 * p] / this->Length());
+    }
+    sim.SetWorldPoints(x);
+  }
+
+  // The mode's amplitude: the mass-weighted projection of u_x on cos(pi x / L).
+  double Mode(const FractureSimulation& sim) const
+  {
+    const std::vector<double>& x = sim.GetWorldPoints();
+    double projection = 0.0, norm = 0.0;
+    for (std::size_t p = 0; p < x.size() / 3; ++p)
+    {
+      const double c = std::cos(Pi * this->Box.Points[3 * p] / this->Length());
+      projection += sim.GetMasses()[p] * (x[3 * p] - this->Box.Points[3 * p]) * c;
+      norm += sim.GetMasses()[p] * c * c;
+    }
+    return projection / norm;
+  }
+};
+
+// Staggered energy U(x_n) + 1/2 sum m v_{n-1/2} . v_{n+1/2}, which leapfrog keeps exactly for
+// a linear undamped system: one step, returning it at the step's start.
+double StepWithStaggeredEnergy(FractureSimulation& sim)
+{
+  const double elastic = sim.ComputeEnergies().Elastic;
+  const std::vector<double> before = sim.GetVelocities();
+  FRACTURE_CHECK(sim.Step().empty());
+  double kinetic = 0.0;
+  for (std::size_t i = 0; i < before.size(); ++i)
+  {
+    kinetic += 0.5 * sim.GetMasses()[i / 3] * before[i] * sim.GetVelocities()[i];
+  }
+  return elastic + kinetic;
+}
+
+void TestDampedBarDecaysAtTheAnalyticRate()
+{
+  const DampedBar bar;
+  // The explicit scheme's viscous limit and the elastic limit of the implicit one.
+  const double viscous = FractureSimulation(bar.Box.Points, bar.Box.Tets, bar.Settings(false, 0.0))
+                           .GetStableTimeStep();
+  const double elastic = FractureSimulation(bar.Box.Points, bar.Box.Tets, bar.Settings(true, 0.0))
+                           .GetStableTimeStep();
+  std::cout << "damped bar: viscous limit " << viscous << " s, elastic limit " << elastic
+            << " s (" << elastic / viscous << "x)" << std::endl;
+  FRACTURE_CHECK(50.0 * viscous < 0.9 * elastic); // both steps below are stable elastically
+
+  const double k = Pi / bar.Length();
+  const double omega0 = k * std::sqrt(DampedBar::Young / DampedBar::Rho);
+  const double gamma = DampedBar::Psi * k * k / DampedBar::Rho; // (2 psi) k^2 / (2 rho)
+  const double omegaD = std::sqrt(omega0 * omega0 - gamma * gamma);
+  const double amplitude = 1e-4 * bar.Length();
+  std::vector<double> endPositions[2];
+  for (const double factor : { 10.0, 50.0 })
+  {
+    for (const double tolerance : { 1e-4, 5e-5 })
+    {
+      SimulationSettings s = bar.Settings(true, factor * viscous);
+      s.DampingTolerance = tolerance;
+      FractureSimulation sim(bar.Box.Points, bar.Box.Tets, s);
+      bar.Excite(sim, amplitude);
+      // Extremes of q(t) lie at t_n = n pi / omega_d, |q(t_n)| = A exp(-gamma t_n): fit
+      // log |q| at the sampled extremes (refined by a parabola through three samples).
+      std::vector<double> t, q;
+      double previousEnergy = StepWithStaggeredEnergy(sim), highestRise = 0.0;
+      const double initialEnergy = previousEnergy;
+      while (sim.GetTime() < 2.5 * Pi / omegaD)
+      {
+        t.push_back(sim.GetTime());
+        q.push_back(bar.Mode(sim));
+        const double energy = StepWithStaggeredEnergy(sim);
+        highestRise = std::max(highestRise, energy - previousEnergy);
+        previousEnergy = energy;
+      }
+      double sumT = 0.0, sumL = 0.0, sumTT = 0.0, sumTL = 0.0;
+      int extremes = 0;
+      for (std::size_t i = 1; i + 1 < q.size(); ++i)
+      {
+        if ((q[i] - q[i - 1]) * (q[i + 1] - q[i]) < 0.0)
+        {
+          const double a = 0.5 * (q[i + 1] - 2.0 * q[i] + q[i - 1]), b = 0.5 * (q[i + 1] - q[i - 1]);
+          const double shift = -b / (2.0 * a); // in steps, within (-1, 1)
+          const double dt = t[i + 1] - t[i];
+          const double te = t[i] + shift * dt, qe = q[i] + b * shift + a * shift * shift;
+          sumT += te;
+          sumL += std::log(std::abs(qe));
+          sumTT += te * te;
+          sumTL += te * std::log(std::abs(qe));
+          ++extremes;
+        }
+      }
+      const double slope = (extremes * sumTL - sumT * sumL) / (extremes * sumTT - sumT * sumT);
+      std::cout << "  step " << factor << "x viscous limit, tolerance " << tolerance << ": "
+                << sim.GetNumberOfSteps() << " steps, " << sim.GetDampingIterations()
+                << " CG iterations, " << extremes << " extremes, decay rate " << -slope
+                << " (analytic " << gamma << "), largest energy rise per step "
+                << highestRise / initialEnergy << " of the initial" << std::endl;
+      FRACTURE_CHECK(extremes >= 2);
+      FRACTURE_CHECK_NEAR(-slope, gamma, 0.02 * gamma);
+      FRACTURE_CHECK(highestRise <= 1e-9 * initialEnergy); // the energy never grows
+      FRACTURE_CHECK(previousEnergy < 0.01 * initialEnergy);
+      if (factor == 50.0)
+      {
+        endPositions[tolerance < 1e-4 ? 1 : 0] = sim.GetWorldPoints();
+      }
+    }
+  }
+  // Halving the tolerance changes nothing visible: positions agree to a tiny fraction of the
+  // vibration's amplitude.
+  double largest = 0.0;
+  for (std::size_t i = 0; i < endPositions[0].size(); ++i)
+  {
+    largest = std::max(largest, std::abs(endPositions[0][i] - endPositions[1][i]));
+  }
+  std::cout << "  tolerance halved: positions move by " << largest / amplitude
+            << " of the amplitude" << std::endl;
+  FRACTURE_CHECK(largest < 1e-4 * amplitude);
+}
+
+void TestRigidMotionIsNotDamped()
+{
+  // A cube spinning about z and drifting, heavily damped, no gravity: the damping stress
+  // vanishes for rigid motion (F^T dF/dt skew), so the kinetic energy stays; the same cube
+  // stretching at the same kinetic energy loses most of it.
+  const fracture_test::KuhnBox box(4, 4, 4, 0.025);
+  SimulationSettings s;
+  s.Material = fracture::MaterialFromYoungPoisson(1e8, 0.25);
+  s.Material.Psi = 2e5;
+  s.Material.Phi = 1e5;
+  s.Density = 2500.0;
+  s.Gravity[2] = 0.0;
+  const std::size_t n = box.Points.size() / 3;
+  std::vector<double> spin(3 * n), stretch(3 * n);
+  const double omega = 20.0, centre = 0.05;
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    const double x = box.Points[3 * p] - centre, y = box.Points[3 * p + 1] - centre;
+    spin[3 * p] = -omega * y + 0.3;
+    spin[3 * p + 1] = omega * x;
+    spin[3 * p + 2] = 0.1;
+    stretch[3 * p] = omega * x;
+    stretch[3 * p + 1] = omega * y;
+  }
+  double kept[2];
+  for (int motion = 0; motion < 2; ++motion)
+  {
+    FractureSimulation sim(box.Points, box.Tets, s);
+    sim.SetVelocities(motion == 0 ? spin : stretch);
+    const double start = sim.ComputeEnergies().Kinetic;
+    while (sim.GetTime() < 0.25 * Pi / omega) // a quarter turn
+    {
+      FRACTURE_CHECK(sim.Step().empty());
+    }
+    const FractureSimulation::Energies e = sim.ComputeEnergies();
+    kept[motion] = (e.Kinetic + e.Elastic) / start;
+    double momentum[3];
+    sim.ComputeMomentum(momentum);
+    if (motion == 0)
+    {
+      const double mass = sim.GetTotalMass();
+      FRACTURE_CHECK_NEAR(momentum[0], 0.3 * mass, 1e-9 * mass);
+      FRACTURE_CHECK_NEAR(momentum[2], 0.1 * mass, 1e-9 * mass);
+    }
+    std::cout << (motion == 0 ? "spinning" : "stretching") << " cube: " << sim.GetNumberOfSteps()
+              << " steps, keeps " << kept[motion] << " of its energy" << std::endl;
+  }
+  FRACTURE_CHECK(kept[0] > 0.999);
+  FRACTURE_CHECK(kept[1] < 0.5);
+}
+
+void TestUndampedIsSymplecticEuler()
+{
+  // Without damping, implicit or explicit damping take the same path: bit for bit.
+  const fracture_test::KuhnBox box(6, 2, 2, 0.02);
+  SimulationSettings s;
+  s.Material = fracture::MaterialFromYoungPoisson(1e8, 0.25);
+  s.Density = 2500.0;
+  std::vector<double> x = box.Points;
+  for (std::size_t p = 0; p < x.size() / 3; ++p)
+  {
+    x[3 * p + 2] += 1e-4 * std::sin(20.0 * x[3 * p]);
+  }
+  std::vector<double> end[2];
+  for (int implicit = 0; implicit < 2; ++implicit)
+  {
+    s.ImplicitDamping = implicit == 1;
+    FractureSimulation sim(box.Points, box.Tets, s);
+    sim.SetWorldPoints(x);
+    for (int i = 0; i < 200; ++i)
+    {
+      FRACTURE_CHECK(sim.Step().empty());
+    }
+    FRACTURE_CHECK(sim.GetDampingIterations() == 0);
+    end[implicit] = sim.GetWorldPoints();
+  }
+  FRACTURE_CHECK(end[0] == end[1]);
+}
+
+void TestFixedTetsDoNotSetTheStep()
+{
+  // A bar whose first cube is squashed flat (a stiff, tiny-step region) and clamped: once its
+  // nodes are fixed, the step is the rest of the bar's.
+  fracture_test::KuhnBox box(6, 1, 1, 0.02);
+  std::vector<char> fixed(box.Points.size() / 3, 0);
+  for (std::size_t p = 0; p < fixed.size(); ++p)
+  {
+    if (box.Points[3 * p] < 0.03)
+    {
+      box.Points[3 * p] *= 0.1; // the first cube 2 mm long, the second 2.8 cm
+      fixed[p] = box.Points[3 * p] < 0.005;
+    }
+  }
+  SimulationSettings s;
+  s.Material = fracture::MaterialFromYoungPoisson(1e8, 0.25);
+  s.Density = 2500.0;
+  s.MinimumStepFraction = 0.0;
+  FractureSimulation sim(box.Points, box.Tets, s);
+  const double free = sim.GetStableTimeStep();
+  sim.SetFixed(fixed);
+  const double clamped = sim.GetStableTimeStep();
+  std::cout << "squashed bar: step " << free << " s free, " << clamped << " s clamped" << std::endl;
+  FRACTURE_CHECK(clamped > 5.0 * free);
+  FRACTURE_CHECK_NEAR(sim.GetTimeStep(), s.CourantNumber * clamped, 1e-15);
+  FRACTURE_CHECK(sim.GetMinimumTetStep() == clamped);
+  FRACTURE_CHECK(sim.Step().empty());
+  FRACTURE_CHECK(sim.GetTimeStep() > 5.0 * s.CourantNumber * free); // the step kept it
+}
+}
+
+int main()
+{
+  TestDampedBarDecaysAtTheAnalyticRate();
+  TestRigidMotionIsNotDamped();
+  TestUndampedIsSymplecticEuler();
+  TestFixedTetsDoNotSetTheStep();
+  return FRACTURE_TEST_RESULT();
+}
