@@ -332,6 +332,12 @@ std::string vtkTetGenTetrahedralize::GetEffectiveSwitches(
     {
       s += 'Y';
     }
+    s += "O" + std::to_string(this->OptimizationLevel);
+    if (this->MaxDihedralAngle > 0.0)
+    {
+      std::snprintf(buffer, sizeof(buffer), "o/%.9g", this->MaxDihedralAngle);
+      s += buffer;
+    }
   }
   if (severalRegions && s.find('A') == std::string::npos)
   {
@@ -647,6 +653,8 @@ void vtkTetGenTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "RadiusEdgeRatio: " << this->RadiusEdgeRatio << "\n";
   os << indent << "MinDihedralAngle: " << this->MinDihedralAngle << "\n";
+  os << indent << "OptimizationLevel: " << this->OptimizationLevel << "\n";
+  os << indent << "MaxDihedralAngle: " << this->MaxDihedralAngle << "\n";
   os << indent << "MaxVolume: " << this->MaxVolume << "\n";
   os << indent << "RelativeMaxVolume: " << this->RelativeMaxVolume << "\n";
   os << indent << "PreserveSurface: " << this->PreserveSurface << "\n";

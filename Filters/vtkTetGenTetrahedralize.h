@@ -93,6 +93,20 @@ public:
 
   ///@{
   /**
+   * TetGen's mesh optimisation after meshing (TetGen `O`, `o/`): OptimizationLevel 0 (none)
+   * to 9 (most passes of edge/face flips, smoothing and vertex insertion), TetGen's default
+   * 2; MaxDihedralAngle (degrees, TetGen `o/`) the largest dihedral angle those passes aim
+   * below, 0 keeping TetGen's default (165 with quality refinement). A simulation's explicit
+   * step is set by its worst tet: optimising removes the flattest ones.
+   */
+  vtkSetClampMacro(OptimizationLevel, int, 0, 9);
+  vtkGetMacro(OptimizationLevel, int);
+  vtkSetClampMacro(MaxDihedralAngle, double, 0.0, 179.0);
+  vtkGetMacro(MaxDihedralAngle, double);
+  ///@}
+
+  ///@{
+  /**
    * Raw TetGen switches (e.g. "pq1.414a0.0001"). When set and not empty they replace the
    * named parameters above. Default none.
    */
@@ -117,6 +131,8 @@ protected:
   double MaxVolume = 0.0;
   double RelativeMaxVolume = 0.0;
   bool PreserveSurface = false;
+  int OptimizationLevel = 2;
+  double MaxDihedralAngle = 0.0;
   char* Switches = nullptr;
 
 private:

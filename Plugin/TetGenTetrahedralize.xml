@@ -62,6 +62,23 @@
           (TetGen Y).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="OptimizationLevel" command="SetOptimizationLevel"
+                         number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="0" max="9" />
+        <Documentation>
+          TetGen's mesh optimisation (TetGen O): 0 none, up to 9 for the most flip,
+          smoothing and insertion passes. A simulation's time step is set by its worst tet;
+          higher levels remove flat tets.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaxDihedralAngle" command="SetMaxDihedralAngle"
+                            number_of_elements="1" default_values="0.0">
+        <DoubleRangeDomain name="range" min="0.0" max="179.0" />
+        <Documentation>
+          The largest dihedral angle (degrees) the optimisation aims below (TetGen o/);
+          0 keeps TetGen's default (165 with quality refinement).
+        </Documentation>
+      </DoubleVectorProperty>
       <StringVectorProperty name="Switches" command="SetSwitches" number_of_elements="1"
                             default_values="" panel_visibility="advanced">
         <Documentation>

@@ -99,6 +99,8 @@ def cmd_tetrahedralize(args):
     tetgen.SetMaxVolume(args.max_volume)
     tetgen.SetRelativeMaxVolume(args.relative_max_volume)
     tetgen.SetPreserveSurface(args.preserve_surface)
+    tetgen.SetOptimizationLevel(args.optimization_level)
+    tetgen.SetMaxDihedralAngle(args.max_dihedral_angle)
     if args.switches:
         tetgen.SetSwitches(args.switches)
     tetgen.SetInputData(surface)
@@ -268,6 +270,9 @@ def _mesh_of(scene, data):
     tetgen.SetMaxVolume(scene.max_volume)
     tetgen.SetRadiusEdgeRatio(1.5)
     tetgen.SetMinDihedralAngle(12.0)
+    # The worst tet sets the step: optimise the flattest away.
+    tetgen.SetOptimizationLevel(9)
+    tetgen.SetMaxDihedralAngle(120.0)
     if run_filter(tetgen, "tetrahedralize") is None:
         raise SystemExit(1)
     return tetgen.GetOutput()
@@ -407,6 +412,10 @@ def build_parser():
     t.add_argument("--relative-max-volume", type=float, default=0.0,
                    help="fraction of the enclosed volume")
     t.add_argument("--preserve-surface", action="store_true")
+    t.add_argument("--optimization-level", type=int, default=2,
+                   help="TetGen's mesh optimisation, 0 (none) to 9 (TetGen O; default 2)")
+    t.add_argument("--max-dihedral-angle", type=float, default=0.0,
+                   help="degrees the optimisation aims below (TetGen o/; 0: TetGen's 165)")
     t.add_argument("--switches", help="raw TetGen switches (replace the options above)")
     t.set_defaults(run=cmd_tetrahedralize)
 

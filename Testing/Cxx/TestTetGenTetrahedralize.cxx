@@ -10,6 +10,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
 #include "vtkMeshQuality.h"
 #include "vtkPointData.h"
 #include "vtkReverseSense.h"
@@ -53,6 +54,49 @@ double MinDihedralAngle(vtkUnstructuredGrid* grid)
     ->GetArray("Quality")
     ->GetRange(range);
   return range[0];
+}
+
+// The largest dihedral angle of any tet (degrees), from the faces' outward normals.
+double MaxDihedralAngle(vtkUnstructuredGrid* grid)
+{
+  double largest = 0.0;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    const vtkIdType* ids;
+    vtkIdType n;
+    grid->GetCellPoints(c, n, ids);
+    double p[4][3];
+    for (int k = 0; k < 4; ++k)
+    {
+      grid->GetPoint(ids[k], p[k]);
+    }
+    double normal[4][3]; // outward normal of the face opposite vertex k
+    for (int k = 0; k < 4; ++k)
+    {
+      const double* a = p[(k + 1) % 4];
+      const double* b = p[(k + 2) % 4];
+      const double* d = p[(k + 3) % 4];
+      double u[3], v[3], w[3];
+      vtkMath::Subtract(b, a, u);
+      vtkMath::Subtract(d, a, v);
+      vtkMath::Cross(u, v, normal[k]);
+      vtkMath::Subtract(p[k], a, w);
+      if (vtkMath::Dot(normal[k], w) > 0.0)
+      {
+        vtkMath::MultiplyScalar(normal[k], -1.0);
+      }
+      vtkMath::Normalize(normal[k]);
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        const double cosine = std::max(-1.0, std::min(1.0, vtkMath::Dot(normal[i], normal[j])));
+        largest = std::max(largest, 180.0 - vtkMath::DegreesFromRadians(std::acos(cosine)));
+      }
+    }
+  }
+  return largest;
 }
 
 // Volume and boundary area of the mesh equal those of the surface; all tets positive.
@@ -109,6 +153,21 @@ int TestTetGenTetrahedralize(int, char*[])
   const double qualityAngle = MinDihedralAngle(tetgen->GetOutput());
   std::cout << "min dihedral angle: " << rawAngle << " -> " << qualityAngle << " degrees\n";
   ok &= Check(qualityAngle > rawAngle + 1.0, "quality switches raise the minimum dihedral angle");
+
+  // Optimisation: aiming the flips and smoothing below 120 degrees removes the flattest tets.
+  tetgen->SetOptimizationLevel(0);
+  ok &= CheckMeshOfSurface("sphere, q1.5/15, no optimisation", sphere, tetgen);
+  const double unoptimised = MaxDihedralAngle(tetgen->GetOutput());
+  tetgen->SetOptimizationLevel(9);
+  tetgen->SetMaxDihedralAngle(120.0);
+  ok &= Check(tetgen->GetEffectiveSwitches(1.0, false).find("O9o/120") != std::string::npos,
+    "optimisation switches O9o/120");
+  ok &= CheckMeshOfSurface("sphere, q1.5/15, O9o/120", sphere, tetgen);
+  const double optimised = MaxDihedralAngle(tetgen->GetOutput());
+  std::cout << "max dihedral angle: " << unoptimised << " -> " << optimised << " degrees\n";
+  ok &= Check(optimised < unoptimised - 5.0, "optimisation lowers the maximum dihedral angle");
+  tetgen->SetOptimizationLevel(2);
+  tetgen->SetMaxDihedralAngle(0.0);
   tetgen->SetRadiusEdgeRatio(2.0);
   tetgen->SetMinDihedralAngle(0.0);
 
