@@ -1069,7 +1069,16 @@ void FractureSimulation::SolveDamping(const std::vector<double>& rhs, std::vecto
   r.resize(3 * n);
   z.resize(3 * n);
   d.resize(3 * n);
-  this->UpdateDampingPreconditioner();
+  // The preconditioner only steers convergence: it is refreshed every few steps, after splits
+  // and when the step changed, not every step (it costs about two products with C).
+  if (this->BlockInverse.size() != 6 * static_cast<std::size_t>(n) || // splits add points
+    this->Steps >= this->PreconditionerStep + 8 ||
+    std::abs(dt - this->PreconditionerDt) > 0.1 * this->PreconditionerDt)
+  {
+    this->UpdateDampingPreconditioner();
+    this->PreconditionerStep = this->Steps;
+    this->PreconditionerDt = dt;
+  }
   auto precondition = [&](const std::vector<double>& in, std::vector<double>& out) {
     double dot = 0.0;
     for (Id p = 0; p < n; ++p)
@@ -1136,6 +1145,29 @@ void FractureSimulation::SolveDamping(const std::vector<double>& rhs, std::vecto
   }
   this->LastDampingIterations = iteration;
   this->DampingIterations += iteration;
+  // C's rows sum to zero (internal forces), so the exact dv carries the impulse of rhs; the
+  // truncated solve's residual does not sum to zero. A uniform velocity, which C does not
+  // see, restores the momentum exactly when nothing is fixed (fixed nodes take reactions).
+  double impulse[3] = { 0.0, 0.0, 0.0 }, mass = 0.0;
+  for (Id p = 0; p < n; ++p)
+  {
+    if (this->Fixed[p])
+    {
+      return;
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      impulse[i] += free[p] ? rhs[3 * p + i] - this->Mass[p] * dv[3 * p + i] : 0.0;
+    }
+    mass += free[p] ? this->Mass[p] : 0.0;
+  }
+  for (Id p = 0; p < n && mass > 0.0; ++p)
+  {
+    for (int i = 0; i < 3 && free[p]; ++i)
+    {
+      dv[3 * p + i] += impulse[i] / mass;
+    }
+  }
 }
 
 std::string FractureSimulation::Step()

@@ -251,6 +251,8 @@ private:
   std::vector<double> Trial, DeltaV, DampingRhs, Residual, Search, Product, Preconditioned, BlockInverse;
   long DampingIterations = 0;
   int LastDampingIterations = 0;
+  long PreconditionerStep = 0; // when BlockInverse was computed, and for which step size
+  double PreconditionerDt = 0.0;
   double MedianTetStep = 0.0, MinimumTetStep = 0.0;
   std::vector<double> ReadyTime; // per point: the earliest time it may split (crack speed)
   std::vector<char> Fixed;
