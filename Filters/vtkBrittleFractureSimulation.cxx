@@ -6,6 +6,7 @@
 #include "vtkElasticStress.h"
 
 #include "vtkCellArray.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -56,6 +57,12 @@ struct vtkBrittleFractureSimulation::Internals
   std::vector<Frame> Frames;
   std::string Failure;
   vtkNew<vtkPolyData> LastCracks, LastObstacle;
+  // Over the frames so far: the most inverted tets in one frame, how many frames had any,
+  // the smallest dihedral angle; the last frame's statistics.
+  vtkIdType MaxInvertedTets = 0, FramesWithInvertedTets = 0;
+  double MinDihedralAngle = 180.0;
+  fracture::FractureSimulation::MeshStatistics Last;
+  bool Warned = false; // the run's one warning about inverted tets
 };
 
 namespace
@@ -141,6 +148,26 @@ double vtkBrittleFractureSimulation::GetSoftenedVolumeFraction() const
 {
   const auto& sim = this->Internal->Simulation;
   return sim ? sim->GetSoftenedVolumeFraction() : 0.0;
+}
+
+vtkIdType vtkBrittleFractureSimulation::GetMaxInvertedTets() const
+{
+  return this->Internal->MaxInvertedTets;
+}
+
+double vtkBrittleFractureSimulation::GetMinDihedralAngle() const
+{
+  return this->Internal->MinDihedralAngle;
+}
+
+vtkIdType vtkBrittleFractureSimulation::GetNumberOfFragmentsOnePercent() const
+{
+  return static_cast<vtkIdType>(this->Internal->Last.FragmentsOnePercent);
+}
+
+double vtkBrittleFractureSimulation::GetLargestFragmentFraction() const
+{
+  return this->Internal->Last.LargestFragmentFraction;
 }
 
 double vtkBrittleFractureSimulation::GetMedianTetStep() const
@@ -295,6 +322,9 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
   in.Simulation.reset();
   in.Frames.clear();
   in.Failure.clear();
+  in.MaxInvertedTets = in.FramesWithInvertedTets = 0;
+  in.MinDihedralAngle = 180.0;
+  in.Warned = false;
 
   const vtkIdType numberOfPoints = input->GetNumberOfPoints();
   std::vector<double> material(3 * numberOfPoints);
@@ -436,6 +466,10 @@ void vtkBrittleFractureSimulation::StoreFrame()
   stress->ComputeGreenStrainOff();
   stress->ComputePK2StressOff();
   stress->ComputeNodalForcesOff();
+  // Inverted tets are counted per frame and reported once at the end of the run, not by a
+  // warning per frame.
+  vtkNew<vtkCallbackCommand> quiet;
+  stress->AddObserver(vtkCommand::WarningEvent, quiet);
   stress->Update();
 
   Internals::Frame frame;
@@ -456,6 +490,14 @@ void vtkBrittleFractureSimulation::StoreFrame()
   AddFieldValue(fd, "SimulationTime", sim.GetTime());
   AddFieldValue(fd, "TimeStep", sim.GetTimeStep());
   AddFieldValue(fd, "FractureEvents", static_cast<double>(sim.GetNumberOfFractureEvents()));
+  in.Last = sim.ComputeMeshStatistics(fragmentOfTet, this->NumberOfFragments);
+  AddFieldValue(fd, "InvertedTets", static_cast<double>(in.Last.InvertedTets));
+  AddFieldValue(fd, "MinDihedralAngle", in.Last.MinDihedralAngle);
+  AddFieldValue(fd, "FragmentsOnePercent", static_cast<double>(in.Last.FragmentsOnePercent));
+  AddFieldValue(fd, "LargestFragmentFraction", in.Last.LargestFragmentFraction);
+  in.MaxInvertedTets = std::max<vtkIdType>(in.MaxInvertedTets, in.Last.InvertedTets);
+  in.FramesWithInvertedTets += in.Last.InvertedTets > 0 ? 1 : 0;
+  in.MinDihedralAngle = std::min(in.MinDihedralAngle, in.Last.MinDihedralAngle);
 
   // A crack face opened when the last of its points was first duplicated.
   frame.Cracks = vtkSmartPointer<vtkPolyData>::New();
@@ -654,6 +696,14 @@ int vtkBrittleFractureSimulation::RequestData(
   }
   this->NumberOfFragments =
     static_cast<vtkIdType>(frame.Mesh->GetCellData()->GetArray("FragmentId")->GetRange()[1]) + 1;
+  if (in.Frames.size() == in.FrameTimes.size() && in.FramesWithInvertedTets > 0 && !in.Warned)
+  {
+    in.Warned = true;
+    vtkWarningMacro(<< in.FramesWithInvertedTets << " of " << in.Frames.size()
+                    << " frames have inverted tets (VolumeRatio <= 0), at most "
+                    << in.MaxInvertedTets << " in one frame; their stresses are finite but describe "
+                       "a non-physical state (field data InvertedTets per frame).");
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -262,6 +262,21 @@ public:
   vtkIdType GetNumberOfDampingIterations() const;
   ///@}
 
+  ///@{
+  /**
+   * What a viewer checks in the frames (each frame also has them as field data
+   * InvertedTets, MinDihedralAngle, FragmentsOnePercent, LargestFragmentFraction): the most
+   * tets inverted in one frame (det F <= 0), the smallest dihedral angle of any tet in
+   * material space over all frames (degrees), and in the last frame computed the pieces
+   * holding at least 1 % of the volume and the largest piece's share of it. A run whose
+   * frames had inverted tets says so in one warning at its end.
+   */
+  vtkIdType GetMaxInvertedTets() const;
+  double GetMinDihedralAngle() const;
+  vtkIdType GetNumberOfFragmentsOnePercent() const;
+  double GetLargestFragmentFraction() const;
+  ///@}
+
 protected:
   vtkBrittleFractureSimulation();
   ~vtkBrittleFractureSimulation() override;

@@ -55,6 +55,55 @@ FaceKey MakeKey(Id a, Id b, Id c)
 // The faces of tet (v0, v1, v2, v3), each oriented outward for a positive tet.
 const int FaceVertices[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
 
+// Shape quality of a tet from its corners: sqrt(6 / sum_k |grad N_k|^2) / longest edge,
+// 1 for a regular tet and 0 for a flat one (|grad N_k| = 1 / h_k, h_k the height over face
+// k): the explicit stable step relative to the tet's size. 0 for inverted or flat tets.
+double ShapeQuality(const double* const p[4])
+{
+  double e[3][3];
+  for (int c = 0; c < 3; ++c)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      e[c][i] = p[c + 1][i] - p[0][i];
+    }
+  }
+  auto cross = [](const double* a, const double* b, double* out) {
+    out[0] = a[1] * b[2] - a[2] * b[1];
+    out[1] = a[2] * b[0] - a[0] * b[2];
+    out[2] = a[0] * b[1] - a[1] * b[0];
+  };
+  double n[4][3]; // area vectors of the faces opposite vertices 1..3 (times 2), and vertex 0
+  cross(e[1], e[2], n[1]);
+  cross(e[2], e[0], n[2]);
+  cross(e[0], e[1], n[3]);
+  const double det = e[0][0] * n[1][0] + e[0][1] * n[1][1] + e[0][2] * n[1][2];
+  if (!(det > 0.0))
+  {
+    return 0.0;
+  }
+  double gradients = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    n[0][i] = -(n[1][i] + n[2][i] + n[3][i]);
+  }
+  for (const auto& a : n)
+  {
+    gradients += a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+  }
+  gradients /= det * det;
+  double longest = 0.0;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = i + 1; j < 4; ++j)
+    {
+      const double d[3] = { p[j][0] - p[i][0], p[j][1] - p[i][1], p[j][2] - p[i][2] };
+      longest = std::max(longest, d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    }
+  }
+  return std::sqrt(6.0 / (gradients * longest));
+}
+
 Id FindRoot(std::vector<Id>& parent, Id i)
 {
   while (parent[i] != i)
@@ -180,19 +229,10 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
     }
   }
   meanEdge /= static_cast<double>(distance.size());
+  // Signed distances snapped with a given snap distance (relative): a vertex near the plane
+  // lies on it, and so does the nearer end of an edge the plane would cut too near that end.
+  std::unordered_map<Id, double> snapped;
   const double sinSnap = std::sin(options.SnapAngle);
-  bool plus = false, minus = false;
-  for (auto& [v, d] : distance)
-  {
-    const double* xv = &this->World[3 * v];
-    const double e[3] = { xv[0] - xn[0], xv[1] - xn[1], xv[2] - xn[2] };
-    d = normal[0] * e[0] + normal[1] * e[1] + normal[2] * e[2];
-    const double length = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-    if (std::abs(d) <= options.SnapDistance * meanEdge || std::abs(d) <= sinSnap * length)
-    {
-      d = 0.0;
-    }
-  }
   // Calls f(a, b) for every edge of the star's tets that does not touch the node and that
   // the plane crosses (its ends on opposite sides).
   auto forEachCrossingEdge = [&](auto&& f) {
@@ -211,31 +251,72 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
       }
     }
   };
-  // A cut too near an edge's end would leave a sliver: snap that end onto the plane, until
-  // every cut edge is cut within [SnapDistance, 1 - SnapDistance] of its length.
-  for (bool changed = true; changed;)
-  {
-    changed = false;
-    forEachCrossingEdge([&](Id a, Id b) {
-      double& da = distance[a];
-      double& db = distance[b];
-      const double s = da / (da - db); // where the edge is cut, from a
-      if (s < options.SnapDistance || s > 1.0 - options.SnapDistance)
+  auto snap = [&](double snapDistance) {
+    for (auto& [v, d] : distance)
+    {
+      const double* xv = &this->World[3 * v];
+      const double e[3] = { xv[0] - xn[0], xv[1] - xn[1], xv[2] - xn[2] };
+      d = normal[0] * e[0] + normal[1] * e[1] + normal[2] * e[2];
+      const double length = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+      if (std::abs(d) <= snapDistance * meanEdge || std::abs(d) <= sinSnap * length)
       {
-        (s < 0.5 ? da : db) = 0.0;
-        changed = true;
+        d = 0.0;
       }
-    });
-  }
-  for (const auto& vd : distance)
+    }
+    // Until every cut edge is cut within [snapDistance, 1 - snapDistance] of its length.
+    for (bool changed = true; changed;)
+    {
+      changed = false;
+      forEachCrossingEdge([&](Id a, Id b) {
+        double& da = distance[a];
+        double& db = distance[b];
+        const double s = da / (da - db); // where the edge is cut, from a
+        if (s < snapDistance || s > 1.0 - snapDistance)
+        {
+          (s < 0.5 ? da : db) = 0.0;
+          changed = true;
+        }
+      });
+    }
+    bool plus = false, minus = false;
+    for (const auto& vd : distance)
+    {
+      plus |= vd.second > 0.0;
+      minus |= vd.second < 0.0;
+    }
+    return plus && minus;
+  };
+  // Quality-aware snapping: the smallest snap distance (from options.SnapDistance up) whose
+  // cut leaves no tet below options.MinimumQuality (ShapeQuality: the stable step relative
+  // to the tet's size), else the one whose worst tet is best.
+  double bestQuality = -1.0;
+  for (double snapDistance = options.SnapDistance;; snapDistance += 0.1)
   {
-    plus |= vd.second > 0.0;
-    minus |= vd.second < 0.0;
+    snapDistance = std::min(snapDistance, options.MaximumSnapDistance);
+    if (snap(snapDistance))
+    {
+      const double quality = this->WorstCutQuality(node, star, distance);
+      if (quality > bestQuality)
+      {
+        bestQuality = quality;
+        snapped = distance;
+      }
+      if (quality >= options.MinimumQuality)
+      {
+        break;
+      }
+    }
+    if (snapDistance >= options.MaximumSnapDistance)
+    {
+      break;
+    }
   }
-  if (!plus || !minus)
+  if (bestQuality < 0.0)
   {
-    return false;
+    return false; // every snap leaves all of the node's tets on one side
   }
+  distance = std::move(snapped);
+  this->LastSplitQuality = bestQuality;
   this->Reshaped.clear();
 
   // Cut edges: vertex pairs of the star's tets on opposite sides, in a global order.
@@ -423,6 +504,132 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
     }
   }
   return true;
+}
+
+double CrackRemesher::WorstCutQuality(
+  Id node, const std::vector<Id>& star, std::unordered_map<Id, double>& distance) const
+{
+  // The cut edges (as Split finds them, without the twins across old cracks, which are cut
+  // alike) and the tets holding them, bisected edge after edge as Split does; new points get
+  // ids -1, -2, ... with material positions interpolated along their edges.
+  std::vector<CutEdge> cuts;
+  for (Id t : star)
+  {
+    const Id* v = &this->Connectivity[4 * t];
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        if (v[i] != node && v[j] != node && distance[v[i]] * distance[v[j]] < 0.0)
+        {
+          const Id a = std::min(v[i], v[j]), b = std::max(v[i], v[j]);
+          cuts.push_back({ a, b, distance[a] / (distance[a] - distance[b]), -1, -1 });
+        }
+      }
+    }
+  }
+  std::sort(cuts.begin(), cuts.end(),
+    [](const CutEdge& x, const CutEdge& y) { return x.A != y.A ? x.A < y.A : x.B < y.B; });
+  cuts.erase(std::unique(cuts.begin(), cuts.end(),
+               [](const CutEdge& x, const CutEdge& y) { return x.A == y.A && x.B == y.B; }),
+    cuts.end());
+  std::vector<std::array<double, 3>> added(cuts.size());
+  std::vector<std::pair<Id, std::size_t>> tetCuts;
+  for (std::size_t c = 0; c < cuts.size(); ++c)
+  {
+    CutEdge& cut = cuts[c];
+    cut.Point = -1 - static_cast<Id>(c);
+    for (int i = 0; i < 3; ++i)
+    {
+      const double a = this->Material[3 * cut.A + i];
+      added[c][i] = a + cut.T * (this->Material[3 * cut.B + i] - a);
+    }
+    for (Id t : this->PointTets[cut.A])
+    {
+      const Id* v = &this->Connectivity[4 * t];
+      if (Holds({ v[0], v[1], v[2], v[3] }, cut.B))
+      {
+        tetCuts.emplace_back(t, c);
+      }
+    }
+  }
+  std::sort(tetCuts.begin(), tetCuts.end());
+  auto position = [&](Id p) { return p >= 0 ? &this->Material[3 * p] : added[-1 - p].data(); };
+  double worst = 1.0;
+  std::vector<Tet> pieces;
+  for (std::size_t i = 0; i < tetCuts.size();)
+  {
+    const Id t = tetCuts[i].first;
+    const Id* v = &this->Connectivity[4 * t];
+    pieces.assign(1, { v[0], v[1], v[2], v[3] });
+    for (; i < tetCuts.size() && tetCuts[i].first == t; ++i)
+    {
+      const CutEdge& cut = cuts[tetCuts[i].second];
+      const std::size_t count = pieces.size();
+      for (std::size_t p = 0; p < count; ++p)
+      {
+        if (Holds(pieces[p], cut.A) && Holds(pieces[p], cut.B))
+        {
+          Tet other = pieces[p];
+          std::replace(pieces[p].begin(), pieces[p].end(), cut.B, cut.Point);
+          std::replace(other.begin(), other.end(), cut.A, cut.Point);
+          pieces.push_back(other);
+        }
+      }
+    }
+    for (const Tet& piece : pieces)
+    {
+      const double* corners[4] = { position(piece[0]), position(piece[1]), position(piece[2]),
+        position(piece[3]) };
+      worst = std::min(worst, ShapeQuality(corners));
+    }
+  }
+  return worst;
+}
+
+double CrackRemesher::GetTetQuality(Id tet) const
+{
+  const Id* v = &this->Connectivity[4 * tet];
+  const double* corners[4] = { &this->Material[3 * v[0]], &this->Material[3 * v[1]],
+    &this->Material[3 * v[2]], &this->Material[3 * v[3]] };
+  return ShapeQuality(corners);
+}
+
+double CrackRemesher::GetTetMinDihedralAngle(Id tet) const
+{
+  const Id* v = &this->Connectivity[4 * tet];
+  double normal[4][3]; // unit outward normals of the faces opposite each vertex
+  for (int k = 0; k < 4; ++k)
+  {
+    const double* a = &this->Material[3 * v[(k + 1) % 4]];
+    const double* b = &this->Material[3 * v[(k + 2) % 4]];
+    const double* c = &this->Material[3 * v[(k + 3) % 4]];
+    const double* o = &this->Material[3 * v[k]];
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    double* n = normal[k];
+    n[0] = u[1] * w[2] - u[2] * w[1];
+    n[1] = u[2] * w[0] - u[0] * w[2];
+    n[2] = u[0] * w[1] - u[1] * w[0];
+    const double side = n[0] * (o[0] - a[0]) + n[1] * (o[1] - a[1]) + n[2] * (o[2] - a[2]);
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    const double scale = length > 0.0 ? (side > 0.0 ? -1.0 : 1.0) / length : 0.0;
+    n[0] *= scale;
+    n[1] *= scale;
+    n[2] *= scale;
+  }
+  // The dihedral angle at the edge shared by faces i and j is pi minus the angle between
+  // their outward normals.
+  double largestCosine = -1.0;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = i + 1; j < 4; ++j)
+    {
+      largestCosine = std::max(largestCosine,
+        -(normal[i][0] * normal[j][0] + normal[i][1] * normal[j][1] + normal[i][2] * normal[j][2]));
+    }
+  }
+  return std::acos(std::min(1.0, largestCosine)) * 180.0 / std::acos(-1.0);
 }
 
 Id CrackRemesher::ComputeFragments(std::vector<Id>& fragmentOfTet) const

@@ -17,7 +17,10 @@
 // Snapping: a vertex whose distance to the plane is below SnapDistance times the mean edge
 // length at the node, or whose direction from the node is within SnapAngle of the plane,
 // counts as lying on the plane, so no sliver is cut next to it; so does the nearer end of an
-// edge the plane would cut closer than SnapDistance of its length to that end.
+// edge the plane would cut closer than SnapDistance of its length to that end. Snapping is
+// quality-aware: before cutting, the tets the cut would make are evaluated, and while one of
+// them is worse than MinimumQuality the snap distance grows (the crack then follows the
+// mesh a little more and the plane a little less).
 //
 // Invariants (tested in Testing/Core/TestCrackRemesher.cxx): material volume is exactly
 // conserved, every tet keeps a positive volume, every interior face has exactly two tets,
@@ -26,6 +29,7 @@
 #define fracture_CrackRemesher_h
 
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 namespace fracture
@@ -35,6 +39,12 @@ struct SplitOptions
 {
   double SnapDistance = 0.05; // relative to the mean edge length at the node
   double SnapAngle = 0.1;     // radians
+  // Quality-aware snapping: when the cut would leave a tet whose shape quality (see
+  // CrackRemesher::GetTetQuality) is below MinimumQuality, the snap distance grows in steps
+  // of 0.1 up to MaximumSnapDistance, and the first snap that keeps every new tet above it
+  // is taken (else the one whose worst tet is best). 0: plain snapping.
+  double MinimumQuality = 0.2;
+  double MaximumSnapDistance = 0.45;
 };
 
 class CrackRemesher
@@ -79,6 +89,15 @@ public:
   // caller recomputes reference shapes and masses for them only.
   const std::vector<Id>& GetReshapedTets() const { return this->Reshaped; }
 
+  // Shape quality of a tet in material space: sqrt(6 / sum_k |grad N_k|^2) / its longest
+  // edge, 1 for a regular tet and 0 for a flat (or inverted) one. An explicit step scales
+  // with it times the tet's size. And the worst tet's quality that the last successful Split
+  // made (1 when it cut no tet).
+  double GetTetQuality(Id tet) const;
+  // The smallest dihedral angle of a tet in material space, in degrees (70.5 when regular).
+  double GetTetMinDihedralAngle(Id tet) const;
+  double GetLastSplitQuality() const { return this->LastSplitQuality; }
+
   // Connected components through shared faces; returns the number of fragments. O(mesh).
   Id ComputeFragments(std::vector<Id>& fragmentOfTet) const;
 
@@ -90,6 +109,8 @@ private:
   Id AddPoint(const PointOrigin& origin, Id canonical);
   void AddTet(const Id* v, Id parent);
   void ReplaceVertex(Id tet, Id from, Id to);
+  // The worst ShapeQuality of the tets a cut with these (snapped) distances would make.
+  double WorstCutQuality(Id node, const std::vector<Id>& star, std::unordered_map<Id, double>& distance) const;
 
   std::vector<double> Material, World;
   std::vector<Id> Connectivity, Parents, Canonical, Reshaped;
@@ -97,6 +118,7 @@ private:
   std::vector<std::vector<Id>> PointTets;
   std::vector<std::vector<Id>> Copies; // by canonical point: the points standing for it
   Id OriginalPoints = 0;
+  double LastSplitQuality = 1.0;
 };
 
 }

@@ -1252,6 +1252,31 @@ FractureSimulation::Energies FractureSimulation::ComputeEnergies() const
   return e;
 }
 
+FractureSimulation::MeshStatistics FractureSimulation::ComputeMeshStatistics(
+  const std::vector<Id>& fragmentOfTet, Id fragments) const
+{
+  MeshStatistics statistics;
+  statistics.MinDihedralAngle = 180.0;
+  std::vector<double> volume(fragments, 0.0);
+  double total = 0.0;
+  const Id* connectivity = this->Mesh.GetTets().data();
+  const double* x = this->Mesh.GetWorldPoints().data();
+  for (Id t = 0; t < this->Mesh.GetNumberOfTets(); ++t)
+  {
+    statistics.MinDihedralAngle = std::min(statistics.MinDihedralAngle, this->Mesh.GetTetMinDihedralAngle(t));
+    const Matrix3 F = EdgeMatrix(x, connectivity + 4 * t) * LoadRowMajor(&this->DmInverse[9 * t]);
+    statistics.InvertedTets += F.determinant() <= 0.0 ? 1 : 0;
+    volume[fragmentOfTet[t]] += this->Volume[t];
+    total += this->Volume[t];
+  }
+  for (double v : volume)
+  {
+    statistics.FragmentsOnePercent += v >= 0.01 * total ? 1 : 0;
+    statistics.LargestFragmentFraction = std::max(statistics.LargestFragmentFraction, v / total);
+  }
+  return statistics;
+}
+
 void FractureSimulation::ComputeMomentum(double momentum[3]) const
 {
   momentum[0] = momentum[1] = momentum[2] = 0.0;

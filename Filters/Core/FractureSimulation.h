@@ -168,6 +168,18 @@ public:
     double Total() const { return Kinetic + Elastic + Gravity + Spheres; }
   };
   Energies ComputeEnergies() const;
+  // The mesh as a viewer judges a frame: the smallest dihedral angle of any tet in material
+  // space (degrees), the tets inverted in the world (det F <= 0), and, from the fragment of
+  // every tet (CrackRemesher::ComputeFragments), the pieces holding at least 1 % of the
+  // volume and the largest piece's share. O(tets).
+  struct MeshStatistics
+  {
+    double MinDihedralAngle = 0.0;
+    long InvertedTets = 0;
+    long FragmentsOnePercent = 0;
+    double LargestFragmentFraction = 0.0;
+  };
+  MeshStatistics ComputeMeshStatistics(const std::vector<Id>& fragmentOfTet, Id fragments) const;
   // Total momentum of the body (3) and its total mass.
   void ComputeMomentum(double momentum[3]) const;
   double GetTotalMass() const;

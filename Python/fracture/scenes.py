@@ -85,7 +85,8 @@ SCENES = {
         "glass", "a glass slab held at its rim, struck in the middle by a heavy weight (Fig. 1)",
         _glass, max_volume=2e-5, **GLASS, end_time=0.01, frame_interval=0.0005,
         paper_minutes_per_second=273.0,
-        ball=dict(center=(0.02, 0.01, 0.351 + 0.06), radius=0.06, mass=80.0,
+        # An 80 kg steel ball (7,850 kg/m^3: 13.5 cm radius), 1 mm above the slab.
+        ball=dict(center=(0.02, 0.01, 0.351 + 0.135), radius=0.135, mass=80.0,
                   velocity=(0.0, 0.0, -12.0)),
         fixed_rim=0.03,
         camera=dict(position=(0.9, -1.1, 1.0), focal_point=(0.0, 0.0, 0.25), view_up=(0, 0, 1))),
