@@ -63,6 +63,7 @@ struct vtkBrittleFractureSimulation::Internals
   double MinDihedralAngle = 180.0;
   fracture::FractureSimulation::MeshStatistics Last;
   bool Warned = false; // the run's one warning about inverted tets
+  double MaxFragmentPenetration = 0.0, MaxObstaclePenetration = 0.0;
 };
 
 namespace
@@ -153,6 +154,16 @@ double vtkBrittleFractureSimulation::GetSoftenedVolumeFraction() const
 vtkIdType vtkBrittleFractureSimulation::GetMaxInvertedTets() const
 {
   return this->Internal->MaxInvertedTets;
+}
+
+double vtkBrittleFractureSimulation::GetMaxFragmentPenetration() const
+{
+  return this->Internal->MaxFragmentPenetration;
+}
+
+double vtkBrittleFractureSimulation::GetMaxObstaclePenetration() const
+{
+  return this->Internal->MaxObstaclePenetration;
 }
 
 double vtkBrittleFractureSimulation::GetMinDihedralAngle() const
@@ -325,6 +336,7 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
   in.MaxInvertedTets = in.FramesWithInvertedTets = 0;
   in.MinDihedralAngle = 180.0;
   in.Warned = false;
+  in.MaxFragmentPenetration = in.MaxObstaclePenetration = 0.0;
 
   const vtkIdType numberOfPoints = input->GetNumberOfPoints();
   std::vector<double> material(3 * numberOfPoints);
@@ -495,6 +507,11 @@ void vtkBrittleFractureSimulation::StoreFrame()
   AddFieldValue(fd, "MinDihedralAngle", in.Last.MinDihedralAngle);
   AddFieldValue(fd, "FragmentsOnePercent", static_cast<double>(in.Last.FragmentsOnePercent));
   AddFieldValue(fd, "LargestFragmentFraction", in.Last.LargestFragmentFraction);
+  const double pieces = in.Simulation->GetDeepestPenetration(), ball = sim.GetSpherePenetration();
+  AddFieldValue(fd, "FragmentPenetration", pieces); // in mean surface edges
+  AddFieldValue(fd, "ObstaclePenetration", ball);   // in obstacle radii
+  in.MaxFragmentPenetration = std::max(in.MaxFragmentPenetration, pieces);
+  in.MaxObstaclePenetration = std::max(in.MaxObstaclePenetration, ball);
   in.MaxInvertedTets = std::max<vtkIdType>(in.MaxInvertedTets, in.Last.InvertedTets);
   in.FramesWithInvertedTets += in.Last.InvertedTets > 0 ? 1 : 0;
   in.MinDihedralAngle = std::min(in.MinDihedralAngle, in.Last.MinDihedralAngle);

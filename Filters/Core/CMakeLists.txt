@@ -6,6 +6,7 @@ add_library(FractureCore STATIC
   ElasticityBatch.cxx
   FractureCriteria.cxx
   FractureSimulation.cxx
+  SurfaceContact.cxx
   FragmentLevelSet.cxx
   SurfaceTopology.cxx)
 target_include_directories(FractureCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

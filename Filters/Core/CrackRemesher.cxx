@@ -667,7 +667,8 @@ Id CrackRemesher::ComputeFragments(std::vector<Id>& fragmentOfTet) const
   return count;
 }
 
-void CrackRemesher::ComputeBoundary(std::vector<Id>& faces, std::vector<char>& isCrack) const
+void CrackRemesher::ComputeBoundary(
+  std::vector<Id>& faces, std::vector<char>& isCrack, std::vector<Id>* faceTets) const
 {
   const Id n = this->GetNumberOfTets();
   std::unordered_map<FaceKey, int, FaceHash> uses;
@@ -681,6 +682,10 @@ void CrackRemesher::ComputeBoundary(std::vector<Id>& faces, std::vector<char>& i
     }
   }
   faces.clear();
+  if (faceTets)
+  {
+    faceTets->clear();
+  }
   std::unordered_map<FaceKey, int, FaceHash> canonicalUses;
   for (Id t = 0; t < n; ++t)
   {
@@ -690,6 +695,10 @@ void CrackRemesher::ComputeBoundary(std::vector<Id>& faces, std::vector<char>& i
       if (uses[MakeKey(v[f[0]], v[f[1]], v[f[2]])] == 1)
       {
         faces.insert(faces.end(), { v[f[0]], v[f[1]], v[f[2]] });
+        if (faceTets)
+        {
+          faceTets->push_back(t);
+        }
         ++canonicalUses[MakeKey(this->Canonical[v[f[0]]], this->Canonical[v[f[1]]],
           this->Canonical[v[f[2]]])];
       }

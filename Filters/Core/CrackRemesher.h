@@ -102,8 +102,10 @@ public:
   Id ComputeFragments(std::vector<Id>& fragmentOfTet) const;
 
   // Boundary faces (3 ids each, outward), and for each whether it is a crack face (it has a
-  // coincident twin of opposite orientation) or on the body's surface. O(mesh).
-  void ComputeBoundary(std::vector<Id>& faces, std::vector<char>& isCrack) const;
+  // coincident twin of opposite orientation) or on the body's surface, and optionally the
+  // tet it bounds. O(mesh).
+  void ComputeBoundary(
+    std::vector<Id>& faces, std::vector<char>& isCrack, std::vector<Id>* faceTets = nullptr) const;
 
 private:
   Id AddPoint(const PointOrigin& origin, Id canonical);

@@ -123,6 +123,54 @@ Matrix3 PolarRotation(const Matrix3& F)
   return U * V.transpose();
 }
 
+bool StretchesAtLeast(const Matrix3& C, double floor)
+{
+  const double f2 = floor * floor;
+  bool gershgorin = true;
+  for (int i = 0; i < 3; ++i)
+  {
+    gershgorin &= C(i, i) - std::abs(C(i, (i + 1) % 3)) - std::abs(C(i, (i + 2) % 3)) >= f2;
+  }
+  if (gershgorin)
+  {
+    return true;
+  }
+  Eigen::SelfAdjointEigenSolver<Matrix3> eigen;
+  eigen.computeDirect(C, Eigen::EigenvaluesOnly);
+  return eigen.eigenvalues().minCoeff() >= f2;
+}
+
+Matrix3 InvertibleStVenantKirchhoffP(const Matrix3& F, const ElasticMaterial& m, double floor)
+{
+  Eigen::JacobiSVD<Matrix3> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Matrix3 U = svd.matrixU(), V = svd.matrixV();
+  Vector3 sigma = svd.singularValues(); // descending, >= 0
+  // Rotations only: a reflection goes into the smallest singular value's sign.
+  if (U.determinant() < 0.0)
+  {
+    U.col(2) = -U.col(2);
+    sigma(2) = -sigma(2);
+  }
+  if (V.determinant() < 0.0)
+  {
+    V.col(2) = -V.col(2);
+    sigma(2) = -sigma(2);
+  }
+  const Vector3 clamped = sigma.cwiseMax(floor);
+  const double trace = 0.5 * m.Lambda * (clamped.squaredNorm() - 3.0);
+  Vector3 diagonal;
+  for (int i = 0; i < 3; ++i)
+  {
+    const double s = clamped(i);
+    // StVK in principal stretches: P_i = s (lambda (sum s_j^2 - 3) / 2 + mu (s^2 - 1)), and
+    // its slope dP_i / ds_i below the floor.
+    const double stress = s * (trace + m.Mu * (s * s - 1.0));
+    const double slope = trace + m.Lambda * s * s + m.Mu * (3.0 * s * s - 1.0);
+    diagonal(i) = stress + slope * (sigma(i) - s);
+  }
+  return U * diagonal.asDiagonal() * V.transpose();
+}
+
 namespace
 {
 // sum of lambda_k v_k v_k^T over the positive eigenvalues (descending).

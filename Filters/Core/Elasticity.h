@@ -89,6 +89,20 @@ inline Matrix3 StVenantKirchhoffPK2(const Matrix3& F, const Matrix3* Fdot, const
   return StVenantKirchhoffPK2(F, F.transpose() * F, Fdot, m);
 }
 
+// St. Venant-Kirchhoff made invertible (Irving, Teran & Fedkiw 2004): StVK's resistance to
+// compression peaks at a principal stretch of 1/sqrt(3) and vanishes at 0, so a crushed tet
+// flattens and inverts. With F = U Sigma V^T (U, V rotations, the smallest singular value
+// negative when F is inverted), every singular value below `floor` is clamped to it and the
+// diagonal stress continued linearly below it with its slope there: the same P as StVK
+// wherever all stretches are at least `floor`, continuous everywhere, and pushing an inverted
+// tet back. Without damping.
+Matrix3 InvertibleStVenantKirchhoffP(const Matrix3& F, const ElasticMaterial& m, double floor = 0.7);
+
+// Whether every principal stretch of F (C = F^T F) is at least `floor`, so that the
+// invertible form equals plain StVK: Gershgorin's bound first, the eigenvalues of C only when
+// it cannot tell.
+bool StretchesAtLeast(const Matrix3& C, double floor);
+
 // First Piola-Kirchhoff stress P of the law at F, plus the strain-rate damping stress when
 // the rate Fdot is given (null: no damping). For St. Venant-Kirchhoff, also S into *pk2.
 Matrix3 FirstPiolaKirchhoff(const Matrix3& F, const Matrix3* Fdot, const ElasticMaterial& material,

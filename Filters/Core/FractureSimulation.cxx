@@ -207,17 +207,16 @@ void FractureSimulation::InitializeStep()
   const Id numberOfTets = this->Mesh.GetNumberOfTets();
   std::vector<double> steps;
   steps.reserve(numberOfTets);
-  for (Id t = 0; t < numberOfTets; ++t)
+  for (int pass = 0; pass < 2 && steps.empty(); ++pass)
   {
-    if (!this->AllFixed(t))
+    for (Id t = 0; t < numberOfTets; ++t)
     {
-      double omega;
-      steps.push_back(this->ElementStableStep(t, LoadRowMajor(&this->DmInverse[9 * t]), omega));
+      if (pass == 1 || !this->AllFixed(t)) // everything fixed: the tets' own steps
+      {
+        double omega;
+        steps.push_back(this->ElementStableStep(t, LoadRowMajor(&this->DmInverse[9 * t]), omega));
+      }
     }
-  }
-  if (steps.empty())
-  {
-    steps.push_back(std::numeric_limits<double>::infinity()); // nothing moves by itself
   }
   const std::size_t middle = steps.size() / 2;
   std::nth_element(steps.begin(), steps.begin() + middle, steps.end());
@@ -236,7 +235,7 @@ void FractureSimulation::InitializeStep()
   this->UpdateTets(all);
   if (!std::isfinite(this->StableStep))
   {
-    this->StableStep = this->MedianTetStep;
+    this->StableStep = this->MinimumTetStep; // every tet is fixed
   }
   const SimulationSettings& s = this->Settings;
   this->Dt = s.TimeStep > 0.0 ? s.TimeStep : s.CourantNumber * this->GetStableTimeStep();
@@ -399,6 +398,8 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
   const bool bounds = this->LeastToughness > 0.0;
   const bool adaptive = !(this->Settings.TimeStep > 0.0);
   const char* fixed = this->Fixed.data();
+  const double floor = this->Settings.InversionStretch;
+  const bool invertible = floor > 0.0;
   const Id count = tets ? static_cast<Id>(tets->size()) : this->Mesh.GetNumberOfTets();
   this->ParallelFor(count, [&](Id begin, Id end) {
     for (Id i = begin; i < end; ++i)
@@ -421,9 +422,21 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
       }
       const Matrix3* rate = damping ? &Fdot : nullptr;
       const ElasticMaterial& material = perTet ? perTet[parents[t]] : uniform;
-      const Matrix3 P = law == MaterialLaw::StVenantKirchhoff
+      Matrix3 P = law == MaterialLaw::StVenantKirchhoff
         ? Matrix3(F * StVenantKirchhoffPK2(F, C, rate, material))
         : FirstPiolaKirchhoff(F, rate, material, law);
+      if (law == MaterialLaw::StVenantKirchhoff && invertible && !StretchesAtLeast(C, floor))
+      {
+        // Crushed: StVK's resistance is fading; its invertible extension (the same P above
+        // the floor) pushes back, plus the damping as before.
+        ElasticMaterial damping = material;
+        damping.Lambda = damping.Mu = 0.0;
+        P = InvertibleStVenantKirchhoffP(F, material, floor);
+        if (rate)
+        {
+          P += F * StVenantKirchhoffPK2(F, C, rate, damping);
+        }
+      }
       const double V0 = this->Volume[t];
       const Matrix3 H = -(V0 * softening) * P * DmInv.transpose();
       double* out = &this->TetForces[16 * t];
@@ -819,7 +832,89 @@ int FractureSimulation::Fracture()
   }
   this->ClearStressCache();
   this->IncidenceStale |= splits > 0;
+  this->SurfaceStale |= splits > 0;
   return splits;
+}
+
+void FractureSimulation::RefreshSurface()
+{
+  if (!this->SurfaceStale)
+  {
+    return;
+  }
+  const Id n = this->Mesh.GetNumberOfPoints();
+  std::vector<Id> faces, faceTets, fragmentOfTet;
+  std::vector<char> isCrack;
+  this->Mesh.ComputeBoundary(faces, isCrack, &faceTets);
+  const Id fragments = this->Mesh.ComputeFragments(fragmentOfTet);
+  std::vector<Id> faceFragment(faceTets.size());
+  for (std::size_t f = 0; f < faceTets.size(); ++f)
+  {
+    faceFragment[f] = fragmentOfTet[faceTets[f]];
+  }
+  this->Cracked = fragments > 1 || std::find(isCrack.begin(), isCrack.end(), 1) != isCrack.end();
+  if (!this->Settings.FragmentContact)
+  {
+    std::fill(faceFragment.begin(), faceFragment.end(), 0); // one piece, no crack: spheres only
+    std::fill(isCrack.begin(), isCrack.end(), 0);
+  }
+  std::vector<Id> canonical(n);
+  for (Id p = 0; p < n; ++p)
+  {
+    canonical[p] = this->Mesh.GetCanonical(p);
+  }
+  this->Contact.SetSurface(std::move(faces), std::move(isCrack), std::move(faceFragment),
+    canonical, this->Mesh.GetWorldPoints());
+  this->SurfaceStale = false;
+}
+
+void FractureSimulation::ComputeContact(std::vector<Vector3>& sphereForce)
+{
+  const SimulationSettings& s = this->Settings;
+  this->ContactForce.assign(3 * static_cast<std::size_t>(this->Mesh.GetNumberOfPoints()), 0.0);
+  if (s.Spheres.empty() && !s.FragmentContact)
+  {
+    return;
+  }
+  this->RefreshSurface();
+  if (s.Spheres.empty() && !(s.FragmentContact && this->Cracked))
+  {
+    return;
+  }
+  SurfaceContact::Parameters parameters;
+  parameters.Stiffness = this->ContactStiffness;
+  parameters.Damping = 2.0 * s.ContactDamping * std::sqrt(this->ContactStiffness);
+  parameters.Friction = s.Friction;
+  parameters.TimeStep = this->Dt;
+  this->SphereForce.assign(3 * s.Spheres.size(), 0.0);
+  this->Contact.AddForces(this->Mesh.GetWorldPoints(), this->Velocity, this->Mass, this->Fixed,
+    s.Spheres, parameters, this->ContactForce, this->SphereForce);
+  for (std::size_t i = 0; i < s.Spheres.size(); ++i)
+  {
+    sphereForce[i] = Vector3(&this->SphereForce[3 * i]);
+  }
+}
+
+double FractureSimulation::GetDeepestPenetration()
+{
+  this->RefreshSurface();
+  const double h = this->Contact.GetMeanEdge();
+  return h > 0.0 ? this->Contact.DeepestPenetration(this->Mesh.GetWorldPoints()) / h : 0.0;
+}
+
+double FractureSimulation::GetSpherePenetration() const
+{
+  double deepest = 0.0;
+  const std::vector<double>& x = this->Mesh.GetWorldPoints();
+  for (const RigidSphere& s : this->Settings.Spheres)
+  {
+    for (std::size_t p = 0; p < x.size() / 3; ++p)
+    {
+      const Vector3 r = Vector3(&x[3 * p]) - Vector3(s.Center);
+      deepest = std::max(deepest, (s.Radius - r.norm()) / s.Radius);
+    }
+  }
+  return deepest;
 }
 
 std::string FractureSimulation::Integrate()
@@ -828,12 +923,13 @@ std::string FractureSimulation::Integrate()
   const double dt = this->Dt;
   const double k = this->ContactStiffness;
   const double damping = 2.0 * s.ContactDamping * std::sqrt(k);
-  double* x = this->Mesh.GetWorldPoints().data();
+  const double* x = this->Mesh.GetWorldPoints().data();
   const Id n = this->Mesh.GetNumberOfPoints();
   // The trial velocities v + dt a, every force explicit (contact, friction and the damping
   // at the current velocity included): the new velocities without damping.
   this->Trial.resize(3 * n);
   std::vector<Vector3> sphereForce(s.Spheres.size(), Vector3::Zero());
+  this->ComputeContact(sphereForce);
   for (Id p = 0; p < n; ++p)
   {
     const double* xp = x + 3 * p;
@@ -849,20 +945,7 @@ std::string FractureSimulation::Integrate()
     Vector3 a(this->Force[3 * p] / m + s.Gravity[0], this->Force[3 * p + 1] / m + s.Gravity[1],
       this->Force[3 * p + 2] / m + s.Gravity[2]);
     Vector3 velocity(vp[0], vp[1], vp[2]);
-    for (std::size_t i = 0; i < s.Spheres.size(); ++i)
-    {
-      const RigidSphere& sphere = s.Spheres[i];
-      const Vector3 r = Vector3(xp[0], xp[1], xp[2]) - Vector3(sphere.Center);
-      const double distance = r.norm();
-      if (distance < sphere.Radius && distance > 0.0)
-      {
-        const Vector3 normal = r / distance;
-        const double approach = (velocity - Vector3(sphere.Velocity)).dot(normal);
-        const double push = std::max(0.0, k * (sphere.Radius - distance) - damping * approach);
-        a += push * normal;
-        sphereForce[i] -= m * push * normal;
-      }
-    }
+    a += Vector3(&this->ContactForce[3 * p]) / m;
     velocity += dt * a;
     const double depth = s.GroundHeight - xp[2];
     if (s.Ground && depth > 0.0)
@@ -912,7 +995,7 @@ std::string FractureSimulation::Integrate()
       return message.str();
     }
     double* vp = &this->Velocity[3 * p];
-    double* xp = x + 3 * p;
+    double* xp = &this->Mesh.GetWorldPoints()[3 * p];
     for (int i = 0; i < 3; ++i)
     {
       vp[i] = trial[i];

@@ -31,6 +31,7 @@
 
 #include "CrackRemesher.h"
 #include "Elasticity.h"
+#include "SurfaceContact.h"
 
 #include <algorithm>
 #include <functional>
@@ -53,6 +54,10 @@ struct SimulationSettings
 {
   ElasticMaterial Material; // Lame constants and damping, Green strain E = (F^T F - I) / 2
   MaterialLaw Law = MaterialLaw::StVenantKirchhoff;
+  // St. Venant-Kirchhoff tets compressed below this principal stretch take the invertible
+  // extension (InvertibleStVenantKirchhoffP), so that crushed tets push back instead of
+  // inverting; 0 turns it off. Above it nothing changes.
+  double InversionStretch = 0.7;
   double Density = 1000.0;
   double Toughness = 0.0; // separation-tensor threshold (force); <= 0 turns fracture off
   double Gravity[3] = { 0.0, 0.0, -9.81 };
@@ -75,6 +80,9 @@ struct SimulationSettings
   // time step, as stiff as that step allows. ContactDamping is the fraction of critical damping of that spring.
   double ContactStiffness = 0.0;
   double ContactDamping = 0.5;
+  // Contact between fragments and across cracks (penalty, friction as the ground's; see
+  // SurfaceContact). Spheres always act on the whole surface.
+  bool FragmentContact = true;
   // Optional, one value per input tet (empty: Material, Density and Toughness everywhere): a
   // heterogeneous body, e.g. bricks and mortar. Tets made by splits take their input tet's;
   // a node's toughness is the smallest of its tets'.
@@ -157,6 +165,11 @@ public:
   const std::vector<double>& GetReferenceVolumes() const { return this->Volume; }
   const std::vector<RigidSphere>& GetSpheres() const { return this->Settings.Spheres; }
   const SimulationSettings& GetSettings() const { return this->Settings; }
+  // The deepest a surface vertex lies inside another fragment (or across a crack) now, in
+  // units of the surface's mean edge (0: none; tracked up to 0.5).
+  double GetDeepestPenetration();
+  // The deepest any point lies inside a sphere, as a fraction of its radius (0: none).
+  double GetSpherePenetration() const;
   // When each canonical point was first duplicated by a crack (infinity if never).
   double GetCrackTime(Id canonicalPoint) const { return this->CrackTime[canonicalPoint]; }
 
@@ -207,6 +220,9 @@ private:
   // time with the vectorised EvaluateBatch (the other laws, and tets it flags, one by one).
   void PrecomputeSplitForces(const std::vector<Id>& nodes);
   std::string Integrate(); // step 4
+  // Contact forces on the surface (fragments, cracks, spheres) into ContactForce.
+  void ComputeContact(std::vector<Vector3>& sphereForce);
+  void RefreshSurface(); // the contact's surface, after splits
   // The damping solve of step 4: (M + dt C) dv = rhs over the free nodes, dv warm-started
   // from the last step's.
   void SolveDamping(const std::vector<double>& rhs, std::vector<double>& dv);
@@ -266,6 +282,9 @@ private:
   long PreconditionerStep = 0; // when BlockInverse was computed, and for which step size
   double PreconditionerDt = 0.0;
   double MedianTetStep = 0.0, MinimumTetStep = 0.0;
+  SurfaceContact Contact;
+  bool SurfaceStale = true, Cracked = false;
+  std::vector<double> ContactForce, SphereForce;
   std::vector<double> ReadyTime; // per point: the earliest time it may split (crack speed)
   std::vector<char> Fixed;
   std::vector<Id> IncidenceStart, Incidence; // per point: offsets 16 t + k into TetForces

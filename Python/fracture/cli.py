@@ -240,6 +240,10 @@ def _scene_for(args):
         scene = scenes.SCENES[args.scene]
         if args.max_volume > 0:  # a coarser or finer mesh of the same scene
             scene = dataclasses.replace(scene, max_volume=args.max_volume)
+        if args.ball:  # another obstacle for the same scene
+            x, y, z, r, m, vx, vy, vz = args.ball
+            scene = dataclasses.replace(scene, ball=dict(center=(x, y, z), radius=r, mass=m,
+                                                         velocity=(vx, vy, vz)))
         return scene, None
     data = read_data(args.scene)
     name = os.path.splitext(os.path.basename(args.scene))[0]
@@ -347,6 +351,8 @@ def cmd_simulate(args):
         "largest_fragment_fraction": sim.GetLargestFragmentFraction(),
         "inverted_tets_max": sim.GetMaxInvertedTets(),
         "min_dihedral_angle": sim.GetMinDihedralAngle(),
+        "fragment_penetration_max": sim.GetMaxFragmentPenetration(),
+        "obstacle_penetration_max": sim.GetMaxObstaclePenetration(),
         "fracture_events": sim.GetNumberOfFractureEvents(), "steps": sim.GetNumberOfSteps(),
         "simulated_time": sim.GetSimulatedTime(), "time_step": sim.GetCurrentTimeStep(),
         "median_tet_step": sim.GetMedianTetStep(), "min_tet_step": sim.GetMinimumTetStep(),

@@ -71,7 +71,9 @@ class FrameRenderer:
     def __init__(self, camera, ground_height=0.0, size=(960, 720), ground_size=4.0):
         from vtkmodules.vtkCommonCore import vtkLookupTable
         from vtkmodules.vtkFiltersSources import vtkPlaneSource
+        from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
         self.surface = vtkDataSetSurfaceFilter()
+        self.surface.SetInputData(vtkUnstructuredGrid())  # until the first frame: no pipeline error
         self.mapper = vtkPolyDataMapper()
         self.mapper.SetInputConnection(self.surface.GetOutputPort())
         self.mapper.SetScalarModeToUseCellFieldData()

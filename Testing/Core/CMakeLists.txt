@@ -1,5 +1,5 @@
 # Unit tests of the VTK-free kernels: plain executables on flat arrays.
-foreach (_test IN ITEMS TestCrackRemesher TestElasticity TestElasticityBatch TestFractureCriteria TestFractureSimulation TestImplicitDamping
+foreach (_test IN ITEMS TestCrackRemesher TestElasticity TestElasticityBatch TestFractureCriteria TestFractureSimulation TestImplicitDamping TestSurfaceContact
     TestFragmentLevelSet
     TestSurfaceTopology)
   add_executable(${_test} ${_test}.cxx)

@@ -67,6 +67,40 @@ int main()
   const double lambda = m.Lambda, mu = m.Mu;
   const Matrix3 I = Matrix3::Identity();
 
+  // The invertible St. Venant-Kirchhoff extension: plain StVK wherever every stretch is at
+  // least the floor (rotated and sheared states included); continuous across the floor; a
+  // crushed or inverted tet is pushed back, where plain StVK pulls it further in.
+  {
+    const Matrix3 R = Eigen::AngleAxisd(0.7, Vector3(1, 2, 3).normalized()).toRotationMatrix();
+    const Matrix3 Q = Eigen::AngleAxisd(-1.1, Vector3(-2, 1, 0.5).normalized()).toRotationMatrix();
+    const Matrix3 F = R * Vector3(1.3, 0.95, 0.75).asDiagonal() * Q;
+    FRACTURE_CHECK(fracture::StretchesAtLeast(F.transpose() * F, 0.7));
+    FRACTURE_CHECK(!fracture::StretchesAtLeast(F.transpose() * F, 0.8));
+    const Matrix3 plain = F * fracture::StVenantKirchhoffPK2(F, nullptr, m);
+    FRACTURE_CHECK_NEAR(RelativeError(fracture::InvertibleStVenantKirchhoffP(F, m, 0.7), plain), 0.0, 1e-12);
+    const double eps = 1e-7;
+    const Matrix3 below = fracture::InvertibleStVenantKirchhoffP(
+      R * Vector3(1.1, 0.9, 0.7 - eps).asDiagonal() * Q, m, 0.7);
+    const Matrix3 above = fracture::InvertibleStVenantKirchhoffP(
+      R * Vector3(1.1, 0.9, 0.7 + eps).asDiagonal() * Q, m, 0.7);
+    FRACTURE_CHECK_NEAR(RelativeError(below, above), 0.0, 1e-6);
+    // Uniaxial, crushed to 0.2 and inverted to -0.2: P_11 must resist (negative), with the
+    // slope at the floor, (lambda / 2 + mu)(3 s^2 - 1) + lambda s^2 at s = 0.7 for a uniaxial
+    // state (trace term (lambda / 2)(s^2 - 1)).
+    const double s0 = 0.7, trace = 0.5 * lambda * (s0 * s0 - 1.0);
+    const double atFloor = s0 * (trace + mu * (s0 * s0 - 1.0));
+    const double slope = trace + lambda * s0 * s0 + mu * (3.0 * s0 * s0 - 1.0);
+    for (const double stretch : { 0.2, -0.2 })
+    {
+      const Matrix3 crushed = Vector3(stretch, 1.0, 1.0).asDiagonal();
+      const Matrix3 P = fracture::InvertibleStVenantKirchhoffP(crushed, m, 0.7);
+      FRACTURE_CHECK_NEAR(P(0, 0), atFloor + slope * (stretch - s0), 1e-6 * std::abs(P(0, 0)));
+      FRACTURE_CHECK(P(0, 0) < atFloor);
+      const Matrix3 plainP = crushed * fracture::StVenantKirchhoffPK2(crushed, nullptr, m);
+      FRACTURE_CHECK(stretch > 0.0 ? plainP(0, 0) > P(0, 0) : plainP(0, 0) > 0.0);
+    }
+  }
+
   // Uniaxial stretch F = diag(1 + a, 1, 1).
   {
     const double a = 0.01, e = ((1 + a) * (1 + a) - 1) / 2;

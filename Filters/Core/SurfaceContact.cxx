@@ -1,0 +1,408 @@
+#include "SurfaceContact.h"
+
+#include "FractureSimulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace fracture
+{
+using Id = SurfaceContact::Id;
+
+namespace
+{
+struct V3
+{
+  double X, Y, Z;
+};
+inline V3 Load(const std::vector<double>& a, Id p)
+{
+  return { a[3 * p], a[3 * p + 1], a[3 * p + 2] };
+}
+inline V3 operator-(const V3& a, const V3& b)
+{
+  return { a.X - b.X, a.Y - b.Y, a.Z - b.Z };
+}
+inline V3 operator+(const V3& a, const V3& b)
+{
+  return { a.X + b.X, a.Y + b.Y, a.Z + b.Z };
+}
+inline V3 operator*(double s, const V3& a)
+{
+  return { s * a.X, s * a.Y, s * a.Z };
+}
+inline double Dot(const V3& a, const V3& b)
+{
+  return a.X * b.X + a.Y * b.Y + a.Z * b.Z;
+}
+inline V3 Cross(const V3& a, const V3& b)
+{
+  return { a.Y * b.Z - a.Z * b.Y, a.Z * b.X - a.X * b.Z, a.X * b.Y - a.Y * b.X };
+}
+inline void Add(std::vector<double>& a, Id p, const V3& f)
+{
+  a[3 * p] += f.X;
+  a[3 * p + 1] += f.Y;
+  a[3 * p + 2] += f.Z;
+}
+
+// Barycentric weights of the projection of q onto triangle (a, b, c); false for a
+// degenerate triangle.
+bool Barycentric(const V3& q, const V3& a, const V3& b, const V3& c, double w[3])
+{
+  const V3 e0 = b - a, e1 = c - a, r = q - a;
+  const double d00 = Dot(e0, e0), d01 = Dot(e0, e1), d11 = Dot(e1, e1);
+  const double d20 = Dot(r, e0), d21 = Dot(r, e1);
+  const double det = d00 * d11 - d01 * d01;
+  if (!(det > 0.0))
+  {
+    return false;
+  }
+  w[1] = (d11 * d20 - d01 * d21) / det;
+  w[2] = (d00 * d21 - d01 * d20) / det;
+  w[0] = 1.0 - w[1] - w[2];
+  return true;
+}
+
+std::int64_t CellKey(long i, long j, long k)
+{
+  const std::int64_t offset = 1 << 20, mask = (1 << 21) - 1;
+  return ((i + offset) & mask) | (((j + offset) & mask) << 21) | (((k + offset) & mask) << 42);
+}
+}
+
+void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<char> isCrack,
+  std::vector<Id> faceFragment, const std::vector<Id>& canonical, const std::vector<double>& x)
+{
+  this->Faces = std::move(faces);
+  this->IsCrack = std::move(isCrack);
+  this->FaceFragment = std::move(faceFragment);
+  this->Canonical = canonical;
+  const Id n = static_cast<Id>(canonical.size());
+  this->PointFragment.assign(n, -1);
+  this->PointOnCrack.assign(n, 0);
+  this->Points.clear();
+  this->Edges.clear();
+  double edgeSum = 0.0;
+  for (std::size_t f = 0; f < this->IsCrack.size(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const Id p = this->Faces[3 * f + k], q = this->Faces[3 * f + (k + 1) % 3];
+      if (this->PointFragment[p] < 0)
+      {
+        this->PointFragment[p] = this->FaceFragment[f];
+        this->Points.push_back(p);
+      }
+      this->PointOnCrack[p] |= this->IsCrack[f];
+      this->Edges.push_back(std::min(p, q));
+      this->Edges.push_back(std::max(p, q));
+      const V3 d = Load(x, p) - Load(x, q);
+      edgeSum += std::sqrt(Dot(d, d));
+    }
+  }
+  // Unique edges (pairs sorted as 128-bit keys).
+  std::vector<std::pair<Id, Id>> pairs(this->Edges.size() / 2);
+  for (std::size_t e = 0; e < pairs.size(); ++e)
+  {
+    pairs[e] = { this->Edges[2 * e], this->Edges[2 * e + 1] };
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  this->Edges.resize(2 * pairs.size());
+  for (std::size_t e = 0; e < pairs.size(); ++e)
+  {
+    this->Edges[2 * e] = pairs[e].first;
+    this->Edges[2 * e + 1] = pairs[e].second;
+  }
+  this->MeanEdge = this->IsCrack.empty() ? 0.0 : edgeSum / (3.0 * this->IsCrack.size());
+  this->MaxDepth = 0.5 * this->MeanEdge;
+}
+
+void SurfaceContact::BuildGrid(const std::vector<double>& x)
+{
+  this->Grid.clear();
+  const double h = this->MeanEdge;
+  if (!(h > 0.0))
+  {
+    return;
+  }
+  for (std::size_t f = 0; f < this->IsCrack.size(); ++f)
+  {
+    double lo[3] = { std::numeric_limits<double>::infinity(), 0, 0 }, hi[3];
+    lo[1] = lo[2] = lo[0];
+    hi[0] = hi[1] = hi[2] = -lo[0];
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        const double c = x[3 * this->Faces[3 * f + k] + i];
+        lo[i] = std::min(lo[i], c - this->MaxDepth);
+        hi[i] = std::max(hi[i], c + this->MaxDepth);
+      }
+    }
+    for (long i = std::lround(std::floor(lo[0] / h)); i <= std::lround(std::floor(hi[0] / h)); ++i)
+    {
+      for (long j = std::lround(std::floor(lo[1] / h)); j <= std::lround(std::floor(hi[1] / h)); ++j)
+      {
+        for (long k = std::lround(std::floor(lo[2] / h)); k <= std::lround(std::floor(hi[2] / h)); ++k)
+        {
+          this->Grid[CellKey(i, j, k)].push_back(static_cast<Id>(f));
+        }
+      }
+    }
+  }
+}
+
+// Calls f(point, face, depth, unit outward normal of the face, barycentric weights) for each
+// surface vertex inside another piece's surface triangle (behind it by less than MaxDepth,
+// its projection inside the triangle): the nearest such triangle per vertex.
+template <typename F>
+void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
+{
+  this->BuildGrid(x);
+  const double h = this->MeanEdge;
+  if (!(h > 0.0))
+  {
+    return;
+  }
+  for (Id p : this->Points)
+  {
+    const V3 xp = Load(x, p);
+    auto cell = this->Grid.find(CellKey(std::lround(std::floor(xp.X / h)),
+      std::lround(std::floor(xp.Y / h)), std::lround(std::floor(xp.Z / h))));
+    if (cell == this->Grid.end())
+    {
+      continue;
+    }
+    double best = this->MaxDepth, bestW[3] = { 0, 0, 0 };
+    Id bestFace = -1;
+    V3 bestNormal{ 0, 0, 0 };
+    for (Id face : cell->second)
+    {
+      const Id* v = &this->Faces[3 * face];
+      const Id c = this->Canonical[p];
+      if (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c || this->Canonical[v[2]] == c)
+      {
+        continue; // its own face, or the face of its other side across a crack
+      }
+      if (this->FaceFragment[face] == this->PointFragment[p] &&
+        !(this->IsCrack[face] && this->PointOnCrack[p]))
+      {
+        continue; // one piece's own surface: only its crack faces meet
+      }
+      const V3 a = Load(x, v[0]), b = Load(x, v[1]), cc = Load(x, v[2]);
+      V3 n = Cross(b - a, cc - a);
+      const double length = std::sqrt(Dot(n, n));
+      if (!(length > 0.0))
+      {
+        continue;
+      }
+      n = (1.0 / length) * n;
+      const double d = Dot(xp - a, n);
+      double w[3];
+      if (d < 0.0 && -d < best && Barycentric(xp, a, b, cc, w) && w[0] >= 0.0 && w[1] >= 0.0 &&
+        w[2] >= 0.0)
+      {
+        best = -d;
+        bestFace = face;
+        bestNormal = n;
+        std::copy(w, w + 3, bestW);
+      }
+    }
+    if (bestFace >= 0)
+    {
+      f(p, bestFace, best, bestNormal, bestW);
+    }
+  }
+}
+
+double SurfaceContact::DeepestPenetration(const std::vector<double>& x)
+{
+  double deepest = 0.0;
+  this->ForEachPenetration(x, [&](Id, Id, double depth, const V3&, const double*) {
+    deepest = std::max(deepest, depth);
+  });
+  return deepest;
+}
+
+void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<double>& v,
+  const std::vector<double>& mass, const std::vector<char>& fixed,
+  const std::vector<RigidSphere>& spheres, const Parameters& prm, std::vector<double>& force,
+  std::vector<double>& sphereForce)
+{
+  this->Contacts = 0;
+  auto movable = [&](Id p) { return !fixed[p] && mass[p] > 0.0; };
+  // A force f at the point with weights w over `ids` (count of them), f's opposite on the
+  // other body: the shares of fixed or massless points are dropped.
+  auto spread = [&](const Id* ids, const double* w, int count, const V3& f) {
+    for (int k = 0; k < count; ++k)
+    {
+      if (movable(ids[k]))
+      {
+        Add(force, ids[k], w[k] * f);
+      }
+    }
+  };
+  // Penalty spring, damper and Coulomb friction between two bodies at one contact: mass is
+  // the reduced mass there, depth > 0, n from the second body to the first, relative the
+  // first's velocity minus the second's. Returns the force on the first.
+  auto penalty = [&](double m, double depth, const V3& n, const V3& relative, bool damped) {
+    const double normalSpeed = Dot(relative, n);
+    const double push =
+      m * std::max(0.0, prm.Stiffness * depth - (damped ? prm.Damping * normalSpeed : 0.0));
+    V3 f = push * n;
+    const V3 tangential = relative - normalSpeed * n;
+    const double speed = std::sqrt(Dot(tangential, tangential));
+    if (speed > 0.0 && prm.TimeStep > 0.0)
+    {
+      const double friction = std::min(prm.Friction * push, m * speed / prm.TimeStep);
+      f = f + (-friction / speed) * tangential;
+    }
+    return f;
+  };
+
+  // Between pieces and across cracks.
+  this->ForEachPenetration(x, [&](Id p, Id face, double depth, const V3& n, const double* w) {
+    const Id* ids = &this->Faces[3 * face];
+    double faceMass = 0.0;
+    V3 faceVelocity{ 0, 0, 0 };
+    bool faceFixed = false;
+    for (int k = 0; k < 3; ++k)
+    {
+      faceMass += w[k] * mass[ids[k]];
+      faceVelocity = faceVelocity + w[k] * Load(v, ids[k]);
+      faceFixed |= fixed[ids[k]] && w[k] > 0.0;
+    }
+    const double mp = mass[p];
+    const double m = fixed[p] ? faceMass : faceFixed ? mp : mp * faceMass / (mp + faceMass);
+    if (!(m > 0.0))
+    {
+      return;
+    }
+    const V3 f = penalty(m, depth, n, Load(v, p) - faceVelocity, true);
+    if (movable(p))
+    {
+      Add(force, p, f);
+    }
+    spread(ids, w, 3, -1.0 * f);
+    ++this->Contacts;
+  });
+
+  // Spheres: every surface vertex inside; then the part of an edge or a triangle that sinks
+  // deeper than its corners (the penalty grows with the depth beyond the corners' own).
+  for (std::size_t s = 0; s < spheres.size(); ++s)
+  {
+    const RigidSphere& ball = spheres[s];
+    const V3 centre{ ball.Center[0], ball.Center[1], ball.Center[2] };
+    const V3 ballVelocity{ ball.Velocity[0], ball.Velocity[1], ball.Velocity[2] };
+    V3 onBall{ 0, 0, 0 };
+    auto depthAt = [&](const V3& q, V3& n) {
+      const V3 r = q - centre;
+      const double distance = std::sqrt(Dot(r, r));
+      n = distance > 0.0 ? (1.0 / distance) * r : V3{ 0, 0, 1 };
+      return ball.Radius - distance;
+    };
+    // One contact at q with weights w over ids, `beyond` the depth already taken by corners.
+    // Only the vertices' springs are damped: a node takes part in several edges and
+    // triangles, and their dampers together would break the explicit step's limit.
+    auto contact = [&](const Id* ids, const double* w, int count, const V3& q, double beyond) {
+      V3 n;
+      const double depth = depthAt(q, n) - beyond;
+      double surfaceMass = 0.0;
+      bool held = false; // a fixed point takes part: the surface does not give way
+      V3 velocity{ 0, 0, 0 };
+      for (int k = 0; k < count; ++k)
+      {
+        surfaceMass += w[k] * mass[ids[k]];
+        held |= fixed[ids[k]] && w[k] > 0.0;
+        velocity = velocity + w[k] * Load(v, ids[k]);
+      }
+      const double m = held ? ball.Mass : surfaceMass * ball.Mass / (surfaceMass + ball.Mass);
+      if (!(depth > 0.0) || !(m > 0.0))
+      {
+        return;
+      }
+      const V3 f = penalty(m, depth, n, velocity - ballVelocity, count == 1);
+      spread(ids, w, count, f);
+      onBall = onBall - f;
+      ++this->Contacts;
+    };
+    std::unordered_map<Id, double> vertexDepth;
+    for (Id p : this->Points)
+    {
+      V3 n;
+      const double depth = depthAt(Load(x, p), n);
+      if (depth > 0.0)
+      {
+        vertexDepth[p] = depth;
+        const double one = 1.0;
+        contact(&p, &one, 1, Load(x, p), 0.0);
+      }
+    }
+    auto cornerDepth = [&](Id p) {
+      auto it = vertexDepth.find(p);
+      return it == vertexDepth.end() ? 0.0 : it->second;
+    };
+    for (std::size_t e = 0; e < this->Edges.size() / 2; ++e)
+    {
+      const Id ids[2] = { this->Edges[2 * e], this->Edges[2 * e + 1] };
+      const V3 a = Load(x, ids[0]), b = Load(x, ids[1]);
+      const V3 ab = b - a;
+      const double length2 = Dot(ab, ab);
+      if (!(length2 > 0.0))
+      {
+        continue;
+      }
+      const double t = Dot(centre - a, ab) / length2;
+      if (t <= 0.0 || t >= 1.0)
+      {
+        continue;
+      }
+      const V3 q = a + t * ab;
+      V3 n;
+      const double beyond = std::max(cornerDepth(ids[0]), cornerDepth(ids[1]));
+      if (depthAt(q, n) > beyond)
+      {
+        const double w[2] = { 1.0 - t, t };
+        contact(ids, w, 2, q, beyond);
+      }
+    }
+    for (std::size_t f = 0; f < this->IsCrack.size(); ++f)
+    {
+      const Id* ids = &this->Faces[3 * f];
+      const V3 a = Load(x, ids[0]), b = Load(x, ids[1]), c = Load(x, ids[2]);
+      double w[3];
+      if (!Barycentric(centre, a, b, c, w) || w[0] <= 0.0 || w[1] <= 0.0 || w[2] <= 0.0)
+      {
+        continue;
+      }
+      const V3 q = w[0] * a + w[1] * b + w[2] * c;
+      V3 n;
+      const double depth = depthAt(q, n);
+      if (!(depth > 0.0))
+      {
+        continue;
+      }
+      // The deepest of its corners and of its edges' closest points.
+      double beyond = std::max({ cornerDepth(ids[0]), cornerDepth(ids[1]), cornerDepth(ids[2]) });
+      for (int k = 0; k < 3; ++k)
+      {
+        const Id p = ids[k], r = ids[(k + 1) % 3];
+        const V3 pr = Load(x, r) - Load(x, p);
+        const double length2 = Dot(pr, pr);
+        const double t = length2 > 0.0 ? std::clamp(Dot(centre - Load(x, p), pr) / length2, 0.0, 1.0) : 0.0;
+        V3 m;
+        beyond = std::max(beyond, depthAt(Load(x, p) + t * pr, m));
+      }
+      contact(ids, w, 3, q, std::max(0.0, beyond));
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      sphereForce[3 * s + i] += i == 0 ? onBall.X : i == 1 ? onBall.Y : onBall.Z;
+    }
+  }
+}
+
+}

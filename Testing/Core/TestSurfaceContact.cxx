@@ -1,0 +1,123 @@
+// Surface contact of FractureSimulation against what must hold without it: two blocks thrown
+// into each other stop at each other's surface (no vertex deeper than 10 % of an edge) and
+// conserve momentum exactly; a small ball dropped onto the middle of one large face, between
+// its vertices, bounces off it instead of sinking in.
+#include "FractureSimulation.h"
+#include "KernelTest.h"
+#include "KuhnBox.h"
+
+#include <cmath>
+#include <iostream>
+#include <vector>
+
+using fracture::FractureSimulation;
+using fracture::SimulationSettings;
+using Id = FractureSimulation::Id;
+
+namespace
+{
+SimulationSettings Stiff()
+{
+  SimulationSettings s;
+  s.Material = fracture::MaterialFromYoungPoisson(1e7, 0.25);
+  s.Density = 1000.0;
+  s.Gravity[2] = 0.0;
+  return s;
+}
+
+void TestBlocksCollide()
+{
+  // Two 4 cm cubes side by side along x, 1 mm apart, closing at 2 m/s each.
+  const fracture_test::KuhnBox box(2, 2, 2, 0.02);
+  std::vector<double> points = box.Points;
+  std::vector<Id> tets = box.Tets;
+  const Id n = static_cast<Id>(box.Points.size() / 3);
+  for (Id p = 0; p < n; ++p)
+  {
+    points.insert(points.end(), { box.Points[3 * p] + 0.041, box.Points[3 * p + 1], box.Points[3 * p + 2] });
+  }
+  for (Id id : box.Tets)
+  {
+    tets.push_back(id + n);
+  }
+  std::vector<double> velocity(points.size(), 0.0);
+  for (Id p = 0; p < 2 * n; ++p)
+  {
+    velocity[3 * p] = p < n ? 2.0 : -2.0;
+  }
+  for (const bool contact : { false, true })
+  {
+    SimulationSettings s = Stiff();
+    s.FragmentContact = contact;
+    FractureSimulation sim(points, tets, s);
+    sim.SetVelocities(velocity);
+    double deepest = 0.0;
+    while (sim.GetTime() < 0.01)
+    {
+      FRACTURE_CHECK(sim.Step().empty());
+      deepest = std::max(deepest, sim.GetDeepestPenetration());
+    }
+    double momentum[3];
+    sim.ComputeMomentum(momentum);
+    double leftSpeed = 0.0;
+    for (Id p = 0; p < n; ++p)
+    {
+      leftSpeed += sim.GetVelocities()[3 * p] / n;
+    }
+    std::cout << "blocks, contact " << contact << ": deepest " << deepest
+              << " edges, left block's mean x speed " << leftSpeed << " m/s" << std::endl;
+    if (contact)
+    {
+      FRACTURE_CHECK(deepest < 0.1);
+      FRACTURE_CHECK(leftSpeed < 0.0); // they bounced
+      const double scale = sim.GetTotalMass() * 2.0;
+      FRACTURE_CHECK(std::abs(momentum[0]) < 1e-12 * scale);
+      FRACTURE_CHECK(std::abs(momentum[1]) < 1e-12 * scale);
+      FRACTURE_CHECK(std::abs(momentum[2]) < 1e-12 * scale);
+    }
+    else
+    {
+      FRACTURE_CHECK(leftSpeed > 1.5); // without contact they pass through each other
+    }
+  }
+}
+
+void TestBallBetweenVertices()
+{
+  // One flat tet with a 1 m wide top face at z = 0.1, clamped; a 5 cm ball falls onto the
+  // middle of that face, far from its vertices.
+  const std::vector<double> points = { -0.5, -0.5, 0.1, 0.7, -0.4, 0.1, -0.4, 0.7, 0.1, 0.0, 0.0, -0.2 };
+  const std::vector<Id> tets = { 0, 2, 1, 3 };
+  SimulationSettings s = Stiff();
+  fracture::RigidSphere ball;
+  ball.Center[0] = 0.02;
+  ball.Center[1] = 0.01;
+  ball.Center[2] = 0.1 + 0.05 + 0.001;
+  ball.Velocity[2] = -1.0;
+  ball.Radius = 0.05;
+  ball.Mass = 0.1;
+  s.Spheres.push_back(ball);
+  s.SphereGravity = false;
+  FractureSimulation sim(points, tets, s);
+  sim.SetFixed({ 1, 1, 1, 1 });
+  double deepest = 0.0;
+  while (sim.GetTime() < 0.2)
+  {
+    FRACTURE_CHECK(sim.Step().empty());
+    deepest = std::max(deepest, 0.1 + ball.Radius - sim.GetSpheres()[0].Center[2]);
+  }
+  std::cout << "ball on a face: deepest " << deepest / ball.Radius << " radii, speed after "
+            << sim.GetSpheres()[0].Velocity[2] << " m/s" << std::endl;
+  FRACTURE_CHECK(deepest < 0.1 * ball.Radius);
+  // Bounced back up: a spring with half its critical damping returns about exp(-pi 0.5 /
+  // sqrt(0.75)) = 16 % of the speed (more, as the damper never pulls).
+  FRACTURE_CHECK(sim.GetSpheres()[0].Velocity[2] > 0.1);
+}
+}
+
+int main()
+{
+  TestBlocksCollide();
+  TestBallBetweenVertices();
+  return FRACTURE_TEST_RESULT();
+}
