@@ -370,6 +370,7 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
   settings.Ground = this->Ground;
   settings.GroundHeight = this->GroundHeight;
   settings.Friction = this->Friction;
+  settings.FragmentContact = this->FragmentContact;
   if (this->Obstacle)
   {
     fracture::RigidSphere sphere;
@@ -745,6 +746,7 @@ void vtkBrittleFractureSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CourantNumber: " << this->CourantNumber << "\n";
   os << indent << "MinimumStepFraction: " << this->MinimumStepFraction << "\n";
   os << indent << "ImplicitDamping: " << this->ImplicitDamping << "\n";
+  os << indent << "FragmentContact: " << this->FragmentContact << "\n";
   os << indent << "DampingTolerance: " << this->DampingTolerance << "\n";
   os << indent << "Ground: " << this->Ground << " at " << this->GroundHeight
      << ", friction " << this->Friction << "\n";

@@ -175,6 +175,17 @@ public:
 
   ///@{
   /**
+   * Contact between fragments and across cracks (penalty springs with friction, on the
+   * surface's vertices against other pieces' triangles). Default on; the obstacle always acts
+   * on the whole surface.
+   */
+  vtkSetMacro(FragmentContact, bool);
+  vtkGetMacro(FragmentContact, bool);
+  vtkBooleanMacro(FragmentContact, bool);
+  ///@}
+
+  ///@{
+  /**
    * Fix every node at or below FixedHeight (default off).
    */
   vtkSetMacro(FixNodesBelow, bool);
@@ -310,6 +321,7 @@ protected:
   bool Ground = true;
   double GroundHeight = 0.0;
   double Friction = 0.5;
+  bool FragmentContact = true;
   bool FixNodesBelow = false;
   double FixedHeight = 0.0;
   bool Obstacle = false;

@@ -183,6 +183,14 @@
                                    property="Ground" value="1" />
         </Hints>
       </DoubleVectorProperty>
+      <IntVectorProperty name="FragmentContact" command="SetFragmentContact"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Contact between fragments and across cracks: penalty springs with Coulomb friction
+          between the surface vertices of one piece and the surface triangles of another.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="FixNodesBelow" command="SetFixNodesBelow"
                          number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
@@ -317,6 +325,7 @@
         <Property name="Ground" />
         <Property name="GroundHeight" />
         <Property name="Friction" />
+        <Property name="FragmentContact" />
         <Property name="FixNodesBelow" />
         <Property name="FixedHeight" />
       </PropertyGroup>

@@ -291,6 +291,7 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
   this->TetForces.resize(16 * n);
   this->StressCacheSlot.resize(n, -1);
   this->Softening.resize(n, 1.0);
+  this->StepSoftening.resize(n, 1.0);
   this->Frequency.resize(n, 0.0);
   this->StepLimit.resize(n, 0.0);
   const std::vector<double>& X = this->Mesh.GetMaterialPoints();
@@ -416,6 +417,7 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
       const Matrix3 C = F.transpose() * F;
       const double softening =
         adaptive ? this->CurrentSoftening(t, C, this->StepLimit[t]) : this->Softening[t];
+      this->StepSoftening[t] = softening; // the damping solve uses the same
       if (adaptive && fixed[ids[0]] && fixed[ids[1]] && fixed[ids[2]] && fixed[ids[3]])
       {
         this->StepLimit[t] = 0.0; // never deforms: no part in the step
@@ -843,28 +845,40 @@ void FractureSimulation::RefreshSurface()
     return;
   }
   const Id n = this->Mesh.GetNumberOfPoints();
-  std::vector<Id> faces, faceTets, fragmentOfTet;
+  std::vector<Id> faces, faceTets;
   std::vector<char> isCrack;
   this->Mesh.ComputeBoundary(faces, isCrack, &faceTets);
-  const Id fragments = this->Mesh.ComputeFragments(fragmentOfTet);
-  std::vector<Id> faceFragment(faceTets.size());
+  // Nothing to meet before a crack, unless the body came in several pieces.
+  std::vector<Id> fragmentOfTet;
+  this->Cracked = std::find(isCrack.begin(), isCrack.end(), 1) != isCrack.end() ||
+    this->Mesh.ComputeFragments(fragmentOfTet) > 1;
+  std::vector<Id> opposite(faceTets.size()), faceFragment(faceTets.size()), pointFragment(n, -1);
+  const Id* connectivity = this->Mesh.GetTets().data();
   for (std::size_t f = 0; f < faceTets.size(); ++f)
   {
+    const Id* v = connectivity + 4 * faceTets[f];
+    const Id* face = &faces[3 * f];
     faceFragment[f] = fragmentOfTet[faceTets[f]];
-  }
-  this->Cracked = fragments > 1 || std::find(isCrack.begin(), isCrack.end(), 1) != isCrack.end();
-  if (!this->Settings.FragmentContact)
-  {
-    std::fill(faceFragment.begin(), faceFragment.end(), 0); // one piece, no crack: spheres only
-    std::fill(isCrack.begin(), isCrack.end(), 0);
+    for (int k = 0; k < 3; ++k)
+    {
+      pointFragment[face[k]] = faceFragment[f];
+    }
+    opposite[f] = v[3];
+    for (int k = 0; k < 4; ++k)
+    {
+      if (v[k] != face[0] && v[k] != face[1] && v[k] != face[2])
+      {
+        opposite[f] = v[k];
+      }
+    }
   }
   std::vector<Id> canonical(n);
   for (Id p = 0; p < n; ++p)
   {
     canonical[p] = this->Mesh.GetCanonical(p);
   }
-  this->Contact.SetSurface(std::move(faces), std::move(isCrack), std::move(faceFragment),
-    canonical, this->Mesh.GetWorldPoints());
+  this->Contact.SetSurface(std::move(faces), std::move(opposite), std::move(faceFragment),
+    std::move(pointFragment), canonical, this->Mesh.GetWorldPoints());
   this->SurfaceStale = false;
 }
 
@@ -882,6 +896,7 @@ void FractureSimulation::ComputeContact(std::vector<Vector3>& sphereForce)
     return;
   }
   SurfaceContact::Parameters parameters;
+  parameters.BetweenPieces = s.FragmentContact;
   parameters.Stiffness = this->ContactStiffness;
   parameters.Damping = 2.0 * s.ContactDamping * std::sqrt(this->ContactStiffness);
   parameters.Friction = s.Friction;
@@ -1056,7 +1071,7 @@ void FractureSimulation::ApplyDamping(const std::vector<double>& w, std::vector<
       const ElasticMaterial& m = this->MaterialOf(t);
       Matrix3 S = m.Psi * (R + R.transpose());
       S.diagonal().array() += m.Phi * R.trace();
-      const Matrix3 H = (this->Volume[t] * this->Softening[t]) * F * S * DmInv.transpose();
+      const Matrix3 H = (this->Volume[t] * this->StepSoftening[t]) * F * S * DmInv.transpose();
       double* column = &this->TetForces[16 * t];
       const Vector3 h0 = -H.rowwise().sum();
       for (int i = 0; i < 3; ++i)
@@ -1087,7 +1102,7 @@ void FractureSimulation::UpdateDampingPreconditioner()
       const Matrix3 DmInv = LoadRowMajor(&this->DmInverse[9 * t]);
       const Matrix3 F = linear ? Matrix3::Identity() : Matrix3(EdgeMatrix(x, ids) * DmInv);
       const ElasticMaterial& m = this->MaterialOf(t);
-      const double scale = dt * this->Volume[t] * this->Softening[t];
+      const double scale = dt * this->Volume[t] * this->StepSoftening[t];
       const double rank = std::sqrt(scale * (m.Phi + m.Psi));
       const double isotropic = scale * m.Psi * F.squaredNorm() / 3.0;
       double* slots = &this->TetForces[16 * t];

@@ -250,6 +250,7 @@ private:
   double StableStep = 0.0; // the smallest element's stable step
   double StepFloor = 0.0;  // MinimumStepFraction of the median tet's stable step
   std::vector<double> Softening; // per tet: 1, or the scale of a softened sliver
+  std::vector<double> StepSoftening; // per tet: the softening of this step's force pass
   double ElementStableStep(Id tet, const Matrix3& DmInverse, double& omega) const;
   // A tet's softening at its current C = F^T F and its highest frequency squared there (the
   // automatic step's limit): softened tets get softer when stretched past the floor.

@@ -72,30 +72,30 @@ std::int64_t CellKey(long i, long j, long k)
 }
 }
 
-void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<char> isCrack,
-  std::vector<Id> faceFragment, const std::vector<Id>& canonical, const std::vector<double>& x)
+void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
+  std::vector<Id> faceFragment, std::vector<Id> pointFragment, const std::vector<Id>& canonical,
+  const std::vector<double>& x)
 {
   this->Faces = std::move(faces);
-  this->IsCrack = std::move(isCrack);
+  this->Opposite = std::move(opposite);
   this->FaceFragment = std::move(faceFragment);
+  this->PointFragment = std::move(pointFragment);
   this->Canonical = canonical;
   const Id n = static_cast<Id>(canonical.size());
-  this->PointFragment.assign(n, -1);
-  this->PointOnCrack.assign(n, 0);
+  std::vector<char> onSurface(n, 0);
   this->Points.clear();
   this->Edges.clear();
   double edgeSum = 0.0;
-  for (std::size_t f = 0; f < this->IsCrack.size(); ++f)
+  for (std::size_t f = 0; f < this->Opposite.size(); ++f)
   {
     for (int k = 0; k < 3; ++k)
     {
       const Id p = this->Faces[3 * f + k], q = this->Faces[3 * f + (k + 1) % 3];
-      if (this->PointFragment[p] < 0)
+      if (!onSurface[p])
       {
-        this->PointFragment[p] = this->FaceFragment[f];
+        onSurface[p] = 1;
         this->Points.push_back(p);
       }
-      this->PointOnCrack[p] |= this->IsCrack[f];
       this->Edges.push_back(std::min(p, q));
       this->Edges.push_back(std::max(p, q));
       const V3 d = Load(x, p) - Load(x, q);
@@ -116,7 +116,7 @@ void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<char> isCrack
     this->Edges[2 * e] = pairs[e].first;
     this->Edges[2 * e + 1] = pairs[e].second;
   }
-  this->MeanEdge = this->IsCrack.empty() ? 0.0 : edgeSum / (3.0 * this->IsCrack.size());
+  this->MeanEdge = this->Opposite.empty() ? 0.0 : edgeSum / (3.0 * this->Opposite.size());
   this->MaxDepth = 0.5 * this->MeanEdge;
 }
 
@@ -128,7 +128,7 @@ void SurfaceContact::BuildGrid(const std::vector<double>& x)
   {
     return;
   }
-  for (std::size_t f = 0; f < this->IsCrack.size(); ++f)
+  for (std::size_t f = 0; f < this->Opposite.size(); ++f)
   {
     double lo[3] = { std::numeric_limits<double>::infinity(), 0, 0 }, hi[3];
     lo[1] = lo[2] = lo[0];
@@ -167,6 +167,14 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
   {
     return;
   }
+  struct Candidate
+  {
+    Id Face;
+    double Depth, W[3];
+    V3 Normal;
+    bool Holds;
+  };
+  std::vector<Candidate> candidates;
   for (Id p : this->Points)
   {
     const V3 xp = Load(x, p);
@@ -176,21 +184,18 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
     {
       continue;
     }
-    double best = this->MaxDepth, bestW[3] = { 0, 0, 0 };
-    Id bestFace = -1;
-    V3 bestNormal{ 0, 0, 0 };
+    // Candidates: triangles p is behind (within MaxDepth) and over; the gate: one whose tet
+    // holds p.
+    candidates.clear();
+    const Id c = this->Canonical[p];
     for (Id face : cell->second)
     {
       const Id* v = &this->Faces[3 * face];
-      const Id c = this->Canonical[p];
-      if (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c || this->Canonical[v[2]] == c)
+      const Id o = this->Opposite[face];
+      if (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c || this->Canonical[v[2]] == c ||
+        this->Canonical[o] == c)
       {
-        continue; // its own face, or the face of its other side across a crack
-      }
-      if (this->FaceFragment[face] == this->PointFragment[p] &&
-        !(this->IsCrack[face] && this->PointOnCrack[p]))
-      {
-        continue; // one piece's own surface: only its crack faces meet
+        continue; // one of its own tets, or the tet of its other side across a crack
       }
       const V3 a = Load(x, v[0]), b = Load(x, v[1]), cc = Load(x, v[2]);
       V3 n = Cross(b - a, cc - a);
@@ -201,23 +206,70 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
       }
       n = (1.0 / length) * n;
       const double d = Dot(xp - a, n);
-      double w[3];
-      if (d < 0.0 && -d < best && Barycentric(xp, a, b, cc, w) && w[0] >= 0.0 && w[1] >= 0.0 &&
-        w[2] >= 0.0)
+      Candidate candidate;
+      // Over the triangle, its edges included (a vertex may meet one exactly).
+      const double edge = -1e-3; // in barycentric units: a vertex at a (bent) edge meets both sides
+      if (!(d < 0.0 && -d < this->MaxDepth) || !Barycentric(xp, a, b, cc, candidate.W) ||
+        candidate.W[0] < edge || candidate.W[1] < edge || candidate.W[2] < edge)
       {
-        best = -d;
-        bestFace = face;
-        bestNormal = n;
-        std::copy(w, w + 3, bestW);
+        continue;
+      }
+      double sum = 0.0;
+      for (double& w : candidate.W)
+      {
+        sum += (w = std::max(w, 0.0));
+      }
+      for (double& w : candidate.W)
+      {
+        w /= sum; // weights of one, so that the two sides' forces cancel exactly
+      }
+      // Inside the tet behind the face: on the inner side of its three other faces too.
+      const V3 to = Load(x, o);
+      const V3 corners[3] = { a, b, cc };
+      bool inside = true;
+      for (int k = 0; k < 3 && inside; ++k)
+      {
+        const V3& e0 = corners[k];
+        const V3& e1 = corners[(k + 1) % 3];
+        const V3 side = Cross(e1 - e0, to - e0); // a face (e0, e1, o)
+        const V3& other = corners[(k + 2) % 3];
+        const double scale = std::sqrt(Dot(side, side));
+        inside = Dot(side, other - e0) >= 0.0 ? Dot(side, xp - e0) >= -1e-9 * h * scale
+                                              : Dot(side, xp - e0) <= 1e-9 * h * scale;
+      }
+      candidate.Face = face;
+      candidate.Depth = -d;
+      candidate.Normal = n;
+      candidate.Holds = inside;
+      candidates.push_back(candidate);
+    }
+    const Candidate* gate = nullptr;
+    for (const Candidate& k : candidates)
+    {
+      if (k.Holds && (!gate || k.Depth < gate->Depth))
+      {
+        gate = &k;
       }
     }
-    if (bestFace >= 0)
+    if (!gate)
     {
-      f(p, bestFace, best, bestNormal, bestW);
+      continue;
     }
+    const Id piece = this->FaceFragment[gate->Face];
+    const Candidate* best = gate;
+    if (piece != this->PointFragment[p])
+    {
+      for (const Candidate& k : candidates) // out through that piece's nearest triangle
+      {
+        if (this->FaceFragment[k.Face] == piece && k.Depth < best->Depth)
+        {
+          best = &k;
+        }
+      }
+    }
+    f(p, best->Face, best->Depth, best->Normal, best->W);
   }
 }
-
 double SurfaceContact::DeepestPenetration(const std::vector<double>& x)
 {
   double deepest = 0.0;
@@ -234,6 +286,21 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
 {
   this->Contacts = 0;
   auto movable = [&](Id p) { return !fixed[p] && mass[p] > 0.0; };
+  // A force f at a point with weights w over some nodes accelerates that point by
+  // f sum w_k^2 / m_k: the inverse of the mass the contact sees there (fixed nodes: none).
+  // The spring per unit of the reduced mass of the two sides then keeps the explicit step's
+  // limit whatever the nodes' masses.
+  auto InverseMass = [&](const Id* ids, const double* w, int count) {
+    double inverse = 0.0;
+    for (int k = 0; k < count; ++k)
+    {
+      inverse += movable(ids[k]) ? w[k] * w[k] / mass[ids[k]] : 0.0;
+    }
+    return inverse;
+  };
+  auto ReducedMass = [](double inverseA, double inverseB) {
+    return inverseA + inverseB > 0.0 ? 1.0 / (inverseA + inverseB) : 0.0;
+  };
   // A force f at the point with weights w over `ids` (count of them), f's opposite on the
   // other body: the shares of fixed or massless points are dropped.
   auto spread = [&](const Id* ids, const double* w, int count, const V3& f) {
@@ -264,19 +331,15 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
   };
 
   // Between pieces and across cracks.
-  this->ForEachPenetration(x, [&](Id p, Id face, double depth, const V3& n, const double* w) {
+  auto betweenPieces = [&](Id p, Id face, double depth, const V3& n, const double* w) {
     const Id* ids = &this->Faces[3 * face];
-    double faceMass = 0.0;
     V3 faceVelocity{ 0, 0, 0 };
-    bool faceFixed = false;
     for (int k = 0; k < 3; ++k)
     {
-      faceMass += w[k] * mass[ids[k]];
       faceVelocity = faceVelocity + w[k] * Load(v, ids[k]);
-      faceFixed |= fixed[ids[k]] && w[k] > 0.0;
     }
-    const double mp = mass[p];
-    const double m = fixed[p] ? faceMass : faceFixed ? mp : mp * faceMass / (mp + faceMass);
+    const double one = 1.0;
+    const double m = ReducedMass(InverseMass(&p, &one, 1), InverseMass(ids, w, 3));
     if (!(m > 0.0))
     {
       return;
@@ -288,7 +351,11 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
     }
     spread(ids, w, 3, -1.0 * f);
     ++this->Contacts;
-  });
+  };
+  if (prm.BetweenPieces)
+  {
+    this->ForEachPenetration(x, betweenPieces);
+  }
 
   // Spheres: every surface vertex inside; then the part of an edge or a triangle that sinks
   // deeper than its corners (the penalty grows with the depth beyond the corners' own).
@@ -310,16 +377,12 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
     auto contact = [&](const Id* ids, const double* w, int count, const V3& q, double beyond) {
       V3 n;
       const double depth = depthAt(q, n) - beyond;
-      double surfaceMass = 0.0;
-      bool held = false; // a fixed point takes part: the surface does not give way
       V3 velocity{ 0, 0, 0 };
       for (int k = 0; k < count; ++k)
       {
-        surfaceMass += w[k] * mass[ids[k]];
-        held |= fixed[ids[k]] && w[k] > 0.0;
         velocity = velocity + w[k] * Load(v, ids[k]);
       }
-      const double m = held ? ball.Mass : surfaceMass * ball.Mass / (surfaceMass + ball.Mass);
+      const double m = ReducedMass(InverseMass(ids, w, count), 1.0 / ball.Mass);
       if (!(depth > 0.0) || !(m > 0.0))
       {
         return;
@@ -369,7 +432,7 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
         contact(ids, w, 2, q, beyond);
       }
     }
-    for (std::size_t f = 0; f < this->IsCrack.size(); ++f)
+    for (std::size_t f = 0; f < this->Opposite.size(); ++f)
     {
       const Id* ids = &this->Faces[3 * f];
       const V3 a = Load(x, ids[0]), b = Load(x, ids[1]), c = Load(x, ids[2]);

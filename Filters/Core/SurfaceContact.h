@@ -1,7 +1,11 @@
-// Penalty contact on the surface of a fractured tet mesh: between fragments (a surface vertex
-// of one piece inside a surface triangle of another), between the two faces of a crack, and
-// with rigid spheres, which act on the surface's vertices, edges and triangles so that no
+// Penalty contact on the surface of a fractured tet mesh: between fragments, between the two
+// faces of a crack, and with rigid spheres, which act on the surface's vertices, edges and triangles so that no
 // face sinks into a ball between its vertices. Plain C++ on flat arrays; no VTK.
+//
+// A vertex penetrates another piece when it lies inside the tet behind one of that piece's
+// surface triangles (an exact inside test, so concave corners give no false contacts). It is
+// then pushed out through that piece's nearest surface triangle (depth: the distance to its
+// plane), or, across a crack within one piece, through the triangle whose tet holds it.
 //
 // Forces are penalty springs with dampers, k per unit (effective) mass as the ground's, and
 // Coulomb friction on the tangential relative velocity. Every force between two pieces is
@@ -32,13 +36,15 @@ public:
     double Damping = 0.0;   // damper per unit mass (1/s)
     double Friction = 0.5;  // Coulomb coefficient
     double TimeStep = 0.0;  // friction takes at most the relative tangential speed
+    bool BetweenPieces = true; // off: the spheres only
   };
 
-  // The surface: boundary triangles (3 ids each, outward), whether each is a crack face, the
-  // fragment of each, and the canonical point of every point (the two sides of a crack share
-  // theirs: a vertex never pushes a triangle that holds its own canonical point).
-  void SetSurface(std::vector<Id> faces, std::vector<char> isCrack, std::vector<Id> faceFragment,
-    const std::vector<Id>& canonical, const std::vector<double>& x);
+  // The surface: boundary triangles (3 ids each, outward), the fourth vertex of the tet behind
+  // each, and the canonical point of every point (the two sides of a crack share theirs: a
+  // vertex never pushes a tet that holds its own canonical point).
+  // faceFragment: the fragment of each triangle's tet; pointFragment: of each point.
+  void SetSurface(std::vector<Id> faces, std::vector<Id> opposite, std::vector<Id> faceFragment,
+    std::vector<Id> pointFragment, const std::vector<Id>& canonical, const std::vector<double>& x);
 
   // Adds the contact forces to force (3 per point) and, per sphere, the force on it to
   // sphereForce (3 each). Points that are fixed or massless take no force themselves.
@@ -58,11 +64,10 @@ private:
   template <typename F>
   void ForEachPenetration(const std::vector<double>& x, F&& f);
 
-  std::vector<Id> Faces, FaceFragment, Points, Canonical, Edges;
-  std::vector<char> IsCrack, PointOnCrack;
-  std::vector<Id> PointFragment; // per point (-1: not on the surface)
+  std::vector<Id> Faces, Opposite, FaceFragment, PointFragment, Points, Canonical, Edges;
   double MeanEdge = 0.0, MaxDepth = 0.0;
   std::unordered_map<std::int64_t, std::vector<Id>> Grid;
+
   Id Contacts = 0;
 };
 

@@ -331,6 +331,8 @@ def cmd_simulate(args):
         sim.SetCourantNumber(args.courant)
     if args.explicit_damping:
         sim.ImplicitDampingOff()
+    if args.no_fragment_contact:
+        sim.FragmentContactOff()
     for value, setter in ((args.snap_distance, sim.SetSnapDistance), (args.snap_angle, sim.SetSnapAngle),
                           (args.min_step_fraction, sim.SetMinimumStepFraction),
                           (args.crack_speed, sim.SetMaximumCrackSpeed)):
@@ -477,6 +479,8 @@ def build_parser():
     m.add_argument("--end-time", type=float, help="simulated seconds (default: the scene's)")
     m.add_argument("--frame-interval", type=float, help="seconds between frames")
     m.add_argument("--courant", type=float, help="fraction of the stable time step")
+    m.add_argument("--no-fragment-contact", action="store_true",
+                   help="no contact between fragments and across cracks")
     m.add_argument("--explicit-damping", action="store_true",
                    help="integrate the damping explicitly (its own, much smaller, step limit)")
     m.add_argument("--snap-distance", type=float,

@@ -27,14 +27,16 @@ SimulationSettings Stiff()
 
 void TestBlocksCollide()
 {
-  // Two 4 cm cubes side by side along x, 1 mm apart, closing at 2 m/s each.
+  // Two 4 cm cubes side by side along x, 1 mm apart and shifted by a third of a cell (so that
+  // vertices meet faces), closing at 2 m/s each.
   const fracture_test::KuhnBox box(2, 2, 2, 0.02);
   std::vector<double> points = box.Points;
   std::vector<Id> tets = box.Tets;
   const Id n = static_cast<Id>(box.Points.size() / 3);
   for (Id p = 0; p < n; ++p)
   {
-    points.insert(points.end(), { box.Points[3 * p] + 0.041, box.Points[3 * p + 1], box.Points[3 * p + 2] });
+    points.insert(points.end(),
+      { box.Points[3 * p] + 0.041, box.Points[3 * p + 1] + 0.007, box.Points[3 * p + 2] + 0.007 });
   }
   for (Id id : box.Tets)
   {
