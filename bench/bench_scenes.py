@@ -19,6 +19,9 @@ simulation's own (`summary.json`), without TetGen and the process start.
 --markdown    also print the table as Markdown.
 --keep DIR    write the scenes' output folders under DIR instead of a temporary folder.
 --pictures    also render the pictures, animation and .vdb of each scene (with --keep, to see them).
+--compare-damping  instead: each damped scene's first 5 ms (or --end-time) with explicit and with
+              implicit damping, in the same run: steps, wall time, fracture events and fragments,
+              and the speed-up (the budget: >= 10x, events and fragments within 10 %).
 
 A scene whose run fails (non-zero exit, or over the timeout) gets a row saying "failed" with
 the last error line of its stderr ("fracture simulate X failed: ...").
@@ -74,9 +77,9 @@ def last_error_line(stderr):
     return lines[-1] if lines else "(no message on stderr)"
 
 
-def run_scene(name, out, end_time, timeout, pictures=False):
+def run_scene(name, out, end_time, timeout, pictures=False, extra=()):
     """(summary dict or None, error message or None) of one scene's run."""
-    command = [sys.executable, "-m", "fracture", "simulate", name, "--out", out]
+    command = [sys.executable, "-m", "fracture", "simulate", name, "--out", out, *extra]
     if not pictures:
         command.append("--no-pictures")
     if end_time is not None:
@@ -166,6 +169,45 @@ def markdown_table(rows):
     return "\n".join(out)
 
 
+def compare_damping(names, root, end_time, timeout, markdown):
+    """Explicit against implicit damping on each damped scene, one table."""
+    headers = ["scene", "damping", "steps", "wall time (s)", "fracture events", "fragments",
+               "speed-up"]
+    rows = []
+    for name in names:
+        scene = SCENES[name]
+        if scene.phi == 0 and scene.psi == 0:
+            continue
+        results = {}
+        for mode, extra in (("explicit", ("--explicit-damping",)), ("implicit", ())):
+            summary, error = run_scene(name, os.path.join(root, f"{name}-{mode}"), end_time,
+                                       timeout, extra=extra)
+            results[mode] = (summary, error)
+        wall = {m: (s or {}).get("wall_time") for m, (s, e) in results.items()}
+        for mode in ("explicit", "implicit"):
+            summary, error = results[mode]
+            if error is not None or summary is None:
+                rows.append([name, mode, f"failed: {error}", "", "", "", ""])
+                continue
+            speedup = (wall["explicit"] / wall["implicit"]
+                       if mode == "implicit" and wall["explicit"] and wall["implicit"] else None)
+            rows.append([name, mode, number(summary["steps"]), number(summary["wall_time"]),
+                         number(summary["fracture_events"]), number(summary["fragments"]),
+                         number(speedup)])
+    widths = [max(len(h), *(len(r[k]) for r in rows)) if rows else len(h)
+              for k, h in enumerate(headers)]
+    print("  ".join(h.ljust(w) for h, w in zip(headers, widths)))
+    for r in rows:
+        print("  ".join(c.ljust(w) for c, w in zip(r, widths)))
+    if markdown:
+        print()
+        print("| " + " | ".join(headers) + " |")
+        print("|" + "|".join(":---" if k < 2 else "---:" for k in range(len(headers))) + "|")
+        for r in rows:
+            print("| " + " | ".join(r) + " |")
+    return 1 if any(r[2].startswith("failed") for r in rows) else 0
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -176,6 +218,8 @@ def main():
     parser.add_argument("--timeout", type=float, default=1800.0, help="wall seconds per scene")
     parser.add_argument("--markdown", action="store_true", help="also print a Markdown table")
     parser.add_argument("--keep", metavar="DIR", help="keep the output folders under DIR")
+    parser.add_argument("--compare-damping", action="store_true",
+                        help="explicit against implicit damping, each damped scene's first 5 ms")
     parser.add_argument("--pictures", action="store_true",
                         help="also render each scene's PNGs, animation and .vdb (needs a display, "
                              "e.g. xvfb-run; not timed: wall time is the simulation's own)")
@@ -186,6 +230,12 @@ def main():
         parser.error(f"unknown scene(s) {', '.join(unknown)}: use {', '.join(SCENES)}")
 
     backend = os.environ.get("VTK_SMP_BACKEND_IN_USE") or "Sequential"
+    if args.compare_damping:
+        print(f"machine: {os.cpu_count()} CPUs, {cpu_model()}; SMP backend: {backend}")
+        with tempfile.TemporaryDirectory(prefix="bench_damping_") as tmp:
+            return compare_damping(names, args.keep or tmp,
+                                   args.end_time if args.end_time is not None else 0.005,
+                                   args.timeout, args.markdown)
     rows = []
     with tempfile.TemporaryDirectory(prefix="bench_scenes_") as tmp:
         root = args.keep or tmp

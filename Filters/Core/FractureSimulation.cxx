@@ -850,8 +850,8 @@ void FractureSimulation::RefreshSurface()
   this->Mesh.ComputeBoundary(faces, isCrack, &faceTets);
   // Nothing to meet before a crack, unless the body came in several pieces.
   std::vector<Id> fragmentOfTet;
-  this->Cracked = std::find(isCrack.begin(), isCrack.end(), 1) != isCrack.end() ||
-    this->Mesh.ComputeFragments(fragmentOfTet) > 1;
+  const Id fragments = this->Mesh.ComputeFragments(fragmentOfTet);
+  this->Cracked = fragments > 1 || std::find(isCrack.begin(), isCrack.end(), 1) != isCrack.end();
   std::vector<Id> opposite(faceTets.size()), faceFragment(faceTets.size()), pointFragment(n, -1);
   const Id* connectivity = this->Mesh.GetTets().data();
   for (std::size_t f = 0; f < faceTets.size(); ++f)
@@ -878,7 +878,7 @@ void FractureSimulation::RefreshSurface()
     canonical[p] = this->Mesh.GetCanonical(p);
   }
   this->Contact.SetSurface(std::move(faces), std::move(opposite), std::move(faceFragment),
-    std::move(pointFragment), canonical, this->Mesh.GetWorldPoints());
+    std::move(isCrack), std::move(pointFragment), canonical, this->Mesh.GetWorldPoints());
   this->SurfaceStale = false;
 }
 

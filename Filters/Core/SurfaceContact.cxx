@@ -73,9 +73,10 @@ std::int64_t CellKey(long i, long j, long k)
 }
 
 void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
-  std::vector<Id> faceFragment, std::vector<Id> pointFragment, const std::vector<Id>& canonical,
-  const std::vector<double>& x)
+  std::vector<Id> faceFragment, std::vector<char> isCrack, std::vector<Id> pointFragment,
+  const std::vector<Id>& canonical, const std::vector<double>& x)
 {
+  this->IsCrack = std::move(isCrack);
   this->Faces = std::move(faces);
   this->Opposite = std::move(opposite);
   this->FaceFragment = std::move(faceFragment);
@@ -117,29 +118,60 @@ void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
     this->Edges[2 * e + 1] = pairs[e].second;
   }
   this->MeanEdge = this->Opposite.empty() ? 0.0 : edgeSum / (3.0 * this->Opposite.size());
-  this->MaxDepth = 0.5 * this->MeanEdge;
+  this->GridStale = true;
+  this->LongestEdge = 0.0;
+  for (std::size_t e = 0; e < this->Edges.size() / 2; ++e)
+  {
+    const V3 d = Load(x, this->Edges[2 * e]) - Load(x, this->Edges[2 * e + 1]);
+    this->LongestEdge = std::max(this->LongestEdge, std::sqrt(Dot(d, d)));
+  }
+  this->MaxDepth = 0.3 * this->MeanEdge;
 }
 
 void SurfaceContact::BuildGrid(const std::vector<double>& x)
 {
-  this->Grid.clear();
-  const double h = this->MeanEdge;
+  const double h = this->MeanEdge, slack = 0.1 * this->MeanEdge;
   if (!(h > 0.0))
   {
     return;
   }
+  if (!this->GridStale)
+  {
+    double moved = 0.0;
+    for (std::size_t i = 0; i < this->Points.size(); ++i)
+    {
+      const V3 d = Load(x, this->Points[i]) - Load(this->GridPositions, static_cast<Id>(i));
+      moved = std::max(moved, Dot(d, d));
+    }
+    if (moved <= slack * slack)
+    {
+      return; // every triangle is still inside the boxes it was filed under
+    }
+  }
+  this->GridStale = false;
+  this->GridPositions.resize(3 * this->Points.size());
+  for (std::size_t i = 0; i < this->Points.size(); ++i)
+  {
+    std::copy(&x[3 * this->Points[i]], &x[3 * this->Points[i]] + 3, &this->GridPositions[3 * i]);
+  }
+  this->Grid.clear();
+  // A point and a triangle may each move by the slack before the next build.
+  const double margin = this->MaxDepth + 2.0 * slack;
   for (std::size_t f = 0; f < this->Opposite.size(); ++f)
   {
-    double lo[3] = { std::numeric_limits<double>::infinity(), 0, 0 }, hi[3];
-    lo[1] = lo[2] = lo[0];
-    hi[0] = hi[1] = hi[2] = -lo[0];
+    double lo[3], hi[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      lo[i] = std::numeric_limits<double>::infinity();
+      hi[i] = -lo[i];
+    }
     for (int k = 0; k < 3; ++k)
     {
       for (int i = 0; i < 3; ++i)
       {
         const double c = x[3 * this->Faces[3 * f + k] + i];
-        lo[i] = std::min(lo[i], c - this->MaxDepth);
-        hi[i] = std::max(hi[i], c + this->MaxDepth);
+        lo[i] = std::min(lo[i], c - margin);
+        hi[i] = std::max(hi[i], c + margin);
       }
     }
     for (long i = std::lround(std::floor(lo[0] / h)); i <= std::lround(std::floor(hi[0] / h)); ++i)
@@ -162,10 +194,24 @@ template <typename F>
 void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
 {
   this->BuildGrid(x);
-  const double h = this->MeanEdge;
+  const double h = this->MeanEdge, cellSize = h;
   if (!(h > 0.0))
   {
     return;
+  }
+  this->Normals.resize(4 * this->Opposite.size());
+  for (std::size_t f = 0; f < this->Opposite.size(); ++f)
+  {
+    const Id* v = &this->Faces[3 * f];
+    const V3 a = Load(x, v[0]);
+    V3 n = Cross(Load(x, v[1]) - a, Load(x, v[2]) - a);
+    const double length = std::sqrt(Dot(n, n));
+    n = length > 0.0 ? (1.0 / length) * n : V3{ 0, 0, 0 }; // degenerate: never behind it
+    double* plane = &this->Normals[4 * f];
+    plane[0] = n.X;
+    plane[1] = n.Y;
+    plane[2] = n.Z;
+    plane[3] = length > 0.0 ? Dot(a, n) : -std::numeric_limits<double>::infinity();
   }
   struct Candidate
   {
@@ -178,8 +224,8 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
   for (Id p : this->Points)
   {
     const V3 xp = Load(x, p);
-    auto cell = this->Grid.find(CellKey(std::lround(std::floor(xp.X / h)),
-      std::lround(std::floor(xp.Y / h)), std::lround(std::floor(xp.Z / h))));
+    auto cell = this->Grid.find(CellKey(std::lround(std::floor(xp.X / cellSize)),
+      std::lround(std::floor(xp.Y / cellSize)), std::lround(std::floor(xp.Z / cellSize))));
     if (cell == this->Grid.end())
     {
       continue;
@@ -190,6 +236,17 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
     const Id c = this->Canonical[p];
     for (Id face : cell->second)
     {
+      if (this->FaceFragment[face] == this->PointFragment[p] && !this->IsCrack[face])
+      {
+        continue; // a piece's own outer surface
+      }
+      const double* plane = &this->Normals[4 * face];
+      const V3 n{ plane[0], plane[1], plane[2] };
+      const double d = Dot(xp, n) - plane[3];
+      if (!(d < 0.0 && -d < this->MaxDepth))
+      {
+        continue;
+      }
       const Id* v = &this->Faces[3 * face];
       const Id o = this->Opposite[face];
       if (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c || this->Canonical[v[2]] == c ||
@@ -198,19 +255,10 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
         continue; // one of its own tets, or the tet of its other side across a crack
       }
       const V3 a = Load(x, v[0]), b = Load(x, v[1]), cc = Load(x, v[2]);
-      V3 n = Cross(b - a, cc - a);
-      const double length = std::sqrt(Dot(n, n));
-      if (!(length > 0.0))
-      {
-        continue;
-      }
-      n = (1.0 / length) * n;
-      const double d = Dot(xp - a, n);
       Candidate candidate;
       // Over the triangle, its edges included (a vertex may meet one exactly).
       const double edge = -1e-3; // in barycentric units: a vertex at a (bent) edge meets both sides
-      if (!(d < 0.0 && -d < this->MaxDepth) || !Barycentric(xp, a, b, cc, candidate.W) ||
-        candidate.W[0] < edge || candidate.W[1] < edge || candidate.W[2] < edge)
+      if (!Barycentric(xp, a, b, cc, candidate.W) || candidate.W[0] < edge || candidate.W[1] < edge || candidate.W[2] < edge)
       {
         continue;
       }
@@ -408,9 +456,20 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
       auto it = vertexDepth.find(p);
       return it == vertexDepth.end() ? 0.0 : it->second;
     };
+    // An edge or a triangle reaches into the ball only if its first corner is within the
+    // radius plus the longest edge (twice it: edges stretch) of the centre.
+    const double reach = ball.Radius + 2.0 * this->LongestEdge;
+    auto far = [&](Id p) {
+      const V3 r = Load(x, p) - centre;
+      return Dot(r, r) > reach * reach;
+    };
     for (std::size_t e = 0; e < this->Edges.size() / 2; ++e)
     {
       const Id ids[2] = { this->Edges[2 * e], this->Edges[2 * e + 1] };
+      if (far(ids[0]))
+      {
+        continue;
+      }
       const V3 a = Load(x, ids[0]), b = Load(x, ids[1]);
       const V3 ab = b - a;
       const double length2 = Dot(ab, ab);
@@ -435,6 +494,10 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
     for (std::size_t f = 0; f < this->Opposite.size(); ++f)
     {
       const Id* ids = &this->Faces[3 * f];
+      if (far(ids[0]))
+      {
+        continue;
+      }
       const V3 a = Load(x, ids[0]), b = Load(x, ids[1]), c = Load(x, ids[2]);
       double w[3];
       if (!Barycentric(centre, a, b, c, w) || w[0] <= 0.0 || w[1] <= 0.0 || w[2] <= 0.0)

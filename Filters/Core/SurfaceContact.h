@@ -11,8 +11,9 @@
 // Coulomb friction on the tangential relative velocity. Every force between two pieces is
 // applied with its opposite, spread by barycentric weights, so momentum is exact.
 //
-// Broad phase: a uniform grid (cell = the mean surface edge) of the triangles' bounding boxes
-// grown by the largest penetration tracked, rebuilt every step at O(surface) cost; each
+// Broad phase: a uniform grid (cell = the mean surface edge) of the triangles' bounding
+// boxes grown by the largest penetration tracked plus a slack, rebuilt at O(surface) cost only
+// when a surface point has moved by more than the slack since (or the surface changed); each
 // surface vertex tests the triangles of its own cell only.
 #ifndef fracture_SurfaceContact_h
 #define fracture_SurfaceContact_h
@@ -42,9 +43,11 @@ public:
   // The surface: boundary triangles (3 ids each, outward), the fourth vertex of the tet behind
   // each, and the canonical point of every point (the two sides of a crack share theirs: a
   // vertex never pushes a tet that holds its own canonical point).
-  // faceFragment: the fragment of each triangle's tet; pointFragment: of each point.
+  // faceFragment: the fragment of each triangle's tet; pointFragment: of each point; isCrack:
+  // whether a triangle is a crack face (a piece's own vertices meet only those of its own).
   void SetSurface(std::vector<Id> faces, std::vector<Id> opposite, std::vector<Id> faceFragment,
-    std::vector<Id> pointFragment, const std::vector<Id>& canonical, const std::vector<double>& x);
+    std::vector<char> isCrack, std::vector<Id> pointFragment, const std::vector<Id>& canonical,
+    const std::vector<double>& x);
 
   // Adds the contact forces to force (3 per point) and, per sphere, the force on it to
   // sphereForce (3 each). Points that are fixed or massless take no force themselves.
@@ -65,8 +68,12 @@ private:
   void ForEachPenetration(const std::vector<double>& x, F&& f);
 
   std::vector<Id> Faces, Opposite, FaceFragment, PointFragment, Points, Canonical, Edges;
-  double MeanEdge = 0.0, MaxDepth = 0.0;
+  std::vector<char> IsCrack;
+  std::vector<double> Normals; // unit normal and offset of every triangle, per pass
+  double MeanEdge = 0.0, MaxDepth = 0.0, LongestEdge = 0.0;
   std::unordered_map<std::int64_t, std::vector<Id>> Grid;
+  std::vector<double> GridPositions; // of the surface points when the grid was built
+  bool GridStale = true;
 
   Id Contacts = 0;
 };
