@@ -83,11 +83,12 @@ def _wall_scene(name, description, material, ball_mass, paper_minutes):
 SCENES = {
     "glass": Scene(
         "glass", "a glass slab held at its rim, struck in the middle by a heavy weight (Fig. 1)",
-        _glass, max_volume=2e-5, **GLASS, end_time=0.01, frame_interval=0.0005,
+        _glass, max_volume=2e-5, **GLASS, end_time=0.03, frame_interval=0.001,
         paper_minutes_per_second=273.0,
-        # An 80 kg steel ball (7,850 kg/m^3: 13.5 cm radius), 1 mm above the slab.
+        # An 80 kg steel ball (7,850 kg/m^3: 13.5 cm radius) 1 mm above the slab at 25 m/s
+        # (a 32 m drop): at 12 m/s the slab bends it back with a ring of cracks, unbroken.
         ball=dict(center=(0.02, 0.01, 0.351 + 0.135), radius=0.135, mass=80.0,
-                  velocity=(0.0, 0.0, -12.0)),
+                  velocity=(0.0, 0.0, -25.0)),
         fixed_rim=0.03,
         camera=dict(position=(0.9, -1.1, 1.0), focal_point=(0.0, 0.0, 0.25), view_up=(0, 0, 1))),
     "wall": _wall_scene("wall", "an adobe wall fixed to the ground, hit by a wrecking ball (Fig. 7)",
