@@ -194,7 +194,7 @@ def compare_damping(names, root, end_time, timeout, markdown):
             rows.append([name, mode, number(summary["steps"]), number(summary["wall_time"]),
                          number(summary["fracture_events"]), number(summary["fragments"]),
                          number(speedup)])
-    widths = [max(len(h), *(len(r[k]) for r in rows)) if rows else len(h)
+    widths = [max([len(h)] + [len(r[k]) for r in rows if not r[2].startswith("failed")])
               for k, h in enumerate(headers)]
     print("  ".join(h.ljust(w) for h, w in zip(headers, widths)))
     for r in rows:

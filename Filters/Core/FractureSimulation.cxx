@@ -239,6 +239,7 @@ void FractureSimulation::InitializeStep()
   }
   const SimulationSettings& s = this->Settings;
   this->Dt = s.TimeStep > 0.0 ? s.TimeStep : s.CourantNumber * this->GetStableTimeStep();
+  this->ImplicitNow = this->Damped && s.ImplicitDamping; // the automatic step may revise it
   // Fixed from the start: a stiffer spring after a split shrank the step would kick the nodes
   // that are already in contact.
   this->ContactStiffness =
@@ -979,7 +980,7 @@ std::string FractureSimulation::Integrate()
     trial[1] = velocity(1);
     trial[2] = velocity(2);
   }
-  if (this->Damped && s.ImplicitDamping)
+  if (this->ImplicitNow)
   {
     // M (trial - v) = dt f: solve (M + dt C) dv = dt f instead (see the header).
     this->DampingRhs.resize(3 * n);
@@ -1282,26 +1283,34 @@ std::string FractureSimulation::Step()
   if (!(this->Settings.TimeStep > 0.0))
   {
     // zeta / omega = (3 phi + 2 psi) / (2 (3 lambda + 2 mu)) for every tet of one material
-    // (softening scales both alike; 0 with implicit damping), so the step limit falls with
-    // omega alone: the stiffest tet decides. Several materials: each tet's own limit.
+    // (softening scales both alike), so the step limits fall with omega alone: the stiffest
+    // tet decides. Several materials: each tet's own limits.
     auto limit = [](double omega, double zeta) {
       return (2.0 / omega) * (std::sqrt(1.0 + zeta * zeta) - zeta);
     };
-    double step;
+    auto ratio = [](const ElasticMaterial& m) {
+      return (3.0 * m.Phi + 2.0 * m.Psi) / (2.0 * (3.0 * m.Lambda + 2.0 * m.Mu));
+    };
+    double elastic = std::numeric_limits<double>::infinity(), damped = elastic;
     if (this->Settings.TetMaterials.empty())
     {
       const double omega = std::sqrt(*std::max_element(this->StepLimit.begin(), this->StepLimit.end()));
-      step = limit(omega, this->ExplicitDampingRatio(this->Settings.Material) * omega);
+      elastic = 2.0 / omega;
+      damped = limit(omega, ratio(this->Settings.Material) * omega);
     }
     else
     {
-      step = std::numeric_limits<double>::infinity(); // the ratio differs by material
       for (Id t = 0; t < this->Mesh.GetNumberOfTets(); ++t)
       {
         const double omega = std::sqrt(this->StepLimit[t]);
-        step = std::min(step, limit(omega, this->ExplicitDampingRatio(this->MaterialOf(t)) * omega));
+        elastic = std::min(elastic, 2.0 / omega);
+        damped = std::min(damped, limit(omega, ratio(this->MaterialOf(t)) * omega));
       }
     }
+    // The damping solve costs about two force passes a step: it pays where the damping would
+    // at least halve the explicit step (the paper's glass and bowls, not its coarse walls).
+    this->ImplicitNow = this->Damped && this->Settings.ImplicitDamping && elastic > 2.0 * damped;
+    double step = this->ImplicitNow ? elastic : damped;
     if (!std::isfinite(step))
     {
       step = this->StableStep; // every tet is fixed

@@ -66,7 +66,8 @@ struct SimulationSettings
   // The damping force integrated implicitly (backward Euler, see step 4): the step is bounded
   // by elasticity alone. Off: explicit, like the other forces, and the step bounded by the
   // damping too (about rho h^2 / (16 (3 phi + 2 psi)), 10-100 times smaller on the paper's
-  // scenes).
+  // scenes). With the automatic step, a step whose damping would not halve the explicit
+  // limit is integrated explicitly all the same (the solve would cost more than it saves).
   bool ImplicitDamping = true;
   // The damping solve stops when its residual, in the preconditioner's norm, falls below this
   // fraction of the right-hand side's (or after MaxDampingIterations, counted in
@@ -143,7 +144,9 @@ public:
   // before the Courant factor and any softening): the median and the smallest.
   double GetMedianTetStep() const { return this->MedianTetStep; }
   double GetMinimumTetStep() const { return this->MinimumTetStep; }
-  // Conjugate-gradient iterations of the implicit damping: all steps', and the last step's.
+  // Conjugate-gradient iterations of the implicit damping: all steps', and the last step's;
+  // whether the last step's damping was implicit.
+  bool GetImplicitDampingInUse() const { return this->ImplicitNow; }
   long GetDampingIterations() const { return this->DampingIterations; }
   int GetLastDampingIterations() const { return this->LastDampingIterations; }
   double GetWaveSpeed() const { return this->WaveSpeed; }
@@ -285,6 +288,7 @@ private:
   double MedianTetStep = 0.0, MinimumTetStep = 0.0;
   SurfaceContact Contact;
   bool SurfaceStale = true, Cracked = false;
+  bool ImplicitNow = false; // this step's damping is implicit
   std::vector<double> ContactForce, SphereForce;
   std::vector<double> ReadyTime; // per point: the earliest time it may split (crack speed)
   std::vector<char> Fixed;
