@@ -316,6 +316,39 @@ int main()
     SeparationTensor(zero, zero, pair, out);
     FRACTURE_CHECK_NEAR(out[0], 2.0, 1e-15);
     FRACTURE_CHECK_NEAR(out[1] + out[2] + out[3] + out[4] + out[5], 0.0, 1e-15);
+
+    // Two opposite compressive forces (0, 0, +-3): m(sum f-) = 0, sum m(f-) = 6 zz, so
+    // varsigma = -3 zz: its largest eigenvalue is 0, compression opens nothing.
+    const double up[3] = { 0, 0, 3 }, down[3] = { 0, 0, -3 };
+    double squeeze[6] = { 0, 0, 0, 0, 0, 0 };
+    AddOuterOverNorm(up, -1.0, squeeze);
+    AddOuterOverNorm(down, -1.0, squeeze);
+    SeparationTensor(zero, zero, squeeze, out);
+    const double pinched[6] = { 0, 0, -3, 0, 0, 0 };
+    for (int k = 0; k < 6; ++k)
+    {
+      FRACTURE_CHECK_NEAR(out[k], pinched[k], 1e-15);
+    }
+
+    // A mixed node, by hand: tensile (+-1, 0, 0) from two elements, compressive (0, 2, 0) and
+    // (0, 1, 1). sum m(f+) = 2 xx, m(sum f+) = 0; m(sum f-) = [0 0 0; 0 9 3; 0 3 1] / sqrt 10,
+    // sum m(f-) = diag(0, 2, 0) + [0 0 0; 0 1 1; 0 1 1] / sqrt 2; varsigma is half of
+    // sum m(f+) - m(sum f+) + m(sum f-) - sum m(f-).
+    const double t1[3] = { 1, 0, 0 }, t2[3] = { -1, 0, 0 }, c1[3] = { 0, 2, 0 }, c2[3] = { 0, 1, 1 };
+    double mixed[6] = { 0, 0, 0, 0, 0, 0 };
+    AddOuterOverNorm(t1, 1.0, mixed);
+    AddOuterOverNorm(t2, 1.0, mixed);
+    AddOuterOverNorm(c1, -1.0, mixed);
+    AddOuterOverNorm(c2, -1.0, mixed);
+    const double tensileSum[3] = { 0, 0, 0 }, compressiveSum[3] = { 0, 3, 1 };
+    SeparationTensor(tensileSum, compressiveSum, mixed, out);
+    const double r10 = std::sqrt(10.0), r2 = std::sqrt(2.0);
+    const double expected[6] = { 1.0, 0.5 * (9.0 / r10 - 2.0 - 1.0 / r2), 0.5 * (1.0 / r10 - 1.0 / r2), 0.0,
+      0.5 * (3.0 / r10 - 1.0 / r2), 0.0 }; // XX YY ZZ XY YZ XZ
+    for (int k = 0; k < 6; ++k)
+    {
+      FRACTURE_CHECK_NEAR(out[k], expected[k], 1e-14);
+    }
   }
   return FRACTURE_TEST_RESULT();
 }
