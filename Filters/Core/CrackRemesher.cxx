@@ -26,6 +26,22 @@ bool Holds(const Tet& t, Id v)
   return t[0] == v || t[1] == v || t[2] == v || t[3] == v;
 }
 
+// Bisects every piece holding the cut edge at its new point.
+void Bisect(std::vector<Tet>& pieces, const CutEdge& cut)
+{
+  const std::size_t count = pieces.size();
+  for (std::size_t p = 0; p < count; ++p)
+  {
+    if (Holds(pieces[p], cut.A) && Holds(pieces[p], cut.B))
+    {
+      Tet other = pieces[p];
+      std::replace(pieces[p].begin(), pieces[p].end(), cut.B, cut.Point);
+      std::replace(other.begin(), other.end(), cut.A, cut.Point);
+      pieces.push_back(other);
+    }
+  }
+}
+
 // Sorted face key.
 struct FaceKey
 {
@@ -442,18 +458,7 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
                        this->Connectivity[4 * t + 2], this->Connectivity[4 * t + 3] });
     for (; i < tetCuts.size() && tetCuts[i].first == t; ++i)
     {
-      const CutEdge& cut = cuts[tetCuts[i].second];
-      const std::size_t count = pieces.size();
-      for (std::size_t p = 0; p < count; ++p)
-      {
-        if (Holds(pieces[p], cut.A) && Holds(pieces[p], cut.B))
-        {
-          Tet other = pieces[p];
-          std::replace(pieces[p].begin(), pieces[p].end(), cut.B, cut.Point);
-          std::replace(other.begin(), other.end(), cut.A, cut.Point);
-          pieces.push_back(other);
-        }
-      }
+      Bisect(pieces, cuts[tetCuts[i].second]);
     }
     for (int k = 0; k < 4; ++k)
     {
@@ -564,18 +569,7 @@ double CrackRemesher::WorstCutQuality(
     pieces.assign(1, { v[0], v[1], v[2], v[3] });
     for (; i < tetCuts.size() && tetCuts[i].first == t; ++i)
     {
-      const CutEdge& cut = cuts[tetCuts[i].second];
-      const std::size_t count = pieces.size();
-      for (std::size_t p = 0; p < count; ++p)
-      {
-        if (Holds(pieces[p], cut.A) && Holds(pieces[p], cut.B))
-        {
-          Tet other = pieces[p];
-          std::replace(pieces[p].begin(), pieces[p].end(), cut.B, cut.Point);
-          std::replace(other.begin(), other.end(), cut.A, cut.Point);
-          pieces.push_back(other);
-        }
-      }
+      Bisect(pieces, cuts[tetCuts[i].second]);
     }
     for (const Tet& piece : pieces)
     {
