@@ -153,8 +153,9 @@ public:
    * Tets whose stable step is under this fraction of the median tet's (bad tets of the
    * input, slivers left by splits) are softened, their moduli and damping scaled by
    * (step / floor)^2, so that they do not set the step of the whole mesh (and further when
-   * stretched past the floor again); mass and volume stay exact. Default 0.1; 0 turns it
-   * off. GetNumberOfSoftenedTets() counts them.
+   * stretched past the floor again); mass and volume stay exact. A last resort for bad
+   * input meshes, off by default (0): softened tets carry almost no force, and splits avoid
+   * slivers by quality-aware snapping. GetNumberOfSoftenedTets() counts them.
    */
   vtkSetClampMacro(MinimumStepFraction, double, 0.0, 1.0);
   vtkGetMacro(MinimumStepFraction, double);
@@ -317,7 +318,7 @@ protected:
   double CourantNumber = 0.8;
   bool ImplicitDamping = true;
   double DampingTolerance = 1e-4;
-  double MinimumStepFraction = 0.1;
+  double MinimumStepFraction = 0.0;
   bool Ground = true;
   double GroundHeight = 0.0;
   double Friction = 0.5;

@@ -146,13 +146,14 @@
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MinimumStepFraction" command="SetMinimumStepFraction"
-                            number_of_elements="1" default_values="0.1"
+                            number_of_elements="1" default_values="0"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>
           Tets whose stable step is under this fraction of the median tet's (bad input tets,
           slivers left by splits) are softened so that they do not set the step of the whole
-          mesh; mass and volume stay exact. 0 turns it off.
+          mesh; mass and volume stay exact. A last resort for bad input meshes (softened tets
+          carry almost no force); 0, the default, turns it off.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Gravity" command="SetGravity" number_of_elements="3"

@@ -101,9 +101,11 @@ struct SimulationSettings
   // A tet whose stable step is below this fraction of the median tet's (a bad tet of the
   // input mesh, or a sliver left by splits) is softened, its moduli and damping scaled by
   // (step / floor)^2, so that it does not set the step of the whole mesh; stretched past the
-  // floor again, it is softened further (automatic step only). Mass and volume stay exact;
-  // 0 turns it off. ComputeEnergies counts the softening at the reference shape.
-  double MinimumStepFraction = 0.1;
+  // floor again, it is softened further (automatic step only). Mass and volume stay exact.
+  // A last resort for bad input meshes: softened tets carry almost no force, so they neither
+  // hold pieces together nor break. 0, the default, turns it off (splits avoid slivers by
+  // quality-aware snapping). ComputeEnergies counts the softening at the reference shape.
+  double MinimumStepFraction = 0.0;
 };
 
 class FractureSimulation

@@ -489,7 +489,7 @@ def build_parser():
     m.add_argument("--snap-angle", type=float, help="radians (default 0.1)")
     m.add_argument("--min-step-fraction", type=float,
                    help="tets whose stable step is under this fraction of the median tet's are "
-                        "softened (default 0.1; 0 turns it off)")
+                        "softened, a last resort for bad input meshes (default 0: off)")
     m.add_argument("--crack-speed", type=float,
                    help="the fastest a crack runs, m/s (default 0: the Rayleigh wave speed)")
     m.add_argument("--no-pictures", action="store_true", help="skip PNG, animation and .vdb")
