@@ -151,6 +151,18 @@ double vtkBrittleFractureSimulation::GetSoftenedVolumeFraction() const
   return sim ? sim->GetSoftenedVolumeFraction() : 0.0;
 }
 
+vtkIdType vtkBrittleFractureSimulation::GetNumberOfRemovedTets() const
+{
+  const auto& sim = this->Internal->Simulation;
+  return sim ? static_cast<vtkIdType>(sim->GetNumberOfRemovedTets()) : 0;
+}
+
+double vtkBrittleFractureSimulation::GetRemovedVolumeFraction() const
+{
+  const auto& sim = this->Internal->Simulation;
+  return sim ? sim->GetRemovedVolumeFraction() : 0.0;
+}
+
 vtkIdType vtkBrittleFractureSimulation::GetMaxInvertedTets() const
 {
   return this->Internal->MaxInvertedTets;
@@ -371,6 +383,7 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
   settings.GroundHeight = this->GroundHeight;
   settings.Friction = this->Friction;
   settings.FragmentContact = this->FragmentContact;
+  settings.MaximumStretch = this->MaximumStretch;
   if (this->Obstacle)
   {
     fracture::RigidSphere sphere;
@@ -747,6 +760,7 @@ void vtkBrittleFractureSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumStepFraction: " << this->MinimumStepFraction << "\n";
   os << indent << "ImplicitDamping: " << this->ImplicitDamping << "\n";
   os << indent << "FragmentContact: " << this->FragmentContact << "\n";
+  os << indent << "MaximumStretch: " << this->MaximumStretch << "\n";
   os << indent << "DampingTolerance: " << this->DampingTolerance << "\n";
   os << indent << "Ground: " << this->Ground << " at " << this->GroundHeight
      << ", friction " << this->Friction << "\n";

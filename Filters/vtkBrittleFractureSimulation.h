@@ -293,6 +293,19 @@ public:
   double GetLargestFragmentFraction() const;
   ///@}
 
+  ///@{
+  /**
+   * Tets removed so far, and the fraction of the volume they held (their mass stays on their
+   * nodes): slivers a split could not avoid, and, with fracture on, tets stretched past
+   * MaximumStretch (largest principal stretch, default 3; 0 keeps them), the bridges a crack
+   * left between pieces.
+   */
+  vtkIdType GetNumberOfRemovedTets() const;
+  double GetRemovedVolumeFraction() const;
+  vtkSetClampMacro(MaximumStretch, double, 0.0, 1e6);
+  vtkGetMacro(MaximumStretch, double);
+  ///@}
+
 protected:
   vtkBrittleFractureSimulation();
   ~vtkBrittleFractureSimulation() override;
@@ -323,6 +336,7 @@ protected:
   double GroundHeight = 0.0;
   double Friction = 0.5;
   bool FragmentContact = true;
+  double MaximumStretch = 3.0;
   bool FixNodesBelow = false;
   double FixedHeight = 0.0;
   bool Obstacle = false;

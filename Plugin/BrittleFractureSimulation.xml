@@ -192,6 +192,15 @@
           between the surface vertices of one piece and the surface triangles of another.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MaximumStretch" command="SetMaximumStretch"
+                            number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          With fracture on, a tet stretched past this (its largest principal stretch) is
+          removed, its mass kept on its nodes: the bridges a crack left between pieces, which
+          no brittle solid survives. 0 keeps them.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="FixNodesBelow" command="SetFixNodesBelow"
                          number_of_elements="1" default_values="0">
         <BooleanDomain name="bool" />
@@ -327,6 +336,7 @@
         <Property name="GroundHeight" />
         <Property name="Friction" />
         <Property name="FragmentContact" />
+        <Property name="MaximumStretch" />
         <Property name="FixNodesBelow" />
         <Property name="FixedHeight" />
       </PropertyGroup>

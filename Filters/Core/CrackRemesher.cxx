@@ -203,6 +203,29 @@ void CrackRemesher::AddTet(const Id* v, Id parent)
   }
 }
 
+Id CrackRemesher::RemoveTet(Id tet)
+{
+  const Id last = this->GetNumberOfTets() - 1;
+  for (int k = 0; k < 4; ++k)
+  {
+    std::vector<Id>& list = this->PointTets[this->Connectivity[4 * tet + k]];
+    list.erase(std::find(list.begin(), list.end(), tet));
+  }
+  if (tet != last)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const Id v = this->Connectivity[4 * last + k];
+      std::replace(this->PointTets[v].begin(), this->PointTets[v].end(), last, tet);
+      this->Connectivity[4 * tet + k] = v;
+    }
+    this->Parents[tet] = this->Parents[last];
+  }
+  this->Connectivity.resize(4 * last);
+  this->Parents.resize(last);
+  return tet != last ? last : -1;
+}
+
 void CrackRemesher::ReplaceVertex(Id tet, Id from, Id to)
 {
   Id* v = &this->Connectivity[4 * tet];

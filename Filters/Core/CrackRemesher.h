@@ -98,6 +98,11 @@ public:
   double GetTetMinDihedralAngle(Id tet) const;
   double GetLastSplitQuality() const { return this->LastSplitQuality; }
 
+  // Removes a tet (a sliver, or a broken bridge: the caller decides): the last tet takes its
+  // id. Returns the old id of the tet that moved (-1 when the removed one was the last). Its
+  // faces become boundary faces; no point is removed.
+  Id RemoveTet(Id tet);
+
   // Connected components through shared faces; returns the number of fragments. O(mesh).
   Id ComputeFragments(std::vector<Id>& fragmentOfTet) const;
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -185,6 +186,7 @@ FractureSimulation::FractureSimulation(
   }
   this->UpdateMasses(points);
   this->ParallelFor = [](Id count, const std::function<void(Id, Id)>& body) { body(0, count); };
+  this->InitialVolume = std::accumulate(this->Volume.begin(), this->Volume.end(), 0.0);
   this->InitializeStep();
 }
 
@@ -293,6 +295,7 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
   this->StressCacheSlot.resize(n, -1);
   this->Softening.resize(n, 1.0);
   this->StepSoftening.resize(n, 1.0);
+  this->Broken.resize(n, 0);
   this->Frequency.resize(n, 0.0);
   this->StepLimit.resize(n, 0.0);
   const std::vector<double>& X = this->Mesh.GetMaterialPoints();
@@ -375,9 +378,10 @@ double FractureSimulation::CurrentSoftening(Id tet, const Matrix3& C, double& fr
 
 void FractureSimulation::UpdateMasses(const std::vector<Id>& points)
 {
+  this->KeptMass.resize(this->Mesh.GetNumberOfPoints(), 0.0);
   for (Id p : points)
   {
-    double mass = 0.0;
+    double mass = this->KeptMass[p];
     for (Id t : this->Mesh.GetPointTets(p))
     {
       mass += 0.25 * this->DensityOf(t) * this->Volume[t];
@@ -401,6 +405,8 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
   const bool adaptive = !(this->Settings.TimeStep > 0.0);
   const char* fixed = this->Fixed.data();
   const double floor = this->Settings.InversionStretch;
+  const double stretchLimit = this->Settings.MaximumStretch * this->Settings.MaximumStretch;
+  const bool breakable = this->LeastToughness > 0.0 && this->Settings.MaximumStretch > 0.0;
   const bool invertible = floor > 0.0;
   const Id count = tets ? static_cast<Id>(tets->size()) : this->Mesh.GetNumberOfTets();
   this->ParallelFor(count, [&](Id begin, Id end) {
@@ -419,6 +425,13 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
       const double softening =
         adaptive ? this->CurrentSoftening(t, C, this->StepLimit[t]) : this->Softening[t];
       this->StepSoftening[t] = softening; // the damping solve uses the same
+      if (breakable)
+      {
+        // lambda_max(C) <= tr C / 3 + sqrt(2/3) |dev C| (exact for a uniaxial stretch).
+        const double mean = C.trace() / 3.0;
+        this->Broken[t] = mean + std::sqrt((2.0 / 3.0) * (C - mean * Matrix3::Identity()).squaredNorm()) >
+          stretchLimit;
+      }
       if (adaptive && fixed[ids[0]] && fixed[ids[1]] && fixed[ids[2]] && fixed[ids[3]])
       {
         this->StepLimit[t] = 0.0; // never deforms: no part in the step
@@ -813,6 +826,13 @@ int FractureSimulation::Fracture()
     }
     const std::vector<Id> reshaped = this->Mesh.GetReshapedTets();
     this->UpdateTets(reshaped);
+    for (Id t : reshaped)
+    {
+      if (this->Mesh.GetTetQuality(t) < this->Settings.SliverQuality)
+      {
+        this->Slivers.push_back(t);
+      }
+    }
     this->Reshaped.insert(this->Reshaped.end(), reshaped.begin(), reshaped.end());
     const Id* connectivity = this->Mesh.GetTets().data();
     for (Id t : reshaped)
@@ -1269,8 +1289,77 @@ void FractureSimulation::SolveDamping(const std::vector<double>& rhs, std::vecto
   }
 }
 
+void FractureSimulation::RemoveBrokenTets()
+{
+  std::vector<Id> doomed;
+  for (Id t : this->Slivers) // later splits of the step may have reshaped them
+  {
+    if (t < this->Mesh.GetNumberOfTets() && this->Mesh.GetTetQuality(t) < this->Settings.SliverQuality)
+    {
+      doomed.push_back(t);
+    }
+  }
+  this->Slivers.clear();
+  for (Id t = 0; t < this->Mesh.GetNumberOfTets(); ++t)
+  {
+    if (this->Broken[t])
+    {
+      doomed.push_back(t);
+    }
+  }
+  if (doomed.empty())
+  {
+    return;
+  }
+  // Highest first: the tet that moves into a removed slot is then never one still to go.
+  std::sort(doomed.begin(), doomed.end(), std::greater<Id>());
+  doomed.erase(std::unique(doomed.begin(), doomed.end()), doomed.end());
+  std::vector<Id> points;
+  for (Id t : doomed)
+  {
+    const Id* v = &this->Mesh.GetTets()[4 * t];
+    const double share = 0.25 * this->DensityOf(t) * this->Volume[t];
+    for (int k = 0; k < 4; ++k)
+    {
+      this->KeptMass[v[k]] += share; // the nodes keep the tet's mass: mass and momentum exact
+      points.push_back(v[k]);
+    }
+    this->RemovedVolume += this->Volume[t];
+    ++this->RemovedTets;
+    const Id moved = this->Mesh.RemoveTet(t);
+    if (moved >= 0)
+    {
+      std::copy_n(&this->DmInverse[9 * moved], 9, &this->DmInverse[9 * t]);
+      std::copy_n(&this->TetForces[16 * moved], 16, &this->TetForces[16 * t]);
+      for (std::vector<double>* a : { &this->Volume, &this->Softening, &this->StepSoftening,
+             &this->Frequency, &this->StepLimit })
+      {
+        (*a)[t] = (*a)[moved];
+      }
+      this->Broken[t] = this->Broken[moved];
+      this->StressCacheSlot[t] = this->StressCacheSlot[moved];
+    }
+    const Id n = this->Mesh.GetNumberOfTets();
+    this->DmInverse.resize(9 * n);
+    this->TetForces.resize(16 * n);
+    for (std::vector<double>* a : { &this->Volume, &this->Softening, &this->StepSoftening,
+           &this->Frequency, &this->StepLimit })
+    {
+      a->resize(n);
+    }
+    this->Broken.resize(n);
+    this->StressCacheSlot.resize(n);
+  }
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  this->UpdateMasses(points);
+  this->IncidenceStale = true;
+  this->SurfaceStale = true;
+}
+
 std::string FractureSimulation::Step()
 {
+  this->RemoveBrokenTets();
   this->ComputeForces();
   if (this->Fracture() > 0)
   {

@@ -106,6 +106,10 @@ struct SimulationSettings
   // hold pieces together nor break. 0, the default, turns it off (splits avoid slivers by
   // quality-aware snapping). ComputeEnergies counts the softening at the reference shape.
   double MinimumStepFraction = 0.0;
+  // Removal of broken tets (see FractureSimulation::GetNumberOfRemovedTets); 0 turns either
+  // off.
+  double SliverQuality = 0.05;
+  double MaximumStretch = 3.0;
 };
 
 class FractureSimulation
@@ -125,6 +129,15 @@ public:
   // Initial state (defaults: world = material, at rest, nothing fixed).
   void SetWorldPoints(const std::vector<double>& world);
   void SetVelocities(const std::vector<double>& velocity);
+  // Tets that broke without a split are removed at the start of the next step, their mass
+  // kept on their nodes (so mass and momentum stay exact): slivers that a split could not
+  // avoid (shape quality below SliverQuality, see CrackRemesher::GetTetQuality), and, when
+  // fracture is on, tets stretched past MaximumStretch (the largest principal stretch; no
+  // brittle solid survives it: they are the bridges a crack left between pieces).
+  // GetRemovedVolumeFraction counts what they held.
+  long GetNumberOfRemovedTets() const { return this->RemovedTets; }
+  double GetRemovedVolumeFraction() const { return this->RemovedVolume / this->InitialVolume; }
+
   // Fixed nodes (1) move with their initial velocity, unaffected by forces: clamped when it
   // is zero, pulled or pushed otherwise. Duplicates of a fixed node stay fixed. Tets whose
   // nodes are all fixed do not count in the time step.
@@ -205,6 +218,8 @@ public:
 private:
   void UpdateTets(const std::vector<Id>& tets); // reference shapes of these tets
   void UpdateMasses(const std::vector<Id>& points);
+  // Removes the tets marked Broken and the slivers this step's splits left (step 0).
+  void RemoveBrokenTets();
   // Steps 1-2: the forces of every tet, or of these tets only, then the gather.
   void ComputeForces(const std::vector<Id>* tets = nullptr);
   std::vector<Id> Reshaped; // tets made or reshaped by this step's splits
@@ -288,6 +303,11 @@ private:
   long PreconditionerStep = 0; // when BlockInverse was computed, and for which step size
   double PreconditionerDt = 0.0;
   double MedianTetStep = 0.0, MinimumTetStep = 0.0;
+  std::vector<char> Broken;    // per tet: stretched past MaximumStretch in the last force pass
+  std::vector<Id> Slivers;     // made by the last step's splits, below SliverQuality
+  std::vector<double> KeptMass; // per point: the mass of removed tets it carries on
+  long RemovedTets = 0;
+  double RemovedVolume = 0.0, InitialVolume = 1.0;
   SurfaceContact Contact;
   bool SurfaceStale = true, Cracked = false;
   bool ImplicitNow = false; // this step's damping is implicit

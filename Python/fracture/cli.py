@@ -361,6 +361,8 @@ def cmd_simulate(args):
         "implicit_damping": bool(sim.GetImplicitDamping()),
         "damping_iterations": sim.GetNumberOfDampingIterations(),
         "softened_tets": sim.GetNumberOfSoftenedTets(),
+        "removed_tets": sim.GetNumberOfRemovedTets(),
+        "removed_volume_fraction": sim.GetRemovedVolumeFraction(),
         "softened_volume_fraction": sim.GetSoftenedVolumeFraction(),
         "wall_time": round(seconds or 0.0, 3), "failed": failed,
     }

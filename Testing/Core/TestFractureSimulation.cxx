@@ -405,8 +405,9 @@ void TestHeterogeneousBar()
 
 void TestSplitsConserve()
 {
-  // A bar torn apart fast, no gravity: many splits; mass and material volume stay exactly,
-  // momentum stays zero, and the mesh keeps the remesher's invariants.
+  // A bar torn apart fast, no gravity: many splits; mass and material volume (with what
+  // removed tets held) stay exactly, momentum stays zero, and the mesh keeps the remesher's
+  // invariants.
   const fracture_test::KuhnBox box(10, 2, 2, 0.02);
   SimulationSettings s = Glass();
   s.Gravity[2] = 0.0;
@@ -428,7 +429,12 @@ void TestSplitsConserve()
   {
     volume += v;
   }
-  FRACTURE_CHECK_NEAR(volume, 0.2 * 0.04 * 0.04, 1e-15);
+  // Tets removed as slivers or broken bridges take their volume along, not their mass.
+  const double initial = 0.2 * 0.04 * 0.04;
+  std::cout << "torn bar: " << sim.GetNumberOfRemovedTets() << " tets removed, "
+            << sim.GetRemovedVolumeFraction() << " of the volume" << std::endl;
+  FRACTURE_CHECK_NEAR(volume + sim.GetRemovedVolumeFraction() * initial, initial, 1e-15);
+  FRACTURE_CHECK(sim.GetRemovedVolumeFraction() < 1e-2);
   double momentum[3];
   sim.ComputeMomentum(momentum);
   // Round-off against the momentum's scale: mass times the largest speed.
@@ -450,6 +456,48 @@ void TestSplitsConserve()
     std::cerr << "torn bar: " << problem << std::endl;
   }
   FRACTURE_CHECK(problem.empty());
+}
+
+void TestBrokenBridgesAreRemoved()
+{
+  // A corner of a block pulled 5 cm out (its tets stretched far past MaximumStretch, which no
+  // brittle solid survives): with fracture on, those tets are removed at the next step, the
+  // mass stays exactly, and the rest is untouched; with fracture off nothing is removed.
+  const fracture_test::KuhnBox box(2, 2, 2, 0.01);
+  std::vector<double> x = box.Points;
+  x[2] += 0.05; // point 0, the corner at the origin, pulled along z
+  for (const double toughness : { 0.0, 1e30 })
+  {
+    SimulationSettings s = Glass();
+    s.Gravity[2] = 0.0;
+    s.Toughness = toughness;
+    FractureSimulation sim(box.Points, box.Tets, s);
+    sim.SetWorldPoints(x);
+    const double mass = sim.GetTotalMass();
+    std::vector<Id> cornerTets;
+    for (std::size_t t = 0; t < box.Tets.size() / 4; ++t)
+    {
+      if (std::count(&box.Tets[4 * t], &box.Tets[4 * t] + 4, 0) > 0)
+      {
+        cornerTets.push_back(static_cast<Id>(t));
+      }
+    }
+    sim.Step();
+    sim.Step();
+    std::cout << "pulled corner, toughness " << toughness << ": " << sim.GetNumberOfRemovedTets()
+              << " of its " << cornerTets.size() << " tets removed" << std::endl;
+    if (toughness > 0.0)
+    {
+      FRACTURE_CHECK(sim.GetNumberOfRemovedTets() == static_cast<long>(cornerTets.size()));
+      FRACTURE_CHECK(sim.GetMesh().GetPointTets(0).empty());
+      FRACTURE_CHECK_NEAR(sim.GetRemovedVolumeFraction(), cornerTets.size() / 48.0, 1e-12);
+    }
+    else
+    {
+      FRACTURE_CHECK(sim.GetNumberOfRemovedTets() == 0);
+    }
+    FRACTURE_CHECK_NEAR(sim.GetTotalMass(), mass, 1e-12 * mass);
+  }
 }
 
 // A bar with a notch cut across its top at mid-length, its ends clamped and pulled apart
@@ -609,6 +657,7 @@ int main()
   TestCrackSpeedIsLimited();
   TestHeterogeneousBar();
   TestSplitsConserve();
+  TestBrokenBridgesAreRemoved();
   TestNotchedBarBreaksInTwo();
   TestBlowUpIsReported();
   TestBadSettings();
