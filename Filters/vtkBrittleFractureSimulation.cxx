@@ -522,7 +522,7 @@ void vtkBrittleFractureSimulation::StoreFrame()
   AddFieldValue(fd, "FragmentsOnePercent", static_cast<double>(in.Last.FragmentsOnePercent));
   AddFieldValue(fd, "LargestFragmentFraction", in.Last.LargestFragmentFraction);
   const double pieces = in.Simulation->GetDeepestPenetration(), ball = sim.GetSpherePenetration();
-  AddFieldValue(fd, "FragmentPenetration", pieces); // in mean surface edges
+  AddFieldValue(fd, "FragmentPenetration", pieces); // in median surface edges
   AddFieldValue(fd, "ObstaclePenetration", ball);   // in obstacle radii
   in.MaxFragmentPenetration = std::max(in.MaxFragmentPenetration, pieces);
   in.MaxObstaclePenetration = std::max(in.MaxObstaclePenetration, ball);

@@ -282,7 +282,7 @@ public:
    * material space over all frames (degrees), and in the last frame computed the pieces
    * holding at least 1 % of the volume and the largest piece's share of it. A run whose
    * frames had inverted tets says so in one warning at its end. And the deepest a surface
-   * vertex went inside another fragment (field FragmentPenetration, in mean surface edges)
+   * vertex went inside another fragment (field FragmentPenetration, in median surface edges)
    * and a point inside the obstacle (ObstaclePenetration, in its radius) over the frames.
    */
   vtkIdType GetMaxInvertedTets() const;

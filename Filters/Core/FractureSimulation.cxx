@@ -934,7 +934,7 @@ void FractureSimulation::ComputeContact(std::vector<Vector3>& sphereForce)
 double FractureSimulation::GetDeepestPenetration()
 {
   this->RefreshSurface();
-  const double h = this->Contact.GetMeanEdge();
+  const double h = this->Contact.GetMedianEdge();
   return h > 0.0 ? this->Contact.DeepestPenetration(this->Mesh.GetWorldPoints()) / h : 0.0;
 }
 

@@ -184,7 +184,7 @@ public:
   const std::vector<RigidSphere>& GetSpheres() const { return this->Settings.Spheres; }
   const SimulationSettings& GetSettings() const { return this->Settings; }
   // The deepest a surface vertex lies inside another fragment (or across a crack) now, in
-  // units of the surface's mean edge (0: none; tracked up to 0.3).
+  // units of the surface's median edge (0: none; tracked up to 0.3).
   double GetDeepestPenetration();
   // The deepest any point lies inside a sphere, as a fraction of its radius (0: none).
   double GetSpherePenetration() const;

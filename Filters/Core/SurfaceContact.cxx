@@ -12,6 +12,9 @@ using Id = SurfaceContact::Id;
 
 namespace
 {
+// Penetrations are tracked up to this fraction of the triangle's longest edge.
+constexpr double MaxDepthFraction = 0.3;
+
 struct V3
 {
   double X, Y, Z;
@@ -86,7 +89,8 @@ void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
   std::vector<char> onSurface(n, 0);
   this->Points.clear();
   this->Edges.clear();
-  double edgeSum = 0.0;
+  std::vector<double> lengths;
+  lengths.reserve(3 * this->Opposite.size());
   for (std::size_t f = 0; f < this->Opposite.size(); ++f)
   {
     for (int k = 0; k < 3; ++k)
@@ -100,7 +104,7 @@ void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
       this->Edges.push_back(std::min(p, q));
       this->Edges.push_back(std::max(p, q));
       const V3 d = Load(x, p) - Load(x, q);
-      edgeSum += std::sqrt(Dot(d, d));
+      lengths.push_back(std::sqrt(Dot(d, d)));
     }
   }
   // Unique edges (pairs sorted as 128-bit keys).
@@ -117,21 +121,24 @@ void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
     this->Edges[2 * e] = pairs[e].first;
     this->Edges[2 * e + 1] = pairs[e].second;
   }
-  this->MeanEdge = this->Opposite.empty() ? 0.0 : edgeSum / (3.0 * this->Opposite.size());
-  this->GridStale = true;
-  this->LongestEdge = 0.0;
-  for (std::size_t e = 0; e < this->Edges.size() / 2; ++e)
+  // The median edge, not the mean: cracks refine the surface locally, and a cell sized by
+  // the coarse outer faces would hold hundreds of the crack's small ones.
+  this->MedianEdge = this->SmallEdge = 0.0;
+  if (!lengths.empty())
   {
-    const V3 d = Load(x, this->Edges[2 * e]) - Load(x, this->Edges[2 * e + 1]);
-    this->LongestEdge = std::max(this->LongestEdge, std::sqrt(Dot(d, d)));
+    std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+    this->MedianEdge = lengths[lengths.size() / 2];
+    // The finest grid level and the slack: the tenth percentile, the crack's small faces.
+    std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 10, lengths.end());
+    this->SmallEdge = lengths[lengths.size() / 10];
   }
-  this->MaxDepth = 0.3 * this->MeanEdge;
+  this->GridStale = true;
 }
 
 void SurfaceContact::BuildGrid(const std::vector<double>& x)
 {
-  const double h = this->MeanEdge, slack = 0.1 * this->MeanEdge;
-  if (!(h > 0.0))
+  const double slack = 0.1 * this->SmallEdge;
+  if (!(this->SmallEdge > 0.0))
   {
     return;
   }
@@ -154,9 +161,10 @@ void SurfaceContact::BuildGrid(const std::vector<double>& x)
   {
     std::copy(&x[3 * this->Points[i]], &x[3 * this->Points[i]] + 3, &this->GridPositions[3 * i]);
   }
-  this->Grid.clear();
-  // A point and a triangle may each move by the slack before the next build.
-  const double margin = this->MaxDepth + 2.0 * slack;
+  // One grid per size class: a triangle goes to the level whose cells are at least as large
+  // as its box, so it lands in at most 8 cells and small crack faces do not crowd the cells
+  // of large outer ones.
+  this->Levels.clear();
   for (std::size_t f = 0; f < this->Opposite.size(); ++f)
   {
     double lo[3], hi[3];
@@ -165,6 +173,14 @@ void SurfaceContact::BuildGrid(const std::vector<double>& x)
       lo[i] = std::numeric_limits<double>::infinity();
       hi[i] = -lo[i];
     }
+    double longest = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const V3 e = Load(x, this->Faces[3 * f + k]) - Load(x, this->Faces[3 * f + (k + 1) % 3]);
+      longest = std::max(longest, Dot(e, e));
+    }
+    // A point and a triangle may each move by the slack before the next build.
+    const double margin = MaxDepthFraction * std::sqrt(longest) + 2.0 * slack;
     for (int k = 0; k < 3; ++k)
     {
       for (int i = 0; i < 3; ++i)
@@ -174,45 +190,113 @@ void SurfaceContact::BuildGrid(const std::vector<double>& x)
         hi[i] = std::max(hi[i], c + margin);
       }
     }
+    const double extent = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
+    const std::size_t level =
+      static_cast<std::size_t>(std::max(0.0, std::ceil(std::log2(extent / this->SmallEdge))));
+    if (this->Levels.size() <= level)
+    {
+      this->Levels.resize(level + 1);
+    }
+    const double h = this->SmallEdge * std::ldexp(1.0, static_cast<int>(level));
     for (long i = std::lround(std::floor(lo[0] / h)); i <= std::lround(std::floor(hi[0] / h)); ++i)
     {
       for (long j = std::lround(std::floor(lo[1] / h)); j <= std::lround(std::floor(hi[1] / h)); ++j)
       {
         for (long k = std::lround(std::floor(lo[2] / h)); k <= std::lround(std::floor(hi[2] / h)); ++k)
         {
-          this->Grid[CellKey(i, j, k)].push_back(static_cast<Id>(f));
+          this->Levels[level][CellKey(i, j, k)].push_back(
+            { static_cast<Id>(f), this->FaceFragment[f], this->IsCrack[f] != 0 });
         }
       }
     }
   }
+  // A cell holding only one piece's outer surface has nothing for that piece's vertices:
+  // mark it by a leading entry holding the piece's id (or -1: mixed, or crack faces in it).
+  for (auto& grid : this->Levels)
+  {
+    for (auto& [key, entries] : grid)
+    {
+      Id only = entries[0].Fragment;
+      for (const GridEntry& e : entries)
+      {
+        if (e.Fragment != only || e.Crack)
+        {
+          only = -1;
+          break;
+        }
+      }
+      entries.insert(entries.begin(), GridEntry{ -1, only, false });
+    }
+  }
+  // The pairs to test until the next build: per surface point, the triangles of its cells at
+  // every level that are not its own piece's outer surface nor hold its canonical point, and
+  // whose plane it is near (it and they may move by the slack meanwhile).
+  this->PairStart.assign(1, 0);
+  this->PairFaces.clear();
+  for (Id p : this->Points)
+  {
+    const V3 xp = Load(x, p);
+    const Id own = this->PointFragment[p], c = this->Canonical[p];
+    for (std::size_t level = 0; level < this->Levels.size(); ++level)
+    {
+      const double cellSize = this->SmallEdge * std::ldexp(1.0, static_cast<int>(level));
+      auto cell = this->Levels[level].find(CellKey(std::lround(std::floor(xp.X / cellSize)),
+        std::lround(std::floor(xp.Y / cellSize)), std::lround(std::floor(xp.Z / cellSize))));
+      if (cell == this->Levels[level].end() || cell->second[0].Fragment == own)
+      {
+        continue; // nothing here, or only its own piece's outer surface around
+      }
+      for (auto it = cell->second.begin() + 1; it != cell->second.end(); ++it)
+      {
+        const Id* v = &this->Faces[3 * it->Face];
+        if ((it->Fragment == own && !it->Crack) || this->Canonical[v[0]] == c ||
+          this->Canonical[v[1]] == c || this->Canonical[v[2]] == c ||
+          this->Canonical[this->Opposite[it->Face]] == c)
+        {
+          continue;
+        }
+        const double* plane = &this->Normals[5 * it->Face];
+        const double d = Dot(xp, V3{ plane[0], plane[1], plane[2] }) - plane[3];
+        if (d < 2.0 * slack && -d < plane[4] + 2.0 * slack)
+        {
+          this->PairFaces.push_back(it->Face);
+        }
+      }
+    }
+    this->PairStart.push_back(static_cast<Id>(this->PairFaces.size()));
+  }
+  this->Levels.clear(); // rebuilt with the pairs
 }
 
 // Calls f(point, face, depth, unit outward normal of the face, barycentric weights) for each
-// surface vertex inside another piece's surface triangle (behind it by less than MaxDepth,
-// its projection inside the triangle): the nearest such triangle per vertex.
+// surface vertex inside another piece's surface triangle (behind it by less than
+// MaxDepthFraction of the triangle's longest edge, its projection inside the triangle): the
+// nearest such triangle per vertex.
 template <typename F>
 void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
 {
-  this->BuildGrid(x);
-  const double h = this->MeanEdge, cellSize = h;
-  if (!(h > 0.0))
+  if (!(this->SmallEdge > 0.0))
   {
     return;
   }
-  this->Normals.resize(4 * this->Opposite.size());
+  const double touching = 1e-6 * this->SmallEdge;
+  this->Normals.resize(5 * this->Opposite.size());
   for (std::size_t f = 0; f < this->Opposite.size(); ++f)
   {
     const Id* v = &this->Faces[3 * f];
-    const V3 a = Load(x, v[0]);
-    V3 n = Cross(Load(x, v[1]) - a, Load(x, v[2]) - a);
+    const V3 a = Load(x, v[0]), b = Load(x, v[1]), cc = Load(x, v[2]);
+    V3 n = Cross(b - a, cc - a);
     const double length = std::sqrt(Dot(n, n));
     n = length > 0.0 ? (1.0 / length) * n : V3{ 0, 0, 0 }; // degenerate: never behind it
-    double* plane = &this->Normals[4 * f];
+    double* plane = &this->Normals[5 * f];
     plane[0] = n.X;
     plane[1] = n.Y;
     plane[2] = n.Z;
     plane[3] = length > 0.0 ? Dot(a, n) : -std::numeric_limits<double>::infinity();
+    plane[4] = MaxDepthFraction *
+      std::sqrt(std::max({ Dot(b - a, b - a), Dot(cc - b, cc - b), Dot(a - cc, a - cc) }));
   }
+  this->BuildGrid(x);
   struct Candidate
   {
     Id Face;
@@ -221,75 +305,67 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
     bool Holds;
   };
   std::vector<Candidate> candidates;
-  for (Id p : this->Points)
+  for (std::size_t i = 0; i < this->Points.size(); ++i)
   {
+    const Id p = this->Points[i];
     const V3 xp = Load(x, p);
-    auto cell = this->Grid.find(CellKey(std::lround(std::floor(xp.X / cellSize)),
-      std::lround(std::floor(xp.Y / cellSize)), std::lround(std::floor(xp.Z / cellSize))));
-    if (cell == this->Grid.end())
+    const Id c = this->Canonical[p];
+    candidates.clear();
+    // Candidates: the pairs the grid found, p behind (not too deep) and over the triangle;
+    // the gate: one whose tet holds p.
+    for (Id k = this->PairStart[i]; k < this->PairStart[i + 1]; ++k)
+    {
+      const Id face = this->PairFaces[k];
+      const double* plane = &this->Normals[5 * face];
+      const V3 n{ plane[0], plane[1], plane[2] };
+      const double d = Dot(xp, n) - plane[3];
+      if (!(d < -touching && -d < plane[4])) // coincident (a fresh crack) is not inside
+      {
+        continue;
+      }
+    const Id* v = &this->Faces[3 * face];
+    const Id o = this->Opposite[face];
+    if (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c || this->Canonical[v[2]] == c ||
+      this->Canonical[o] == c)
+    {
+      continue; // one of its own tets, or the tet of its other side across a crack
+    }
+    const V3 a = Load(x, v[0]), b = Load(x, v[1]), cc = Load(x, v[2]);
+    Candidate candidate;
+    // Over the triangle, its edges included (a vertex may meet one exactly).
+    const double edge = -1e-3; // in barycentric units: a vertex at a (bent) edge meets both sides
+    if (!Barycentric(xp, a, b, cc, candidate.W) || candidate.W[0] < edge || candidate.W[1] < edge || candidate.W[2] < edge)
     {
       continue;
     }
-    // Candidates: triangles p is behind (within MaxDepth) and over; the gate: one whose tet
-    // holds p.
-    candidates.clear();
-    const Id c = this->Canonical[p];
-    for (Id face : cell->second)
+    double sum = 0.0;
+    for (double& w : candidate.W)
     {
-      if (this->FaceFragment[face] == this->PointFragment[p] && !this->IsCrack[face])
-      {
-        continue; // a piece's own outer surface
-      }
-      const double* plane = &this->Normals[4 * face];
-      const V3 n{ plane[0], plane[1], plane[2] };
-      const double d = Dot(xp, n) - plane[3];
-      if (!(d < 0.0 && -d < this->MaxDepth))
-      {
-        continue;
-      }
-      const Id* v = &this->Faces[3 * face];
-      const Id o = this->Opposite[face];
-      if (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c || this->Canonical[v[2]] == c ||
-        this->Canonical[o] == c)
-      {
-        continue; // one of its own tets, or the tet of its other side across a crack
-      }
-      const V3 a = Load(x, v[0]), b = Load(x, v[1]), cc = Load(x, v[2]);
-      Candidate candidate;
-      // Over the triangle, its edges included (a vertex may meet one exactly).
-      const double edge = -1e-3; // in barycentric units: a vertex at a (bent) edge meets both sides
-      if (!Barycentric(xp, a, b, cc, candidate.W) || candidate.W[0] < edge || candidate.W[1] < edge || candidate.W[2] < edge)
-      {
-        continue;
-      }
-      double sum = 0.0;
-      for (double& w : candidate.W)
-      {
-        sum += (w = std::max(w, 0.0));
-      }
-      for (double& w : candidate.W)
-      {
-        w /= sum; // weights of one, so that the two sides' forces cancel exactly
-      }
-      // Inside the tet behind the face: on the inner side of its three other faces too.
-      const V3 to = Load(x, o);
-      const V3 corners[3] = { a, b, cc };
-      bool inside = true;
-      for (int k = 0; k < 3 && inside; ++k)
-      {
-        const V3& e0 = corners[k];
-        const V3& e1 = corners[(k + 1) % 3];
-        const V3 side = Cross(e1 - e0, to - e0); // a face (e0, e1, o)
-        const V3& other = corners[(k + 2) % 3];
-        const double scale = std::sqrt(Dot(side, side));
-        inside = Dot(side, other - e0) >= 0.0 ? Dot(side, xp - e0) >= -1e-9 * h * scale
-                                              : Dot(side, xp - e0) <= 1e-9 * h * scale;
-      }
-      candidate.Face = face;
-      candidate.Depth = -d;
-      candidate.Normal = n;
-      candidate.Holds = inside;
-      candidates.push_back(candidate);
+      sum += (w = std::max(w, 0.0));
+    }
+    for (double& w : candidate.W)
+    {
+      w /= sum; // weights of one, so that the two sides' forces cancel exactly
+    }
+    // Inside the tet behind the face: on the inner side of its three other faces too.
+    const V3 to = Load(x, o);
+    const V3 corners[3] = { a, b, cc };
+    bool inside = true;
+    for (int k = 0; k < 3 && inside; ++k)
+    {
+      const V3& e0 = corners[k];
+      const V3& e1 = corners[(k + 1) % 3];
+      const V3 side = Cross(e1 - e0, to - e0); // a face (e0, e1, o)
+      const V3& other = corners[(k + 2) % 3];
+      const double scale = std::sqrt(Dot(side, side));
+      inside = Dot(side, other - e0) >= 0.0 ? Dot(side, xp - e0) >= -1e-9 * this->SmallEdge * scale
+                                            : Dot(side, xp - e0) <= 1e-9 * this->SmallEdge * scale;
+    }
+    candidate.Face = face;
+    candidate.Depth = -d;
+    candidate.Normal = n;
+    candidate.Holds = inside;
+    candidates.push_back(candidate);
     }
     const Candidate* gate = nullptr;
     for (const Candidate& k : candidates)
@@ -456,17 +532,24 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
       auto it = vertexDepth.find(p);
       return it == vertexDepth.end() ? 0.0 : it->second;
     };
-    // An edge or a triangle reaches into the ball only if its first corner is within the
-    // radius plus the longest edge (twice it: edges stretch) of the centre.
-    const double reach = ball.Radius + 2.0 * this->LongestEdge;
-    auto far = [&](Id p) {
-      const V3 r = Load(x, p) - centre;
+    // An edge or a triangle reaches into the ball only if a corner is within the radius
+    // plus its longest side (from that corner) of the centre.
+    auto far = [&](const Id* ids, int count) {
+      const V3 a = Load(x, ids[0]);
+      const V3 r = a - centre;
+      double side = 0.0;
+      for (int k = 1; k < count; ++k)
+      {
+        const V3 e = Load(x, ids[k]) - a;
+        side = std::max(side, Dot(e, e));
+      }
+      const double reach = ball.Radius + std::sqrt(side);
       return Dot(r, r) > reach * reach;
     };
     for (std::size_t e = 0; e < this->Edges.size() / 2; ++e)
     {
       const Id ids[2] = { this->Edges[2 * e], this->Edges[2 * e + 1] };
-      if (far(ids[0]))
+      if (far(ids, 2))
       {
         continue;
       }
@@ -494,7 +577,7 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
     for (std::size_t f = 0; f < this->Opposite.size(); ++f)
     {
       const Id* ids = &this->Faces[3 * f];
-      if (far(ids[0]))
+      if (far(ids, 3))
       {
         continue;
       }

@@ -11,10 +11,12 @@
 // Coulomb friction on the tangential relative velocity. Every force between two pieces is
 // applied with its opposite, spread by barycentric weights, so momentum is exact.
 //
-// Broad phase: a uniform grid (cell = the mean surface edge) of the triangles' bounding
-// boxes grown by the largest penetration tracked plus a slack, rebuilt at O(surface) cost only
-// when a surface point has moved by more than the slack since (or the surface changed); each
-// surface vertex tests the triangles of its own cell only.
+// Broad phase: uniform grids, one per size class (cells of 2^k times a small surface edge),
+// of the triangles' bounding boxes grown by the deepest penetration tracked (30 % of the
+// triangle's longest edge) plus a slack, each triangle in the level whose cells are as large
+// as its box; rebuilt at O(surface) cost only when a surface point has moved by more than the
+// slack since (or the surface changed). Each build lists, per surface vertex, the triangles
+// of its own cell at each level near whose planes it lies; every step tests only those.
 #ifndef fracture_SurfaceContact_h
 #define fracture_SurfaceContact_h
 
@@ -59,7 +61,7 @@ public:
   // The deepest penetration of a surface vertex into another fragment's triangle right now
   // (0 if none; within the tracked depth), for the frames' checks.
   double DeepestPenetration(const std::vector<double>& x);
-  double GetMeanEdge() const { return this->MeanEdge; }
+  double GetMedianEdge() const { return this->MedianEdge; }
   Id GetNumberOfContacts() const { return this->Contacts; }
 
 private:
@@ -70,9 +72,15 @@ private:
   std::vector<Id> Faces, Opposite, FaceFragment, PointFragment, Points, Canonical, Edges;
   std::vector<char> IsCrack;
   std::vector<double> Normals; // unit normal and offset of every triangle, per pass
-  double MeanEdge = 0.0, MaxDepth = 0.0, LongestEdge = 0.0;
-  std::unordered_map<std::int64_t, std::vector<Id>> Grid;
+  double MedianEdge = 0.0, SmallEdge = 0.0;
+  struct GridEntry // a triangle in a cell, with what the first test needs at hand
+  {
+    Id Face, Fragment;
+    bool Crack;
+  };
+  std::vector<std::unordered_map<std::int64_t, std::vector<GridEntry>>> Levels; // by size
   std::vector<double> GridPositions; // of the surface points when the grid was built
+  std::vector<Id> PairStart, PairFaces; // per surface point (CSR): the triangles to test
   bool GridStale = true;
 
   Id Contacts = 0;
