@@ -5,6 +5,7 @@ set(_env
   "FRACTURE_DATA_DIR=${FRACTURE_DATA_DIR}"
   "FRACTURE_BASELINE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline"
   "FRACTURE_TEMP_DIR=${CMAKE_BINARY_DIR}/Testing/Temporary"
+  "FRACTURE_REQUIRE_DISPLAY=1"
 )
 if (FRACTURE_ENABLE_SANITIZERS)
   # The interpreters are not instrumented: preload the runtimes for the wrapped module, and

@@ -11,6 +11,16 @@ def data_dir():
 
 
 @pytest.fixture
+def display():
+    """An X display to render on. Under ctest (FRACTURE_REQUIRE_DISPLAY=1) a missing one fails
+    the test, so that image checks never pass by being skipped; elsewhere it skips."""
+    if not os.environ.get("DISPLAY"):
+        if os.environ.get("FRACTURE_REQUIRE_DISPLAY"):
+            pytest.fail("no X display: run the suite under xvfb-run -a (scripts/test.sh does)")
+        pytest.skip("needs an X display (xvfb-run)")
+
+
+@pytest.fixture
 def tmp_out(tmp_path):
     return tmp_path
 

@@ -3,7 +3,6 @@ starts to crack under the ball, material volume is conserved across the splits, 
 and the level sets are written, and the last frame's picture matches the baseline (VTK's
 image comparison)."""
 import json
-import os
 import pathlib
 import subprocess
 import sys
@@ -18,8 +17,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(not os.environ.get("DISPLAY"), reason="needs an X display (xvfb-run)")
-def test_glass_scene_short_run(tmp_path):
+def test_glass_scene_short_run(tmp_path, display):
     from vtkmodules.vtkTestingRendering import vtkTesting
     out = tmp_path / "glass"
     result = subprocess.run(

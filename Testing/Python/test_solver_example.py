@@ -1,7 +1,6 @@
 """The README's example (Examples/solver_stress_cracks.py) runs, tags the hole's edge, and
 renders what the baseline image shows (VTK's image comparison, vtkTesting)."""
 import importlib.util
-import os
 import pathlib
 
 import pytest
@@ -17,8 +16,7 @@ def load_example():
     return module
 
 
-@pytest.mark.skipif(not os.environ.get("DISPLAY"), reason="needs an X display (xvfb-run)")
-def test_example_tags_and_renders(tmp_path):
+def test_example_tags_and_renders(tmp_path, display):
     from vtkmodules.vtkTestingRendering import vtkTesting
     example = load_example()
     criterion = example.tag(str(ROOT / "Data" / "plate_with_hole_S.vtu"))
