@@ -55,6 +55,20 @@ bool LargestEigenvalueBelow(const double* a, double threshold)
   return m00 > 0.0 && minor2 > 0.0 && det > 0.0;
 }
 
+// A tet's per-vertex vectors into its first 12 TetForces slots: H's columns for vertices
+// 1..3, minus their sum for vertex 0.
+void StoreNodalColumns(const Matrix3& H, double* out)
+{
+  const Vector3 h0 = -H.rowwise().sum();
+  for (int i = 0; i < 3; ++i)
+  {
+    out[i] = h0(i);
+    out[3 + i] = H(i, 0);
+    out[6 + i] = H(i, 1);
+    out[9 + i] = H(i, 2);
+  }
+}
+
 // Local index (0..3) of `point` in the tet's 4 ids.
 int LocalIndex(const Id* tet, Id point)
 {
@@ -456,14 +470,7 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
       const double V0 = this->Volume[t];
       const Matrix3 H = -(V0 * softening) * P * DmInv.transpose();
       double* out = &this->TetForces[16 * t];
-      const Vector3 f0 = -H.rowwise().sum();
-      for (int i = 0; i < 3; ++i)
-      {
-        out[i] = f0(i);
-        out[3 + i] = H(i, 0);
-        out[6 + i] = H(i, 1);
-        out[9 + i] = H(i, 2);
-      }
+      StoreNodalColumns(H, out);
       if (!bounds)
       {
         continue;
@@ -1093,15 +1100,7 @@ void FractureSimulation::ApplyDamping(const std::vector<double>& w, std::vector<
       Matrix3 S = m.Psi * (R + R.transpose());
       S.diagonal().array() += m.Phi * R.trace();
       const Matrix3 H = (this->Volume[t] * this->StepSoftening[t]) * F * S * DmInv.transpose();
-      double* column = &this->TetForces[16 * t];
-      const Vector3 h0 = -H.rowwise().sum();
-      for (int i = 0; i < 3; ++i)
-      {
-        column[i] = h0(i);
-        column[3 + i] = H(i, 0);
-        column[6 + i] = H(i, 1);
-        column[9 + i] = H(i, 2);
-      }
+      StoreNodalColumns(H, &this->TetForces[16 * t]);
     }
   });
   this->GatherColumns(out);
