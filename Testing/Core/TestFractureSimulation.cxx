@@ -12,6 +12,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <random>
 
 using fracture::FractureSimulation;
 using fracture::SimulationSettings;
@@ -240,28 +241,40 @@ void TestUniformPushNeverFractures()
 
 void TestFractureTestIsExact()
 {
-  // A stretched bar: fracture happens in the next step exactly when the toughness is below
-  // the largest separation eigenvalue computed independently, whatever the bound skips.
+  // Fracture happens in the next step exactly when the toughness is below the largest
+  // separation eigenvalue computed independently, whatever the bound skips: a stretched and
+  // bent bar (balanced interior nodes), and a box whose points are all jiggled (mixed tension
+  // and compression, unbalanced nodes), and a box with its top pushed in at one node (squeezed
+  // from several sides, unbalanced: there the |f| / 2 term of the bound decides).
   const fracture_test::KuhnBox box(8, 2, 2, 0.02);
   SimulationSettings s = Glass();
   s.Gravity[2] = 0.0;
-  std::vector<double> x = box.Points;
-  for (std::size_t p = 0; p < x.size() / 3; ++p)
+  std::vector<double> bent = box.Points, jiggled = box.Points, dented = box.Points;
+  dented[3 * box.Node(4, 1, 2) + 2] -= 0.002; // the middle of the top face pushed in
+  std::mt19937 random(19);
+  for (std::size_t p = 0; p < bent.size() / 3; ++p)
   {
-    x[3 * p] *= 1.002;
-    x[3 * p + 1] += 0.001 * x[3 * p] * x[3 * p] / 0.16; // a little bending too
+    bent[3 * p] *= 1.002;
+    bent[3 * p + 1] += 0.001 * bent[3 * p] * bent[3 * p] / 0.16; // a little bending too
+    for (int i = 0; i < 3; ++i)
+    {
+      jiggled[3 * p + i] += 2e-4 * (static_cast<double>(random()) / random.max() - 0.5);
+    }
   }
-  FractureSimulation probe(box.Points, box.Tets, s);
-  probe.SetWorldPoints(x);
-  const double largest = LargestSeparation(probe);
-  FRACTURE_CHECK(largest > 0.0);
-  for (double factor : { 0.999, 1.001 })
+  for (const std::vector<double>* x : { &bent, &jiggled, &dented })
   {
-    s.Toughness = factor * largest;
-    FractureSimulation sim(box.Points, box.Tets, s);
-    sim.SetWorldPoints(x);
-    FRACTURE_CHECK(sim.Step().empty());
-    FRACTURE_CHECK((sim.GetNumberOfFractureEvents() > 0) == (factor < 1.0));
+    FractureSimulation probe(box.Points, box.Tets, s);
+    probe.SetWorldPoints(*x);
+    const double largest = LargestSeparation(probe);
+    FRACTURE_CHECK(largest > 0.0);
+    for (double factor : { 0.999, 1.001 })
+    {
+      s.Toughness = factor * largest;
+      FractureSimulation sim(box.Points, box.Tets, s);
+      sim.SetWorldPoints(*x);
+      FRACTURE_CHECK(sim.Step().empty());
+      FRACTURE_CHECK((sim.GetNumberOfFractureEvents() > 0) == (factor < 1.0));
+    }
   }
 }
 
