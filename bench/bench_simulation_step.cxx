@@ -184,6 +184,8 @@ int main()
   // A fixed step (0.75 of the stable one here), so that the peer takes the same steps; the
   // automatic step adds a stretch bound per tet and a max over the tets to every step.
   settings.TimeStep = 1e-5;
+  // The kernel against the peer: both explicit (the implicit damping's row comes after).
+  settings.ImplicitDamping = false;
 
   // A small sinusoidal displacement (strains ~1e-3): stretch and shear everywhere.
   const double amplitude = 1e-4, lx = nx * h, ly = ny * h, lz = nz * h, pi = std::acos(-1.0);
@@ -235,6 +237,21 @@ int main()
   }
   const double peerStep = Seconds(start) / peerSteps;
 
+  // The same step with the damping implicit (one thread): the CG solve on top.
+  fracture::SimulationSettings implicitSettings = settings;
+  implicitSettings.ImplicitDamping = true;
+  FractureSimulation implicitSimulation(box.Points,
+    std::vector<Id>(box.Tets.begin(), box.Tets.end()), implicitSettings);
+  implicitSimulation.SetWorldPoints(world);
+  for (int s = 0; s < warmUp; ++s)
+  {
+    StepOrDie(implicitSimulation);
+  }
+  const long iterationsBefore = implicitSimulation.GetDampingIterations();
+  const double implicitStep = TimeSteps(implicitSimulation, 0, steps);
+  const double iterations =
+    static_cast<double>(implicitSimulation.GetDampingIterations() - iterationsBefore) / steps;
+
   const double mega = 1e-6 * static_cast<double>(tets);
   std::printf("tets: %lld (Kuhn box %dx%dx%d, h = %g m; %lld points; dt = %.3g s)\n",
     static_cast<long long>(tets), nx, ny, nz, h,
@@ -250,5 +267,8 @@ int main()
     mega / peerStep, peerStep / oneThread);
   std::printf("agreement after %d steps: max |x_kernel - x_peer| = %.3g m (max motion %.3g m)\n",
     warmUp, difference, motion);
+  std::printf("Step() with implicit damping, 1 thread: %.2f M tet-steps/s (%.1f CG iterations "
+              "per step; %.2fx the explicit step's cost)\n",
+    mega / implicitStep, iterations, implicitStep / oneThread);
   return 0;
 }
