@@ -188,6 +188,9 @@ public:
   double GetDeepestPenetration();
   // The deepest any point lies inside a sphere, as a fraction of its radius (0: none).
   double GetSpherePenetration() const;
+  // The last force pass's upper bound of each node's largest separation eigenvalue (only
+  // computed with fracture on): nodes under their toughness by it skip the exact test.
+  double GetSeparationBound(Id point) const { return this->Bound[point]; }
   // When each canonical point was first duplicated by a crack (infinity if never).
   double GetCrackTime(Id canonicalPoint) const { return this->CrackTime[canonicalPoint]; }
 

@@ -39,8 +39,8 @@ double MinimumZ(const FractureSimulation& sim)
   return z;
 }
 
-// The largest eigenvalue of the exact separation tensor over all nodes, from EvaluateTet.
-double LargestSeparation(const FractureSimulation& sim)
+// The largest eigenvalue of the exact separation tensor at every node, from EvaluateTet.
+std::vector<double> NodeSeparations(const FractureSimulation& sim)
 {
   const fracture::CrackRemesher& mesh = sim.GetMesh();
   const std::vector<double>& X = mesh.GetMaterialPoints();
@@ -71,7 +71,7 @@ double LargestSeparation(const FractureSimulation& sim)
       fracture::AddOuterOverNorm(fm.data(), -1.0, &m[6 * v[k]]);
     }
   }
-  double largest = -1e300;
+  std::vector<double> largest(n);
   for (Id p = 0; p < n; ++p)
   {
     double sep[6];
@@ -79,9 +79,16 @@ double LargestSeparation(const FractureSimulation& sim)
     fracture::Vector3 values;
     fracture::Matrix3 vectors;
     fracture::SymmetricEigen(fracture::LoadSymmetric(sep), values, vectors);
-    largest = std::max(largest, values(0));
+    largest[p] = values(0);
   }
   return largest;
+}
+
+// Their largest over all nodes.
+double LargestSeparation(const FractureSimulation& sim)
+{
+  const std::vector<double> all = NodeSeparations(sim);
+  return *std::max_element(all.begin(), all.end());
 }
 
 // The points with x scaled by `factor`: a uniform stretch along x.
@@ -267,6 +274,18 @@ void TestFractureTestIsExact()
     probe.SetWorldPoints(*x);
     const double largest = LargestSeparation(probe);
     FRACTURE_CHECK(largest > 0.0);
+    // The bound that spares the exact test holds at every node (an unbreakable run).
+    const std::vector<double> exact = NodeSeparations(probe);
+    s.Toughness = 1e30;
+    FractureSimulation bounded(box.Points, box.Tets, s);
+    bounded.SetWorldPoints(*x);
+    FRACTURE_CHECK(bounded.Step().empty());
+    int violations = 0;
+    for (std::size_t p = 0; p < exact.size(); ++p)
+    {
+      violations += bounded.GetSeparationBound(static_cast<Id>(p)) < exact[p] - 1e-12 * largest;
+    }
+    FRACTURE_CHECK(violations == 0);
     for (double factor : { 0.999, 1.001 })
     {
       s.Toughness = factor * largest;
