@@ -302,7 +302,7 @@ public:
    */
   vtkIdType GetNumberOfRemovedTets() const;
   double GetRemovedVolumeFraction() const;
-  vtkSetClampMacro(MaximumStretch, double, 0.0, 1e6);
+  vtkSetMacro(MaximumStretch, double);
   vtkGetMacro(MaximumStretch, double);
   ///@}
 

@@ -83,6 +83,22 @@ inline Matrix3 StVenantKirchhoffPK2(
   }
   return S;
 }
+// The damping part alone, phi tr(dE/dt) I + 2 psi dE/dt from R = F^T dF/dt (as above).
+inline Matrix3 StrainRateStress(const Matrix3& R, const ElasticMaterial& m)
+{
+  Matrix3 S = m.Psi * (R + R.transpose());
+  S.diagonal().array() += m.Phi * R.trace();
+  return S;
+}
+
+// An upper bound of lambda_max(C) for symmetric C: tr C / 3 + sqrt(2/3) |dev C|, exact for a
+// rotation and a uniaxial stretch (C = F^T F: the largest principal stretch squared).
+inline double LargestEigenvalueBound(const Matrix3& C)
+{
+  const double mean = C.trace() / 3.0;
+  return mean + std::sqrt((2.0 / 3.0) * (C - mean * Matrix3::Identity()).squaredNorm());
+}
+
 // The same from F alone (C = F^T F).
 inline Matrix3 StVenantKirchhoffPK2(const Matrix3& F, const Matrix3* Fdot, const ElasticMaterial& m)
 {

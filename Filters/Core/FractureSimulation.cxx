@@ -55,6 +55,13 @@ bool LargestEigenvalueBelow(const double* a, double threshold)
   return m00 > 0.0 && minor2 > 0.0 && det > 0.0;
 }
 
+// (3 phi + 2 psi) / (2 (3 lambda + 2 mu)): the damping ratio per unit of frequency, zeta / omega,
+// that bounds an explicit step.
+double DampingRatio(const ElasticMaterial& m)
+{
+  return (3.0 * m.Phi + 2.0 * m.Psi) / (2.0 * (3.0 * m.Lambda + 2.0 * m.Mu));
+}
+
 // A tet's per-vertex vectors into its first 12 TetForces slots: H's columns for vertices
 // 1..3, minus their sum for vertex 0.
 void StoreNodalColumns(const Matrix3& H, double* out)
@@ -111,6 +118,12 @@ FractureSimulation::FractureSimulation(
   Require(settings.DampingTolerance > 0.0 && settings.DampingTolerance < 1.0 &&
       settings.MaxDampingIterations >= 1,
     "the damping solve needs a tolerance in (0, 1) and at least one iteration");
+  Require(settings.InversionStretch >= 0.0 && settings.InversionStretch < 1.0,
+    "the inversion stretch must lie in [0, 1) (0 turns the invertible extension off)");
+  Require(settings.MaximumStretch == 0.0 || settings.MaximumStretch > 1.0,
+    "the maximum stretch must exceed 1 (0 keeps over-stretched tets)");
+  Require(settings.SliverQuality >= 0.0 && settings.SliverQuality < 1.0,
+    "the sliver quality must lie in [0, 1) (0 keeps every sliver)");
   Require(settings.MaxSplitsPerStep >= 0, "the number of splits per step must be non-negative");
   Require(settings.MaximumCrackSpeed >= 0.0,
     "the maximum crack speed must be non-negative (0: the Rayleigh wave speed; infinity: no limit)");
@@ -212,9 +225,7 @@ bool FractureSimulation::AllFixed(Id tet) const
 
 double FractureSimulation::ExplicitDampingRatio(const ElasticMaterial& m) const
 {
-  return this->Settings.ImplicitDamping
-    ? 0.0
-    : (3.0 * m.Phi + 2.0 * m.Psi) / (2.0 * (3.0 * m.Lambda + 2.0 * m.Mu));
+  return this->Settings.ImplicitDamping ? 0.0 : DampingRatio(m);
 }
 
 void FractureSimulation::InitializeStep()
@@ -367,8 +378,7 @@ double FractureSimulation::CurrentSoftening(Id tet, const Matrix3& C, double& fr
   // StVK stiffens with stretch: its tangent is at most (1.5 |F|^2 - 0.5) times the reference
   // one, with |F|^2 = lambda_max(C), C = F^T F, at most tr(C) / 3 + sqrt(2/3) |dev C| (exact
   // for a rotation and for a uniaxial stretch). The step limit falls as omega^2 grows.
-  const double mean = C.trace() / 3.0;
-  const double stretch = mean + std::sqrt((2.0 / 3.0) * (C - mean * Matrix3::Identity()).squaredNorm());
+  const double stretch = LargestEigenvalueBound(C);
   frequency = this->Frequency[tet] * std::max(1.0, 1.5 * stretch - 0.5);
   double softening = this->Softening[tet];
   if (softening < 1.0)
@@ -441,10 +451,7 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
       this->StepSoftening[t] = softening; // the damping solve uses the same
       if (breakable)
       {
-        // lambda_max(C) <= tr C / 3 + sqrt(2/3) |dev C| (exact for a uniaxial stretch).
-        const double mean = C.trace() / 3.0;
-        this->Broken[t] = mean + std::sqrt((2.0 / 3.0) * (C - mean * Matrix3::Identity()).squaredNorm()) >
-          stretchLimit;
+        this->Broken[t] = LargestEigenvalueBound(C) > stretchLimit;
       }
       if (adaptive && fixed[ids[0]] && fixed[ids[1]] && fixed[ids[2]] && fixed[ids[3]])
       {
@@ -459,12 +466,10 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
       {
         // Crushed: StVK's resistance is fading; its invertible extension (the same P above
         // the floor) pushes back, plus the damping as before.
-        ElasticMaterial damping = material;
-        damping.Lambda = damping.Mu = 0.0;
         P = InvertibleStVenantKirchhoffP(F, material, floor);
         if (rate)
         {
-          P += F * StVenantKirchhoffPK2(F, C, rate, damping);
+          P += F * StrainRateStress(F.transpose() * *rate, material);
         }
       }
       const double V0 = this->Volume[t];
@@ -1096,9 +1101,7 @@ void FractureSimulation::ApplyDamping(const std::vector<double>& w, std::vector<
       const Matrix3 DmInv = LoadRowMajor(&this->DmInverse[9 * t]);
       const Matrix3 F = linear ? Matrix3::Identity() : Matrix3(EdgeMatrix(x, ids) * DmInv);
       const Matrix3 R = F.transpose() * (EdgeMatrix(w.data(), ids) * DmInv);
-      const ElasticMaterial& m = this->MaterialOf(t);
-      Matrix3 S = m.Psi * (R + R.transpose());
-      S.diagonal().array() += m.Phi * R.trace();
+      const Matrix3 S = StrainRateStress(R, this->MaterialOf(t));
       const Matrix3 H = (this->Volume[t] * this->StepSoftening[t]) * F * S * DmInv.transpose();
       StoreNodalColumns(H, &this->TetForces[16 * t]);
     }
@@ -1261,7 +1264,6 @@ void FractureSimulation::SolveDamping(const std::vector<double>& rhs, std::vecto
     }
     ++iteration;
   }
-  this->LastDampingIterations = iteration;
   this->DampingIterations += iteration;
   // C's rows sum to zero (internal forces), so the exact dv carries the impulse of rhs; the
   // truncated solve's residual does not sum to zero. A uniform velocity, which C does not
@@ -1376,15 +1378,12 @@ std::string FractureSimulation::Step()
     auto limit = [](double omega, double zeta) {
       return (2.0 / omega) * (std::sqrt(1.0 + zeta * zeta) - zeta);
     };
-    auto ratio = [](const ElasticMaterial& m) {
-      return (3.0 * m.Phi + 2.0 * m.Psi) / (2.0 * (3.0 * m.Lambda + 2.0 * m.Mu));
-    };
     double elastic = std::numeric_limits<double>::infinity(), damped = elastic;
     if (this->Settings.TetMaterials.empty())
     {
       const double omega = std::sqrt(*std::max_element(this->StepLimit.begin(), this->StepLimit.end()));
       elastic = 2.0 / omega;
-      damped = limit(omega, ratio(this->Settings.Material) * omega);
+      damped = limit(omega, DampingRatio(this->Settings.Material) * omega);
     }
     else
     {
@@ -1392,7 +1391,7 @@ std::string FractureSimulation::Step()
       {
         const double omega = std::sqrt(this->StepLimit[t]);
         elastic = std::min(elastic, 2.0 / omega);
-        damped = std::min(damped, limit(omega, ratio(this->MaterialOf(t)) * omega));
+        damped = std::min(damped, limit(omega, DampingRatio(this->MaterialOf(t)) * omega));
       }
     }
     // The damping solve costs about two force passes a step: it pays where the damping would

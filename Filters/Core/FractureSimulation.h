@@ -159,11 +159,8 @@ public:
   // before the Courant factor and any softening): the median and the smallest.
   double GetMedianTetStep() const { return this->MedianTetStep; }
   double GetMinimumTetStep() const { return this->MinimumTetStep; }
-  // Conjugate-gradient iterations of the implicit damping: all steps', and the last step's;
-  // whether the last step's damping was implicit.
-  bool GetImplicitDampingInUse() const { return this->ImplicitNow; }
+  // Conjugate-gradient iterations of the implicit damping over all steps.
   long GetDampingIterations() const { return this->DampingIterations; }
-  int GetLastDampingIterations() const { return this->LastDampingIterations; }
   double GetWaveSpeed() const { return this->WaveSpeed; }
   double GetCrackSpeed() const { return this->CrackSpeed; } // MaximumCrackSpeed in effect
   // How many tets are softened to keep the step floor (see MinimumStepFraction), and the
@@ -302,7 +299,6 @@ private:
   // and block-Jacobi preconditioner.
   std::vector<double> Trial, DeltaV, DampingRhs, Residual, Search, Product, Preconditioned, BlockInverse;
   long DampingIterations = 0;
-  int LastDampingIterations = 0;
   long PreconditionerStep = 0; // when BlockInverse was computed, and for which step size
   double PreconditionerDt = 0.0;
   double MedianTetStep = 0.0, MinimumTetStep = 0.0;

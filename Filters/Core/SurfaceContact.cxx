@@ -408,7 +408,6 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
   const std::vector<RigidSphere>& spheres, const Parameters& prm, std::vector<double>& force,
   std::vector<double>& sphereForce)
 {
-  this->Contacts = 0;
   auto movable = [&](Id p) { return !fixed[p] && mass[p] > 0.0; };
   // A force f at a point with weights w over some nodes accelerates that point by
   // f sum w_k^2 / m_k: the inverse of the mass the contact sees there (fixed nodes: none).
@@ -474,7 +473,6 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
       Add(force, p, f);
     }
     spread(ids, w, 3, -1.0 * f);
-    ++this->Contacts;
   };
   if (prm.BetweenPieces)
   {
@@ -514,8 +512,7 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
       const V3 f = penalty(m, depth, n, velocity - ballVelocity, count == 1);
       spread(ids, w, count, f);
       onBall = onBall - f;
-      ++this->Contacts;
-    };
+      };
     std::unordered_map<Id, double> vertexDepth;
     for (Id p : this->Points)
     {

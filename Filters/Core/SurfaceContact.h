@@ -62,7 +62,6 @@ public:
   // (0 if none; within the tracked depth), for the frames' checks.
   double DeepestPenetration(const std::vector<double>& x);
   double GetMedianEdge() const { return this->MedianEdge; }
-  Id GetNumberOfContacts() const { return this->Contacts; }
 
 private:
   void BuildGrid(const std::vector<double>& x);
@@ -83,7 +82,6 @@ private:
   std::vector<Id> PairStart, PairFaces; // per surface point (CSR): the triangles to test
   bool GridStale = true;
 
-  Id Contacts = 0;
 };
 
 }

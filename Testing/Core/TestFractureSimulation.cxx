@@ -673,6 +673,18 @@ void TestBadSettings()
   s.TetMaterials.assign(box.Tets.size() / 4, s.Material);
   s.TetMaterials[3].Mu = -1.0;
   FRACTURE_CHECK(throwsWith(s, box.Tets, "Lame constants of tet 3"));
+  s = Glass();
+  s.InversionStretch = 1.2;
+  FRACTURE_CHECK(throwsWith(s, box.Tets, "inversion stretch"));
+  s = Glass();
+  s.MaximumStretch = 0.5;
+  FRACTURE_CHECK(throwsWith(s, box.Tets, "maximum stretch"));
+  s = Glass();
+  s.SliverQuality = -0.1;
+  FRACTURE_CHECK(throwsWith(s, box.Tets, "sliver quality"));
+  s = Glass();
+  s.DampingTolerance = 0.0;
+  FRACTURE_CHECK(throwsWith(s, box.Tets, "damping solve"));
   std::vector<Id> inverted = box.Tets;
   std::swap(inverted[0], inverted[1]);
   FRACTURE_CHECK(throwsWith(Glass(), inverted, "tet 0 has negative volume"));
