@@ -394,6 +394,7 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
     f(p, best->Face, best->Depth, best->Normal, best->W);
   }
 }
+
 double SurfaceContact::DeepestPenetration(const std::vector<double>& x)
 {
   double deepest = 0.0;

@@ -125,6 +125,15 @@ def test_bad_input_is_refused():
     assert sim.GetExecutive().Update() == 0
 
 
+def test_impossible_removal_stretch_is_refused(update_errors):
+    sim = vtkBrittleFractureSimulation()
+    sim.SetInputData(block())
+    sim.SetMaximumStretch(0.5)  # below 1: every tet would count as broken
+    result, errors = update_errors(sim)
+    assert result == 0
+    assert any("maximum stretch must exceed 1" in e for e in errors), errors
+
+
 def cell_centres_x(grid):
     X = vtk_to_numpy(grid.GetPoints().GetData())
     c = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
