@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <unordered_map>
 
@@ -71,10 +72,10 @@ FaceKey MakeKey(Id a, Id b, Id c)
 // The faces of tet (v0, v1, v2, v3), each oriented outward for a positive tet.
 const int FaceVertices[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
 
-// Shape quality of a tet from its corners: sqrt(6 / sum_k |grad N_k|^2) / longest edge,
-// 1 for a regular tet and 0 for a flat one (|grad N_k| = 1 / h_k, h_k the height over face
-// k): the explicit stable step relative to the tet's size. 0 for inverted or flat tets.
-double ShapeQuality(const double* const p[4])
+// A tet's size for the explicit step, sqrt(6 / sum_k |grad N_k|^2) (|grad N_k| = 1 / h_k,
+// h_k the height over face k; the edge length for a regular tet), and its longest edge.
+// Size 0 for inverted or flat tets.
+void SizeAndLongestEdge(const double* const p[4], double& size, double& longest)
 {
   double e[3][3];
   for (int c = 0; c < 3; ++c)
@@ -94,9 +95,20 @@ double ShapeQuality(const double* const p[4])
   cross(e[2], e[0], n[2]);
   cross(e[0], e[1], n[3]);
   const double det = e[0][0] * n[1][0] + e[0][1] * n[1][1] + e[0][2] * n[1][2];
+  longest = 0.0;
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = i + 1; j < 4; ++j)
+    {
+      const double d[3] = { p[j][0] - p[i][0], p[j][1] - p[i][1], p[j][2] - p[i][2] };
+      longest = std::max(longest, d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    }
+  }
+  longest = std::sqrt(longest);
+  size = 0.0;
   if (!(det > 0.0))
   {
-    return 0.0;
+    return;
   }
   double gradients = 0.0;
   for (int i = 0; i < 3; ++i)
@@ -107,17 +119,16 @@ double ShapeQuality(const double* const p[4])
   {
     gradients += a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
   }
-  gradients /= det * det;
-  double longest = 0.0;
-  for (int i = 0; i < 4; ++i)
-  {
-    for (int j = i + 1; j < 4; ++j)
-    {
-      const double d[3] = { p[j][0] - p[i][0], p[j][1] - p[i][1], p[j][2] - p[i][2] };
-      longest = std::max(longest, d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    }
-  }
-  return std::sqrt(6.0 / (gradients * longest));
+  size = std::sqrt(6.0 / gradients) * det;
+}
+
+// Shape quality: size / longest edge, 1 for a regular tet and 0 for a flat one: the explicit
+// stable step relative to the tet's edge length.
+double ShapeQuality(const double* const p[4])
+{
+  double size, longest;
+  SizeAndLongestEdge(p, size, longest);
+  return longest > 0.0 ? size / longest : 0.0;
 }
 
 Id FindRoot(std::vector<Id>& parent, Id i)
@@ -162,12 +173,19 @@ CrackRemesher::CrackRemesher(
   }
   this->Parents.resize(numberOfTets);
   std::iota(this->Parents.begin(), this->Parents.end(), 0);
+  std::vector<double> sizes(numberOfTets);
   for (Id t = 0; t < numberOfTets; ++t)
   {
     for (int k = 0; k < 4; ++k)
     {
       this->PointTets[this->Connectivity[4 * t + k]].push_back(t);
     }
+    sizes[t] = this->GetTetSize(t);
+  }
+  if (numberOfTets > 0)
+  {
+    std::nth_element(sizes.begin(), sizes.begin() + numberOfTets / 2, sizes.end());
+    this->ReferenceSize = sizes[numberOfTets / 2];
   }
 }
 
@@ -326,21 +344,21 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
     return plus && minus;
   };
   // Quality-aware snapping: the smallest snap distance (from options.SnapDistance up) whose
-  // cut leaves no tet below options.MinimumQuality (ShapeQuality: the stable step relative
-  // to the tet's size), else the one whose worst tet is best.
-  double bestQuality = -1.0;
+  // cut leaves no tet below options.MinimumQuality or options.MinimumSize (see CutScore),
+  // else the one whose worst tet is best.
+  double bestScore = -1.0;
   for (double snapDistance = options.SnapDistance;; snapDistance += 0.1)
   {
     snapDistance = std::min(snapDistance, options.MaximumSnapDistance);
     if (snap(snapDistance))
     {
-      const double quality = this->WorstCutQuality(node, star, distance);
-      if (quality > bestQuality)
+      const double score = this->WorstCutScore(node, star, distance, options);
+      if (score > bestScore)
       {
-        bestQuality = quality;
+        bestScore = score;
         snapped = distance;
       }
-      if (quality >= options.MinimumQuality)
+      if (score >= 1.0)
       {
         break;
       }
@@ -350,12 +368,11 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
       break;
     }
   }
-  if (bestQuality < 0.0)
+  if (bestScore < 0.0)
   {
     return false; // every snap leaves all of the node's tets on one side
   }
   distance = std::move(snapped);
-  this->LastSplitQuality = bestQuality;
   this->Reshaped.clear();
 
   // Cut edges: vertex pairs of the star's tets on opposite sides, in a global order.
@@ -534,8 +551,8 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
   return true;
 }
 
-double CrackRemesher::WorstCutQuality(
-  Id node, const std::vector<Id>& star, std::unordered_map<Id, double>& distance) const
+double CrackRemesher::WorstCutScore(Id node, const std::vector<Id>& star,
+  std::unordered_map<Id, double>& distance, const SplitOptions& options) const
 {
   // The cut edges (as Split finds them, without the twins across old cracks, which are cut
   // alike) and the tets holding them, bisected edge after edge as Split does; new points get
@@ -583,7 +600,7 @@ double CrackRemesher::WorstCutQuality(
   }
   std::sort(tetCuts.begin(), tetCuts.end());
   auto position = [&](Id p) { return p >= 0 ? &this->Material[3 * p] : added[-1 - p].data(); };
-  double worst = 1.0;
+  double worst = std::numeric_limits<double>::infinity();
   std::vector<Tet> pieces;
   for (std::size_t i = 0; i < tetCuts.size();)
   {
@@ -598,7 +615,19 @@ double CrackRemesher::WorstCutQuality(
     {
       const double* corners[4] = { position(piece[0]), position(piece[1]), position(piece[2]),
         position(piece[3]) };
-      worst = std::min(worst, ShapeQuality(corners));
+      double size, longest;
+      SizeAndLongestEdge(corners, size, longest);
+      // Each requirement met scores >= 1; a tet that is both small and thin scores its worse.
+      double score = std::numeric_limits<double>::infinity();
+      if (options.MinimumQuality > 0.0)
+      {
+        score = longest > 0.0 ? size / longest / options.MinimumQuality : 0.0;
+      }
+      if (options.MinimumSize > 0.0 && this->ReferenceSize > 0.0)
+      {
+        score = std::min(score, size / (options.MinimumSize * this->ReferenceSize));
+      }
+      worst = std::min(worst, score);
     }
   }
   return worst;
@@ -610,6 +639,16 @@ double CrackRemesher::GetTetQuality(Id tet) const
   const double* corners[4] = { &this->Material[3 * v[0]], &this->Material[3 * v[1]],
     &this->Material[3 * v[2]], &this->Material[3 * v[3]] };
   return ShapeQuality(corners);
+}
+
+double CrackRemesher::GetTetSize(Id tet) const
+{
+  const Id* v = &this->Connectivity[4 * tet];
+  const double* corners[4] = { &this->Material[3 * v[0]], &this->Material[3 * v[1]],
+    &this->Material[3 * v[2]], &this->Material[3 * v[3]] };
+  double size, longest;
+  SizeAndLongestEdge(corners, size, longest);
+  return size;
 }
 
 double CrackRemesher::GetTetMinDihedralAngle(Id tet) const

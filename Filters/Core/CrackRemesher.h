@@ -19,8 +19,8 @@
 // counts as lying on the plane, so no sliver is cut next to it; so does the nearer end of an
 // edge the plane would cut closer than SnapDistance of its length to that end. Snapping is
 // quality-aware: before cutting, the tets the cut would make are evaluated, and while one of
-// them is worse than MinimumQuality the snap distance grows (the crack then follows the
-// mesh a little more and the plane a little less).
+// them is thinner than MinimumQuality or smaller than MinimumSize the snap distance grows
+// (the crack then follows the mesh a little more and the plane a little less).
 //
 // Invariants (tested in Testing/Core/TestCrackRemesher.cxx): material volume is exactly
 // conserved, every tet keeps a positive volume, every interior face has exactly two tets,
@@ -40,10 +40,13 @@ struct SplitOptions
   double SnapDistance = 0.05; // relative to the mean edge length at the node
   double SnapAngle = 0.1;     // radians
   // Quality-aware snapping: when the cut would leave a tet whose shape quality (see
-  // CrackRemesher::GetTetQuality) is below MinimumQuality, the snap distance grows in steps
-  // of 0.1 up to MaximumSnapDistance, and the first snap that keeps every new tet above it
-  // is taken (else the one whose worst tet is best). 0: plain snapping.
+  // CrackRemesher::GetTetQuality) is below MinimumQuality, or whose size (GetTetSize) is
+  // below MinimumSize times the median input tet's, the snap distance grows in steps of 0.1
+  // up to MaximumSnapDistance, and the first snap that keeps every new tet above both is
+  // taken (else the one whose worst tet is best). Either 0: not checked. The size bound
+  // keeps nested cuts from shrinking tets, and the explicit step with them, without end.
   double MinimumQuality = 0.2;
+  double MinimumSize = 0.3;
   double MaximumSnapDistance = 0.45;
 };
 
@@ -91,12 +94,15 @@ public:
 
   // Shape quality of a tet in material space: sqrt(6 / sum_k |grad N_k|^2) / its longest
   // edge, 1 for a regular tet and 0 for a flat (or inverted) one. An explicit step scales
-  // with it times the tet's size. And the worst tet's quality that the last successful Split
-  // made (1 when it cut no tet).
+  // with it times the tet's longest edge.
   double GetTetQuality(Id tet) const;
   // The smallest dihedral angle of a tet in material space, in degrees (70.5 when regular).
   double GetTetMinDihedralAngle(Id tet) const;
-  double GetLastSplitQuality() const { return this->LastSplitQuality; }
+  // A tet's size in material space, sqrt(6 / sum_k |grad N_k|^2): its edge length when
+  // regular; the explicit stable step is proportional to it. And the median over the input
+  // tets.
+  double GetTetSize(Id tet) const;
+  double GetReferenceSize() const { return this->ReferenceSize; }
 
   // Removes a tet (a sliver, or a broken bridge: the caller decides): the last tet takes its
   // id. Returns the old id of the tet that moved (-1 when the removed one was the last). Its
@@ -116,8 +122,10 @@ private:
   Id AddPoint(const PointOrigin& origin, Id canonical);
   void AddTet(const Id* v, Id parent);
   void ReplaceVertex(Id tet, Id from, Id to);
-  // The worst ShapeQuality of the tets a cut with these (snapped) distances would make.
-  double WorstCutQuality(Id node, const std::vector<Id>& star, std::unordered_map<Id, double>& distance) const;
+  // The worst score of the tets a cut with these (snapped) distances would make: the least
+  // of quality / MinimumQuality and size / (MinimumSize * ReferenceSize); >= 1 meets both.
+  double WorstCutScore(Id node, const std::vector<Id>& star,
+    std::unordered_map<Id, double>& distance, const SplitOptions& options) const;
 
   std::vector<double> Material, World;
   std::vector<Id> Connectivity, Parents, Canonical, Reshaped;
@@ -125,7 +133,7 @@ private:
   std::vector<std::vector<Id>> PointTets;
   std::vector<std::vector<Id>> Copies; // by canonical point: the points standing for it
   Id OriginalPoints = 0;
-  double LastSplitQuality = 1.0;
+  double ReferenceSize = 0.0;
 };
 
 }

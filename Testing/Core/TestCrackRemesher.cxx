@@ -151,6 +151,44 @@ int main()
     FRACTURE_CHECK(mesh.GetNumberOfTets() == 6 * n * n * n); // everything snapped: no cut
   }
 
+  // The size bound: every Kuhn tet of a unit cube has size sqrt(6 / sum |grad N|^2) = 1
+  // (Dm^-1 = [[1,-1,0],[0,1,-1],[0,0,1]]: 5 from its rows, 1 from its column sums). The same
+  // random splits with and without MinimumSize: with it, far fewer tets end up smaller than
+  // MinimumSize times that (nested cuts no longer shrink tets, and the step, without end).
+  {
+    FRACTURE_CHECK_NEAR(Box(n).GetReferenceSize(), 1.0, 1e-14);
+    FRACTURE_CHECK_NEAR(Box(n).GetTetSize(5), 1.0, 1e-14);
+    Id small[2] = { 0, 0 };
+    for (int bounded = 0; bounded < 2; ++bounded)
+    {
+      CrackRemesher mesh = Box(n);
+      fracture::SplitOptions options;
+      options.MinimumQuality = 0.0;
+      options.MinimumSize = bounded ? 0.3 : 0.0;
+      std::mt19937 random(7);
+      std::normal_distribution<double> g(0.0, 1.0);
+      for (int trial = 0; trial < 150; ++trial)
+      {
+        const Id node = std::uniform_int_distribution<Id>(0, mesh.GetNumberOfPoints() - 1)(random);
+        double normal[3] = { g(random), g(random), g(random) };
+        const double len = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+        for (double& c : normal)
+        {
+          c /= len;
+        }
+        mesh.Split(node, normal, options);
+      }
+      FRACTURE_CHECK(Valid(mesh, volume, area, 1e-9 * tetVolume));
+      for (Id t = 0; t < mesh.GetNumberOfTets(); ++t)
+      {
+        small[bounded] += mesh.GetTetSize(t) < 0.3;
+      }
+    }
+    std::cout << "tets smaller than 0.3 after 150 random splits: " << small[0]
+              << " without the size bound, " << small[1] << " with it\n";
+    FRACTURE_CHECK(small[0] > 20 && 4 * small[1] < small[0]);
+  }
+
   // Random splits, invariants after every one.
   {
     CrackRemesher mesh = Box(n);
