@@ -48,6 +48,38 @@ double RelativeError(const Matrix3& got, const Matrix3& expected)
   return (got - expected).cwiseAbs().maxCoeff() / std::max(1.0, expected.cwiseAbs().maxCoeff());
 }
 
+// The nodal forces of a homogeneous stress sigma on the tet deformed by F, from the deformed
+// faces alone: f_k = sigma a_k / 3, a_k the outward area vector of the face opposite vertex k
+// (-v sigma grad N_k, grad N_k = -a_k / (3 v)).
+Eigen::Matrix<double, 3, 4> FaceForces(const Matrix3& F, const Matrix3& sigma)
+{
+  Vector3 x[4];
+  for (int k = 0; k < 4; ++k)
+  {
+    x[k] = F * Vector3(X[k][0], X[k][1], X[k][2]);
+  }
+  Eigen::Matrix<double, 3, 4> f;
+  for (int k = 0; k < 4; ++k)
+  {
+    const Vector3& a = x[(k + 1) % 4];
+    const Vector3& b = x[(k + 2) % 4];
+    const Vector3& c = x[(k + 3) % 4];
+    Vector3 area = 0.5 * (b - a).cross(c - a);
+    if (area.dot(a - x[k]) < 0.0)
+    {
+      area = -area;
+    }
+    f.col(k) = sigma * area / 3.0;
+  }
+  return f;
+}
+
+// |a . b| for unit vectors: 1 when they are the same axis.
+double SameAxis(const Vector3& a, const Vector3& b)
+{
+  return std::abs(a.dot(b));
+}
+
 void CheckPrincipal(const TetStress& s)
 {
   // Descending, unit, orthogonal, and they rebuild the Cauchy stress.
@@ -137,19 +169,161 @@ int main()
     const Matrix3 S = lambda * (g * g / 2) * I + 2 * mu * E;
     const TetStress s = Evaluate(F, m, MaterialLaw::StVenantKirchhoff);
     FRACTURE_CHECK_NEAR(RelativeError(s.GreenStrain, E), 0.0, 1e-13);
-    FRACTURE_CHECK_NEAR(RelativeError(s.PK2, S), 0.0, 1e-10);
-    FRACTURE_CHECK_NEAR(RelativeError(s.Cauchy, F * S * F.transpose()), 0.0, 1e-10); // J = 1
+    FRACTURE_CHECK_NEAR(RelativeError(s.PK2, S), 0.0, 1e-12);
+    FRACTURE_CHECK_NEAR(RelativeError(s.Cauchy, F * S * F.transpose()), 0.0, 1e-12); // J = 1
+    FRACTURE_CHECK_NEAR(RelativeError(s.P, F * S), 0.0, 1e-12);
+    FRACTURE_CHECK_NEAR(s.J, 1.0, 1e-14);
     CheckPrincipal(s);
+    // sigma = F S F^T written out: XX = S_xx + 2 g S_xy + g^2 S_yy, XY = S_xy + g S_yy,
+    // YY = S_yy, ZZ = S_zz = lambda g^2 / 2, no YZ or XZ; principal stresses: the xy block's
+    // mean +- radius, and ZZ (between them).
+    {
+      const double sxx = S(0, 0) + 2 * g * S(0, 1) + g * g * S(1, 1), sxy = S(0, 1) + g * S(1, 1);
+      const double syy = S(1, 1), szz = lambda * g * g / 2;
+      double stored[6];
+      StoreSymmetric(s.Cauchy, stored);
+      const double expected[6] = { sxx, syy, szz, sxy, 0.0, 0.0 };
+      for (int k = 0; k < 6; ++k)
+      {
+        FRACTURE_CHECK_NEAR(stored[k] / (mu * g), expected[k] / (mu * g), 1e-12);
+      }
+      const double mean = 0.5 * (sxx + syy), radius = std::hypot(0.5 * (sxx - syy), sxy);
+      FRACTURE_CHECK_NEAR(s.Principal(0) / (mu * g), (mean + radius) / (mu * g), 1e-12);
+      FRACTURE_CHECK_NEAR(s.Principal(1) / (mu * g), szz / (mu * g), 1e-12);
+      FRACTURE_CHECK_NEAR(s.Principal(2) / (mu * g), (mean - radius) / (mu * g), 1e-12);
+      FRACTURE_CHECK_NEAR(std::abs(s.Directions(2, 1)), 1.0, 1e-12); // ZZ along z
+      Matrix3 sigma = Matrix3::Zero();
+      sigma(0, 0) = sxx;
+      sigma(1, 1) = syy;
+      sigma(2, 2) = szz;
+      sigma(0, 1) = sigma(1, 0) = sxy;
+      const Eigen::Matrix<double, 3, 4> f = FaceForces(F, sigma);
+      FRACTURE_CHECK_NEAR(
+        (s.Tensile + s.Compressive - f).cwiseAbs().maxCoeff() / f.cwiseAbs().maxCoeff(), 0.0, 1e-12);
+    }
     // Linear law: sigma = 2 mu eps exactly, eps = [[0, g/2], [g/2, 0]].
     const TetStress l = Evaluate(F, m, MaterialLaw::Linear);
     Matrix3 eps = Matrix3::Zero();
     eps(0, 1) = eps(1, 0) = g / 2;
-    FRACTURE_CHECK_NEAR(RelativeError(l.Cauchy, 2 * mu * eps), 0.0, 1e-10);
+    FRACTURE_CHECK_NEAR(RelativeError(l.Cauchy, 2 * mu * eps), 0.0, 1e-12);
     // Principal stresses of pure shear: +mu g, 0, -mu g with directions at 45 degrees.
-    FRACTURE_CHECK_NEAR(l.Principal(0) / (mu * g), 1.0, 1e-10);
-    FRACTURE_CHECK_NEAR(l.Principal(2) / (mu * g), -1.0, 1e-10);
+    FRACTURE_CHECK_NEAR(l.Principal(0) / (mu * g), 1.0, 1e-12);
+    FRACTURE_CHECK_NEAR(l.Principal(1) / (mu * g), 0.0, 1e-12);
+    FRACTURE_CHECK_NEAR(l.Principal(2) / (mu * g), -1.0, 1e-12);
     FRACTURE_CHECK_NEAR(std::abs(l.Directions(0, 0)), std::sqrt(0.5), 1e-10);
     CheckPrincipal(l);
+  }
+
+  // Simple shear under the corotated law, in closed form: F = V R with the left stretch
+  // V = [[2 + g^2, g], [g, 2]] / w (w = sqrt(4 + g^2)) in the xy block and 1 along z, J = 1,
+  // so P = 2 mu (F - R) and sigma = P F^T = 2 mu (F F^T - V), F F^T = [[1 + g^2, g], [g, 1]].
+  {
+    const double g = 0.02, w = std::sqrt(4.0 + g * g);
+    Matrix3 F = I;
+    F(0, 1) = g;
+    Matrix3 sigma = Matrix3::Zero();
+    sigma(0, 0) = 2 * mu * (1 + g * g - (2 + g * g) / w);
+    sigma(1, 1) = 2 * mu * (1 - 2 / w);
+    sigma(0, 1) = sigma(1, 0) = 2 * mu * (g - g / w);
+    Matrix3 R = I; // the rotation V^-1 F: by -atan(g / 2) about z
+    R(0, 0) = R(1, 1) = 2 / w;
+    R(0, 1) = g / w;
+    R(1, 0) = -g / w;
+    const TetStress s = Evaluate(F, m, MaterialLaw::Corotated);
+    FRACTURE_CHECK_NEAR(RelativeError(s.Cauchy, sigma), 0.0, 1e-12);
+    FRACTURE_CHECK_NEAR(RelativeError(s.P, 2 * mu * (F - R)), 0.0, 1e-12);
+    FRACTURE_CHECK_NEAR(s.J, 1.0, 1e-14);
+    // Principal stresses of the xy block: mean +- radius, and 0 along z.
+    const double mean = 0.5 * (sigma(0, 0) + sigma(1, 1));
+    const double radius = std::hypot(0.5 * (sigma(0, 0) - sigma(1, 1)), sigma(0, 1));
+    FRACTURE_CHECK_NEAR(s.Principal(0) / (mu * g), (mean + radius) / (mu * g), 1e-12);
+    FRACTURE_CHECK_NEAR(s.Principal(1) / (mu * g), 0.0, 1e-12);
+    FRACTURE_CHECK_NEAR(s.Principal(2) / (mu * g), (mean - radius) / (mu * g), 1e-12);
+    CheckPrincipal(s);
+    const Eigen::Matrix<double, 3, 4> f = FaceForces(F, sigma);
+    FRACTURE_CHECK_NEAR(
+      (s.Tensile + s.Compressive - f).cwiseAbs().maxCoeff() / f.cwiseAbs().maxCoeff(), 0.0, 1e-12);
+  }
+
+  // A rotation composed with a stretch, F = R U, U = diag(u): rotation-free measures are
+  // diagonal, E = (U^2 - I) / 2, S = lambda tr(E) I + 2 mu E, J = u1 u2 u3, and the Cauchy
+  // stress R D R^T with D = U S U / J: every component nonzero and distinct (the VTK order
+  // XX YY ZZ XY YZ XZ written out), principal stresses D's entries along R's columns, one
+  // tensile and two compressive or two and one (both ranks of the force split).
+  // Corotated: P = R (2 mu (U - I) + lambda (J - 1) J U^-1), sigma = R D R^T with
+  // D = 2 mu (U - I) U / J + lambda (J - 1).
+  {
+    const Matrix3 R = Eigen::AngleAxisd(0.9, Vector3(1, 2, 3).normalized()).toRotationMatrix();
+    for (const Vector3& stretch : { Vector3(1.03, 0.99, 0.96), Vector3(1.04, 1.02, 0.97) })
+    {
+      for (MaterialLaw law : { MaterialLaw::StVenantKirchhoff, MaterialLaw::Corotated })
+      {
+        const double u[3] = { stretch(0), stretch(1), stretch(2) };
+        const Matrix3 U = stretch.asDiagonal();
+        const Matrix3 F = R * U;
+        const double J = u[0] * u[1] * u[2];
+        const bool twoTensile = u[1] > 1.0;
+        const bool stvk = law == MaterialLaw::StVenantKirchhoff;
+        const double trE = 0.5 * (u[0] * u[0] + u[1] * u[1] + u[2] * u[2] - 3.0);
+        double d[3], e[3], pk2[3];
+        for (int i = 0; i < 3; ++i)
+        {
+          e[i] = 0.5 * (u[i] * u[i] - 1.0);
+          pk2[i] = lambda * trE + 2 * mu * e[i];
+          d[i] = stvk ? u[i] * u[i] * pk2[i] / J : 2 * mu * (u[i] - 1) * u[i] / J + lambda * (J - 1);
+        }
+        FRACTURE_CHECK(d[0] > d[1] && d[1] > d[2] && d[0] > 0 && d[2] < 0); // as assumed below
+        FRACTURE_CHECK((d[1] > 0) == twoTensile);
+        // sigma_ij = sum_k R_ik R_jk d_k, VTK's order.
+        auto component = [&](int i, int j) {
+          return R(i, 0) * R(j, 0) * d[0] + R(i, 1) * R(j, 1) * d[1] + R(i, 2) * R(j, 2) * d[2];
+        };
+        const double expected[6] = { component(0, 0), component(1, 1), component(2, 2),
+          component(0, 1), component(1, 2), component(0, 2) };
+        const TetStress s = Evaluate(F, m, law);
+        double stored[6];
+        StoreSymmetric(s.Cauchy, stored);
+        const double scale = std::abs(d[0]) + std::abs(d[1]) + std::abs(d[2]);
+        for (int k = 0; k < 6; ++k)
+        {
+          FRACTURE_CHECK_NEAR(stored[k] / scale, expected[k] / scale, 1e-12);
+        }
+        FRACTURE_CHECK_NEAR(RelativeError(s.F, F), 0.0, 1e-13);
+        FRACTURE_CHECK_NEAR(s.J, J, 1e-14);
+        const Matrix3 E = Vector3(e[0], e[1], e[2]).asDiagonal();
+        FRACTURE_CHECK_NEAR(RelativeError(s.GreenStrain, E), 0.0, 1e-13);
+        if (stvk)
+        {
+          const Matrix3 S = Vector3(pk2[0], pk2[1], pk2[2]).asDiagonal();
+          FRACTURE_CHECK_NEAR(RelativeError(s.PK2, S), 0.0, 1e-12);
+          FRACTURE_CHECK_NEAR(RelativeError(s.P, R * U * S), 0.0, 1e-12);
+        }
+        else
+        {
+          Matrix3 P = Matrix3::Zero();
+          for (int i = 0; i < 3; ++i)
+          {
+            P(i, i) = 2 * mu * (u[i] - 1) + lambda * (J - 1) * J / u[i];
+          }
+          FRACTURE_CHECK_NEAR(RelativeError(s.P, R * P), 0.0, 1e-12);
+        }
+        for (int i = 0; i < 3; ++i)
+        {
+          FRACTURE_CHECK_NEAR(s.Principal(i) / scale, d[i] / scale, 1e-12);
+          FRACTURE_CHECK_NEAR(SameAxis(s.Directions.col(i), R.col(i)), 1.0, 1e-12);
+        }
+        CheckPrincipal(s);
+        // Nodal forces from the deformed faces; the tensile part from sigma's positive part.
+        const Matrix3 sigma = R * Vector3(d[0], d[1], d[2]).asDiagonal() * R.transpose();
+        const Matrix3 positive =
+          R * Vector3(d[0], twoTensile ? d[1] : 0.0, 0.0).asDiagonal() * R.transpose();
+        const Eigen::Matrix<double, 3, 4> f = FaceForces(F, sigma), fp = FaceForces(F, positive);
+        const double fscale = f.cwiseAbs().maxCoeff();
+        FRACTURE_CHECK_NEAR((s.Tensile + s.Compressive - f).cwiseAbs().maxCoeff() / fscale, 0.0, 1e-12);
+        FRACTURE_CHECK_NEAR((s.Tensile - fp).cwiseAbs().maxCoeff() / fscale, 0.0, 1e-12);
+        FRACTURE_CHECK_NEAR((s.Compressive - (f - fp)).cwiseAbs().maxCoeff() / fscale, 0.0, 1e-12);
+      }
+    }
   }
 
   // Hydrostatic compression F = s I: S = (3 lambda + 2 mu) (s^2 - 1) / 2 I, sigma = S / s.

@@ -65,16 +65,65 @@ int main()
   FRACTURE_CHECK_NEAR(Evaluate(Criterion::VonMises, biaxial, n), std::sqrt(7.0), 1e-13);
   FRACTURE_CHECK_NEAR(Evaluate(Criterion::Tresca, biaxial, n), 3.0, 1e-14);
 
-  // Hydrostatic compression: no tension, no shear.
+  // Hydrostatic compression: no tension, no shear. s1 = s2 = s3 = -4, so the largest
+  // eigenvalue is exactly -4 (below any positive threshold); Mohr-Coulomb -4 + 0.1 * 4.
   const double hydro[6] = { -4, -4, -4, 0, 0, 0 };
-  FRACTURE_CHECK(Evaluate(Criterion::MaxPrincipalStress, hydro, n) < 0.0);
-  FRACTURE_CHECK(Evaluate(Criterion::SeparationTensor, hydro, n) < 0.0);
+  FRACTURE_CHECK_NEAR(Evaluate(Criterion::MaxPrincipalStress, hydro, n), -4.0, 1e-14);
+  FRACTURE_CHECK_NEAR(Evaluate(Criterion::SeparationTensor, hydro, n), -4.0, 1e-14);
   FRACTURE_CHECK_NEAR(Evaluate(Criterion::VonMises, hydro, n), 0.0, 1e-13);
   FRACTURE_CHECK_NEAR(Evaluate(Criterion::Tresca, hydro, n), 0.0, 1e-13);
-  // Uniaxial compression: Mohr-Coulomb sees St/Sc of it, max principal nothing.
+  FRACTURE_CHECK_NEAR(Evaluate(Criterion::MohrCoulomb, hydro, n, 0.1), -3.6, 1e-13);
+  // Uniaxial compression -10 along x: eigenvalues 0, 0, -10 with v3 = x. Max principal is
+  // exactly 0 (normal in the yz plane); Mohr-Coulomb 0 - 0.1 (-10) = 1 with its normal at
+  // 45 deg + phi / 2 from v3 = x, sin phi = 0.9 / 1.1; Tresca and von Mises 10.
   const double compression[6] = { -10, 0, 0, 0, 0, 0 };
-  FRACTURE_CHECK(Evaluate(Criterion::MaxPrincipalStress, compression, n) <= 1e-14);
+  FRACTURE_CHECK_NEAR(Evaluate(Criterion::MaxPrincipalStress, compression, n), 0.0, 1e-14);
+  FRACTURE_CHECK_NEAR(Along(n, 1, 0, 0), 0.0, 1e-14);
+  FRACTURE_CHECK_NEAR(Evaluate(Criterion::SeparationTensor, compression, n), 0.0, 1e-14);
   FRACTURE_CHECK_NEAR(Evaluate(Criterion::MohrCoulomb, compression, n, 0.1), 1.0, 1e-13);
+  FRACTURE_CHECK_NEAR(Along(n, 1, 0, 0), std::cos(M_PI / 4 + phi / 2), 1e-12);
+  FRACTURE_CHECK_NEAR(Evaluate(Criterion::Tresca, compression, n), 10.0, 1e-13);
+  FRACTURE_CHECK_NEAR(Along(n, 1, 0, 0), r2, 1e-13); // (v1 + v3) / sqrt 2, v3 = x
+  FRACTURE_CHECK_NEAR(Evaluate(Criterion::VonMises, compression, n), 10.0, 1e-13);
+
+  // A general state with shear in every component: sigma = Q diag(6, 1, -3) Q^T, Q the
+  // rotation by 90 degrees about (1, 1, 1) / sqrt 3, whose columns are (1, 1 + r3, 1 - r3) / 3
+  // and its cyclic shifts (r3 = sqrt 3): every criterion's value from 6, 1, -3 and the normal
+  // from the columns q1 (of 6) and q3 (of -3).
+  {
+    const double r3 = std::sqrt(3.0);
+    const double q[3][3] = { { 1.0 / 3, (1 + r3) / 3, (1 - r3) / 3 },
+      { (1 - r3) / 3, 1.0 / 3, (1 + r3) / 3 }, { (1 + r3) / 3, (1 - r3) / 3, 1.0 / 3 } };
+    const double d[3] = { 6.0, 1.0, -3.0 };
+    double full[3][3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          full[i][j] += q[k][i] * q[k][j] * d[k]; // q[k] is the k-th eigenvector
+        }
+      }
+    }
+    const double general[6] = { full[0][0], full[1][1], full[2][2], full[0][1], full[1][2], full[0][2] };
+    const double* q1 = q[0];
+    const double* q3 = q[2];
+    FRACTURE_CHECK_NEAR(Evaluate(Criterion::MaxPrincipalStress, general, n), 6.0, 1e-13);
+    FRACTURE_CHECK_NEAR(Along(n, q1[0], q1[1], q1[2]), 1.0, 1e-13);
+    FRACTURE_CHECK_NEAR(Evaluate(Criterion::SeparationTensor, general, n), 6.0, 1e-13);
+    FRACTURE_CHECK_NEAR(Along(n, q1[0], q1[1], q1[2]), 1.0, 1e-13);
+    FRACTURE_CHECK_NEAR(Evaluate(Criterion::VonMises, general, n), std::sqrt(61.0), 1e-13);
+    FRACTURE_CHECK_NEAR(Along(n, q1[0], q1[1], q1[2]), r2, 1e-12);
+    FRACTURE_CHECK_NEAR(Along(n, q3[0], q3[1], q3[2]), r2, 1e-12);
+    FRACTURE_CHECK_NEAR(Evaluate(Criterion::Tresca, general, n), 9.0, 1e-13);
+    FRACTURE_CHECK_NEAR(Along(n, q1[0], q1[1], q1[2]), r2, 1e-12);
+    FRACTURE_CHECK_NEAR(Along(n, q3[0], q3[1], q3[2]), r2, 1e-12);
+    FRACTURE_CHECK_NEAR(Evaluate(Criterion::MohrCoulomb, general, n, 0.25), 6.75, 1e-13);
+    const double angle = M_PI / 4 + 0.5 * std::asin(0.75 / 1.25); // from q3
+    FRACTURE_CHECK_NEAR(Along(n, q1[0], q1[1], q1[2]), std::sin(angle), 1e-12);
+    FRACTURE_CHECK_NEAR(Along(n, q3[0], q3[1], q3[2]), std::cos(angle), 1e-12);
+  }
 
   // The 9-component form gives the same tensor.
   const double full[9] = { 1, 2, 3, 2, 5, 6, 3, 6, 9 };

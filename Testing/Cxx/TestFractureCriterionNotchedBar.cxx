@@ -26,6 +26,9 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLPolyDataReader.h"
 
+#include <Eigen/Dense>
+
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -149,6 +152,44 @@ std::vector<double> Equilibrium(vtkUnstructuredGrid* grid)
             << iterations << " iterations\n";
   return u;
 }
+
+// By hand, from the mesh alone: the separation tensor of every node under a uniform
+// uniaxial stress s along `axis`. All forces of the linear tets, f = -V sigma grad N_k =
+// -s V (d N_k / d axis) e, are then tensile and parallel to e, so m(f) = |f| e e^T and
+// varsigma = 1/2 (sum |f| - |sum f|) e e^T. Returns sum_t V_t |d N_k / d axis| / 2 per node
+// (the largest eigenvalue per unit stress where the forces balance, an upper bound elsewhere).
+std::vector<double> UniformSeparationPerStress(vtkUnstructuredGrid* grid, int axis)
+{
+  std::vector<double> out(grid->GetNumberOfPoints(), 0.0);
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    grid->GetCellPoints(c, npts, pts);
+    double X[4][3];
+    for (int k = 0; k < 4; ++k)
+    {
+      grid->GetPoint(pts[k], X[k]);
+    }
+    Eigen::Matrix3d Dm;
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        Dm(i, k) = X[k + 1][i] - X[0][i];
+      }
+    }
+    const double volume = std::abs(Dm.determinant()) / 6.0;
+    const Eigen::Matrix3d gradients = Dm.inverse(); // row k - 1: grad of barycentric k
+    double g[4] = { 0.0, gradients(0, axis), gradients(1, axis), gradients(2, axis) };
+    g[0] = -(g[1] + g[2] + g[3]);
+    for (int k = 0; k < 4; ++k)
+    {
+      out[pts[k]] += 0.5 * volume * std::abs(g[k]);
+    }
+  }
+  return out;
+}
 }
 
 int TestFractureCriterionNotchedBar(int argc, char* argv[])
@@ -188,19 +229,30 @@ int TestFractureCriterionNotchedBar(int argc, char* argv[])
       criterion->SetCriterionToMaxPrincipalStress();
       criterion->SetInputArrayToProcess(
         0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "CauchyStress");
+      // Threshold by hand: away from the notch the bar is in uniaxial tension at most the
+      // nominal E * Stretch (exact for the unnotched bar on rollers); the net section under
+      // the notch alone raises it by H / (H - 5 mm) = 4 / 3. Twice the nominal is crossed only
+      // where the notch root concentrates the stress beyond the net section's.
       criterion->SetThreshold(2.0 * nominal);
     }
     else
     {
       // The separation tensor is a force, so on a graded mesh it also grows with the element
       // size: far from the notch, where TetGen's tets are large, nodes reach 85 % of the
-      // notch root's value. Check the worst node and tag just above 95 % of it.
+      // notch root's value. Threshold, by hand: were the whole bar at the nominal stress
+      // (uniaxial, E * Stretch along x: the stress of the unnotched bar, which the notch only
+      // lowers away from it by adding compliance), node k would reach at most
+      // nominal * sum_t V_t |d N_k / dx| / 2 (UniformSeparationPerStress). The largest of
+      // these over all nodes is the threshold: only a node where the stress concentrates
+      // above the nominal can cross it.
+      const std::vector<double> uniform = UniformSeparationPerStress(bar, 0);
+      const double threshold = nominal * *std::max_element(uniform.begin(), uniform.end());
       criterion->SetCriterionToSeparationTensor();
       criterion->SetInputArrayToProcess(
         0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "SeparationTensor");
-      criterion->SetThreshold(1.0);
-      criterion->Update();
-      criterion->SetThreshold(0.95 * (1.0 + criterion->GetWorstMargin()));
+      criterion->SetThreshold(threshold);
+      std::cout << "separation tensor threshold " << threshold << " N (nominal " << nominal
+                << " Pa)\n";
     }
     criterion->Update();
     vtkDataSet* out = criterion->GetOutput();
@@ -232,7 +284,7 @@ int TestFractureCriterionNotchedBar(int argc, char* argv[])
               << criterion->GetNumberOfCandidates() << " candidates, farthest " << farthest
               << " m from the notch root, smallest |normal . x| " << worstAxis
               << "; worst node " << bestDistance << " m from the root, |normal . x| "
-              << bestAxis << "\n";
+              << bestAxis << ", worst margin " << criterion->GetWorstMargin() << "\n";
     ok &= criterion->GetNumberOfCandidates() > 0 && farthest < 0.006 && worstAxis > 0.8 &&
       bestDistance < 0.006 && bestAxis > 0.95;
   }

@@ -153,21 +153,33 @@ cracks_info = OutputPort(sim, 1).GetDataInformation()
 obstacle_info = OutputPort(sim, 2).GetDataInformation()
 body = servermanager.Fetch(sim)
 cracks = servermanager.Fetch(sim, idx=1)
-z = [body.GetPointData().GetArray("Displacement").GetComponent(p, 2)
-     for p in range(body.GetNumberOfPoints())]
-fall = 0.5 * 9.81 * 0.004 ** 2
+displacement = body.GetPointData().GetArray("Displacement")
+z = [displacement.GetComponent(p, 2) for p in range(body.GetNumberOfPoints())]
+lateral = max(abs(displacement.GetComponent(p, c)) for p in range(body.GetNumberOfPoints())
+              for c in (0, 1))
+# Exact free fall of the integrator: symplectic Euler (v += dt g, then x += dt v) from rest
+# with the fixed step dt the proxy chose (no deformation, so the automatic step stays the
+# same) puts every node at z_n = -g dt^2 (1 + 2 + ... + n) = -g dt^2 n (n + 1) / 2 after
+# n steps; the frame loop stops at the first step within dt / 2 of the frame time.
+sim_time = body.GetFieldData().GetArray("SimulationTime").GetTuple1(0)
+dt = body.GetFieldData().GetArray("TimeStep").GetTuple1(0)
+steps = round(sim_time / dt)
+fall = 9.81 * dt * dt * steps * (steps + 1) / 2
 pvd_frames = [d for d in ET.parse(pvd_path).getroot().iter("DataSet") if d.get("part") == "0"]
 print(f"plugin BrittleFractureSimulation: times {times}, body {info.GetNumberOfCells()} cells "
       f"at t = {body_time}, cracks {cracks_info.GetDataSetTypeAsString()} "
       f"({cracks.GetNumberOfCells()} cells), obstacle {obstacle_info.GetDataSetTypeAsString()}, "
-      f"mean fall {-sum(z) / len(z):.6g} m (free fall {fall:.6g}), {len(pvd_frames)} frames "
-      "in the .pvd")
+      f"{steps} steps of {dt:.6g} s to t = {sim_time:.9g}, fall {-max(z):.12g} .. "
+      f"{-min(z):.12g} m (exact {fall:.12g}), lateral {lateral:.3g} m, {len(pvd_frames)} "
+      "frames in the .pvd")
 if info.GetNumberOfCells() != grid.GetNumberOfCells() or fragment_id is None or \
         body.GetCellData().GetArray("FragmentId") is None or body_time is None or \
         abs(body_time - 0.004) > 1e-12 or sim.GetNumberOfOutputPorts() != 3 or \
         cracks_info.GetDataSetTypeAsString() != "vtkPolyData" or \
         obstacle_info.GetDataSetTypeAsString() != "vtkPolyData" or \
-        abs(-sum(z) / len(z) - fall) > 0.05 * fall or len(pvd_frames) != 3:
+        abs(sim_time - steps * dt) > 1e-9 * sim_time or abs(sim_time - 0.004) > 0.5 * dt or \
+        max(abs(-zp - fall) for zp in z) > 1e-9 * fall or lateral > 1e-9 * fall or \
+        len(pvd_frames) != 3:
     print("ERROR: the plugin's simulation did not produce the expected frame", file=sys.stderr)
     sys.exit(1)
 print("6 passed, 0 failed")

@@ -77,6 +77,146 @@ def test_homogeneous_deformation_matches_numpy(mesh, law):
     assert np.abs(force.sum(axis=0)).max() < 1e-9 * np.abs(force).max()
 
 
+def _rotation(axis, angle):
+    """Rodrigues: I + sin(t) K + (1 - cos(t)) K^2, K the cross-product matrix of the unit axis."""
+    k = np.asarray(axis, float) / np.linalg.norm(axis)
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K
+
+
+def _simple_shear(g, law):
+    """F = I + g e_x e_y^T in closed form: F, E, S, sigma (VTK order), principal stresses."""
+    F = [1, g, 0, 0, 1, 0, 0, 0, 1]
+    E6 = [0, g * g / 2, 0, g / 2, 0, 0]
+    if law == 0:  # S = lambda tr(E) I + 2 mu E, tr E = g^2 / 2; sigma = F S F^T (det F = 1)
+        sxx = syy = szz = LAM * g * g / 2
+        syy += MU * g * g
+        sxy = MU * g
+        S6 = [sxx, syy, szz, sxy, 0, 0]
+        C6 = [sxx + 2 * g * sxy + g * g * syy, syy, szz, sxy + g * syy, 0, 0]
+    else:  # corotated: F = R U, U = [[2, g], [g, 2 + g^2]] / w, V = [[2 + g^2, g], [g, 2]] / w,
+        # w = sqrt(4 + g^2), J = 1: P = 2 mu (F - R), S = F^-1 P = 2 mu (I - U^-1),
+        # sigma = P F^T = 2 mu (F F^T - V), F F^T = [[1 + g^2, g], [g, 1]].
+        w = np.sqrt(4 + g * g)
+        S6 = [2 * MU * (1 - (2 + g * g) / w), 2 * MU * (1 - 2 / w), 0, 2 * MU * g / w, 0, 0]
+        C6 = [2 * MU * (1 + g * g - (2 + g * g) / w), 2 * MU * (1 - 2 / w), 0,
+              2 * MU * (g - g / w), 0, 0]
+    mean, radius = (C6[0] + C6[1]) / 2, np.hypot((C6[0] - C6[1]) / 2, C6[3])
+    principal = sorted([mean + radius, C6[2], mean - radius], reverse=True)
+    return F, E6, S6, C6, principal
+
+
+def _rotated_stretch(R, u, law):
+    """F = R diag(u) in closed form: E = diag(u^2 - 1) / 2, S diagonal, sigma = R D R^T."""
+    J = u[0] * u[1] * u[2]
+    e = [(ui * ui - 1) / 2 for ui in u]
+    if law == 0:  # S_i = lambda tr E + 2 mu E_i; D_i = u_i^2 S_i / J
+        S = [LAM * sum(e) + 2 * MU * ei for ei in e]
+        D = [ui * ui * si / J for ui, si in zip(u, S)]
+    else:  # corotated: P = R (2 mu (U - I) + lambda (J - 1) J U^-1), S = U^-1 R^T P
+        S = [2 * MU * (1 - 1 / ui) + LAM * (J - 1) * J / (ui * ui) for ui in u]
+        D = [2 * MU * (ui - 1) * ui / J + LAM * (J - 1) for ui in u]
+
+    def c(i, j):
+        return sum(R[i, k] * R[j, k] * D[k] for k in range(3))
+    F = [R[i, j] * u[j] for i in range(3) for j in range(3)]
+    return (F, [e[0], e[1], e[2], 0, 0, 0], [S[0], S[1], S[2], 0, 0, 0],
+            [c(0, 0), c(1, 1), c(2, 2), c(0, 1), c(1, 2), c(0, 2)], D)
+
+
+def _boundary_area_vectors(cells, x):
+    """Per node, the sum of the outward area vectors of the boundary triangles holding it."""
+    faces = np.concatenate([cells[:, [1, 2, 3]], cells[:, [0, 2, 3]], cells[:, [0, 1, 3]],
+                            cells[:, [0, 1, 2]]])
+    opposite = np.concatenate([cells[:, 0], cells[:, 1], cells[:, 2], cells[:, 3]])
+    _, index, count = np.unique(np.sort(faces, axis=1), axis=0, return_index=True,
+                                return_counts=True)
+    faces, opposite = faces[index[count == 1]], opposite[index[count == 1]]
+    a = 0.5 * np.cross(x[faces[:, 1]] - x[faces[:, 0]], x[faces[:, 2]] - x[faces[:, 0]])
+    a *= np.sign(np.einsum("ij,ij->i", a, x[faces[:, 0]] - x[opposite]))[:, None]
+    out = np.zeros_like(x)
+    for k in range(3):
+        np.add.at(out, faces[:, k], a)
+    return out
+
+
+@pytest.mark.parametrize("case", ["shear-stvk", "shear-corotated", "rotated-stretch-stvk",
+                                  "rotated-stretch-corotated", "rotated-stretch2-stvk"])
+def test_general_deformations_in_closed_form(mesh, case):
+    """Homogeneous states with shear in closed form, every output component in VTK's order
+    (XX YY ZZ XY YZ XZ) to 1e-11 of the stress: simple shear, and a rotation composed with
+    a stretch (every Cauchy component nonzero and distinct). Nodal forces: in a homogeneous
+    stress each node's force is -sigma / 3 times the deformed outward area vectors of the
+    boundary triangles around it (zero inside), the tensile force the same with sigma's
+    positive part."""
+    law = 2 if case.endswith("corotated") else 0
+    if case.startswith("shear"):
+        F9, E6, S6, C6, principal = _simple_shear(0.02, law)
+    else:
+        R = _rotation([1, 2, 3], 0.9)
+        u = [1.04, 1.02, 0.97] if "stretch2" in case else [1.03, 0.99, 0.96]
+        F9, E6, S6, C6, principal = _rotated_stretch(R, u, law)
+    F = np.array(F9, float).reshape(3, 3)
+    X = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
+    grid = mesh.NewInstance()
+    grid.ShallowCopy(mesh)
+    arr = numpy_to_vtk(X @ F.T - X, deep=1)
+    arr.SetName("Displacement")
+    grid.GetPointData().AddArray(arr)
+    f = vtkElasticStress()
+    f.SetYoungsModulus(E)
+    f.SetPoissonRatio(NU)
+    f.SetMaterialLaw(law)
+    f.SetInputData(grid)
+    assert f.GetExecutive().Update() == 1
+    out = f.GetOutput()
+    cd, pd = out.GetCellData(), out.GetPointData()
+    n = grid.GetNumberOfCells()
+    scale = max(abs(p) for p in principal)
+
+    def check(name, expected, tolerance):
+        got = vtk_to_numpy(cd.GetArray(name)).reshape(n, -1)
+        np.testing.assert_allclose(got, np.tile(np.asarray(expected, float), (n, 1)),
+                                   rtol=0, atol=tolerance, err_msg=name)
+
+    # F from the mesh's coordinates carries round-off of ~5e-14 (measured), which the
+    # moduli, about 30 times the stresses here, turn into ~5e-12 of the stress.
+    tol = 1e-11 * scale
+    check("DeformationGradient", F9, 1e-12)
+    check("GreenStrain", E6, 1e-12)
+    check("VolumeRatio", [np.linalg.det(F)], 1e-12)  # 1 for the shear, u1 u2 u3 otherwise
+    check("PK2Stress", S6, tol)
+    check("CauchyStress", C6, tol)
+    check("PrincipalStresses", principal, tol)
+    check("MaxPrincipalStress", principal[:1], tol)
+    p1, p2, p3 = principal
+    check("VonMisesStress", [np.sqrt(((p1 - p2) ** 2 + (p2 - p3) ** 2 + (p3 - p1) ** 2) / 2)],
+          tol)
+    # The largest principal direction, up to sign: for the rotated stretch R's first column.
+    sigma = np.array([[C6[0], C6[3], C6[5]], [C6[3], C6[1], C6[4]], [C6[5], C6[4], C6[2]]])
+    if case.startswith("rotated"):
+        v1 = R[:, 0]
+        np.testing.assert_allclose(sigma @ v1, p1 * v1, atol=1e-12 * scale)  # the closed form
+    else:
+        v1 = np.array([C6[3], p1 - C6[0], 0.0])
+        v1 /= np.linalg.norm(v1)
+    direction = vtk_to_numpy(cd.GetArray("MaxPrincipalDirection"))
+    np.testing.assert_allclose(np.abs(direction @ v1), 1.0, atol=1e-10)
+
+    # Nodal forces: -sigma a / 3 and its split (sigma+ the positive principal part).
+    cells = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    area = _boundary_area_vectors(cells, X @ F.T)
+    w, V = np.linalg.eigh(sigma)
+    positive = V @ np.diag(np.maximum(w, 0)) @ V.T
+    assert 0 < np.count_nonzero(w > 1e-6 * scale) < 3  # a mixed state: both parts nonzero
+    force_scale = scale * np.abs(area).max()
+    for name, s in (("NodalForce", sigma), ("TensileForce", positive),
+                    ("CompressiveForce", sigma - positive)):
+        got = vtk_to_numpy(pd.GetArray(name))
+        np.testing.assert_allclose(got / force_scale, -area @ s.T / 3 / force_scale,
+                                   rtol=0, atol=1e-11, err_msg=name)
+
+
 def test_threads_give_the_same_results(mesh):
     """Every cell of a non-homogeneous field matches NumPy's F, Cauchy and principal stresses
     of that cell; STDThread, whose chunks start anywhere (partial batches at both ends), gives
