@@ -1,6 +1,8 @@
 // The explicit simulation kernel against numbers known without it: free fall, an undamped
-// vibrating bar keeps its energy and zero momentum, the ground stops a dropped block, a
-// uniform push never fractures, the fracture test agrees with the exact separation tensor,
+// vibrating bar keeps its energy and zero momentum, a step wave arrives along a bar at
+// d / sqrt(E / rho), the ground stops a dropped block, a block sliding on it stops after
+// Coulomb's v0^2 / (2 mu g), a crack from a notch never runs faster than the Rayleigh speed,
+// a uniform push never fractures, the fracture test agrees with the exact separation tensor,
 // splits conserve mass, volume and momentum, a notched bar pulled apart breaks in two at the
 // notch, and a too large time step is reported as a blow-up.
 #include "FractureSimulation.h"
@@ -193,6 +195,123 @@ void TestVibratingBar()
   FRACTURE_CHECK(std::abs(momentum[0]) + std::abs(momentum[1]) + std::abs(momentum[2]) < 1e-12);
 }
 
+// When the x velocity of the cross-section at distance `d` from the driven end of a bar
+// (nx x n x n cubes of edge h, fracture off, no gravity), averaged over its nodes, first
+// reaches 1/3 and 1/2 of the velocity v0 = 1e-4 c0 imposed on the end x = 0 from t = 0
+// (linear interpolation between steps).
+struct WaveArrival
+{
+  double Third = -1.0, Half = -1.0, TimeStep = 0.0;
+};
+
+WaveArrival MeasureWaveArrival(int nx, int n, double h, double d, double youngModulus, double density)
+{
+  const fracture_test::KuhnBox box(nx, n, n, h);
+  SimulationSettings s;
+  s.Material = fracture::MaterialFromYoungPoisson(youngModulus, 0.25); // undamped
+  s.Density = density;
+  s.Gravity[2] = 0.0;
+  s.Toughness = 0.0; // fracture off
+  FractureSimulation sim(box.Points, box.Tets, s);
+  const double v0 = 1e-4 * std::sqrt(youngModulus / density); // strain 1e-4 behind the front
+  std::vector<double> v(box.Points.size(), 0.0);
+  std::vector<char> fixed(box.Points.size() / 3, 0);
+  std::vector<Id> section;
+  for (std::size_t p = 0; p < fixed.size(); ++p)
+  {
+    const double X = box.Points[3 * p];
+    if (X < 1e-9)
+    {
+      fixed[p] = 1; // the driven end: pushed at v0 along x
+      v[3 * p] = v0;
+    }
+    if (std::abs(X - d) < 1e-9)
+    {
+      section.push_back(static_cast<Id>(p));
+    }
+  }
+  sim.SetFixed(fixed);
+  sim.SetVelocities(v);
+  WaveArrival arrival;
+  arrival.TimeStep = sim.GetTimeStep();
+  double before = 0.0, then = 0.0;
+  const double end = 3.0 * d * std::sqrt(density / youngModulus);
+  while (sim.GetTime() < end && arrival.Half < 0.0)
+  {
+    FRACTURE_CHECK(sim.Step().empty());
+    double now = 0.0;
+    for (Id p : section)
+    {
+      now += sim.GetVelocities()[3 * p] / static_cast<double>(section.size());
+    }
+    for (const auto& level :
+      { std::make_pair(1.0 / 3.0, &arrival.Third), std::make_pair(0.5, &arrival.Half) })
+    {
+      if (*level.second < 0.0 && now >= level.first * v0)
+      {
+        *level.second = then + (sim.GetTime() - then) * (level.first * v0 - before) / (now - before);
+      }
+    }
+    before = now;
+    then = sim.GetTime();
+  }
+  return arrival;
+}
+
+void TestWaveArrival()
+{
+  // A bar 0.4 m long, 2 x 2 cm across, its end x = 0 pushed at constant speed from t = 0: a
+  // step in velocity runs along it. Its sides are free, and the wavelengths that carry the
+  // front are long against the cross-section, so the front runs at the thin-bar speed
+  // c0 = sqrt(E / rho), not at sqrt((lambda + 2 mu) / rho), 9.5 % faster at nu = 0.25 (that is
+  // the speed of a bar whose lateral sides are held, in uniaxial strain; only a weak precursor
+  // runs at it here).
+  //
+  // The discretisation error is known in closed form. For long waves both the mesh (lumped
+  // masses and the leapfrog step, gamma_h = c0 h^2 (1 - C^2) / 24, C = c0 dt / h) and the bar's
+  // lateral inertia (Love: gamma_L = c0 nu^2 r^2 / 2, r^2 = a^2 / 6 the polar radius of
+  // gyration of an a x a section) bend the dispersion to omega = c0 k - gamma k^3. A step
+  // front then becomes an integrated Airy function of (x - c0 t) / (3 gamma t)^(1/3): it
+  // passes 1/3 of its height exactly at x = c0 t whatever gamma (the integral of Ai over
+  // z > 0), and half its height 0.4096 (3 gamma t)^(1/3) / c0 later (the integral of Ai over
+  // z > -0.4096 is 1/2). So: the 1/3 crossing within 1 % of d / c0 on two meshes (measured
+  // 0.3-0.4 % early, the precursor and higher orders), which a 2 % error in the speed, or the
+  // constrained bar's speed, fails; the 1/2 crossing later by the Airy lag within 30 %
+  // (measured 0.84 of it on both meshes), the lag shrinking with h.
+  const double E = 1e8, rho = 2500.0, c0 = std::sqrt(E / rho), d = 0.3, a = 0.02, nu = 0.25;
+  double lastLag = 1.0;
+  for (int refine : { 1, 2 })
+  {
+    const double h = 0.01 / refine;
+    const WaveArrival arrival = MeasureWaveArrival(40 * refine, 2 * refine, h, d, E, rho);
+    const double expected = d / c0;
+    const double courant = c0 * arrival.TimeStep / h;
+    const double gamma = c0 * (nu * nu * a * a / 12.0 + h * h * (1.0 - courant * courant) / 24.0);
+    const double airyLag = 0.4096 * std::cbrt(3.0 * gamma * expected) / c0;
+    const double lag = arrival.Half - expected;
+    std::cout << "wave arrival, h = " << h << " m: 1/3 of the step at t = " << arrival.Third
+              << " s, d / sqrt(E / rho) = " << expected << " s (ratio " << arrival.Third / expected
+              << "; d / sqrt((lambda + 2 mu) / rho) would be ratio "
+              << std::sqrt((1 + nu) * (1 - 2 * nu) / (1 - nu))
+              << "); 1/2 of it " << lag << " s later, the Airy lag " << airyLag << " s" << std::endl;
+    FRACTURE_CHECK_NEAR(arrival.Third / expected, 1.0, 0.01);
+    FRACTURE_CHECK_NEAR(lag / airyLag, 1.0, 0.3);
+    FRACTURE_CHECK(lag < lastLag);
+    lastLag = lag;
+  }
+  // Scale: the arrival time goes as sqrt(rho / E). With the automatic step (a fixed fraction
+  // of the stable step, itself h / c) the discrete problem is the same in units of h / c, so
+  // the ratios hold to round-off; 1e-3 would still pass a step that did not scale exactly.
+  const WaveArrival base = MeasureWaveArrival(40, 2, 0.01, d, E, rho);
+  const WaveArrival dense = MeasureWaveArrival(40, 2, 0.01, d, E, 2.0 * rho);
+  const WaveArrival stiff = MeasureWaveArrival(40, 2, 0.01, d, 4.0 * E, rho);
+  std::cout << "wave arrival: twice the density " << dense.Third / base.Third
+            << " times later (sqrt(2) = " << std::sqrt(2.0) << "), four times the stiffness "
+            << stiff.Third / base.Third << " (0.5)" << std::endl;
+  FRACTURE_CHECK_NEAR(dense.Third / base.Third, std::sqrt(2.0), 1e-3);
+  FRACTURE_CHECK_NEAR(stiff.Third / base.Third, 0.5, 1e-3);
+}
+
 void TestGround()
 {
   // A block dropped from 5 cm lands, bounces a little and rests on the ground.
@@ -220,6 +339,120 @@ void TestGround()
   std::cout << "ground: speed " << speed << ", lowest point " << MinimumZ(sim) << std::endl;
   FRACTURE_CHECK(speed < 0.01); // at rest (free fall would be 2.9 m/s by now)
   FRACTURE_CHECK(MinimumZ(sim) > -1e-4 && MinimumZ(sim) < 1e-3);
+}
+
+// A 2 cm block (undamped glass) set down on the ground and left 0.02 s to settle, then
+// launched at v0 along the unit horizontal `direction`: how far its centre of mass slides,
+// and when its velocity along `direction` first reaches zero (linear interpolation between
+// steps). `across` is how far it went sideways; `after` the largest speed of its centre
+// after that.
+struct Slide
+{
+  double Distance = 0.0, Across = 0.0, StopTime = -1.0, After = 0.0;
+};
+
+Slide SlideBlock(double friction, double density, double v0, const double direction[2])
+{
+  const fracture_test::KuhnBox box(2, 2, 2, 0.01);
+  SimulationSettings s = Glass();
+  s.Density = density;
+  s.Ground = true;
+  s.Friction = friction;
+  FractureSimulation sim(box.Points, box.Tets, s);
+  auto centre = [&](double c[2]) {
+    c[0] = c[1] = 0.0;
+    const std::vector<double>& x = sim.GetWorldPoints();
+    for (std::size_t p = 0; p < x.size() / 3; ++p)
+    {
+      c[0] += sim.GetMasses()[p] * x[3 * p] / sim.GetTotalMass();
+      c[1] += sim.GetMasses()[p] * x[3 * p + 1] / sim.GetTotalMass();
+    }
+  };
+  auto speed = [&]() {
+    double momentum[3];
+    sim.ComputeMomentum(momentum);
+    return (momentum[0] * direction[0] + momentum[1] * direction[1]) / sim.GetTotalMass();
+  };
+  while (sim.GetTime() < 0.02)
+  {
+    FRACTURE_CHECK(sim.Step().empty());
+  }
+  std::vector<double> v = sim.GetVelocities();
+  for (std::size_t p = 0; p < v.size() / 3; ++p)
+  {
+    v[3 * p] += v0 * direction[0];
+    v[3 * p + 1] += v0 * direction[1];
+  }
+  sim.SetVelocities(v);
+  double start[2];
+  centre(start);
+  const double launch = sim.GetTime(), duration = v0 / (friction * 9.81);
+  Slide slide;
+  double before = speed(), then = launch;
+  while (sim.GetTime() < launch + 1.3 * duration)
+  {
+    FRACTURE_CHECK(sim.Step().empty());
+    const double now = speed();
+    if (slide.StopTime < 0.0 && now <= 0.0)
+    {
+      slide.StopTime = then + (sim.GetTime() - then) * before / (before - now) - launch;
+    }
+    else if (slide.StopTime >= 0.0)
+    {
+      slide.After = std::max(slide.After, std::abs(now));
+    }
+    before = now;
+    then = sim.GetTime();
+  }
+  double end[2];
+  centre(end);
+  slide.Distance = (end[0] - start[0]) * direction[0] + (end[1] - start[1]) * direction[1];
+  slide.Across = (end[1] - start[1]) * direction[0] - (end[0] - start[0]) * direction[1];
+  return slide;
+}
+
+void TestSlidingBlockStops()
+{
+  // A block resting on the ground, launched sideways: Coulomb friction decelerates it at
+  // mu g, so it stops after v0 / (mu g) and v0^2 / (2 mu g), whatever its mass (density) or
+  // direction. Tolerance 0.3 %: the friction impulse is mu times the normal impulse, which over
+  // the slide is m g t up to the change of the vertical momentum (zero: the block starts
+  // resting, the penalty contact settled); what is left is the step (dt / T = 1e-4, the stop
+  // found between two steps) and the block's elastic shear under the friction
+  // (mu rho g H / G = 6e-6 of its height, not 1e-4 of the distance). Measured: 1e-4.
+  const double g = 9.81, v0 = 0.5, alongX[2] = { 1.0, 0.0 }, diagonal[2] = { 0.6, 0.8 };
+  struct Case
+  {
+    double Friction, Density;
+    const double* Direction;
+  };
+  double distanceAtGlassDensity = 0.0;
+  for (const Case& c : { Case{ 0.5, 2500.0, alongX }, Case{ 0.5, 10000.0, alongX },
+         Case{ 0.25, 2500.0, diagonal } })
+  {
+    const Slide slide = SlideBlock(c.Friction, c.Density, v0, c.Direction);
+    const double distance = v0 * v0 / (2.0 * c.Friction * g), time = v0 / (c.Friction * g);
+    std::cout << "sliding block (mu = " << c.Friction << ", rho = " << c.Density << ", direction "
+              << c.Direction[0] << " " << c.Direction[1] << "): stops after " << slide.Distance
+              << " m (v0^2 / (2 mu g) = " << distance << "), " << slide.Across << " m sideways, at t = "
+              << slide.StopTime << " s (v0 / (mu g) = " << time << "), then at most " << slide.After
+              << " m/s" << std::endl;
+    FRACTURE_CHECK_NEAR(slide.Distance / distance, 1.0, 3e-3);
+    FRACTURE_CHECK_NEAR(slide.StopTime / time, 1.0, 3e-3);
+    FRACTURE_CHECK(std::abs(slide.Across) < 3e-3 * distance);
+    FRACTURE_CHECK(slide.After < 0.01 * v0); // it stays: static friction holds it
+    if (c.Density == 10000.0)
+    {
+      // Four times the mass, the same distance (the step changed with the density).
+      std::cout << "sliding block: four times the density slides "
+                << slide.Distance / distanceAtGlassDensity << " times as far" << std::endl;
+      FRACTURE_CHECK_NEAR(slide.Distance / distanceAtGlassDensity, 1.0, 3e-3);
+    }
+    if (c.Density == 2500.0 && c.Direction == alongX)
+    {
+      distanceAtGlassDensity = slide.Distance;
+    }
+  }
 }
 
 void TestUniformPushNeverFractures()
@@ -348,6 +581,133 @@ void TestCrackSpeedIsLimited()
   // The default is the Rayleigh wave speed: Viktorov's c_s (0.862 + 1.14 nu) / (1 + nu).
   const double cs = std::sqrt(s.Material.Mu / s.Density);
   FRACTURE_CHECK_NEAR(probe.GetCrackSpeed() / (cs * (0.862 + 1.14 * 0.25) / 1.25), 1.0, 1e-12);
+}
+
+void TestCrackRunsBelowRayleighSpeed()
+{
+  // A bar held stretched by 0.3 % between clamped ends, notched across its top at mid-length
+  // (the cells of one column in the top quarter removed) and relaxed (damped, fracture off) to
+  // its static state, the stress concentrated at the notch root. Fracture then turns on with a
+  // toughness halfway between the largest separation away from the notch and the one at its
+  // root: a crack starts at the root and the stored energy drives it down through the bar.
+  // Measured from the crack times of the nodes it opens: for every pair of cracked nodes,
+  // |X_a - X_b| <= c_R (|t_a - t_b| + dt), c_R the Rayleigh speed (Viktorov's closed form for
+  // nu = 0.25, computed here). The dt: crack times are known only to the step they fall in, so
+  // a crack tip at c_R may appear to have run one step's travel, c_R dt (0.7 mm, an eighth of
+  // an edge), further. (Every pair holds here because one crack runs from one nucleus; two
+  // nodes of a wide front, cracked one step apart, would not need to.) Without a limit the
+  // same crack runs several times faster than c_R: the check can fail.
+  const int nx = 16, ny = 2, nz = 8;
+  const double h = 0.005, length = nx * h, stretch = 0.003;
+  const fracture_test::KuhnBox box(nx, ny, nz, h);
+  std::vector<Id> tets;
+  for (std::size_t t = 0; t < box.Tets.size() / 4; ++t)
+  {
+    const int cell = static_cast<int>(t / 6), i = cell % nx, k = cell / (nx * ny);
+    if (i == nx / 2 && k >= nz - 2)
+    {
+      continue; // the notch, 1 cm deep in a 4 cm bar
+    }
+    tets.insert(tets.end(), &box.Tets[4 * t], &box.Tets[4 * t] + 4);
+  }
+  std::vector<char> fixed(box.Points.size() / 3, 0);
+  for (std::size_t p = 0; p < fixed.size(); ++p)
+  {
+    fixed[p] = box.Points[3 * p] < 1e-9 || box.Points[3 * p] > length - 1e-9;
+  }
+  SimulationSettings s = WeightlessGlass();
+  SimulationSettings damped = s;
+  damped.Material.Psi = 1.5e4; // about critical for the bar's lowest stretching mode
+  FractureSimulation relax(box.Points, tets, damped);
+  relax.SetWorldPoints(StretchedAlongX(box.Points, 1.0 + stretch));
+  relax.SetFixed(fixed);
+  for (int i = 0; i < 300; ++i)
+  {
+    FRACTURE_CHECK(relax.Step().empty());
+  }
+  const std::vector<double> x = relax.GetWorldPoints();
+  FRACTURE_CHECK(relax.ComputeEnergies().Kinetic < 1e-5 * relax.ComputeEnergies().Elastic);
+  FractureSimulation probe(box.Points, tets, s);
+  probe.SetWorldPoints(x);
+  const std::vector<double> separation = NodeSeparations(probe);
+  double away = 0.0, root = 0.0;
+  for (std::size_t p = 0; p < separation.size(); ++p)
+  {
+    root = std::max(root, separation[p]);
+    if (std::abs(box.Points[3 * p] - 0.5 * length) > 1.5 * h && !fixed[p])
+    {
+      away = std::max(away, separation[p]);
+    }
+  }
+  s.Toughness = 0.5 * (away + root);
+  const double mu = s.Material.Mu, cs = std::sqrt(mu / s.Density);
+  const double rayleigh = cs * (0.862 + 1.14 * 0.25) / 1.25;
+  for (double limit : { 0.0, std::numeric_limits<double>::infinity() })
+  {
+    s.MaximumCrackSpeed = limit; // 0: the default, the Rayleigh speed
+    FractureSimulation sim(box.Points, tets, s);
+    sim.SetWorldPoints(x);
+    sim.SetFixed(fixed);
+    std::vector<Id> fragments;
+    double step = 0.0; // the longest step (it shrinks as cracked tets stretch)
+    for (int i = 0; i < 400 &&
+         (sim.GetNumberOfFractureEvents() == 0 || sim.GetMesh().ComputeFragments(fragments) < 2);
+         ++i)
+    {
+      FRACTURE_CHECK(sim.Step().empty());
+      step = std::max(step, sim.GetTimeStep());
+    }
+    const std::vector<double>& X = sim.GetMesh().GetMaterialPoints();
+    std::vector<Id> cracked;
+    std::vector<double> times;
+    for (Id p = 0; p < sim.GetMesh().GetNumberOfPoints(); ++p)
+    {
+      if (std::isfinite(sim.GetCrackTime(p)))
+      {
+        cracked.push_back(p);
+        times.push_back(sim.GetCrackTime(p));
+      }
+    }
+    std::sort(times.begin(), times.end());
+    const long distinct = std::unique(times.begin(), times.end()) - times.begin();
+    // The fastest pair, and how far below the root the crack ran.
+    double fastest = 0.0, depth = 0.0;
+    long violations = 0;
+    for (Id a : cracked)
+    {
+      depth = std::max(depth, (nz - 2) * h - X[3 * a + 2]);
+      for (Id b : cracked)
+      {
+        const double dt = std::abs(sim.GetCrackTime(a) - sim.GetCrackTime(b));
+        const double distance = std::sqrt((X[3 * a] - X[3 * b]) * (X[3 * a] - X[3 * b]) +
+          (X[3 * a + 1] - X[3 * b + 1]) * (X[3 * a + 1] - X[3 * b + 1]) +
+          (X[3 * a + 2] - X[3 * b + 2]) * (X[3 * a + 2] - X[3 * b + 2]));
+        if (a < b && distance > 0.0)
+        {
+          fastest = std::max(
+            fastest, dt > 0.0 ? distance / dt : std::numeric_limits<double>::infinity());
+          violations += distance > rayleigh * (dt + step) * (1.0 + 1e-12);
+        }
+      }
+    }
+    std::cout << "crack from a notch, crack speed limit " << (limit > 0.0 ? "none" : "default") << " ("
+              << sim.GetCrackSpeed() << " m/s): " << cracked.size() << " nodes cracked at "
+              << distinct << " times, " << depth << " m below the root; the fastest pair "
+              << fastest << " m/s, Rayleigh speed " << rayleigh << " m/s, " << violations
+              << " pairs faster (with one step's travel)" << std::endl;
+    if (limit == 0.0)
+    {
+      FRACTURE_CHECK_NEAR(sim.GetCrackSpeed() / rayleigh, 1.0, 1e-12);
+      FRACTURE_CHECK(violations == 0);
+      FRACTURE_CHECK(distinct >= 4); // not vacuous: the crack ran over several steps
+      FRACTURE_CHECK(depth >= 3.0 * h);
+    }
+    else
+    {
+      FRACTURE_CHECK(violations > 0);
+      FRACTURE_CHECK(fastest > 2.0 * rayleigh);
+    }
+  }
 }
 
 void TestHeterogeneousBar()
@@ -695,10 +1055,13 @@ int main()
 {
   TestFreeFall();
   TestVibratingBar();
+  TestWaveArrival();
   TestGround();
+  TestSlidingBlockStops();
   TestUniformPushNeverFractures();
   TestFractureTestIsExact();
   TestCrackSpeedIsLimited();
+  TestCrackRunsBelowRayleighSpeed();
   TestHeterogeneousBar();
   TestSplitsConserve();
   TestBrokenBridgesAreRemoved();
