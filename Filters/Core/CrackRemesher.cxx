@@ -14,13 +14,7 @@ namespace
 using Id = CrackRemesher::Id;
 using Tet = std::array<Id, 4>;
 
-struct CutEdge
-{
-  Id A, B;    // A < B
-  double T;   // parameter from A to B
-  Id Point;   // the new point
-  Id Twin;    // its copy for the other side, when the crack reaches the surface; else -1
-};
+using CutEdge = detail::CutEdge;
 
 bool Holds(const Tet& t, Id v)
 {
@@ -375,71 +369,7 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
   distance = std::move(snapped);
   this->Reshaped.clear();
 
-  // Cut edges: vertex pairs of the star's tets on opposite sides, in a global order.
-  std::vector<CutEdge> cuts;
-  forEachCrossingEdge([&](Id a, Id b) {
-    const double da = distance[a], db = distance[b];
-    cuts.push_back({ a, b, da / (da - db), -1, -1 });
-  });
-  auto sortUnique = [&cuts]() {
-    std::sort(cuts.begin(), cuts.end(),
-      [](const CutEdge& x, const CutEdge& y) { return x.A != y.A ? x.A < y.A : x.B < y.B; });
-    cuts.erase(std::unique(cuts.begin(), cuts.end(),
-                 [](const CutEdge& x, const CutEdge& y) { return x.A == y.A && x.B == y.B; }),
-      cuts.end());
-  };
-  sortUnique();
-  // Both sides of an old crack can be cut directly (its front runs through the star): their
-  // points become one canonical point, so they must share one edge parameter, although the
-  // opened crack puts the two sides at different world distances.
-  std::vector<std::pair<std::pair<Id, Id>, double>> parameterOfEdge; // from lower canonical end
-  for (CutEdge& cut : cuts)
-  {
-    Id ca = this->Canonical[cut.A], cb = this->Canonical[cut.B];
-    const bool flip = ca > cb;
-    if (flip)
-    {
-      std::swap(ca, cb);
-    }
-    auto known = std::find_if(parameterOfEdge.begin(), parameterOfEdge.end(),
-      [&](const auto& e) { return e.first == std::make_pair(ca, cb); });
-    if (known == parameterOfEdge.end())
-    {
-      parameterOfEdge.push_back({ { ca, cb }, flip ? 1.0 - cut.T : cut.T });
-    }
-    else
-    {
-      cut.T = flip ? 1.0 - known->second : known->second;
-    }
-  }
-  // A cut edge on a crack face has a twin edge on the crack's other side (the same canonical
-  // end points): cut it too, at the same place, so the two sides stay face to face.
-  const std::size_t direct = cuts.size();
-  for (std::size_t c = 0; c < direct; ++c)
-  {
-    const CutEdge cut = cuts[c];
-    for (Id a : this->Copies[this->Canonical[cut.A]])
-    {
-      for (Id b : this->Copies[this->Canonical[cut.B]])
-      {
-        if ((a == cut.A && b == cut.B) || a == b)
-        {
-          continue;
-        }
-        const std::vector<Id>& around = this->PointTets[a];
-        const bool edge = std::any_of(around.begin(), around.end(), [&](Id t) {
-          return Holds({ this->Connectivity[4 * t], this->Connectivity[4 * t + 1],
-                         this->Connectivity[4 * t + 2], this->Connectivity[4 * t + 3] },
-            b);
-        });
-        if (edge)
-        {
-          cuts.push_back(a < b ? CutEdge{ a, b, cut.T, -1, -1 } : CutEdge{ b, a, 1.0 - cut.T, -1, -1 });
-        }
-      }
-    }
-  }
-  sortUnique();
+  std::vector<CutEdge> cuts = this->PlanCuts(node, star, distance);
 
   // New points; an edge whose tets all hold the node lies on the surface: two points.
   // Points on twin edges share one canonical point.
@@ -551,12 +481,10 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
   return true;
 }
 
-double CrackRemesher::WorstCutScore(Id node, const std::vector<Id>& star,
-  std::unordered_map<Id, double>& distance, const SplitOptions& options) const
+std::vector<detail::CutEdge> CrackRemesher::PlanCuts(
+  Id node, const std::vector<Id>& star, std::unordered_map<Id, double>& distance) const
 {
-  // The cut edges (as Split finds them, without the twins across old cracks, which are cut
-  // alike) and the tets holding them, bisected edge after edge as Split does; new points get
-  // ids -1, -2, ... with material positions interpolated along their edges.
+  // Cut edges: vertex pairs of the star's tets on opposite sides, in a global order.
   std::vector<CutEdge> cuts;
   for (Id t : star)
   {
@@ -573,17 +501,94 @@ double CrackRemesher::WorstCutScore(Id node, const std::vector<Id>& star,
       }
     }
   }
-  std::sort(cuts.begin(), cuts.end(),
-    [](const CutEdge& x, const CutEdge& y) { return x.A != y.A ? x.A < y.A : x.B < y.B; });
-  cuts.erase(std::unique(cuts.begin(), cuts.end(),
-               [](const CutEdge& x, const CutEdge& y) { return x.A == y.A && x.B == y.B; }),
-    cuts.end());
+  auto sortUnique = [&cuts]() {
+    std::sort(cuts.begin(), cuts.end(),
+      [](const CutEdge& x, const CutEdge& y) { return x.A != y.A ? x.A < y.A : x.B < y.B; });
+    cuts.erase(std::unique(cuts.begin(), cuts.end(),
+                 [](const CutEdge& x, const CutEdge& y) { return x.A == y.A && x.B == y.B; }),
+      cuts.end());
+  };
+  sortUnique();
+  // Both sides of an old crack can be cut directly (its front runs through the star): their
+  // points become one canonical point, so they must share one edge parameter, although the
+  // opened crack puts the two sides at different world distances.
+  std::vector<std::pair<std::pair<Id, Id>, double>> parameterOfEdge; // from lower canonical end
+  for (CutEdge& cut : cuts)
+  {
+    Id ca = this->Canonical[cut.A], cb = this->Canonical[cut.B];
+    const bool flip = ca > cb;
+    if (flip)
+    {
+      std::swap(ca, cb);
+    }
+    auto known = std::find_if(parameterOfEdge.begin(), parameterOfEdge.end(),
+      [&](const auto& e) { return e.first == std::make_pair(ca, cb); });
+    if (known == parameterOfEdge.end())
+    {
+      parameterOfEdge.push_back({ { ca, cb }, flip ? 1.0 - cut.T : cut.T });
+    }
+    else
+    {
+      cut.T = flip ? 1.0 - known->second : known->second;
+    }
+  }
+  // A cut edge on a crack face has a twin edge on the crack's other side (the same canonical
+  // end points): cut it too, at the same place, so the two sides stay face to face.
+  const std::size_t direct = cuts.size();
+  for (std::size_t c = 0; c < direct; ++c)
+  {
+    const CutEdge cut = cuts[c];
+    for (Id a : this->Copies[this->Canonical[cut.A]])
+    {
+      for (Id b : this->Copies[this->Canonical[cut.B]])
+      {
+        if ((a == cut.A && b == cut.B) || a == b)
+        {
+          continue;
+        }
+        const std::vector<Id>& around = this->PointTets[a];
+        const bool edge = std::any_of(around.begin(), around.end(), [&](Id t) {
+          return Holds({ this->Connectivity[4 * t], this->Connectivity[4 * t + 1],
+                         this->Connectivity[4 * t + 2], this->Connectivity[4 * t + 3] },
+            b);
+        });
+        if (edge)
+        {
+          cuts.push_back(a < b ? CutEdge{ a, b, cut.T, -1, -1 } : CutEdge{ b, a, 1.0 - cut.T, -1, -1 });
+        }
+      }
+    }
+  }
+  sortUnique();
+
+  return cuts;
+}
+
+double CrackRemesher::WorstCutScore(Id node, const std::vector<Id>& star,
+  std::unordered_map<Id, double>& distance, const SplitOptions& options) const
+{
+  // The cuts Split would make (twins across old cracks and shared parameters included) and
+  // the tets holding them, bisected edge after edge in Split's order; new points get ids
+  // -1, -2, ... with material positions interpolated along their edges.
+  std::vector<CutEdge> cuts = this->PlanCuts(node, star, distance);
   std::vector<std::array<double, 3>> added(cuts.size());
   std::vector<std::pair<Id, std::size_t>> tetCuts;
+  // Split's order: by canonical point (the first cut of the same canonical edge), then point.
+  std::vector<std::size_t> canonical(cuts.size());
   for (std::size_t c = 0; c < cuts.size(); ++c)
   {
     CutEdge& cut = cuts[c];
     cut.Point = -1 - static_cast<Id>(c);
+    const auto key = std::minmax(this->Canonical[cut.A], this->Canonical[cut.B]);
+    canonical[c] = c;
+    for (std::size_t d = 0; d < c; ++d)
+    {
+      if (std::minmax(this->Canonical[cuts[d].A], this->Canonical[cuts[d].B]) == key)
+      {
+        canonical[c] = d;
+        break;
+      }
+    }
     for (int i = 0; i < 3; ++i)
     {
       const double a = this->Material[3 * cut.A + i];
@@ -598,7 +603,11 @@ double CrackRemesher::WorstCutScore(Id node, const std::vector<Id>& star,
       }
     }
   }
-  std::sort(tetCuts.begin(), tetCuts.end());
+  std::sort(tetCuts.begin(), tetCuts.end(), [&](const auto& x, const auto& y) {
+    return x.first != y.first ? x.first < y.first
+                              : std::make_pair(canonical[x.second], x.second) <
+        std::make_pair(canonical[y.second], y.second);
+  });
   auto position = [&](Id p) { return p >= 0 ? &this->Material[3 * p] : added[-1 - p].data(); };
   double worst = std::numeric_limits<double>::infinity();
   std::vector<Tet> pieces;

@@ -34,6 +34,16 @@
 
 namespace fracture
 {
+namespace detail
+{
+struct CutEdge // a planned cut
+{
+  std::int64_t A, B; // A < B
+  double T;          // parameter from A to B
+  std::int64_t Point; // the new point
+  std::int64_t Twin;  // its copy for the other side, when the crack reaches the surface; else -1
+};
+}
 
 struct SplitOptions
 {
@@ -47,7 +57,7 @@ struct SplitOptions
   // keeps nested cuts from shrinking tets, and the explicit step with them, without end.
   double MinimumQuality = 0.2;
   double MinimumSize = 0.3;
-  double MaximumSnapDistance = 0.45;
+  double MaximumSnapDistance = 0.5;
 };
 
 class CrackRemesher
@@ -122,6 +132,10 @@ private:
   Id AddPoint(const PointOrigin& origin, Id canonical);
   void AddTet(const Id* v, Id parent);
   void ReplaceVertex(Id tet, Id from, Id to);
+  // The edges a cut with these (snapped) distances crosses, sorted, with the parameter
+  // where, shared by the two sides of an old crack, and their twin edges on its other side.
+  std::vector<detail::CutEdge> PlanCuts(
+    Id node, const std::vector<Id>& star, std::unordered_map<Id, double>& distance) const;
   // The worst score of the tets a cut with these (snapped) distances would make: the least
   // of quality / MinimumQuality and size / (MinimumSize * ReferenceSize); >= 1 meets both.
   double WorstCutScore(Id node, const std::vector<Id>& star,
