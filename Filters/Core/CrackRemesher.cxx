@@ -302,12 +302,13 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
       }
     }
   };
+  double plane[3] = { normal[0], normal[1], normal[2] }; // the plane being tried
   auto snap = [&](double snapDistance) {
     for (auto& [v, d] : distance)
     {
       const double* xv = &this->World[3 * v];
       const double e[3] = { xv[0] - xn[0], xv[1] - xn[1], xv[2] - xn[2] };
-      d = normal[0] * e[0] + normal[1] * e[1] + normal[2] * e[2];
+      d = plane[0] * e[0] + plane[1] * e[1] + plane[2] * e[2];
       const double length = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
       if (std::abs(d) <= snapDistance * meanEdge || std::abs(d) <= sinSnap * length)
       {
@@ -338,33 +339,72 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
     return plus && minus;
   };
   // Quality-aware snapping: the smallest snap distance (from options.SnapDistance up) whose
-  // cut leaves no tet below options.MinimumQuality or options.MinimumSize (see CutScore),
-  // else the one whose worst tet is best.
+  // cut leaves no tet below options.MinimumQuality or options.MinimumSize (see CutScore);
+  // failing that, the same with the plane turned by the snap angle towards each of four
+  // directions; else the cut whose worst tet is best.
   double bestScore = -1.0;
-  for (double snapDistance = options.SnapDistance;; snapDistance += 0.1)
-  {
-    snapDistance = std::min(snapDistance, options.MaximumSnapDistance);
-    if (snap(snapDistance))
+  auto sweep = [&]() {
+    for (double snapDistance = options.SnapDistance;; snapDistance += 0.1)
     {
-      const double score = this->WorstCutScore(node, star, distance, options);
-      if (score > bestScore)
+      snapDistance = std::min(snapDistance, options.MaximumSnapDistance);
+      if (snap(snapDistance))
       {
-        bestScore = score;
-        snapped = distance;
+        const double score = this->WorstCutScore(node, star, distance, options);
+        if (score > bestScore)
+        {
+          bestScore = score;
+          snapped = distance;
+        }
+        if (score >= 1.0)
+        {
+          return true;
+        }
       }
-      if (score >= 1.0)
+      if (snapDistance >= options.MaximumSnapDistance)
+      {
+        return false;
+      }
+    }
+  };
+  if (!sweep() && options.SnapAngle > 0.0)
+  {
+    // Two directions in the plane: u, any unit vector normal to n, and w = n x u.
+    const int axis = std::abs(normal[0]) < 0.6 ? 0 : (std::abs(normal[1]) < 0.6 ? 1 : 2);
+    double u[3] = { 0.0, 0.0, 0.0 };
+    u[axis] = 1.0;
+    const double along = u[0] * normal[0] + u[1] * normal[1] + u[2] * normal[2];
+    double length = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      u[i] -= along * normal[i];
+      length += u[i] * u[i];
+    }
+    length = std::sqrt(length);
+    for (double& c : u)
+    {
+      c /= length;
+    }
+    const double w[3] = { normal[1] * u[2] - normal[2] * u[1], normal[2] * u[0] - normal[0] * u[2],
+      normal[0] * u[1] - normal[1] * u[0] };
+    const double c = std::cos(options.SnapAngle), s = std::sin(options.SnapAngle);
+    const double turns[4][2] = { { s, 0.0 }, { -s, 0.0 }, { 0.0, s }, { 0.0, -s } };
+    for (const auto& turn : turns)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        plane[i] = c * normal[i] + turn[0] * u[i] + turn[1] * w[i];
+      }
+      if (sweep())
       {
         break;
       }
     }
-    if (snapDistance >= options.MaximumSnapDistance)
-    {
-      break;
-    }
   }
-  if (bestScore < 0.0)
+  if (bestScore < options.RefuseScore)
   {
-    return false; // every snap leaves all of the node's tets on one side
+    // Every snap leaves all of the node's tets on one side (-1), or makes a tet so thin or
+    // small that it would be removed or set the step of the whole mesh: no split now.
+    return false;
   }
   distance = std::move(snapped);
   this->Reshaped.clear();

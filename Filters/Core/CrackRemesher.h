@@ -58,6 +58,10 @@ struct SplitOptions
   double MinimumQuality = 0.2;
   double MinimumSize = 0.3;
   double MaximumSnapDistance = 0.5;
+  // When even the best snap (and plane turned within SnapAngle) leaves a tet below this
+  // fraction of either bound, the split is not made (Split returns false): such a tet would
+  // be a sliver to remove or would set the step of the whole mesh. 0: always split.
+  double RefuseScore = 0.25;
 };
 
 class CrackRemesher
@@ -79,7 +83,7 @@ public:
 
   // Split at `node` along the plane through its world position with unit `normal` (world
   // space). Returns false, changing nothing, when the plane leaves all of the node's tets on
-  // one side.
+  // one side, or when no snap avoids a tet below options.RefuseScore.
   bool Split(Id node, const double normal[3], const SplitOptions& options = SplitOptions());
 
   Id GetNumberOfPoints() const { return static_cast<Id>(this->Origins.size()); }
