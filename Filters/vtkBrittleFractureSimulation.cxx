@@ -211,6 +211,22 @@ vtkIdType vtkBrittleFractureSimulation::GetNumberOfDampingIterations() const
   return sim ? static_cast<vtkIdType>(sim->GetDampingIterations()) : 0;
 }
 
+int vtkBrittleFractureSimulation::GetNumberOfPhases()
+{
+  return fracture::FractureSimulation::NumberOfPhases;
+}
+
+const char* vtkBrittleFractureSimulation::GetPhaseName(int phase)
+{
+  return fracture::FractureSimulation::GetPhaseName(phase);
+}
+
+double vtkBrittleFractureSimulation::GetPhaseSeconds(int phase) const
+{
+  const auto& sim = this->Internal->Simulation;
+  return sim && phase >= 0 && phase < GetNumberOfPhases() ? sim->GetPhaseSeconds(phase) : 0.0;
+}
+
 double vtkBrittleFractureSimulation::GetCurrentTimeStep() const
 {
   const auto& sim = this->Internal->Simulation;

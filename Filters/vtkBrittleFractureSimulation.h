@@ -276,6 +276,17 @@ public:
 
   ///@{
   /**
+   * Where the steps' wall time went, per phase (seconds over the run so far): 0 forces,
+   * 1 fracture test, 2 splits, 3 surface rebuilt after splits, 4 contact, 5 damping solve,
+   * 6 update. Frames, output and field data are the rest of the run's time.
+   */
+  static int GetNumberOfPhases();
+  static const char* GetPhaseName(int phase);
+  double GetPhaseSeconds(int phase) const;
+  ///@}
+
+  ///@{
+  /**
    * What a viewer checks in the frames (each frame also has them as field data
    * InvertedTets, MinDihedralAngle, FragmentsOnePercent, LargestFragmentFraction): the most
    * tets inverted in one frame (det F <= 0), the smallest dihedral angle of any tet in

@@ -9,7 +9,9 @@ reads TMP/SCENE/summary.json and prints the mesh before and after, fracture even
 fragments, steps, simulated and wall time, tet-steps per second and the minutes of
 computation per simulated second beside Table 1 of O'Brien & Hodgins 1999 (an SGI O2,
 195 MHz R10000, one processor) with the ratio paper / ours. The wall time is the
-simulation's own (`summary.json`), without TetGen and the process start.
+simulation's own (`summary.json`), without TetGen and the process start. A second table
+says where it went: forces, fracture test, splits, surface rebuilt after splits, contact,
+damping solve, update, and frames with their output.
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/bench_scenes.py \
         [SCENE ...] [--end-time T] [--timeout S] [--markdown] [--keep DIR] [--pictures]
@@ -236,13 +238,15 @@ def main():
             return compare_damping(names, args.keep or tmp,
                                    args.end_time if args.end_time is not None else 0.005,
                                    args.timeout, args.markdown)
-    rows = []
+    rows, phases = [], []
     with tempfile.TemporaryDirectory(prefix="bench_scenes_") as tmp:
         root = args.keep or tmp
         for name in names:
             summary, error = run_scene(name, os.path.join(root, name), args.end_time, args.timeout,
                                        args.pictures)
             rows.append(row_of(name, summary, error))
+            if error is None and summary and "step_seconds" in summary:
+                phases.append((name, summary))
 
     print(f"machine: {os.cpu_count()} CPUs, {cpu_model()}, {platform.platform()}, "
           f"Python {platform.python_version()}")
@@ -255,7 +259,34 @@ def main():
     if args.markdown:
         print()
         print(markdown_table(rows))
+    if phases:
+        print()
+        print("where the wall time went (seconds; summary.json step_seconds and "
+              "frames_and_output_seconds)")
+        print(time_table(phases, args.markdown))
     return 1 if any(failed for _, failed in rows) else 0
+
+
+def time_table(phases, markdown):
+    """Per scene: seconds in each phase of the steps, then frames and output, then the total."""
+    names = list(phases[0][1]["step_seconds"])
+    headers = ["scene"] + names + ["frames, output", "total"]
+    rows = []
+    for scene, summary in phases:
+        cells = [summary["step_seconds"].get(n, 0.0) for n in names]
+        cells.append(summary.get("frames_and_output_seconds", 0.0))
+        total = summary["wall_time"]
+        rows.append([scene] + [f"{c:.1f} ({100 * c / total:.0f} %)" if total else "-"
+                               for c in cells] + [f"{total:.1f}"])
+    if markdown:
+        out = ["| " + " | ".join(headers) + " |", "|:---|" + "---:|" * (len(headers) - 1)]
+        out += ["| " + " | ".join(r) + " |" for r in rows]
+        return "\n".join(out)
+    widths = [max(len(h), *(len(r[k]) for r in rows)) for k, h in enumerate(headers)]
+    out = ["  ".join(h.rjust(w) if k else h.ljust(w) for k, (h, w) in enumerate(zip(headers, widths)))]
+    out += ["  ".join(c.rjust(w) if k else c.ljust(w) for k, (c, w) in enumerate(zip(r, widths)))
+            for r in rows]
+    return "\n".join(out)
 
 
 if __name__ == "__main__":

@@ -766,10 +766,12 @@ int FractureSimulation::Fracture()
   if (candidates.empty())
   {
     this->ClearStressCache();
+    this->EndPhase(FractureTestPhase);
     return 0;
   }
   std::stable_sort(candidates.begin(), candidates.end(),
     [](const Candidate& a, const Candidate& b) { return a.Margin > b.Margin; });
+  this->EndPhase(FractureTestPhase);
 
   int splits = 0;
   std::vector<char> touched(numberOfPoints, 0);
@@ -868,6 +870,7 @@ int FractureSimulation::Fracture()
   this->ClearStressCache();
   this->IncidenceStale |= splits > 0;
   this->SurfaceStale |= splits > 0;
+  this->EndPhase(SplitPhase);
   return splits;
 }
 
@@ -923,7 +926,9 @@ void FractureSimulation::ComputeContact(std::vector<Vector3>& sphereForce)
   {
     return;
   }
+  this->EndPhase(UpdatePhase);
   this->RefreshSurface();
+  this->EndPhase(SurfacePhase);
   if (s.Spheres.empty() && !(s.FragmentContact && this->Cracked))
   {
     return;
@@ -941,6 +946,7 @@ void FractureSimulation::ComputeContact(std::vector<Vector3>& sphereForce)
   {
     sphereForce[i] = Vector3(&this->SphereForce[3 * i]);
   }
+  this->EndPhase(ContactPhase);
 }
 
 double FractureSimulation::GetDeepestPenetration()
@@ -1020,7 +1026,9 @@ std::string FractureSimulation::Integrate()
     {
       this->DampingRhs[i] = this->Mass[i / 3] * (this->Trial[i] - this->Velocity[i]);
     }
+    this->EndPhase(UpdatePhase);
     this->SolveDamping(this->DampingRhs, this->DeltaV);
+    this->EndPhase(DampingSolvePhase);
     for (Id i = 0; i < 3 * n; ++i)
     {
       this->Trial[i] = this->Velocity[i] + this->DeltaV[i];
@@ -1062,6 +1070,7 @@ std::string FractureSimulation::Integrate()
   }
   this->Time += dt;
   ++this->Steps;
+  this->EndPhase(UpdatePhase);
   return std::string();
 }
 
@@ -1358,16 +1367,33 @@ void FractureSimulation::RemoveBrokenTets()
   this->SurfaceStale = true;
 }
 
+const char* FractureSimulation::GetPhaseName(int phase)
+{
+  static const char* const names[NumberOfPhases] = { "forces", "fracture test", "splits",
+    "surface", "contact", "damping solve", "update" };
+  return phase >= 0 && phase < NumberOfPhases ? names[phase] : "";
+}
+
+void FractureSimulation::EndPhase(Phase phase)
+{
+  const auto now = std::chrono::steady_clock::now();
+  this->PhaseSeconds[phase] += std::chrono::duration<double>(now - this->PhaseStart).count();
+  this->PhaseStart = now;
+}
+
 std::string FractureSimulation::Step()
 {
+  this->PhaseStart = std::chrono::steady_clock::now();
   this->RemoveBrokenTets();
   this->ComputeForces();
+  this->EndPhase(ForcePhase);
   if (this->Fracture() > 0)
   {
     // Only the tets the splits made or reshaped have new forces (nothing moved meanwhile).
     std::sort(this->Reshaped.begin(), this->Reshaped.end());
     this->Reshaped.erase(std::unique(this->Reshaped.begin(), this->Reshaped.end()), this->Reshaped.end());
     this->ComputeForces(&this->Reshaped);
+    this->EndPhase(SplitPhase);
   }
   this->Reshaped.clear();
   if (!(this->Settings.TimeStep > 0.0))

@@ -34,6 +34,8 @@
 #include "SurfaceContact.h"
 
 #include <algorithm>
+#include <array>
+#include <chrono>
 #include <functional>
 #include <string>
 #include <vector>
@@ -161,6 +163,23 @@ public:
   double GetMinimumTetStep() const { return this->MinimumTetStep; }
   // Conjugate-gradient iterations of the implicit damping over all steps.
   long GetDampingIterations() const { return this->DampingIterations; }
+  // Where the time of all steps so far went, in seconds of wall time per phase: the force
+  // pass (broken tets removed first), the fracture test, the splits (with the forces of the
+  // tets they made), the surface and fragments rebuilt after splits, contact, the damping
+  // solve, and the update of velocities and positions.
+  enum Phase
+  {
+    ForcePhase,
+    FractureTestPhase,
+    SplitPhase,
+    SurfacePhase,
+    ContactPhase,
+    DampingSolvePhase,
+    UpdatePhase,
+    NumberOfPhases
+  };
+  static const char* GetPhaseName(int phase);
+  double GetPhaseSeconds(int phase) const { return this->PhaseSeconds[phase]; }
   double GetWaveSpeed() const { return this->WaveSpeed; }
   double GetCrackSpeed() const { return this->CrackSpeed; } // MaximumCrackSpeed in effect
   // How many tets are softened to keep the step floor (see MinimumStepFraction), and the
@@ -299,6 +318,10 @@ private:
   // and block-Jacobi preconditioner.
   std::vector<double> Trial, DeltaV, DampingRhs, Residual, Search, Product, Preconditioned, BlockInverse;
   long DampingIterations = 0;
+  std::array<double, NumberOfPhases> PhaseSeconds{};
+  // Adds the wall time from the last call (or construction) to the phase's total.
+  void EndPhase(Phase phase);
+  std::chrono::steady_clock::time_point PhaseStart = std::chrono::steady_clock::now();
   long PreconditionerStep = 0; // when BlockInverse was computed, and for which step size
   double PreconditionerDt = 0.0;
   double MedianTetStep = 0.0, MinimumTetStep = 0.0;

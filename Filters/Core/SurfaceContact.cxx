@@ -165,9 +165,11 @@ void SurfaceContact::BuildGrid(const std::vector<double>& x)
   // as its box, so it lands in at most 8 cells and small crack faces do not crowd the cells
   // of large outer ones.
   this->Levels.clear();
+  this->Boxes.resize(6 * this->Opposite.size());
   for (std::size_t f = 0; f < this->Opposite.size(); ++f)
   {
-    double lo[3], hi[3];
+    double* lo = &this->Boxes[6 * f];
+    double* hi = lo + 3;
     for (int i = 0; i < 3; ++i)
     {
       lo[i] = std::numeric_limits<double>::infinity();
@@ -248,16 +250,27 @@ void SurfaceContact::BuildGrid(const std::vector<double>& x)
       }
       for (auto it = cell->second.begin() + 1; it != cell->second.end(); ++it)
       {
-        const Id* v = &this->Faces[3 * it->Face];
-        if ((it->Fragment == own && !it->Crack) || this->Canonical[v[0]] == c ||
-          this->Canonical[v[1]] == c || this->Canonical[v[2]] == c ||
-          this->Canonical[this->Opposite[it->Face]] == c)
+        if (it->Fragment == own && !it->Crack)
+        {
+          continue;
+        }
+        // Within the triangle's grown box (the cell is up to twice as large), and near its
+        // plane; not one of its own tets.
+        const double* box = &this->Boxes[6 * it->Face];
+        if (xp.X < box[0] || xp.Y < box[1] || xp.Z < box[2] || xp.X > box[3] || xp.Y > box[4] ||
+          xp.Z > box[5])
         {
           continue;
         }
         const double* plane = &this->Normals[5 * it->Face];
         const double d = Dot(xp, V3{ plane[0], plane[1], plane[2] }) - plane[3];
-        if (d < 2.0 * slack && -d < plane[4] + 2.0 * slack)
+        if (!(d < 2.0 * slack && -d < plane[4] + 2.0 * slack))
+        {
+          continue;
+        }
+        const Id* v = &this->Faces[3 * it->Face];
+        if (this->Canonical[v[0]] != c && this->Canonical[v[1]] != c &&
+          this->Canonical[v[2]] != c && this->Canonical[this->Opposite[it->Face]] != c)
         {
           this->PairFaces.push_back(it->Face);
         }

@@ -79,6 +79,7 @@ private:
   };
   std::vector<std::unordered_map<std::int64_t, std::vector<GridEntry>>> Levels; // by size
   std::vector<double> GridPositions; // of the surface points when the grid was built
+  std::vector<double> Boxes;         // per triangle: its grown box, lo xyz and hi xyz
   std::vector<Id> PairStart, PairFaces; // per surface point (CSR): the triangles to test
   bool GridStale = true;
 

@@ -360,12 +360,17 @@ def cmd_simulate(args):
         "median_tet_step": sim.GetMedianTetStep(), "min_tet_step": sim.GetMinimumTetStep(),
         "implicit_damping": bool(sim.GetImplicitDamping()),
         "damping_iterations": sim.GetNumberOfDampingIterations(),
+        "step_seconds": {sim.GetPhaseName(i): round(sim.GetPhaseSeconds(i), 3)
+                         for i in range(sim.GetNumberOfPhases())},
         "softened_tets": sim.GetNumberOfSoftenedTets(),
         "removed_tets": sim.GetNumberOfRemovedTets(),
         "removed_volume_fraction": sim.GetRemovedVolumeFraction(),
         "softened_volume_fraction": sim.GetSoftenedVolumeFraction(),
         "wall_time": round(seconds or 0.0, 3), "failed": failed,
     }
+    # The rest of the filter's time: frames (fragments, checks, field data) and their files.
+    summary["frames_and_output_seconds"] = round(
+        (seconds or 0.0) - sum(summary["step_seconds"].values()), 3)
     if not failed and sim.GetSimulatedTime() > 0:
         summary["minutes_per_simulated_second"] = seconds / 60 / sim.GetSimulatedTime()
         summary["paper_minutes_per_simulated_second"] = scene.paper_minutes_per_second
