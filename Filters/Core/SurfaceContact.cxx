@@ -165,11 +165,9 @@ void SurfaceContact::BuildGrid(const std::vector<double>& x)
   // as its box, so it lands in at most 8 cells and small crack faces do not crowd the cells
   // of large outer ones.
   this->Levels.clear();
-  this->Boxes.resize(6 * this->Opposite.size());
   for (std::size_t f = 0; f < this->Opposite.size(); ++f)
   {
-    double* lo = &this->Boxes[6 * f];
-    double* hi = lo + 3;
+    double lo[3], hi[3];
     for (int i = 0; i < 3; ++i)
     {
       lo[i] = std::numeric_limits<double>::infinity();
@@ -200,14 +198,20 @@ void SurfaceContact::BuildGrid(const std::vector<double>& x)
       this->Levels.resize(level + 1);
     }
     const double h = this->SmallEdge * std::ldexp(1.0, static_cast<int>(level));
+    GridEntry entry{ {}, {}, static_cast<Id>(f), this->FaceFragment[f], this->IsCrack[f] != 0 };
+    for (int i = 0; i < 3; ++i)
+    {
+      constexpr float inf = std::numeric_limits<float>::infinity();
+      entry.Lo[i] = std::nextafter(static_cast<float>(lo[i]), -inf);
+      entry.Hi[i] = std::nextafter(static_cast<float>(hi[i]), inf);
+    }
     for (long i = std::lround(std::floor(lo[0] / h)); i <= std::lround(std::floor(hi[0] / h)); ++i)
     {
       for (long j = std::lround(std::floor(lo[1] / h)); j <= std::lround(std::floor(hi[1] / h)); ++j)
       {
         for (long k = std::lround(std::floor(lo[2] / h)); k <= std::lround(std::floor(hi[2] / h)); ++k)
         {
-          this->Levels[level][CellKey(i, j, k)].push_back(
-            { static_cast<Id>(f), this->FaceFragment[f], this->IsCrack[f] != 0 });
+          this->Levels[level][CellKey(i, j, k)].push_back(entry);
         }
       }
     }
@@ -227,7 +231,7 @@ void SurfaceContact::BuildGrid(const std::vector<double>& x)
           break;
         }
       }
-      entries.insert(entries.begin(), GridEntry{ -1, only, false });
+      entries.insert(entries.begin(), GridEntry{ {}, {}, -1, only, false });
     }
   }
   // The pairs to test until the next build: per surface point, the triangles of its cells at
@@ -256,9 +260,8 @@ void SurfaceContact::BuildGrid(const std::vector<double>& x)
         }
         // Within the triangle's grown box (the cell is up to twice as large), and near its
         // plane; not one of its own tets.
-        const double* box = &this->Boxes[6 * it->Face];
-        if (xp.X < box[0] || xp.Y < box[1] || xp.Z < box[2] || xp.X > box[3] || xp.Y > box[4] ||
-          xp.Z > box[5])
+        if (xp.X < it->Lo[0] || xp.Y < it->Lo[1] || xp.Z < it->Lo[2] || xp.X > it->Hi[0] ||
+          xp.Y > it->Hi[1] || xp.Z > it->Hi[2])
         {
           continue;
         }

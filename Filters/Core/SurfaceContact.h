@@ -72,14 +72,14 @@ private:
   std::vector<char> IsCrack;
   std::vector<double> Normals; // unit normal and offset of every triangle, per pass
   double MedianEdge = 0.0, SmallEdge = 0.0;
-  struct GridEntry // a triangle in a cell, with what the first test needs at hand
+  struct GridEntry // a triangle in a cell, with what the first tests need at hand
   {
+    float Lo[3], Hi[3]; // its grown box, rounded outward
     Id Face, Fragment;
     bool Crack;
   };
   std::vector<std::unordered_map<std::int64_t, std::vector<GridEntry>>> Levels; // by size
   std::vector<double> GridPositions; // of the surface points when the grid was built
-  std::vector<double> Boxes;         // per triangle: its grown box, lo xyz and hi xyz
   std::vector<Id> PairStart, PairFaces; // per surface point (CSR): the triangles to test
   bool GridStale = true;
 
