@@ -1,14 +1,16 @@
 // The crack remesher on a box of Kuhn-subdivided cubes: a crack along a lattice plane makes
 // two fragments of the right volumes, a single node makes a crack face inside one fragment,
 // a tilted plane at the surface gives surface edges two points, snapping avoids slivers,
-// and random splits keep every invariant.
+// and random splits keep every invariant, the side-of-plane one of each split included.
 #include "CrackRemesher.h"
 #include "KernelTest.h"
 #include "KuhnBox.h"
 #include "RemesherInvariants.h"
 
 #include <cmath>
+#include <iostream>
 #include <random>
+#include <string>
 
 using fracture::CrackRemesher;
 using Id = CrackRemesher::Id;
@@ -176,7 +178,16 @@ int main()
         {
           c /= len;
         }
-        mesh.Split(node, normal, options);
+        const fracture_test::SplitPlane plane =
+          fracture_test::BeforeSplit(mesh, node, normal, options, options.SnapAngle);
+        const bool split = mesh.Split(node, normal, options);
+        const std::string side = fracture_test::CheckSplitSides(mesh, plane, split);
+        if (!side.empty())
+        {
+          std::cerr << side << " (random split " << trial << ", size bound " << bounded << ")\n";
+          ++fracture_test::Failures();
+          break;
+        }
       }
       FRACTURE_CHECK(Valid(mesh, volume, area, 1e-9 * tetVolume));
       for (Id t = 0; t < mesh.GetNumberOfTets(); ++t)
@@ -187,6 +198,35 @@ int main()
     std::cout << "tets smaller than 0.3 after 150 random splits: " << small[0]
               << " without the size bound, " << small[1] << " with it\n";
     FRACTURE_CHECK(small[0] > 20 && 4 * small[1] < small[0]);
+
+    // With every default (quality and size bounds, the plane turned within the snap angle
+    // when no snap distance suffices, cuts refused below a quarter of either bound) the same
+    // splits make no tet thinner than 0.25 * 0.2 nor smaller than 0.25 * 0.3.
+    CrackRemesher mesh = Box(n);
+    std::mt19937 random(7);
+    std::normal_distribution<double> g(0.0, 1.0);
+    double worstQuality = 1.0, worstSize = 1.0;
+    int splits = 0;
+    for (int trial = 0; trial < 150; ++trial)
+    {
+      const Id node = std::uniform_int_distribution<Id>(0, mesh.GetNumberOfPoints() - 1)(random);
+      double normal[3] = { g(random), g(random), g(random) };
+      const double len = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+      for (double& c : normal)
+      {
+        c /= len;
+      }
+      splits += mesh.Split(node, normal);
+      for (Id t : mesh.GetReshapedTets())
+      {
+        worstQuality = std::min(worstQuality, mesh.GetTetQuality(t));
+        worstSize = std::min(worstSize, mesh.GetTetSize(t));
+      }
+    }
+    std::cout << splits << " splits with the defaults: worst new tet quality " << worstQuality
+              << ", size " << worstSize << "\n";
+    FRACTURE_CHECK(splits > 100);
+    FRACTURE_CHECK(worstQuality >= 0.05 && worstSize >= 0.075);
   }
 
   // Random splits, invariants after every one.
@@ -195,6 +235,7 @@ int main()
     std::mt19937 random(2024);
     std::normal_distribution<double> g(0.0, 1.0);
     int splits = 0;
+    fracture_test::SideStatistics sides;
     for (int trial = 0; trial < 400; ++trial)
     {
       const Id node = std::uniform_int_distribution<Id>(0, mesh.GetNumberOfPoints() - 1)(random);
@@ -204,10 +245,15 @@ int main()
       {
         c /= len;
       }
-      splits += mesh.Split(node, normal) ? 1 : 0;
-      if (!Valid(mesh, volume, area, 1e-9 * tetVolume))
+      const fracture::SplitOptions defaults;
+      const fracture_test::SplitPlane plane =
+        fracture_test::BeforeSplit(mesh, node, normal, defaults, defaults.SnapAngle);
+      const bool split = mesh.Split(node, normal);
+      splits += split ? 1 : 0;
+      const std::string side = fracture_test::CheckSplitSides(mesh, plane, split, &sides);
+      if (!side.empty() || !Valid(mesh, volume, area, 1e-9 * tetVolume))
       {
-        std::cerr << "after split " << trial << "\n";
+        std::cerr << side << " after split " << trial << "\n";
         ++fracture_test::Failures();
         break;
       }
@@ -215,8 +261,16 @@ int main()
     std::vector<Id> fragment;
     std::cout << splits << " random splits: " << mesh.GetNumberOfTets() << " tets, "
               << mesh.GetNumberOfPoints() << " points, " << mesh.ComputeFragments(fragment)
-              << " fragments\n";
+              << " fragments; sides of the plane after each: " << sides.CopyTets << " tets took the copy, "
+              << sides.NodeTets << " kept the node, " << sides.WrongSideVertices
+              << " of their vertices on the other side, each one a snap could put on the plane (the farthest "
+              << sides.WorstWrongSide << " mean edges off), " << sides.CrackFaces << " new crack faces, "
+              << sides.EdgePoints << " edge points on the plane to " << sides.WorstOnPlane
+              << " mean edges (plane found in " << sides.PlaneFound << " splits, turned at most "
+              << sides.LargestTurn << " rad), "
+              << sides.CentroidsOnPlusSide << " copy tets with the centroid at d > 0\n";
     FRACTURE_CHECK(splits > 100);
+    FRACTURE_CHECK(sides.Splits == splits && sides.CrackFaces > 0);
   }
   return FRACTURE_TEST_RESULT();
 }

@@ -1,5 +1,6 @@
 // The explicit simulation kernel against numbers known without it: free fall, an undamped
-// vibrating bar keeps its energy and zero momentum, a step wave arrives along a bar at
+// vibrating bar keeps its energy and zero momentum and rings at the period 2 L / sqrt(E / rho)
+// (within the mesh's closed-form error, falling like h^2), a step wave arrives along a bar at
 // d / sqrt(E / rho), the ground stops a dropped block, a block sliding on it stops after
 // Coulomb's v0^2 / (2 mu g), a crack from a notch never runs faster than the Rayleigh speed,
 // a uniform push never fractures, the fracture test agrees with the exact separation tensor,
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <limits>
 #include <random>
@@ -193,6 +195,138 @@ void TestVibratingBar()
   double momentum[3];
   sim.ComputeMomentum(momentum);
   FRACTURE_CHECK(std::abs(momentum[0]) + std::abs(momentum[1]) + std::abs(momentum[2]) < 1e-12);
+}
+
+// The first longitudinal mode of a free-free bar (nx x n x n cubes of edge h, undamped, no
+// gravity, fracture off), Lame constants lambda and mu, density rho: set into the thin-bar
+// mode shape u_x = A cos(pi X / L), u_y,z = -nu (dA cos / dX) (Y, Z - centre) (A = 1e-6 L:
+// linear to 1e-6) and let go; its period is measured from the up-crossings of the modal
+// coordinate q(t) = sum_p m_p u_x,p cos(pi X_p / L) (the projection on the mode, blind to the
+// other longitudinal modes), linear interpolation between steps, averaged over `periods`
+// periods after the first crossing.
+struct BarPeriod
+{
+  double Period = -1.0, Courant = 0.0;
+  long Steps = 0;
+};
+
+BarPeriod MeasureBarPeriod(int nx, int n, double h, double lambda, double mu, double density, int periods)
+{
+  const fracture_test::KuhnBox box(nx, n, n, h);
+  SimulationSettings s;
+  s.Material.Lambda = lambda; // Phi = Psi = 0: undamped
+  s.Material.Mu = mu;
+  s.Density = density;
+  s.Gravity[2] = 0.0;
+  s.Toughness = 0.0; // fracture off
+  FractureSimulation sim(box.Points, box.Tets, s);
+  const double length = nx * h, centre = 0.5 * n * h, pi = std::acos(-1.0);
+  const double amplitude = 1e-6 * length, nu = lambda / (2.0 * (lambda + mu));
+  std::vector<double> x = box.Points;
+  for (std::size_t p = 0; p < x.size() / 3; ++p)
+  {
+    const double X = box.Points[3 * p];
+    const double strain = -amplitude * pi / length * std::sin(pi * X / length);
+    x[3 * p] += amplitude * std::cos(pi * X / length);
+    x[3 * p + 1] -= nu * strain * (box.Points[3 * p + 1] - centre);
+    x[3 * p + 2] -= nu * strain * (box.Points[3 * p + 2] - centre);
+  }
+  sim.SetWorldPoints(x);
+  auto modal = [&]() {
+    double q = 0.0;
+    const std::vector<double>& w = sim.GetWorldPoints();
+    for (std::size_t p = 0; p < w.size() / 3; ++p)
+    {
+      const double X = box.Points[3 * p];
+      q += sim.GetMasses()[p] * (w[3 * p] - X) * std::cos(pi * X / length);
+    }
+    return q;
+  };
+  const double guess = 2.0 * length / std::sqrt(mu * (3.0 * lambda + 2.0 * mu) / (lambda + mu) / density);
+  std::vector<double> ups;
+  double before = modal(), then = 0.0;
+  while (static_cast<int>(ups.size()) <= periods && sim.GetTime() < (periods + 2) * guess)
+  {
+    FRACTURE_CHECK(sim.Step().empty());
+    const double now = modal();
+    if (before < 0.0 && now >= 0.0)
+    {
+      ups.push_back(then + (sim.GetTime() - then) * -before / (now - before));
+    }
+    before = now;
+    then = sim.GetTime();
+  }
+  BarPeriod result;
+  FRACTURE_CHECK(static_cast<int>(ups.size()) == periods + 1);
+  if (static_cast<int>(ups.size()) == periods + 1)
+  {
+    result.Period = (ups.back() - ups.front()) / periods;
+  }
+  result.Courant =
+    std::sqrt(mu * (3.0 * lambda + 2.0 * mu) / (lambda + mu) / density) * sim.GetTimeStep() / h;
+  result.Steps = sim.GetNumberOfSteps();
+  return result;
+}
+
+void TestVibratingBarPeriod()
+{
+  // A free-free bar L = 0.24 m long, 4 x 4 cm across, rings in its first longitudinal mode at
+  // the period T0 = 2 L / c0, c0 = sqrt(E / rho), E = mu (3 lambda + 2 mu) / (lambda + mu).
+  //
+  // nu = 0 (lambda = 0): the thin-bar mode is then an exact solution of 3D elasticity (no
+  // lateral contraction, no Love correction), so the whole error is the mesh's. For long
+  // waves, linear elements with lumped masses and the leapfrog step give
+  // omega_h = c0 k (1 - (k h)^2 (1 - C^2) / 24), C = c0 dt / h (the closed form quoted in
+  // TestWaveArrival): the period is long by (k h)^2 (1 - C^2) / 24, k = pi / L. Two meshes,
+  // h = 2 cm (12 x 2 x 2) and 1 cm (24 x 4 x 4): the error within 25 % of that estimate, under
+  // 0.4 % and 0.1 %, and falling like h^2 (order within [1.6, 2.6]). The coarse mesh beats
+  // a little with a nearby mode (its period wanders by 1e-3 over the window), hence 25 %.
+  const double E = 1e8, rho = 2500.0, pi = std::acos(-1.0), length = 0.24;
+  auto youngs = [](double lambda, double mu) { return mu * (3.0 * lambda + 2.0 * mu) / (lambda + mu); };
+  double error[2] = { 0.0, 0.0 };
+  for (int refine : { 1, 2 })
+  {
+    const double h = 0.02 / refine, k = pi / length;
+    const BarPeriod bar = MeasureBarPeriod(12 * refine, 2 * refine, h, 0.0, 0.5 * E, rho, 6);
+    const double expected = 2.0 * length / std::sqrt(youngs(0.0, 0.5 * E) / rho);
+    const double estimate = k * h * k * h * (1.0 - bar.Courant * bar.Courant) / 24.0;
+    error[refine - 1] = bar.Period / expected - 1.0;
+    std::cout << "vibrating bar, nu = 0, h = " << h << " m: period " << bar.Period << " s, 2 L / c0 = "
+              << expected << " s, error " << error[refine - 1] << " (discretisation estimate "
+              << estimate << ", C = " << bar.Courant << ", " << bar.Steps << " steps)" << std::endl;
+    FRACTURE_CHECK_NEAR(error[refine - 1] / estimate, 1.0, 0.25);
+    FRACTURE_CHECK(std::abs(error[refine - 1]) < (refine == 1 ? 4e-3 : 1e-3));
+  }
+  const double order = std::log2(error[0] / error[1]);
+  std::cout << "vibrating bar, nu = 0: the error falls with order " << order << " in h (2 expected)"
+            << std::endl;
+  FRACTURE_CHECK(order > 1.6 && order < 2.6);
+  // nu = 0.25 (lambda = mu = 4e7 Pa: E = 1e8 Pa from the formula), the finer mesh. The bar's
+  // lateral inertia lengthens the period by Love's factor sqrt(1 + nu^2 r^2 k^2) (r^2 = a^2 / 6,
+  // a the side of the section): 1.43e-3 here. The period within the mesh's estimate above
+  // (6.8e-4) of 2 L / c0 times Love's factor; the modulus of a bar held laterally,
+  // lambda + 2 mu, would be 4.6 % short, the shear modulus alone 37 % long.
+  {
+    const double lambda = 4e7, mu = 4e7, h = 0.01, a = 0.04, k = pi / length;
+    const double nu = lambda / (2.0 * (lambda + mu));
+    const BarPeriod bar = MeasureBarPeriod(24, 4, h, lambda, mu, rho, 6);
+    const double thin = 2.0 * length / std::sqrt(youngs(lambda, mu) / rho);
+    const double love = thin * std::sqrt(1.0 + nu * nu * a * a / 6.0 * k * k);
+    const double estimate = k * h * k * h * (1.0 - bar.Courant * bar.Courant) / 24.0;
+    std::cout << "vibrating bar, nu = 0.25, h = 0.01 m: period " << bar.Period << " s, 2 L / c0 = " << thin
+              << " s (E = " << youngs(lambda, mu) << " Pa), with Love's lateral inertia " << love
+              << " s: error " << bar.Period / love - 1.0 << " (" << bar.Period / thin - 1.0
+              << " of 2 L / c0; discretisation estimate " << estimate << ")" << std::endl;
+    FRACTURE_CHECK_NEAR(bar.Period / love, 1.0, estimate);
+  }
+  // Scale: the period goes as sqrt(rho): four times the density, twice the period. The
+  // automatic step scales with it, so the discrete motion is the same in units of the step and
+  // the ratio is 2 to round-off.
+  const BarPeriod base = MeasureBarPeriod(12, 2, 0.02, 4e7, 4e7, rho, 6);
+  const BarPeriod dense = MeasureBarPeriod(12, 2, 0.02, 4e7, 4e7, 4.0 * rho, 6);
+  std::cout << "vibrating bar: four times the density, " << std::setprecision(12)
+            << dense.Period / base.Period << std::setprecision(6) << " times the period (2)" << std::endl;
+  FRACTURE_CHECK_NEAR(dense.Period / base.Period, 2.0, 1e-9);
 }
 
 // When the x velocity of the cross-section at distance `d` from the driven end of a bar
@@ -1055,6 +1189,7 @@ int main()
 {
   TestFreeFall();
   TestVibratingBar();
+  TestVibratingBarPeriod();
   TestWaveArrival();
   TestGround();
   TestSlidingBlockStops();

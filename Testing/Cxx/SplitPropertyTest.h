@@ -1,5 +1,6 @@
 // Shared by the split tests: TetGen meshes of the bundled surfaces, and the property test
-// that splits at random nodes along random planes and checks every invariant after each.
+// that splits at random nodes along random planes and checks every invariant after each, the
+// side-of-plane one of the split (RemesherInvariants.h, CheckSplitSides) included.
 #ifndef SplitPropertyTest_h
 #define SplitPropertyTest_h
 
@@ -60,6 +61,7 @@ inline bool PropertyTest(const char* name, vtkUnstructuredGrid* grid, int splits
   const double floor = floorFraction * initial.MinVolume;
   double smallest = initial.MinVolume;
   int done = 0;
+  SideStatistics sides;
   for (int i = 0; i < splits; ++i)
   {
     const Id node = std::uniform_int_distribution<Id>(0, mesh.GetNumberOfPoints() - 1)(random);
@@ -69,7 +71,16 @@ inline bool PropertyTest(const char* name, vtkUnstructuredGrid* grid, int splits
     {
       c /= l;
     }
-    done += mesh.Split(node, n) ? 1 : 0;
+    const fracture::SplitOptions options;
+    const SplitPlane plane = BeforeSplit(mesh, node, n, options, options.SnapAngle);
+    const bool split = mesh.Split(node, n, options);
+    done += split ? 1 : 0;
+    const std::string side = CheckSplitSides(mesh, plane, split, &sides);
+    if (!side.empty())
+    {
+      std::cerr << "ERROR: " << name << ", split " << i << ": " << side << "\n";
+      return false;
+    }
     MeshMeasures m;
     const std::string problem = Measure(mesh, m);
     smallest = std::min(smallest, m.MinVolume);
@@ -88,7 +99,16 @@ inline bool PropertyTest(const char* name, vtkUnstructuredGrid* grid, int splits
             << grid->GetNumberOfCells() << " -> " << mesh.GetNumberOfTets() << " tets, "
             << mesh.ComputeFragments(fragment) << " fragments; invariants held after each; "
             << "smallest tet " << smallest / initial.MinVolume << " of the initial smallest\n";
-  return done > splits / 4;
+  std::cout << name << ": sides of the plane after each split: " << sides.CopyTets << " tets took the copy, "
+            << sides.NodeTets << " kept the node; " << sides.WrongSideVertices
+            << " of their vertices on the other side, each one a snap could put on the plane (the farthest "
+            << sides.WorstWrongSide << " mean edges off); " << sides.CrackFaces << " new crack faces, their "
+            << "vertices on the plane by the snap rules; " << sides.EdgePoints << " new edge points, "
+            << sides.SharedEdgePoints << " on shared edges; the plane found from them in " << sides.PlaneFound
+            << " splits, turned at most " << sides.LargestTurn << " rad (snap angle "
+            << fracture::SplitOptions().SnapAngle << "), its points on it to " << sides.WorstOnPlane
+            << " mean edges; " << sides.CentroidsOnPlusSide << " copy tets with the centroid at d > 0\n";
+  return done > splits / 4 && sides.Splits == done && sides.CrackFaces > 0;
 }
 }
 
