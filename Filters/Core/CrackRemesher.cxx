@@ -37,32 +37,6 @@ void Bisect(std::vector<Tet>& pieces, const CutEdge& cut)
   }
 }
 
-// Sorted face key.
-struct FaceKey
-{
-  Id V[3];
-  bool operator==(const FaceKey& o) const
-  {
-    return V[0] == o.V[0] && V[1] == o.V[1] && V[2] == o.V[2];
-  }
-};
-struct FaceHash
-{
-  std::size_t operator()(const FaceKey& k) const
-  {
-    std::size_t h = static_cast<std::size_t>(k.V[0]) * 0x9E3779B97F4A7C15ull;
-    h ^= static_cast<std::size_t>(k.V[1]) + 0x7F4A7C15ull + (h << 6) + (h >> 2);
-    h ^= static_cast<std::size_t>(k.V[2]) + 0x3C6EF372ull + (h << 6) + (h >> 2);
-    return h;
-  }
-};
-FaceKey MakeKey(Id a, Id b, Id c)
-{
-  FaceKey k{ { a, b, c } };
-  std::sort(k.V, k.V + 3);
-  return k;
-}
-
 // The faces of tet (v0, v1, v2, v3), each oriented outward for a positive tet.
 const int FaceVertices[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
 
@@ -737,85 +711,121 @@ double CrackRemesher::GetTetMinDihedralAngle(Id tet) const
   return std::acos(std::min(1.0, largestCosine)) * 180.0 / std::acos(-1.0);
 }
 
-Id CrackRemesher::ComputeFragments(std::vector<Id>& fragmentOfTet) const
+std::vector<CrackRemesher::TetFace> CrackRemesher::SortedFaces() const
 {
   const Id n = this->GetNumberOfTets();
-  std::vector<Id> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  std::unordered_map<FaceKey, Id, FaceHash> firstTet;
-  firstTet.reserve(2 * n);
+  std::vector<TetFace> faces(4 * static_cast<std::size_t>(n));
   for (Id t = 0; t < n; ++t)
   {
     const Id* v = &this->Connectivity[4 * t];
-    for (const auto& f : FaceVertices)
+    for (int f = 0; f < 4; ++f)
     {
-      auto [it, inserted] = firstTet.emplace(MakeKey(v[f[0]], v[f[1]], v[f[2]]), t);
-      if (!inserted)
-      {
-        const Id a = FindRoot(parent, it->second), b = FindRoot(parent, t);
-        parent[std::max(a, b)] = std::min(a, b);
-      }
+      TetFace& face = faces[4 * t + f];
+      face.V = { v[FaceVertices[f][0]], v[FaceVertices[f][1]], v[FaceVertices[f][2]] };
+      std::sort(face.V.begin(), face.V.end());
+      face.Slot = 4 * t + f;
     }
   }
-  fragmentOfTet.assign(n, -1);
-  std::vector<Id> fragmentOfRoot(n, -1);
-  Id count = 0;
-  for (Id t = 0; t < n; ++t)
-  {
-    const Id root = FindRoot(parent, t);
-    if (fragmentOfRoot[root] < 0)
-    {
-      fragmentOfRoot[root] = count++;
-    }
-    fragmentOfTet[t] = fragmentOfRoot[root];
-  }
-  return count;
+  // Equal faces side by side (a sort, not a hash: about 3x faster here, and no allocation
+  // per face); slots break ties so that the order is deterministic.
+  std::sort(faces.begin(), faces.end(), [](const TetFace& a, const TetFace& b) {
+    return a.V[0] != b.V[0] ? a.V[0] < b.V[0]
+      : a.V[1] != b.V[1]    ? a.V[1] < b.V[1]
+      : a.V[2] != b.V[2]    ? a.V[2] < b.V[2]
+                            : a.Slot < b.Slot;
+  });
+  return faces;
+}
+
+Id CrackRemesher::ComputeFragments(std::vector<Id>& fragmentOfTet) const
+{
+  return this->ComputeSurface(nullptr, nullptr, nullptr, &fragmentOfTet);
 }
 
 void CrackRemesher::ComputeBoundary(
   std::vector<Id>& faces, std::vector<char>& isCrack, std::vector<Id>* faceTets) const
 {
+  this->ComputeSurface(&faces, &isCrack, faceTets, nullptr);
+}
+
+Id CrackRemesher::ComputeSurface(std::vector<Id>* faces, std::vector<char>* isCrack,
+  std::vector<Id>* faceTets, std::vector<Id>* fragmentOfTet) const
+{
   const Id n = this->GetNumberOfTets();
-  std::unordered_map<FaceKey, int, FaceHash> uses;
-  uses.reserve(2 * n);
-  for (Id t = 0; t < n; ++t)
+  const std::vector<TetFace> sorted = this->SortedFaces();
+  std::vector<Id> boundary; // slots 4 t + f of the faces of one tet only
+  std::vector<Id> parent(fragmentOfTet ? n : 0);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (std::size_t i = 0; i < sorted.size();)
   {
-    const Id* v = &this->Connectivity[4 * t];
-    for (const auto& f : FaceVertices)
+    std::size_t j = i + 1;
+    while (j < sorted.size() && sorted[j].V == sorted[i].V)
     {
-      ++uses[MakeKey(v[f[0]], v[f[1]], v[f[2]])];
+      ++j;
+    }
+    if (j == i + 1)
+    {
+      boundary.push_back(sorted[i].Slot);
+    }
+    for (std::size_t k = i + 1; k < j && fragmentOfTet; ++k)
+    {
+      const Id a = FindRoot(parent, sorted[i].Slot / 4), b = FindRoot(parent, sorted[k].Slot / 4);
+      parent[std::max(a, b)] = std::min(a, b);
+    }
+    i = j;
+  }
+  Id count = 0;
+  if (fragmentOfTet)
+  {
+    fragmentOfTet->assign(n, -1);
+    std::vector<Id> fragmentOfRoot(n, -1);
+    for (Id t = 0; t < n; ++t)
+    {
+      const Id root = FindRoot(parent, t);
+      if (fragmentOfRoot[root] < 0)
+      {
+        fragmentOfRoot[root] = count++;
+      }
+      (*fragmentOfTet)[t] = fragmentOfRoot[root];
     }
   }
-  faces.clear();
+  if (!faces)
+  {
+    return count;
+  }
+  // Boundary faces in tet order, outward; a crack face has a twin: another boundary face
+  // with the same canonical points.
+  std::sort(boundary.begin(), boundary.end());
+  faces->clear();
   if (faceTets)
   {
     faceTets->clear();
   }
-  std::unordered_map<FaceKey, int, FaceHash> canonicalUses;
-  for (Id t = 0; t < n; ++t)
+  std::vector<std::pair<std::array<Id, 3>, std::size_t>> canonical(boundary.size());
+  for (std::size_t i = 0; i < boundary.size(); ++i)
   {
+    const Id t = boundary[i] / 4;
+    const int* f = FaceVertices[boundary[i] % 4];
     const Id* v = &this->Connectivity[4 * t];
-    for (const auto& f : FaceVertices)
+    faces->insert(faces->end(), { v[f[0]], v[f[1]], v[f[2]] });
+    if (faceTets)
     {
-      if (uses[MakeKey(v[f[0]], v[f[1]], v[f[2]])] == 1)
-      {
-        faces.insert(faces.end(), { v[f[0]], v[f[1]], v[f[2]] });
-        if (faceTets)
-        {
-          faceTets->push_back(t);
-        }
-        ++canonicalUses[MakeKey(this->Canonical[v[f[0]]], this->Canonical[v[f[1]]],
-          this->Canonical[v[f[2]]])];
-      }
+      faceTets->push_back(t);
+    }
+    canonical[i].first = { this->Canonical[v[f[0]]], this->Canonical[v[f[1]]],
+      this->Canonical[v[f[2]]] };
+    std::sort(canonical[i].first.begin(), canonical[i].first.end());
+    canonical[i].second = i;
+  }
+  std::sort(canonical.begin(), canonical.end());
+  isCrack->assign(boundary.size(), 0);
+  for (std::size_t i = 0; i + 1 < canonical.size(); ++i)
+  {
+    if (canonical[i].first == canonical[i + 1].first)
+    {
+      (*isCrack)[canonical[i].second] = (*isCrack)[canonical[i + 1].second] = 1;
     }
   }
-  isCrack.resize(faces.size() / 3);
-  for (std::size_t i = 0; i < isCrack.size(); ++i)
-  {
-    const Id* f = &faces[3 * i];
-    isCrack[i] = canonicalUses[MakeKey(this->Canonical[f[0]], this->Canonical[f[1]],
-                   this->Canonical[f[2]])] > 1;
-  }
+  return count;
 }
-
 }

@@ -28,6 +28,7 @@
 #ifndef fracture_CrackRemesher_h
 #define fracture_CrackRemesher_h
 
+#include <array>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -131,8 +132,19 @@ public:
   // tet it bounds. O(mesh).
   void ComputeBoundary(
     std::vector<Id>& faces, std::vector<char>& isCrack, std::vector<Id>* faceTets = nullptr) const;
+  // Both at once (either set of outputs may be null), from one pass over the faces; returns
+  // the number of fragments when fragmentOfTet is given.
+  Id ComputeSurface(std::vector<Id>* faces, std::vector<char>* isCrack, std::vector<Id>* faceTets,
+    std::vector<Id>* fragmentOfTet) const;
 
 private:
+  struct TetFace
+  {
+    std::array<Id, 3> V; // sorted point ids
+    Id Slot;             // 4 tet + face
+  };
+  // Every tet's faces, sorted by their points: equal faces side by side.
+  std::vector<TetFace> SortedFaces() const;
   Id AddPoint(const PointOrigin& origin, Id canonical);
   void AddTet(const Id* v, Id parent);
   void ReplaceVertex(Id tet, Id from, Id to);

@@ -883,10 +883,9 @@ void FractureSimulation::RefreshSurface()
   const Id n = this->Mesh.GetNumberOfPoints();
   std::vector<Id> faces, faceTets;
   std::vector<char> isCrack;
-  this->Mesh.ComputeBoundary(faces, isCrack, &faceTets);
-  // Nothing to meet before a crack, unless the body came in several pieces.
   std::vector<Id> fragmentOfTet;
-  const Id fragments = this->Mesh.ComputeFragments(fragmentOfTet);
+  const Id fragments = this->Mesh.ComputeSurface(&faces, &isCrack, &faceTets, &fragmentOfTet);
+  // Nothing to meet before a crack, unless the body came in several pieces.
   this->Cracked = fragments > 1 || std::find(isCrack.begin(), isCrack.end(), 1) != isCrack.end();
   std::vector<Id> opposite(faceTets.size()), faceFragment(faceTets.size()), pointFragment(n, -1);
   const Id* connectivity = this->Mesh.GetTets().data();
