@@ -16,6 +16,8 @@ vtk_test_cxx_executable(FractureCxxTests tests RENDERING_FACTORY)
 target_compile_definitions(FractureCxxTests PRIVATE "FRACTURE_DATA_DIR=\"${FRACTURE_DATA_DIR}\"")
 # Some tests drive the kernels directly (e.g. a static solve that sets up a load case).
 target_link_libraries(FractureCxxTests PRIVATE FractureCore)
+# The tight image comparison (FractureTestRendering.h) reads the baseline and diffs it itself.
+target_link_libraries(FractureCxxTests PRIVATE VTK::ImagingCore VTK::IOImage)
 target_include_directories(FractureCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Core")
 
 if (FRACTURE_ENABLE_SANITIZERS)

@@ -3,6 +3,8 @@
 #define FractureTestHelpers_h
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkCleanPolyData.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkMassProperties.h"
@@ -13,8 +15,10 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iostream>
+#include <vector>
 
 namespace fracture_test
 {
@@ -86,6 +90,84 @@ inline double EnclosedVolume(vtkPolyData* surface)
   mass->SetInputConnection(triangles->GetOutputPort());
   mass->Update();
   return mass->GetVolume();
+}
+
+// Per cell `FragmentId` of a tet mesh: each fragment's volume and volume centroid.
+struct Fragments
+{
+  std::vector<double> Volume;
+  std::vector<std::array<double, 3>> Centroid;
+  bool IdsValid = true; // every id in [0, count), count = the largest id + 1
+};
+
+inline Fragments MeasureFragments(vtkUnstructuredGrid* grid, vtkIdType count)
+{
+  Fragments f;
+  f.Volume.assign(count, 0.0);
+  f.Centroid.assign(count, { 0.0, 0.0, 0.0 });
+  vtkDataArray* ids = grid->GetCellData()->GetArray("FragmentId");
+  if (!ids)
+  {
+    f.IdsValid = false;
+    return f;
+  }
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    const double id = ids->GetTuple1(c);
+    if (id < 0 || id >= count || id != std::floor(id))
+    {
+      f.IdsValid = false;
+      continue;
+    }
+    vtkIdType npts;
+    const vtkIdType* pts;
+    grid->GetCellPoints(c, npts, pts);
+    double x[4][3];
+    for (int k = 0; k < 4; ++k)
+    {
+      grid->GetPoint(pts[k], x[k]);
+    }
+    const double v = SixVolume(x[0], x[1], x[2], x[3]) / 6.0;
+    const auto k = static_cast<std::size_t>(id);
+    f.Volume[k] += v;
+    for (int i = 0; i < 3; ++i)
+    {
+      f.Centroid[k][i] += v * (x[0][i] + x[1][i] + x[2][i] + x[3][i]) / 4.0;
+    }
+  }
+  for (vtkIdType k = 0; k < count; ++k)
+  {
+    for (int i = 0; i < 3 && f.Volume[k] > 0; ++i)
+    {
+      f.Centroid[k][i] /= f.Volume[k];
+    }
+  }
+  return f;
+}
+
+// The summed area of a surface's triangles (other polygons: fan-triangulated), each counted
+// as given: the crack surfaces hold both sides.
+inline double TriangleArea(vtkPolyData* surface)
+{
+  double area = 0.0;
+  vtkCellArray* polys = surface->GetPolys();
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+  {
+    double a[3], b[3], c[3];
+    surface->GetPoint(pts[0], a);
+    for (vtkIdType k = 1; k + 1 < npts; ++k)
+    {
+      surface->GetPoint(pts[k], b);
+      surface->GetPoint(pts[k + 1], c);
+      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+      area += 0.5 * std::sqrt(std::pow(u[1] * v[2] - u[2] * v[1], 2) +
+                    std::pow(u[2] * v[0] - u[0] * v[2], 2) + std::pow(u[0] * v[1] - u[1] * v[0], 2));
+    }
+  }
+  return area;
 }
 
 inline bool Near(const char* what, double got, double expected, double relative)

@@ -4,7 +4,11 @@
 #ifndef RadialPane_h
 #define RadialPane_h
 
+#include "FractureTestHelpers.h"
 #include "vtkFractureSplit.h"
+
+#include "vtkCellData.h"
+#include "vtkPolyData.h"
 
 #include "vtkCellType.h"
 #include "vtkDataSetTriangleFilter.h"
@@ -18,10 +22,19 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <cmath>
+#include <iostream>
+#include <set>
 
 namespace fracture_test
 {
 const int PaneRays = 5;
+// The pane's hole radius, radius and thickness.
+const double PaneInner = 0.02, PaneOuter = 0.25, PaneThickness = 0.02;
+// The angle of ray k (on a mesh line: 40 sectors, rays every 8 from sector 2).
+inline double PaneRayAngle(int k)
+{
+  return 2 * vtkMath::Pi() * (k + 0.25) / PaneRays;
+}
 
 // Returns the split filter (updated); `slab` receives the unsplit pane.
 inline vtkSmartPointer<vtkFractureSplit> SplitRadialPane(vtkUnstructuredGrid* slab)
@@ -30,7 +43,7 @@ inline vtkSmartPointer<vtkFractureSplit> SplitRadialPane(vtkUnstructuredGrid* sl
   // A round glass pane 0.02 thick, radius 0.25, with a small hole where it was struck,
   // meshed in polar layout (hexahedra into tets) so that nodes lie on the crack planes.
   const int nr = 10, nt = 40, nz = 2;
-  const double inner = 0.02, outer = 0.25, thickness = 0.02;
+  const double inner = PaneInner, outer = PaneOuter, thickness = PaneThickness;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   for (int k = 0; k <= nz; ++k)
@@ -80,7 +93,7 @@ inline vtkSmartPointer<vtkFractureSplit> SplitRadialPane(vtkUnstructuredGrid* sl
     bool onRay = false;
     for (int k = 0; k < rays; ++k)
     {
-      const double a = 2 * vtkMath::Pi() * (k + 0.25) / rays;
+      const double a = PaneRayAngle(k);
       const double along = x[0] * std::cos(a) + x[1] * std::sin(a);
       const double across = -x[0] * std::sin(a) + x[1] * std::cos(a);
       if (along > 0 && std::abs(across) < 1e-9)
@@ -101,6 +114,41 @@ inline vtkSmartPointer<vtkFractureSplit> SplitRadialPane(vtkUnstructuredGrid* sl
   split->SetInputData(slab);
   split->Update();
   return split;
+}
+
+// What the split pane's pictures show, in numbers. The rays lie on mesh lines, so the five
+// fragments are wedges of 8 of the 40 sectors each: a fifth of the pane's `volume` each,
+// their centroids on the bisectors of consecutive rays, fragment k between rays k - 1 and k
+// (which colour each wedge gets), ids 0..4 (the colour map's range). The cracks: five
+// sheets (CrackId), each a (outer - inner) x thickness rectangle, both sides in the surface.
+inline bool CheckRadialFragments(vtkUnstructuredGrid* pieces, vtkPolyData* cracks, double volume)
+{
+  const Fragments parts = MeasureFragments(pieces, PaneRays);
+  bool ok = Check(parts.IdsValid, "fragment ids in 0..4");
+  for (int k = 0; k < PaneRays; ++k)
+  {
+    const double* c = parts.Centroid[k].data();
+    double angle = std::atan2(c[1], c[0]) - (PaneRayAngle(k) - vtkMath::Pi() / PaneRays);
+    angle = std::remainder(angle, 2 * vtkMath::Pi());
+    std::cout << "fragment " << k << ": volume " << parts.Volume[k] << " (pane / 5 = "
+              << volume / PaneRays << "), centroid " << vtkMath::DegreesFromRadians(angle)
+              << " deg off the bisector of rays " << (k + PaneRays - 1) % PaneRays << " and " << k << "\n";
+    ok &= Near("fragment volume", parts.Volume[k], volume / PaneRays, 1e-9);
+    ok &= Check(std::abs(angle) < 1e-6, "the fragment's centroid on its rays' bisector");
+  }
+  const double area = TriangleArea(cracks);
+  const double expected = 2 * PaneRays * (PaneOuter - PaneInner) * PaneThickness;
+  std::set<vtkIdType> sheets;
+  vtkDataArray* crackId = cracks->GetCellData()->GetArray("CrackId");
+  for (vtkIdType f = 0; crackId && f < crackId->GetNumberOfTuples(); ++f)
+  {
+    sheets.insert(static_cast<vtkIdType>(crackId->GetTuple1(f)));
+  }
+  std::cout << "cracks: " << cracks->GetNumberOfCells() << " faces in " << sheets.size()
+            << " sheets, area " << area << " (both sides; by hand " << expected << ")\n";
+  ok &= Near("crack area", area, expected, 1e-9);
+  ok &= Check(sheets.size() == static_cast<std::size_t>(PaneRays), "one crack sheet per ray");
+  return ok;
 }
 }
 

@@ -1,6 +1,9 @@
 // Baseline image: the bundled notched bar under pure bending (tension on the notched top),
 // coloured by MaxPrincipalStress with MaxPrincipalDirection shown as line glyphs. Paired
-// with numbers: the far field matches beam theory and the peak sits at the notch root.
+// with numbers: the far field matches beam theory and the peak sits at the notch root; the
+// colours the picture shows from bottom to top (the colour map spans -+E kappa h / 2) follow
+// the exact max principal stress of the bending field layer by layer; and the tight colour
+// comparison (FractureTestRendering.h).
 #include "vtkElasticStress.h"
 #include "vtkTetGenTetrahedralize.h"
 
@@ -24,7 +27,9 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkXMLPolyDataReader.h"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 int TestElasticStressBentBar(int argc, char* argv[])
 {
@@ -99,6 +104,48 @@ int TestElasticStressBentBar(int argc, char* argv[])
   {
     std::cerr << "ERROR: the bending stress is not what beam theory and the notch give\n";
     return EXIT_FAILURE;
+  }
+
+  // What the colours show, layer by layer: away from the notch, the mean MaxPrincipalStress
+  // of the cells in each of 8 layers of z against the exact one at their centres: the
+  // largest eigenvalue of E (Green strain) (Poisson 0), whose nonzero entries are
+  // E_xx = a + (a^2 + b^2) / 2, E_xz = a b / 2, E_zz = b^2 / 2 (a = kappa (z - h/2),
+  // b = kappa x'), and E_yy = 0: so 0, green, where the bar is compressed (the lower half),
+  // up to +E kappa h / 2, red, at the top. Within 3 % of the colour map's half range.
+  {
+    const int layers = 8;
+    const double peak = E * kappa * h / 2;
+    std::vector<double> got(layers, 0.0), exact(layers, 0.0);
+    std::vector<int> count(layers, 0);
+    for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    {
+      const double* x = centers->GetOutput()->GetPoint(c);
+      if (std::abs(x[0] - L / 2) < 0.03)
+      {
+        continue;
+      }
+      const int k = std::min(layers - 1, std::max(0, static_cast<int>(x[2] / h * layers)));
+      const double a = kappa * (x[2] - h / 2), b = kappa * (x[0] - L / 2);
+      const double exx = a + 0.5 * (a * a + b * b), exz = 0.5 * a * b, ezz = 0.5 * b * b;
+      const double mean = 0.5 * (exx + ezz), radius = std::hypot(0.5 * (exx - ezz), exz);
+      got[k] += maxPrincipal->GetTuple1(c);
+      exact[k] += E * std::max(0.0, mean + radius);
+      ++count[k];
+    }
+    bool layersOk = true;
+    for (int k = 0; k < layers; ++k)
+    {
+      const double g = got[k] / std::max(1, count[k]) / peak;
+      const double e = exact[k] / std::max(1, count[k]) / peak;
+      std::cout << "layer " << k << " (" << count[k] << " cells): mean max principal " << g
+                << " x E kappa h/2, exact " << e << "\n";
+      layersOk &= count[k] > 0 && std::abs(g - e) < 0.03;
+    }
+    if (!layersOk)
+    {
+      std::cerr << "ERROR: the layers' stresses (the picture's colours) are not the bending field's\n";
+      return EXIT_FAILURE;
+    }
   }
 
   vtkNew<vtkDataSetSurfaceFilter> surface;

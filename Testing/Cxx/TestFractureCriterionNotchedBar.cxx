@@ -7,6 +7,7 @@
 #include "vtkFractureCriterion.h"
 #include "vtkTetGenTetrahedralize.h"
 
+#include "FractureTestHelpers.h"
 #include "FractureTestRendering.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -297,6 +298,51 @@ int TestFractureCriterionNotchedBar(int argc, char* argv[])
   // Picture: the bar coloured by the max principal criterion's margin, candidates as lines
   // along their normals.
   vtkDataSet* tagged = criterion->GetOutput();
+
+  // The colour map spans [-threshold, worst margin]: the threshold is 2 x nominal (by hand,
+  // above); away from the notch the bar is in uniaxial tension at the nominal stress (at most:
+  // the notch only adds compliance), so its margin, the picture's far-field colour, is
+  // -nominal: on average to 1 %, on every node there to 8 % (the linear tets' cell stresses,
+  // averaged to the nodes, scatter by 6 % on this coarse mesh: one colour band); the worst
+  // margin, the map's red end, is the largest FractureMargin, the notch root's peak less
+  // the threshold: a concentration over the net section's stress (4/3 nominal) between 1.5
+  // and 4, what a V notch gives on a mesh this coarse (measured 1.9).
+  {
+    vtkDataArray* margins = tagged->GetPointData()->GetArray("FractureMargin");
+    double lo = 1e300, hi = -1e300, sum = 0.0, dataMin = 1e300, dataMax = -1e300;
+    vtkIdType n = 0;
+    for (vtkIdType p = 0; p < tagged->GetNumberOfPoints(); ++p)
+    {
+      const double x = tagged->GetPoint(p)[0], m = margins->GetTuple1(p);
+      dataMin = std::min(dataMin, m);
+      dataMax = std::max(dataMax, m);
+      if (std::abs(x - L / 2) > 0.04 && x > 0.02 && x < L - 0.02)
+      {
+        lo = std::min(lo, m);
+        hi = std::max(hi, m);
+        sum += m;
+        ++n;
+      }
+    }
+    const double peak = criterion->GetWorstMargin() + criterion->GetThreshold();
+    const double net = nominal * H / (H - 0.005);
+    std::cout << "colour range [" << -criterion->GetThreshold() << ", "
+              << criterion->GetWorstMargin() << "] Pa, data [" << dataMin << ", " << dataMax
+              << "]; far field (" << n << " nodes): margin " << sum / n / nominal << " x nominal, from "
+              << lo / nominal << " to " << hi / nominal << "; notch root peak " << peak / net
+              << " x the net section's stress\n";
+    if (!fracture_test::Near("threshold", criterion->GetThreshold(), 2.0 * nominal, 1e-12) ||
+      !fracture_test::Near("worst margin = largest FractureMargin", dataMax,
+        criterion->GetWorstMargin(), 1e-12) ||
+      !fracture_test::Check(n > 50 && std::abs(sum / n + nominal) < 0.01 * nominal &&
+          lo > -1.08 * nominal && hi < -0.92 * nominal,
+        "the far field's margin is -nominal (uniaxial tension at the nominal stress)") ||
+      !fracture_test::Check(peak > 1.5 * net && peak < 4.0 * net,
+        "the notch root's peak is a V notch's concentration over the net section"))
+    {
+      return EXIT_FAILURE;
+    }
+  }
   vtkNew<vtkDataSetSurfaceFilter> surface;
   surface->SetInputData(tagged);
   vtkNew<vtkLookupTable> lut;

@@ -2,7 +2,9 @@
 // interior node of a TetGen cube (orange) and the neighbours the split bisects (grey wireframe); after
 // the split the tets holding n+ (red) and n- (blue) are pulled apart along the plane normal,
 // the bisected neighbours stay grey and in place.
-// Paired with numbers: volume conserved, n's tets all went to one side or the other.
+// Paired with numbers: volume conserved, n's tets all went to one side or the other, the red
+// (n+) and blue (n-) tets' centroids on their sides of the plane and their volume n's tets',
+// the crack surface twice the faces they share; and the tight colour comparison.
 #include "FractureTestHelpers.h"
 #include "vtkFractureSplit.h"
 #include "vtkTetGenTetrahedralize.h"
@@ -15,6 +17,7 @@
 #include "vtkDataSetMapper.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
+#include "vtkMath.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkProperty.h"
@@ -24,9 +27,11 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <array>
 #include <functional>
 #include <map>
 #include <set>
+#include <vector>
 
 namespace
 {
@@ -180,6 +185,113 @@ int TestFractureSplitOneNode(int argc, char* argv[])
   {
     std::cerr << "ERROR: the single split did not separate the node's tets\n";
     return EXIT_FAILURE;
+  }
+
+  // The red and blue pieces, in numbers: their volumes, which side of the plane through n
+  // each tet's centroid lies on (red: +, blue: -), and the crack between them (both sides).
+  {
+    double volume[2] = { 0, 0 }, worst[2] = { 1e300, 1e300 }, star = 0.0;
+    for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    {
+      const int s = side(c);
+      if (s == 0)
+      {
+        continue;
+      }
+      vtkIdType npts;
+      const vtkIdType* pts;
+      out->GetCellPoints(c, npts, pts);
+      double x[4][3], d = 0.0;
+      for (int k = 0; k < 4; ++k)
+      {
+        out->GetPoint(pts[k], x[k]);
+      }
+      for (int i = 0; i < 3; ++i)
+      {
+        d += ((x[0][i] + x[1][i] + x[2][i] + x[3][i]) / 4 - xn[i]) * normal[i];
+      }
+      volume[s > 0] += fracture_test::SixVolume(x[0], x[1], x[2], x[3]) / 6;
+      worst[s > 0] = std::min(worst[s > 0], s * d);
+    }
+    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+    {
+      if (holds(mesh, c, node))
+      {
+        vtkIdType npts;
+        const vtkIdType* pts;
+        mesh->GetCellPoints(c, npts, pts);
+        double x[4][3];
+        for (int k = 0; k < 4; ++k)
+        {
+          mesh->GetPoint(pts[k], x[k]);
+        }
+        star += fracture_test::SixVolume(x[0], x[1], x[2], x[3]) / 6;
+      }
+    }
+    const double crack = fracture_test::TriangleArea(split->GetCrackSurface());
+    // The crack by hand: the faces an n+ tet and an n- tet share in space (n+ and n- coincide).
+    double between = 0.0;
+    {
+      std::map<std::array<double, 9>, double> plusFaces;
+      for (int pass = 0; pass < 2; ++pass)
+      {
+        for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+        {
+          if (side(c) != (pass == 0 ? 1 : -1))
+          {
+            continue;
+          }
+          vtkIdType npts;
+          const vtkIdType* pts;
+          out->GetCellPoints(c, npts, pts);
+          for (int skip = 0; skip < 4; ++skip)
+          {
+            std::vector<std::array<double, 3>> corners;
+            for (int k = 0; k < 4; ++k)
+            {
+              if (k != skip)
+              {
+                std::array<double, 3> x;
+                out->GetPoint(pts[k], x.data());
+                corners.push_back(x);
+              }
+            }
+            std::sort(corners.begin(), corners.end());
+            std::array<double, 9> key;
+            for (int k = 0; k < 9; ++k)
+            {
+              key[k] = corners[k / 3][k % 3];
+            }
+            const double u[3] = { key[3] - key[0], key[4] - key[1], key[5] - key[2] };
+            const double v[3] = { key[6] - key[0], key[7] - key[1], key[8] - key[2] };
+            double w[3];
+            vtkMath::Cross(u, v, w);
+            if (pass == 0)
+            {
+              plusFaces[key] = 0.5 * vtkMath::Norm(w);
+            }
+            else if (plusFaces.count(key))
+            {
+              between += plusFaces[key];
+            }
+          }
+        }
+      }
+    }
+    std::cout << "n+ tets: volume " << volume[1] << ", centroids at least " << worst[1]
+              << " on the + side; n- tets: volume " << volume[0] << ", at least " << worst[0]
+              << " on the - side; n's tets before: " << star << "; crack " << crack
+              << " (both sides, " << split->GetCrackSurface()->GetNumberOfCells()
+              << " faces), faces shared by n+ and n- tets " << between << "\n";
+    // The remesher snaps the plane to nearby vertices (no neighbour is bisected), which may
+    // leave a centroid a little across the exact plane: 0.01, 3 % of an edge, is allowed.
+    if (!fracture_test::Check(worst[0] > -0.01 && worst[1] > -0.01, "red on the + side, blue on the -") ||
+      !fracture_test::Near("n+ and n- tets' volume", volume[0] + volume[1], star, 1e-9) ||
+      !fracture_test::Check(between > 0, "n+ and n- tets meet along the crack") ||
+      !fracture_test::Near("crack area (both sides)", crack, 2 * between, 1e-9))
+    {
+      return EXIT_FAILURE;
+    }
   }
 
   vtkNew<vtkRenderWindow> window;

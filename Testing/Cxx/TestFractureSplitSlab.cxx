@@ -1,6 +1,8 @@
 // Baseline image: a round glass pane with a radial crack pattern (every node on five
 // half-planes from the impact fails along its half-plane), fragments coloured by FragmentId
-// and pulled apart. Paired with numbers: five fragments, volume conserved, crack faces.
+// and pulled apart. Paired with the numbers it shows: five wedges of a fifth of the volume
+// each, between the rays, ids 0..4 (the colour map's range), five two-sided crack sheets of
+// the rays' area; and the tight colour comparison (FractureTestRendering.h).
 #include "FractureTestHelpers.h"
 #include "RadialPane.h"
 
@@ -37,6 +39,10 @@ int TestFractureSplitSlab(int argc, char* argv[])
     split->GetCrackSurface()->GetNumberOfCells() == 0)
   {
     std::cerr << "ERROR: the radial cracks did not break the slab as expected\n";
+    return EXIT_FAILURE;
+  }
+  if (!fracture_test::CheckRadialFragments(pieces, split->GetCrackSurface(), volume))
+  {
     return EXIT_FAILURE;
   }
 

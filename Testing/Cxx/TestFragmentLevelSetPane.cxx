@@ -1,6 +1,10 @@
 // Baseline image: the smooth OpenVDB surfaces of the five fragments of the cracked round pane,
-// coloured by FragmentId and pulled apart. Paired with numbers: one surface per fragment and
-// level-set volumes within 3 % of the fragments' tet volumes.
+// coloured by FragmentId and pulled apart. Paired with the numbers it shows: the five wedges
+// (a fifth of the pane each, between their rays, two-sided crack sheets of the rays' area),
+// one surface per fragment carrying its id (0..4, the colour map's range), each table row's
+// tet volume a fifth of the pane and its level-set volume within 3 % of it, its centroid
+// the wedge's moved out by the displacement; and the tight colour comparison.
+#include "FractureTestHelpers.h"
 #include "RadialPane.h"
 #include "vtkFragmentLevelSet.h"
 
@@ -10,6 +14,7 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkLookupTable.h"
+#include "vtkMath.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkRenderWindow.h"
@@ -18,6 +23,7 @@
 #include "vtkTable.h"
 #include "vtkDoubleArray.h"
 
+#include <set>
 #include <vector>
 
 #include <iostream>
@@ -28,6 +34,13 @@ int TestFragmentLevelSetPane(int argc, char* argv[])
   vtkSmartPointer<vtkFractureSplit> split = fracture_test::SplitRadialPane(pane);
   // Pull the fragments apart through a point Displacement (the level sets follow x = X + u):
   // every point moves out by 15 % of its fragment's centre direction.
+  const double paneVolume = fracture_test::MeasureTets(pane).TotalVolume;
+  if (!fracture_test::CheckRadialFragments(split->GetOutput(), split->GetCrackSurface(), paneVolume))
+  {
+    return EXIT_FAILURE;
+  }
+  const fracture_test::Fragments wedges =
+    fracture_test::MeasureFragments(split->GetOutput(), fracture_test::PaneRays);
   vtkNew<vtkUnstructuredGrid> pieces;
   pieces->ShallowCopy(split->GetOutput());
   vtkDataArray* fragment = pieces->GetCellData()->GetArray("FragmentId");
@@ -66,8 +79,40 @@ int TestFragmentLevelSetPane(int argc, char* argv[])
   {
     const double v = table->GetValueByName(r, "Volume").ToDouble();
     const double lv = table->GetValueByName(r, "LevelSetVolume").ToDouble();
-    std::cout << "fragment " << r << ": volume " << v << ", level set " << lv << "\n";
+    const vtkIdType id = table->GetValueByName(r, "FragmentId").ToLongLong();
+    double centroid[3] = { 0, 0, 0 };
+    vtkDataArray* c = vtkDataArray::SafeDownCast(table->GetColumnByName("Centroid"));
+    if (c && id >= 0 && id < fracture_test::PaneRays)
+    {
+      c->GetTuple(r, centroid);
+      // The wedge's tet centroid moved out by its displacement, 0.03 along its direction.
+      const double* w = wedges.Centroid[id].data();
+      const double n = std::hypot(w[0], w[1]);
+      const double expected[3] = { w[0] + 0.03 * w[0] / n, w[1] + 0.03 * w[1] / n, w[2] };
+      const double off = std::sqrt(vtkMath::Distance2BetweenPoints(centroid, expected));
+      std::cout << "fragment " << id << ": volume " << v << ", level set " << lv
+                << ", centroid " << off << " from the moved wedge's\n";
+      ok &= fracture_test::Near("table volume", v, paneVolume / fracture_test::PaneRays, 1e-9);
+      ok &= fracture_test::Check(off < 1e-9, "the table's centroid is the moved wedge's");
+    }
+    else
+    {
+      ok = fracture_test::Check(false, "table rows carry FragmentId 0..4 and Centroid");
+    }
+    ok &= id == r;
     ok &= std::abs(lv - v) < 0.03 * v;
+  }
+  // The surfaces carry their fragment's id: each of 0..4 (the colour map's range) present.
+  {
+    vtkDataArray* ids = levels->GetOutput()->GetCellData()->GetArray("FragmentId");
+    std::set<vtkIdType> seen;
+    for (vtkIdType f = 0; ids && f < ids->GetNumberOfTuples(); ++f)
+    {
+      seen.insert(static_cast<vtkIdType>(ids->GetTuple1(f)));
+    }
+    ok &= fracture_test::Check(seen.size() == std::size_t(fracture_test::PaneRays) &&
+        *seen.begin() == 0 && *seen.rbegin() == fracture_test::PaneRays - 1,
+      "the surfaces' FragmentId covers 0..4");
   }
   if (!ok)
   {

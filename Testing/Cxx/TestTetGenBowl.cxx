@@ -1,5 +1,6 @@
 // Baseline image: the bundled bowl tetrahedralized and crinkle-clipped through its axis so
-// the interior tets show; paired with a check of the meshed volume.
+// the interior tets show; paired with a check of the meshed volume and of the half shown;
+// and the tight colour comparison (FractureTestRendering.h).
 #include "FractureTestHelpers.h"
 #include "vtkTetGenTetrahedralize.h"
 
@@ -42,6 +43,43 @@ int TestTetGenBowl(int argc, char* argv[])
   clip->SetImplicitFunction(plane);
   clip->ExtractInsideOn();
   clip->ExtractBoundaryCellsOn();
+  // The picture shows the half y <= 0 with the whole tets the plane cuts: at least half the
+  // bowl's volume (the bowl is symmetric about the plane), at most half plus the cut tets,
+  // every tet in it touching y <= 0.
+  clip->Update();
+  {
+    vtkUnstructuredGrid* half = vtkUnstructuredGrid::SafeDownCast(clip->GetOutput());
+    const double v = fracture_test::MeasureTets(half).TotalVolume;
+    double cut = 0.0;
+    bool touches = true;
+    for (vtkIdType c = 0; c < half->GetNumberOfCells(); ++c)
+    {
+      double b[6];
+      half->GetCellBounds(c, b);
+      touches &= b[2] <= 1e-12;
+      if (b[3] > 0)
+      {
+        vtkIdType npts;
+        const vtkIdType* pts;
+        half->GetCellPoints(c, npts, pts);
+        double x[4][3];
+        for (int k = 0; k < 4; ++k)
+        {
+          half->GetPoint(pts[k], x[k]);
+        }
+        cut += fracture_test::SixVolume(x[0], x[1], x[2], x[3]) / 6;
+      }
+    }
+    std::cout << "shown half: " << half->GetNumberOfCells() << " tets, volume " << v / stats.TotalVolume
+              << " of the bowl's, the cut tets " << cut / stats.TotalVolume << "\n";
+    if (!fracture_test::Check(touches, "every shown tet touches y <= 0") ||
+      !fracture_test::Check(v >= 0.5 * stats.TotalVolume * (1 - 1e-9) &&
+          v <= 0.5 * stats.TotalVolume + cut + 1e-12,
+        "the shown half holds half the bowl and the cut tets"))
+    {
+      return EXIT_FAILURE;
+    }
+  }
   vtkNew<vtkDataSetSurfaceFilter> surface;
   surface->SetInputConnection(clip->GetOutputPort());
 

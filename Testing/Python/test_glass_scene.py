@@ -1,24 +1,22 @@
 """The main job's scene, short: `simulate glass` for 2 ms from the command line. The slab
 starts to crack under the ball, material volume is conserved across the splits, the frames
-and the level sets are written, and the last frame's picture matches the baseline (VTK's
-image comparison)."""
+and the level sets are written, and the last frame's picture matches the baseline: VTK's
+image comparison and the tight colour one (conftest.image_check), paired with the numbers
+the picture shows: the fragments (ids, volumes: the slab's colour is fragment 0's, the only
+one of 1 % or more), the crack faces (on the mesh's boundary, their area) and the ball (its
+radius, where it is, touching the slab)."""
 import json
-import pathlib
 import subprocess
 import sys
 
 import numpy as np
 import pytest
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
-
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLUnstructuredGridReader
 
 
 @pytest.mark.slow
-def test_glass_scene_short_run(tmp_path, display):
-    from vtkmodules.vtkTestingRendering import vtkTesting
+def test_glass_scene_short_run(tmp_path, display, baseline_dir, image_check):
     out = tmp_path / "glass"
     result = subprocess.run(
         [sys.executable, "-m", "fracture", "simulate", "glass", "--out", str(out),
@@ -49,11 +47,72 @@ def test_glass_scene_short_run(tmp_path, display):
     assert u[middle, 2].mean() < -1e-3
     assert np.abs(u[rim]).max() == 0.0
 
-    png = vtkPNGReader()
-    png.SetFileName(str(out / "glass.png"))
-    png.Update()
-    testing = vtkTesting()
-    for arg in ("-V", str(ROOT / "Testing" / "Data" / "Baseline" / "TestGlassScene.png"),
-                "-T", str(tmp_path)):
-        testing.AddArgument(arg)
-    assert testing.RegressionTest(png, 0.15) == vtkTesting.PASSED, f"see {tmp_path}"
+    # The fragments, coloured by FragmentId (fragment 0 in the palette's first colour): ids
+    # 0 .. n - 1 for the summary's n, their volumes summing to the slab's, fragment 0 the
+    # largest and the only one of 1 % or more (the one colour seen), the summary's and the
+    # frame's largest fraction the volumes' own.
+    fragment = vtk_to_numpy(grid.GetCellData().GetArray("FragmentId")).astype(int)
+    n = summary["fragments"]
+    assert n >= 1 and fragment.min() == 0 and fragment.max() == n - 1
+    fraction = np.bincount(fragment, weights=volumes, minlength=n) / volumes.sum()
+    assert (fraction > 0).all() and fraction.sum() == pytest.approx(1.0, rel=1e-12)
+    assert fraction.argmax() == 0
+    assert (fraction >= 0.01).sum() == summary["fragments_1pct"] == 1
+    assert fraction[0] == pytest.approx(summary["largest_fragment_fraction"], rel=1e-9)
+    field = grid.GetFieldData()
+    assert field.GetArray("LargestFragmentFraction").GetValue(0) == pytest.approx(fraction[0], rel=1e-9)
+    # The crack faces (drawn dark): triangles on the frame's points, two-sided (an even
+    # number), each a face of exactly one tet (on the boundary of the cracked mesh), opened
+    # during the run; their area.
+    cracks = vtkXMLPolyDataReader()
+    cracks.SetFileName(str(out / "glass" / "glass_cracks_4.vtp"))
+    cracks.Update()
+    crack = cracks.GetOutput()
+    faces = vtk_to_numpy(crack.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    assert len(faces) > 0 and len(faces) % 2 == 0
+    assert crack.GetNumberOfPoints() == grid.GetNumberOfPoints()
+    tet_faces = {}
+    for k in range(4):
+        for f in np.sort(np.delete(c, k, axis=1), axis=1):
+            tet_faces[tuple(f)] = tet_faces.get(tuple(f), 0) + 1
+    crack_set = {tuple(f) for f in np.sort(faces, axis=1)}
+    assert len(crack_set) == len(faces)
+    # ... and the crack is exactly the cracked mesh's boundary off the slab's six faces (in
+    # material coordinates, x, y = +-0.3 and z = 0.3, 0.35): nothing cracked is left out.
+    def on_slab_face(f):
+        p = X[list(f)]
+        return any(np.abs(p[:, i] - v).max() < 1e-9
+                   for i, values in ((0, (-0.3, 0.3)), (1, (-0.3, 0.3)), (2, (0.3, 0.35)))
+                   for v in values)
+    boundary = {f for f, count in tet_faces.items() if count == 1}
+    assert crack_set == {f for f in boundary if not on_slab_face(f)}
+    opening = vtk_to_numpy(crack.GetCellData().GetArray("OpeningTime"))
+    assert opening.min() > 0 and opening.max() <= summary["simulated_time"] + 1e-12
+    y = vtk_to_numpy(crack.GetPoints().GetData())
+    area = 0.5 * np.linalg.norm(np.cross(y[faces[:, 1]] - y[faces[:, 0]],
+                                         y[faces[:, 2]] - y[faces[:, 0]]), axis=1).sum()
+    sheets = np.unique(vtk_to_numpy(crack.GetCellData().GetArray("CrackId"))).size
+    reference_area = 0.5 * np.linalg.norm(np.cross(X[faces[:, 1]] - X[faces[:, 0]],
+                                                   X[faces[:, 2]] - X[faces[:, 0]]), axis=1).sum()
+    assert area > 0 and 1 <= sheets <= len(faces) // 2
+    # The ball: 13.5 cm radius, above (0.02, 0.01), down from 0.486 m by less than its
+    # 25 m/s would take it in 2 ms (the slab brakes it), touching the slab's top (no node
+    # more than 2 % of its radius inside the ball or off it).
+    balls = vtkXMLPolyDataReader()
+    balls.SetFileName(str(out / "glass" / "glass_obstacle_4.vtp"))
+    balls.Update()
+    ball = vtk_to_numpy(balls.GetOutput().GetPoints().GetData())
+    centre = (ball.min(axis=0) + ball.max(axis=0)) / 2
+    radius = np.linalg.norm(ball - centre, axis=1)
+    assert radius.min() == pytest.approx(0.135, rel=1e-5) and radius.max() == pytest.approx(0.135, rel=1e-5)
+    assert centre[:2] == pytest.approx([0.02, 0.01], abs=1e-3)
+    drop = 0.486 - centre[2]
+    assert 0 < drop < 25.0 * summary["simulated_time"]
+    gap = np.linalg.norm(x - centre, axis=1).min() / 0.135
+    assert 0.98 < gap < 1.02
+    print(f"glass at {summary['simulated_time']:.4g} s: {n} fragments, fractions "
+          f"{np.array2string(fraction, precision=5)}; {len(faces)} crack faces in {sheets} sheets, "
+          f"area {area:.5g} m^2 (both sides; {reference_area:.5g} in material coordinates); ball down {drop:.4g} m, nearest node "
+          f"{gap:.4f} radii from its centre")
+
+    image_check(out / "glass.png", baseline_dir / "TestGlassScene.png")
