@@ -295,6 +295,12 @@ def _add_point_array(grid, name, values, components):
 def cmd_simulate(args):
     from . import vtkBrittleFractureSimulation, vtkOpenVDBWriter
     from .render import FrameRenderer, write_png
+    if "VTK_SMP_BACKEND_IN_USE" not in os.environ:
+        # Both cores for the step's loops of at least 20,000 tets or nodes (the filter keeps
+        # smaller ones on one thread: VTK 9.2's STDThread backend starts its threads anew on
+        # every loop, which costs more than it saves below that; see the README).
+        from vtkmodules.vtkCommonCore import vtkSMPTools
+        vtkSMPTools.SetBackend("STDThread")
     scene, data = _scene_for(args)
     os.makedirs(args.out, exist_ok=True)
     grid = _mesh_of(scene, data)
