@@ -29,6 +29,24 @@ Id Node(int n, int i, int j, int k)
   return Id(i + (n + 1) * (j + (n + 1) * k));
 }
 
+// A random node of the mesh and a random unit normal (uniform on the sphere).
+Id RandomSplit(const CrackRemesher& mesh, std::mt19937& random, double normal[3])
+{
+  const Id node = std::uniform_int_distribution<Id>(0, mesh.GetNumberOfPoints() - 1)(random);
+  std::normal_distribution<double> g(0.0, 1.0);
+  double length = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    normal[i] = g(random);
+    length += normal[i] * normal[i];
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    normal[i] /= std::sqrt(length);
+  }
+  return node;
+}
+
 bool Valid(const CrackRemesher& mesh, double volume, double area, double floor)
 {
   fracture_test::MeshMeasures m;
@@ -168,16 +186,10 @@ int main()
       options.MinimumQuality = 0.0;
       options.MinimumSize = bounded ? 0.3 : 0.0;
       std::mt19937 random(7);
-      std::normal_distribution<double> g(0.0, 1.0);
       for (int trial = 0; trial < 150; ++trial)
       {
-        const Id node = std::uniform_int_distribution<Id>(0, mesh.GetNumberOfPoints() - 1)(random);
-        double normal[3] = { g(random), g(random), g(random) };
-        const double len = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
-        for (double& c : normal)
-        {
-          c /= len;
-        }
+        double normal[3];
+        const Id node = RandomSplit(mesh, random, normal);
         const fracture_test::SplitPlane plane =
           fracture_test::BeforeSplit(mesh, node, normal, options, options.SnapAngle);
         const bool split = mesh.Split(node, normal, options);
@@ -204,18 +216,12 @@ int main()
     // splits make no tet thinner than 0.25 * 0.2 nor smaller than 0.25 * 0.3.
     CrackRemesher mesh = Box(n);
     std::mt19937 random(7);
-    std::normal_distribution<double> g(0.0, 1.0);
     double worstQuality = 1.0, worstSize = 1.0;
     int splits = 0;
     for (int trial = 0; trial < 150; ++trial)
     {
-      const Id node = std::uniform_int_distribution<Id>(0, mesh.GetNumberOfPoints() - 1)(random);
-      double normal[3] = { g(random), g(random), g(random) };
-      const double len = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
-      for (double& c : normal)
-      {
-        c /= len;
-      }
+      double normal[3];
+      const Id node = RandomSplit(mesh, random, normal);
       splits += mesh.Split(node, normal);
       for (Id t : mesh.GetReshapedTets())
       {
@@ -233,18 +239,12 @@ int main()
   {
     CrackRemesher mesh = Box(n);
     std::mt19937 random(2024);
-    std::normal_distribution<double> g(0.0, 1.0);
     int splits = 0;
     fracture_test::SideStatistics sides;
     for (int trial = 0; trial < 400; ++trial)
     {
-      const Id node = std::uniform_int_distribution<Id>(0, mesh.GetNumberOfPoints() - 1)(random);
-      double normal[3] = { g(random), g(random), g(random) };
-      const double len = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
-      for (double& c : normal)
-      {
-        c /= len;
-      }
+      double normal[3];
+      const Id node = RandomSplit(mesh, random, normal);
       const fracture::SplitOptions defaults;
       const fracture_test::SplitPlane plane =
         fracture_test::BeforeSplit(mesh, node, normal, defaults, defaults.SnapAngle);

@@ -32,6 +32,19 @@ inline double SixVolume(const double a[3], const double b[3], const double c[3],
     u[2] * (v[0] * w[1] - v[1] * w[0]);
 }
 
+// The corners of tet c, and its signed volume.
+inline double TetCorners(vtkUnstructuredGrid* grid, vtkIdType c, double x[4][3])
+{
+  vtkIdType npts;
+  const vtkIdType* pts;
+  grid->GetCellPoints(c, npts, pts);
+  for (int k = 0; k < 4; ++k)
+  {
+    grid->GetPoint(pts[k], x[k]);
+  }
+  return SixVolume(x[0], x[1], x[2], x[3]) / 6.0;
+}
+
 struct TetStatistics
 {
   vtkIdType NonTets = 0;
@@ -51,15 +64,8 @@ inline TetStatistics MeasureTets(vtkUnstructuredGrid* grid)
       ++s.NonTets;
       continue;
     }
-    vtkIdType npts;
-    const vtkIdType* pts;
-    grid->GetCellPoints(c, npts, pts);
     double x[4][3];
-    for (int k = 0; k < 4; ++k)
-    {
-      grid->GetPoint(pts[k], x[k]);
-    }
-    const double v = SixVolume(x[0], x[1], x[2], x[3]) / 6.0;
+    const double v = TetCorners(grid, c, x);
     s.MinVolume = std::min(s.MinVolume, v);
     s.MaxVolume = std::max(s.MaxVolume, v);
     s.TotalVolume += v;
@@ -119,15 +125,8 @@ inline Fragments MeasureFragments(vtkUnstructuredGrid* grid, vtkIdType count)
       f.IdsValid = false;
       continue;
     }
-    vtkIdType npts;
-    const vtkIdType* pts;
-    grid->GetCellPoints(c, npts, pts);
     double x[4][3];
-    for (int k = 0; k < 4; ++k)
-    {
-      grid->GetPoint(pts[k], x[k]);
-    }
-    const double v = SixVolume(x[0], x[1], x[2], x[3]) / 6.0;
+    const double v = TetCorners(grid, c, x);
     const auto k = static_cast<std::size_t>(id);
     f.Volume[k] += v;
     for (int i = 0; i < 3; ++i)

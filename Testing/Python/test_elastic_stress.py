@@ -24,14 +24,12 @@ def mesh():
     return tetgen.GetOutput()
 
 
-@pytest.mark.parametrize("law", [0, 1])
-def test_homogeneous_deformation_matches_numpy(mesh, law):
-    F = np.array([[1.003, 0.002, -0.001], [0.001, 0.998, 0.0015], [0.0, -0.002, 1.001]])
-    X = vtk_to_numpy(mesh.GetPoints().GetData())
-    u = X @ F.T - X + np.array([0.1, -0.2, 0.3])
+def _stress_of(mesh, F, law, offset=(0.0, 0.0, 0.0)):
+    """vtkElasticStress's output for the homogeneous displacement u = (F - I) X + offset."""
+    X = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
     grid = mesh.NewInstance()
     grid.ShallowCopy(mesh)
-    arr = numpy_to_vtk(u, deep=1)
+    arr = numpy_to_vtk(X @ F.T - X + np.asarray(offset, float), deep=1)
     arr.SetName("Displacement")
     grid.GetPointData().AddArray(arr)
     f = vtkElasticStress()
@@ -40,7 +38,14 @@ def test_homogeneous_deformation_matches_numpy(mesh, law):
     f.SetMaterialLaw(law)
     f.SetInputData(grid)
     assert f.GetExecutive().Update() == 1
-    cd = f.GetOutput().GetCellData()
+    return f.GetOutput()
+
+
+@pytest.mark.parametrize("law", [0, 1])
+def test_homogeneous_deformation_matches_numpy(mesh, law):
+    F = np.array([[1.003, 0.002, -0.001], [0.001, 0.998, 0.0015], [0.0, -0.002, 1.001]])
+    out = _stress_of(mesh, F, law, offset=[0.1, -0.2, 0.3])
+    cd = out.GetCellData()
 
     I = np.eye(3)
     if law == 0:
@@ -56,15 +61,15 @@ def test_homogeneous_deformation_matches_numpy(mesh, law):
         "DeformationGradient", "GreenStrain", "PK2Stress", "CauchyStress", "PrincipalStresses",
         "MaxPrincipalStress", "MaxPrincipalDirection", "VonMisesStress", "VolumeRatio")}
     np.testing.assert_allclose(got["DeformationGradient"], np.tile(F.reshape(9),
-                               (grid.GetNumberOfCells(), 1)), atol=1e-12)
+                               (mesh.GetNumberOfCells(), 1)), atol=1e-12)
     np.testing.assert_allclose(got["GreenStrain"], np.tile(sym6(0.5 * (F.T @ F - I)),
-                               (grid.GetNumberOfCells(), 1)), atol=1e-12)
+                               (mesh.GetNumberOfCells(), 1)), atol=1e-12)
     np.testing.assert_allclose(got["PK2Stress"] / scale, np.tile(sym6(S) / scale,
-                               (grid.GetNumberOfCells(), 1)), atol=1e-9)
+                               (mesh.GetNumberOfCells(), 1)), atol=1e-9)
     np.testing.assert_allclose(got["CauchyStress"] / scale, np.tile(sym6(sigma) / scale,
-                               (grid.GetNumberOfCells(), 1)), atol=1e-9)
+                               (mesh.GetNumberOfCells(), 1)), atol=1e-9)
     np.testing.assert_allclose(got["PrincipalStresses"] / scale, np.tile(w[::-1] / scale,
-                               (grid.GetNumberOfCells(), 1)), atol=1e-9)
+                               (mesh.GetNumberOfCells(), 1)), atol=1e-9)
     np.testing.assert_allclose(got["MaxPrincipalStress"] / scale, w[-1] / scale, atol=1e-9)
     # Directions are defined up to sign.
     np.testing.assert_allclose(np.abs(got["MaxPrincipalDirection"] @ V[:, -1]), 1.0, atol=1e-8)
@@ -73,7 +78,7 @@ def test_homogeneous_deformation_matches_numpy(mesh, law):
     np.testing.assert_allclose(got["VolumeRatio"], np.linalg.det(F), atol=1e-13)
 
     # Equilibrium: the internal forces of a homogeneous state sum to zero.
-    force = vtk_to_numpy(f.GetOutput().GetPointData().GetArray("NodalForce"))
+    force = vtk_to_numpy(out.GetPointData().GetArray("NodalForce"))
     assert np.abs(force.sum(axis=0)).max() < 1e-9 * np.abs(force).max()
 
 
@@ -158,20 +163,9 @@ def test_general_deformations_in_closed_form(mesh, case):
         F9, E6, S6, C6, principal = _rotated_stretch(R, u, law)
     F = np.array(F9, float).reshape(3, 3)
     X = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
-    grid = mesh.NewInstance()
-    grid.ShallowCopy(mesh)
-    arr = numpy_to_vtk(X @ F.T - X, deep=1)
-    arr.SetName("Displacement")
-    grid.GetPointData().AddArray(arr)
-    f = vtkElasticStress()
-    f.SetYoungsModulus(E)
-    f.SetPoissonRatio(NU)
-    f.SetMaterialLaw(law)
-    f.SetInputData(grid)
-    assert f.GetExecutive().Update() == 1
-    out = f.GetOutput()
+    out = _stress_of(mesh, F, law)
     cd, pd = out.GetCellData(), out.GetPointData()
-    n = grid.GetNumberOfCells()
+    n = out.GetNumberOfCells()
     scale = max(abs(p) for p in principal)
 
     def check(name, expected, tolerance):
@@ -204,7 +198,7 @@ def test_general_deformations_in_closed_form(mesh, case):
     np.testing.assert_allclose(np.abs(direction @ v1), 1.0, atol=1e-10)
 
     # Nodal forces: -sigma a / 3 and its split (sigma+ the positive principal part).
-    cells = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    cells = vtk_to_numpy(mesh.GetCells().GetConnectivityArray()).reshape(-1, 4)
     area = _boundary_area_vectors(cells, X @ F.T)
     w, V = np.linalg.eigh(sigma)
     positive = V @ np.diag(np.maximum(w, 0)) @ V.T
