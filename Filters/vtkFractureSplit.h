@@ -16,7 +16,11 @@
  * edge is split too, so the mesh stays conforming. A candidate whose tets were already
  * changed by an earlier split in the same pass is still split with its own plane; the
  * filter does not re-evaluate stresses between splits (the simulation does). A candidate
- * whose plane leaves all its tets on one side splits nothing.
+ * whose plane leaves all its tets on one side splits nothing, and so does one whose every
+ * cut would leave a tet under a quarter of the remesher's quality or size bound (its
+ * quality-aware snapping grows the snap distance up to half an edge and turns the plane by
+ * SnapAngle before giving up: such a tet would be a sliver, or would set the time step of a
+ * simulation); GetNumberOfSplits counts the splits made.
  *
  * Output 0: the split mesh. New points on cut edges get every point array interpolated with
  * the edge parameter (`ReferencePosition`, which is always written, included); duplicated
