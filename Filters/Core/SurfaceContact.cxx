@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 namespace fracture
 {
@@ -68,11 +69,6 @@ bool Barycentric(const V3& q, const V3& a, const V3& b, const V3& c, double w[3]
   return true;
 }
 
-std::int64_t CellKey(long i, long j, long k)
-{
-  const std::int64_t offset = 1 << 20, mask = (1 << 21) - 1;
-  return ((i + offset) & mask) | (((j + offset) & mask) << 21) | (((k + offset) & mask) << 42);
-}
 }
 
 void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
@@ -121,33 +117,129 @@ void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
     this->Edges[2 * e] = pairs[e].first;
     this->Edges[2 * e + 1] = pairs[e].second;
   }
-  // The median edge, not the mean: cracks refine the surface locally, and a cell sized by
-  // the coarse outer faces would hold hundreds of the crack's small ones.
+  // The median edge, not the mean (cracks refine the surface locally): the unit of the
+  // penetrations reported.
   this->MedianEdge = this->SmallEdge = 0.0;
   if (!lengths.empty())
   {
     std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
     this->MedianEdge = lengths[lengths.size() / 2];
-    // The finest grid level and the slack: the tenth percentile, the crack's small faces.
+    // The slack: a tenth of the tenth percentile, the crack's small faces.
     std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 10, lengths.end());
     this->SmallEdge = lengths[lengths.size() / 10];
   }
-  this->GridStale = true;
+  this->PairsStale = true;
 }
 
-void SurfaceContact::BuildGrid(const std::vector<double>& x)
+void SurfaceContact::BoxTree::Build(std::vector<BoxedFace>& boxed)
+{
+  this->Nodes.clear();
+  this->Leaves = std::move(boxed);
+  if (this->Leaves.empty())
+  {
+    return;
+  }
+  this->Nodes.reserve(2 * this->Leaves.size() / LeafSize + 2);
+  this->Split(0, this->Leaves.size());
+}
+
+std::size_t SurfaceContact::BoxTree::Split(std::size_t begin, std::size_t end)
+{
+  const std::size_t index = this->Nodes.size();
+  this->Nodes.emplace_back();
+  Node node;
+  node.Begin = begin;
+  node.End = end;
+  double centreLo[3], centreHi[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    node.Lo[i] = centreLo[i] = std::numeric_limits<double>::infinity();
+    node.Hi[i] = centreHi[i] = -node.Lo[i];
+  }
+  node.Fragment = this->Leaves[begin].Fragment;
+  for (std::size_t k = begin; k < end; ++k)
+  {
+    const BoxedFace& b = this->Leaves[k];
+    for (int i = 0; i < 3; ++i)
+    {
+      node.Lo[i] = std::min(node.Lo[i], b.Lo[i]);
+      node.Hi[i] = std::max(node.Hi[i], b.Hi[i]);
+      const double centre = 0.5 * (b.Lo[i] + b.Hi[i]);
+      centreLo[i] = std::min(centreLo[i], centre);
+      centreHi[i] = std::max(centreHi[i], centre);
+    }
+    node.Fragment = b.Fragment == node.Fragment ? node.Fragment : -1;
+  }
+  if (end - begin > LeafSize)
+  {
+    // Median split along the widest spread of the boxes' centres.
+    int axis = 0;
+    for (int i = 1; i < 3; ++i)
+    {
+      axis = centreHi[i] - centreLo[i] > centreHi[axis] - centreLo[axis] ? i : axis;
+    }
+    const std::size_t middle = begin + (end - begin) / 2;
+    std::nth_element(this->Leaves.begin() + begin, this->Leaves.begin() + middle,
+      this->Leaves.begin() + end, [axis](const BoxedFace& a, const BoxedFace& b) {
+        return a.Lo[axis] + a.Hi[axis] < b.Lo[axis] + b.Hi[axis];
+      });
+    node.Left = this->Split(begin, middle);
+    node.Right = this->Split(middle, end);
+  }
+  this->Nodes[index] = node;
+  return index;
+}
+
+template <typename F>
+void SurfaceContact::BoxTree::Visit(const double q[3], Id skipFragment, F&& f) const
+{
+  if (this->Nodes.empty())
+  {
+    return;
+  }
+  std::size_t stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0)
+  {
+    const Node& node = this->Nodes[stack[--top]];
+    if (q[0] < node.Lo[0] || q[1] < node.Lo[1] || q[2] < node.Lo[2] || q[0] > node.Hi[0] ||
+      q[1] > node.Hi[1] || q[2] > node.Hi[2] || (skipFragment >= 0 && node.Fragment == skipFragment))
+    {
+      continue; // not here, or only the point's own piece's outer surface
+    }
+    if (node.Left == 0) // a leaf (the root is never a child)
+    {
+      for (std::size_t k = node.Begin; k < node.End; ++k)
+      {
+        const BoxedFace& b = this->Leaves[k];
+        if ((skipFragment < 0 || b.Fragment != skipFragment) && q[0] >= b.Lo[0] &&
+          q[1] >= b.Lo[1] && q[2] >= b.Lo[2] && q[0] <= b.Hi[0] && q[1] <= b.Hi[1] &&
+          q[2] <= b.Hi[2])
+        {
+          f(b.Face);
+        }
+      }
+      continue;
+    }
+    stack[top++] = node.Left;
+    stack[top++] = node.Right;
+  }
+}
+
+void SurfaceContact::BuildPairs(const std::vector<double>& x)
 {
   const double slack = 0.1 * this->SmallEdge;
   if (!(this->SmallEdge > 0.0))
   {
     return;
   }
-  if (!this->GridStale)
+  if (!this->PairsStale)
   {
     double moved = 0.0;
     for (std::size_t i = 0; i < this->Points.size(); ++i)
     {
-      const V3 d = Load(x, this->Points[i]) - Load(this->GridPositions, static_cast<Id>(i));
+      const V3 d = Load(x, this->Points[i]) - Load(this->PairPositions, static_cast<Id>(i));
       moved = std::max(moved, Dot(d, d));
     }
     if (moved <= slack * slack)
@@ -155,133 +247,68 @@ void SurfaceContact::BuildGrid(const std::vector<double>& x)
       return; // every triangle is still inside the boxes it was filed under
     }
   }
-  this->GridStale = false;
-  this->GridPositions.resize(3 * this->Points.size());
+  this->PairsStale = false;
+  this->PairPositions.resize(3 * this->Points.size());
   for (std::size_t i = 0; i < this->Points.size(); ++i)
   {
-    std::copy(&x[3 * this->Points[i]], &x[3 * this->Points[i]] + 3, &this->GridPositions[3 * i]);
+    std::copy(&x[3 * this->Points[i]], &x[3 * this->Points[i]] + 3, &this->PairPositions[3 * i]);
   }
-  // One grid per size class: a triangle goes to the level whose cells are at least as large
-  // as its box, so it lands in at most 8 cells and small crack faces do not crowd the cells
-  // of large outer ones.
-  this->Levels.clear();
-  for (std::size_t f = 0; f < this->Opposite.size(); ++f)
+  // The triangles' boxes, grown by the deepest tracked penetration and by the slack a point
+  // and a triangle may each move before the next build; then a hierarchy of them.
+  const std::size_t faces = this->Opposite.size();
+  std::vector<BoxedFace> boxed(faces);
+  for (std::size_t f = 0; f < faces; ++f)
   {
-    double lo[3], hi[3];
-    for (int i = 0; i < 3; ++i)
-    {
-      lo[i] = std::numeric_limits<double>::infinity();
-      hi[i] = -lo[i];
-    }
     double longest = 0.0;
     for (int k = 0; k < 3; ++k)
     {
       const V3 e = Load(x, this->Faces[3 * f + k]) - Load(x, this->Faces[3 * f + (k + 1) % 3]);
       longest = std::max(longest, Dot(e, e));
     }
-    // A point and a triangle may each move by the slack before the next build.
     const double margin = MaxDepthFraction * std::sqrt(longest) + 2.0 * slack;
-    for (int k = 0; k < 3; ++k)
-    {
-      for (int i = 0; i < 3; ++i)
-      {
-        const double c = x[3 * this->Faces[3 * f + k] + i];
-        lo[i] = std::min(lo[i], c - margin);
-        hi[i] = std::max(hi[i], c + margin);
-      }
-    }
-    const double extent = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
-    const std::size_t level =
-      static_cast<std::size_t>(std::max(0.0, std::ceil(std::log2(extent / this->SmallEdge))));
-    if (this->Levels.size() <= level)
-    {
-      this->Levels.resize(level + 1);
-    }
-    const double h = this->SmallEdge * std::ldexp(1.0, static_cast<int>(level));
-    GridEntry entry{ {}, {}, static_cast<Id>(f), this->FaceFragment[f], this->IsCrack[f] != 0 };
+    BoxedFace& b = boxed[f];
+    b.Face = static_cast<Id>(f);
+    b.Fragment = this->IsCrack[f] ? -1 : this->FaceFragment[f];
     for (int i = 0; i < 3; ++i)
     {
-      constexpr float inf = std::numeric_limits<float>::infinity();
-      entry.Lo[i] = std::nextafter(static_cast<float>(lo[i]), -inf);
-      entry.Hi[i] = std::nextafter(static_cast<float>(hi[i]), inf);
-    }
-    for (long i = std::lround(std::floor(lo[0] / h)); i <= std::lround(std::floor(hi[0] / h)); ++i)
-    {
-      for (long j = std::lround(std::floor(lo[1] / h)); j <= std::lround(std::floor(hi[1] / h)); ++j)
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (int k = 0; k < 3; ++k)
       {
-        for (long k = std::lround(std::floor(lo[2] / h)); k <= std::lround(std::floor(hi[2] / h)); ++k)
-        {
-          this->Levels[level][CellKey(i, j, k)].push_back(entry);
-        }
+        const double c = x[3 * this->Faces[3 * f + k] + i];
+        lo = std::min(lo, c - margin);
+        hi = std::max(hi, c + margin);
       }
+      b.Lo[i] = lo;
+      b.Hi[i] = hi;
     }
   }
-  // A cell holding only one piece's outer surface has nothing for that piece's vertices:
-  // mark it by a leading entry holding the piece's id (or -1: mixed, or crack faces in it).
-  for (auto& grid : this->Levels)
-  {
-    for (auto& [key, entries] : grid)
-    {
-      Id only = entries[0].Fragment;
-      for (const GridEntry& e : entries)
-      {
-        if (e.Fragment != only || e.Crack)
-        {
-          only = -1;
-          break;
-        }
-      }
-      entries.insert(entries.begin(), GridEntry{ {}, {}, -1, only, false });
-    }
-  }
-  // The pairs to test until the next build: per surface point, the triangles of its cells at
-  // every level that are not its own piece's outer surface nor hold its canonical point, and
-  // whose plane it is near (it and they may move by the slack meanwhile).
+  this->Tree.Build(boxed);
+  // The pairs to test until the next build: per surface point, the triangles whose box holds
+  // it, that are not its own piece's outer surface nor hold its canonical point, and whose
+  // plane it is near (it and they may move by the slack meanwhile).
   this->PairStart.assign(1, 0);
   this->PairFaces.clear();
   for (Id p : this->Points)
   {
     const V3 xp = Load(x, p);
     const Id own = this->PointFragment[p], c = this->Canonical[p];
-    for (std::size_t level = 0; level < this->Levels.size(); ++level)
-    {
-      const double cellSize = this->SmallEdge * std::ldexp(1.0, static_cast<int>(level));
-      auto cell = this->Levels[level].find(CellKey(std::lround(std::floor(xp.X / cellSize)),
-        std::lround(std::floor(xp.Y / cellSize)), std::lround(std::floor(xp.Z / cellSize))));
-      if (cell == this->Levels[level].end() || cell->second[0].Fragment == own)
+    const double q[3] = { xp.X, xp.Y, xp.Z };
+    this->Tree.Visit(q, own, [&](Id face) {
+      const double* plane = &this->Normals[5 * face];
+      const double d = Dot(xp, V3{ plane[0], plane[1], plane[2] }) - plane[3];
+      if (!(d < 2.0 * slack && -d < plane[4] + 2.0 * slack))
       {
-        continue; // nothing here, or only its own piece's outer surface around
+        return;
       }
-      for (auto it = cell->second.begin() + 1; it != cell->second.end(); ++it)
+      const Id* v = &this->Faces[3 * face];
+      if (this->Canonical[v[0]] != c && this->Canonical[v[1]] != c &&
+        this->Canonical[v[2]] != c && this->Canonical[this->Opposite[face]] != c)
       {
-        if (it->Fragment == own && !it->Crack)
-        {
-          continue;
-        }
-        // Within the triangle's grown box (the cell is up to twice as large), and near its
-        // plane; not one of its own tets.
-        if (xp.X < it->Lo[0] || xp.Y < it->Lo[1] || xp.Z < it->Lo[2] || xp.X > it->Hi[0] ||
-          xp.Y > it->Hi[1] || xp.Z > it->Hi[2])
-        {
-          continue;
-        }
-        const double* plane = &this->Normals[5 * it->Face];
-        const double d = Dot(xp, V3{ plane[0], plane[1], plane[2] }) - plane[3];
-        if (!(d < 2.0 * slack && -d < plane[4] + 2.0 * slack))
-        {
-          continue;
-        }
-        const Id* v = &this->Faces[3 * it->Face];
-        if (this->Canonical[v[0]] != c && this->Canonical[v[1]] != c &&
-          this->Canonical[v[2]] != c && this->Canonical[this->Opposite[it->Face]] != c)
-        {
-          this->PairFaces.push_back(it->Face);
-        }
+        this->PairFaces.push_back(face);
       }
-    }
+    });
     this->PairStart.push_back(static_cast<Id>(this->PairFaces.size()));
   }
-  this->Levels.clear(); // rebuilt with the pairs
 }
 
 // Calls f(point, face, depth, unit outward normal of the face, barycentric weights) for each
@@ -312,7 +339,7 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
     plane[4] = MaxDepthFraction *
       std::sqrt(std::max({ Dot(b - a, b - a), Dot(cc - b, cc - b), Dot(a - cc, a - cc) }));
   }
-  this->BuildGrid(x);
+  this->BuildPairs(x);
   struct Candidate
   {
     Id Face;
@@ -327,7 +354,7 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
     const V3 xp = Load(x, p);
     const Id c = this->Canonical[p];
     candidates.clear();
-    // Candidates: the pairs the grid found, p behind (not too deep) and over the triangle;
+    // Candidates: the pairs the last build found, p behind (not too deep) and over the triangle;
     // the gate: one whose tet holds p.
     for (Id k = this->PairStart[i]; k < this->PairStart[i + 1]; ++k)
     {

@@ -11,17 +11,15 @@
 // Coulomb friction on the tangential relative velocity. Every force between two pieces is
 // applied with its opposite, spread by barycentric weights, so momentum is exact.
 //
-// Broad phase: uniform grids, one per size class (cells of 2^k times a small surface edge),
-// of the triangles' bounding boxes grown by the deepest penetration tracked (30 % of the
-// triangle's longest edge) plus a slack, each triangle in the level whose cells are as large
-// as its box; rebuilt at O(surface) cost only when a surface point has moved by more than the
-// slack since (or the surface changed). Each build lists, per surface vertex, the triangles
-// of its own cell at each level near whose planes it lies; every step tests only those.
+// Broad phase: a bounding-volume hierarchy of the triangles' boxes grown by the deepest
+// penetration tracked (30 % of the triangle's longest edge) plus a slack, rebuilt at
+// O(surface log surface) cost only when a surface point has moved by more than the slack
+// since (or the surface changed). Each build lists, per surface vertex, the triangles whose
+// box holds it and near whose planes it lies; every step tests only those.
 #ifndef fracture_SurfaceContact_h
 #define fracture_SurfaceContact_h
 
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 namespace fracture
@@ -64,7 +62,7 @@ public:
   double GetMedianEdge() const { return this->MedianEdge; }
 
 private:
-  void BuildGrid(const std::vector<double>& x);
+  void BuildPairs(const std::vector<double>& x);
   template <typename F>
   void ForEachPenetration(const std::vector<double>& x, F&& f);
 
@@ -72,16 +70,39 @@ private:
   std::vector<char> IsCrack;
   std::vector<double> Normals; // unit normal and offset of every triangle, per pass
   double MedianEdge = 0.0, SmallEdge = 0.0;
-  struct GridEntry // a triangle in a cell, with what the first tests need at hand
+  // A triangle's grown box, and its fragment (-1 for a crack face: never skipped).
+  struct BoxedFace
   {
-    float Lo[3], Hi[3]; // its grown box, rounded outward
+    double Lo[3], Hi[3];
     Id Face, Fragment;
-    bool Crack;
   };
-  std::vector<std::unordered_map<std::int64_t, std::vector<GridEntry>>> Levels; // by size
-  std::vector<double> GridPositions; // of the surface points when the grid was built
+  // A bounding-volume hierarchy of boxes (median splits, leaves of up to LeafSize), each node
+  // knowing whether all its boxes are one fragment's outer surface, so that a point of that
+  // fragment skips it whole.
+  class BoxTree
+  {
+  public:
+    void Build(std::vector<BoxedFace>& boxed); // takes the boxes
+    // Calls f(face) for every box holding q, but the outer surface of skipFragment (>= 0).
+    template <typename F>
+    void Visit(const double q[3], Id skipFragment, F&& f) const;
+
+  private:
+    static constexpr std::size_t LeafSize = 4;
+    struct Node
+    {
+      double Lo[3], Hi[3];
+      Id Fragment = -1; // the one fragment of every box below, else -1
+      std::size_t Begin = 0, End = 0, Left = 0, Right = 0; // Left 0: a leaf
+    };
+    std::size_t Split(std::size_t begin, std::size_t end);
+    std::vector<Node> Nodes;
+    std::vector<BoxedFace> Leaves;
+  };
+  BoxTree Tree;
+  std::vector<double> PairPositions; // of the surface points when the pairs were built
   std::vector<Id> PairStart, PairFaces; // per surface point (CSR): the triangles to test
-  bool GridStale = true;
+  bool PairsStale = true;
 
 };
 
