@@ -423,3 +423,68 @@ def test_command_line(tmp_path, mesh):
     bad = subprocess.run([sys.executable, "-m", "fracture", "stress", str(tmp_path / "in.vtu"),
                           "--out", str(tmp_path / "x.vtu")], capture_output=True, text=True)
     assert bad.returncode == 1 and "No point displacement array" in bad.stderr
+
+
+def test_separation_tensor_at_every_node_from_numpy_element_forces(mesh):
+    # A bent and jiggled bar (tension, compression and shear mixed, every tet different):
+    # SeparationTensor at every node, the surface's included, equals the paper's formula
+    # evaluated on element forces NumPy computes itself: f_k = -J V0 sigma F^-T grad N_k, split
+    # by sigma's positive and negative eigenparts.
+    X = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
+    cells = vtk_to_numpy(mesh.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    size = X.max(axis=0) - X.min(axis=0)
+    rng = np.random.default_rng(19)
+    centred = (X - X.mean(axis=0)) / size.max()
+    u = np.column_stack([0.004 * centred[:, 0] * centred[:, 2], -0.002 * centred[:, 0] ** 2,
+                         0.001 * centred[:, 1]]) * size.max()
+    u += 2e-4 * size.min() * rng.standard_normal(X.shape)
+    grid = mesh.NewInstance()
+    grid.ShallowCopy(mesh)
+    arr = numpy_to_vtk(u, deep=1)
+    arr.SetName("Displacement")
+    grid.GetPointData().AddArray(arr)
+    f = vtkElasticStress()
+    f.SetYoungsModulus(E)
+    f.SetPoissonRatio(NU)
+    f.SetInputData(grid)
+    assert f.GetExecutive().Update() == 1
+    got = vtk_to_numpy(f.GetOutput().GetPointData().GetArray("SeparationTensor"))
+
+    n = len(X)
+    x = X + u
+    Dm = np.transpose(X[cells[:, 1:]] - X[cells[:, :1]], (0, 2, 1))
+    Ds = np.transpose(x[cells[:, 1:]] - x[cells[:, :1]], (0, 2, 1))
+    g = np.linalg.inv(Dm)                                  # rows: grad N_1..3 (material)
+    F = Ds @ g
+    J = np.linalg.det(F)
+    Eg = 0.5 * (np.transpose(F, (0, 2, 1)) @ F - np.eye(3))
+    S = LAM * np.trace(Eg, axis1=1, axis2=2)[:, None, None] * np.eye(3) + 2 * MU * Eg
+    sigma = F @ S @ np.transpose(F, (0, 2, 1)) / J[:, None, None]
+    w, V = np.linalg.eigh(sigma)
+    plus = V @ (np.maximum(w, 0)[:, :, None] * np.transpose(V, (0, 2, 1)))
+    grads = np.concatenate([-g.sum(axis=1, keepdims=True), g], axis=1)  # (T, 4, 3)
+    # f_k = -J V0 sigma F^-T grad N_k, per part: (T, 4, 3).
+    weight = -(J * np.linalg.det(Dm) / 6)[:, None, None]
+    spatial = grads @ np.linalg.inv(F)                     # rows: F^-T grad N_k
+    fp = weight * spatial @ plus                           # sigma symmetric: (s f)^T = f^T s
+    fm = weight * spatial @ (sigma - plus)
+
+    def m(a):
+        norm = np.linalg.norm(a, axis=-1)[..., None, None]
+        outer = a[..., :, None] * a[..., None, :]
+        return np.divide(outer, norm, out=np.zeros_like(outer), where=norm > 0)
+
+    tensile, compressive = np.zeros((n, 3)), np.zeros((n, 3))
+    sum_m = np.zeros((n, 3, 3))  # sum m(f+) - sum m(f-)
+    np.add.at(tensile, cells, fp)
+    np.add.at(compressive, cells, fm)
+    np.add.at(sum_m, cells, m(fp) - m(fm))
+    sep = 0.5 * (-m(tensile) + m(compressive) + sum_m)
+    expected = np.column_stack([sep[:, 0, 0], sep[:, 1, 1], sep[:, 2, 2], sep[:, 0, 1],
+                                sep[:, 1, 2], sep[:, 0, 2]])
+    scale = np.abs(expected).max()
+    # Not vacuous: both parts at work, and nodes of the surface opening as well as closed ones.
+    assert np.abs(compressive).max() > 0.1 * np.abs(tensile).max() > 0
+    largest = np.linalg.eigvalsh(sep)[:, -1]
+    assert (largest > 1e-3 * scale).sum() > 10 and (largest < 1e-3 * scale).sum() > 10
+    np.testing.assert_allclose(got, expected, atol=1e-9 * scale)
