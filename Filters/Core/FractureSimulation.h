@@ -262,8 +262,8 @@ private:
   // Contact forces on the surface (fragments, cracks, spheres) into ContactForce.
   void ComputeContact(std::vector<Vector3>& sphereForce);
   void RefreshSurface(); // the contact's surface, after splits
-  // The damping solve of step 4: (M + dt C) dv = rhs over the free nodes, dv warm-started
-  // from the last step's.
+  // The damping solve of step 4: (M + dt C) dv = rhs over the free nodes, from the guess in
+  // dv (the last two steps' dv extrapolated).
   void SolveDamping(const std::vector<double>& rhs, std::vector<double>& dv);
   // out = C w (3 per point), C the damping matrix at the current positions.
   void ApplyDamping(const std::vector<double>& w, std::vector<double>& out);
@@ -316,6 +316,7 @@ private:
   std::vector<double> Velocity, Force, Bound, Mass, CrackTime;
   // Step 4's trial velocities, and the damping solve's unknown, right-hand side, work vectors
   // and block-Jacobi preconditioner.
+  std::vector<double> LastDeltaV, PreviousDeltaV; // the solve's start: dv of the last two steps
   std::vector<double> Trial, DeltaV, DampingRhs, Residual, Search, Product, Preconditioned, BlockInverse;
   long DampingIterations = 0;
   std::array<double, NumberOfPhases> PhaseSeconds{};
