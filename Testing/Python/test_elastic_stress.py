@@ -27,9 +27,14 @@ def mesh():
 def _stress_of(mesh, F, law, offset=(0.0, 0.0, 0.0)):
     """vtkElasticStress's output for the homogeneous displacement u = (F - I) X + offset."""
     X = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
+    return _stress_of_displacement(mesh, X @ F.T - X + np.asarray(offset, float), law)
+
+
+def _stress_of_displacement(mesh, u, law=0):
+    """vtkElasticStress's output for the point displacements u."""
     grid = mesh.NewInstance()
     grid.ShallowCopy(mesh)
-    arr = numpy_to_vtk(X @ F.T - X + np.asarray(offset, float), deep=1)
+    arr = numpy_to_vtk(u, deep=1)
     arr.SetName("Displacement")
     grid.GetPointData().AddArray(arr)
     f = vtkElasticStress()
@@ -438,17 +443,8 @@ def test_separation_tensor_at_every_node_from_numpy_element_forces(mesh):
     u = np.column_stack([0.004 * centred[:, 0] * centred[:, 2], -0.002 * centred[:, 0] ** 2,
                          0.001 * centred[:, 1]]) * size.max()
     u += 2e-4 * size.min() * rng.standard_normal(X.shape)
-    grid = mesh.NewInstance()
-    grid.ShallowCopy(mesh)
-    arr = numpy_to_vtk(u, deep=1)
-    arr.SetName("Displacement")
-    grid.GetPointData().AddArray(arr)
-    f = vtkElasticStress()
-    f.SetYoungsModulus(E)
-    f.SetPoissonRatio(NU)
-    f.SetInputData(grid)
-    assert f.GetExecutive().Update() == 1
-    got = vtk_to_numpy(f.GetOutput().GetPointData().GetArray("SeparationTensor"))
+    out = _stress_of_displacement(mesh, u)
+    got = vtk_to_numpy(out.GetPointData().GetArray("SeparationTensor"))
 
     n = len(X)
     x = X + u
