@@ -82,8 +82,8 @@ def _progress_line(algorithm, label):
 
     def report(caller, event):
         progress = caller.GetProgress()
-        if progress < 1.0 and progress - shown[0] < 0.005:  # every half percent is enough
-            return
+        if shown[0] >= 1.0 or (progress < 1.0 and progress - shown[0] < 0.005):
+            return  # done (later updates, e.g. of cached frames, say nothing), or too soon
         shown[0] = progress
         sys.stderr.write(f"\r{label}: {100 * progress:5.1f} %" + ("\n" if progress >= 1.0 else ""))
         sys.stderr.flush()
