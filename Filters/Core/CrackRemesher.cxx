@@ -817,6 +817,10 @@ Id CrackRemesher::ComputeSurface(std::vector<Id>* faces, std::vector<char>* isCr
     std::sort(canonical[i].first.begin(), canonical[i].first.end());
     canonical[i].second = i;
   }
+  if (!isCrack)
+  {
+    return count;
+  }
   std::sort(canonical.begin(), canonical.end());
   isCrack->assign(boundary.size(), 0);
   for (std::size_t i = 0; i + 1 < canonical.size(); ++i)

@@ -132,8 +132,8 @@ public:
   // tet it bounds. O(mesh).
   void ComputeBoundary(
     std::vector<Id>& faces, std::vector<char>& isCrack, std::vector<Id>* faceTets = nullptr) const;
-  // Both at once (either set of outputs may be null), from one pass over the faces; returns
-  // the number of fragments when fragmentOfTet is given.
+  // Both at once, from one pass over the faces; any output may be null (isCrack and faceTets
+  // need faces). Returns the number of fragments when fragmentOfTet is given, else 0.
   Id ComputeSurface(std::vector<Id>* faces, std::vector<char>* isCrack, std::vector<Id>* faceTets,
     std::vector<Id>* fragmentOfTet) const;
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <unordered_map>
+#include <utility>
 
 namespace fracture
 {
@@ -131,7 +132,7 @@ void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
   this->PairsStale = true;
 }
 
-void SurfaceContact::BoxTree::Build(std::vector<BoxedFace>& boxed)
+void SurfaceContact::BoxTree::Build(std::vector<BoxedFace> boxed)
 {
   this->Nodes.clear();
   this->Leaves = std::move(boxed);
@@ -282,7 +283,7 @@ void SurfaceContact::BuildPairs(const std::vector<double>& x)
       b.Hi[i] = hi;
     }
   }
-  this->Tree.Build(boxed);
+  this->Tree.Build(std::move(boxed));
   // The pairs to test until the next build: per surface point, the triangles whose box holds
   // it, that are not its own piece's outer surface nor hold its canonical point, and whose
   // plane it is near (it and they may move by the slack meanwhile).

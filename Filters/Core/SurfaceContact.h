@@ -82,7 +82,7 @@ private:
   class BoxTree
   {
   public:
-    void Build(std::vector<BoxedFace>& boxed); // takes the boxes
+    void Build(std::vector<BoxedFace> boxed);
     // Calls f(face) for every box holding q, but the outer surface of skipFragment (>= 0).
     template <typename F>
     void Visit(const double q[3], Id skipFragment, F&& f) const;

@@ -250,15 +250,8 @@ int TestElasticStress(int, char*[])
         const double tr = s[0] + s[1] + s[2];
         const double EE = s[0] * s[0] + s[1] * s[1] + s[2] * s[2] +
           2 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
-        vtkIdType npts;
-        const vtkIdType* pts;
-        grid->GetCellPoints(c, npts, pts);
         double x[4][3];
-        for (int k = 0; k < 4; ++k)
-        {
-          grid->GetPoint(pts[k], x[k]);
-        }
-        total += SixVolume(x[0], x[1], x[2], x[3]) / 6.0 * (Mu * EE + 0.5 * Lambda * tr * tr);
+        total += fracture_test::TetCorners(grid, c, x) * (Mu * EE + 0.5 * Lambda * tr * tr);
       }
       return total;
     };

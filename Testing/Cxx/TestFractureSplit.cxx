@@ -133,15 +133,8 @@ int TestFractureSplit(int, char*[])
     double volume[2] = { 0, 0 };
     for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
     {
-      vtkIdType npts;
-      const vtkIdType* p;
-      out->GetCellPoints(c, npts, p);
       double x[4][3];
-      for (int k = 0; k < 4; ++k)
-      {
-        out->GetPoint(p[k], x[k]);
-      }
-      volume[static_cast<int>(fragment->GetTuple1(c))] += SixVolume(x[0], x[1], x[2], x[3]) / 6;
+      volume[static_cast<int>(fragment->GetTuple1(c))] += fracture_test::TetCorners(out, c, x);
     }
     ok &= Near("fragment 0 volume", volume[0], 32.0, 1e-12);
     ok &= Near("fragment 1 volume", volume[1], 32.0, 1e-12);

@@ -217,15 +217,8 @@ int TestFractureSplitOneNode(int argc, char* argv[])
     {
       if (holds(mesh, c, node))
       {
-        vtkIdType npts;
-        const vtkIdType* pts;
-        mesh->GetCellPoints(c, npts, pts);
         double x[4][3];
-        for (int k = 0; k < 4; ++k)
-        {
-          mesh->GetPoint(pts[k], x[k]);
-        }
-        star += fracture_test::SixVolume(x[0], x[1], x[2], x[3]) / 6;
+        star += fracture_test::TetCorners(mesh, c, x);
       }
     }
     const double crack = fracture_test::TriangleArea(split->GetCrackSurface());

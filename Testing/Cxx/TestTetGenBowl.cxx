@@ -59,15 +59,8 @@ int TestTetGenBowl(int argc, char* argv[])
       touches &= b[2] <= 1e-12;
       if (b[3] > 0)
       {
-        vtkIdType npts;
-        const vtkIdType* pts;
-        half->GetCellPoints(c, npts, pts);
         double x[4][3];
-        for (int k = 0; k < 4; ++k)
-        {
-          half->GetPoint(pts[k], x[k]);
-        }
-        cut += fracture_test::SixVolume(x[0], x[1], x[2], x[3]) / 6;
+        cut += fracture_test::TetCorners(half, c, x);
       }
     }
     std::cout << "shown half: " << half->GetNumberOfCells() << " tets, volume " << v / stats.TotalVolume

@@ -254,18 +254,12 @@ int TestTetGenTetrahedralize(int, char*[])
     double volume[2] = { 0, 0 };
     for (vtkIdType c = 0; c < two->GetNumberOfCells(); ++c)
     {
-      vtkIdType npts;
-      const vtkIdType* pts;
-      two->GetCellPoints(c, npts, pts);
       double x[4][3];
-      for (int k = 0; k < 4; ++k)
-      {
-        two->GetPoint(pts[k], x[k]);
-      }
+      const double v = fracture_test::TetCorners(two, c, x);
       const int r = static_cast<int>(region->GetTuple1(c));
       if (r == 0 || r == 1)
       {
-        volume[r] += SixVolume(x[0], x[1], x[2], x[3]) / 6.0;
+        volume[r] += v;
       }
       else
       {
