@@ -4,6 +4,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkStaticCleanPolyData.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkIdTypeArray.h"
@@ -273,7 +274,10 @@ bool PointInsideShell(const std::vector<double>& points, const std::vector<std::
 }
 
 //------------------------------------------------------------------------------
-vtkTetGenTetrahedralize::vtkTetGenTetrahedralize() = default;
+vtkTetGenTetrahedralize::vtkTetGenTetrahedralize()
+{
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "MeshSize");
+}
 
 //------------------------------------------------------------------------------
 vtkTetGenTetrahedralize::~vtkTetGenTetrahedralize()
@@ -290,7 +294,7 @@ int vtkTetGenTetrahedralize::FillInputPortInformation(int, vtkInformation* info)
 
 //------------------------------------------------------------------------------
 std::string vtkTetGenTetrahedralize::GetEffectiveSwitches(
-  double enclosedVolume, bool severalRegions) const
+  double enclosedVolume, bool severalRegions, bool sized) const
 {
   std::string s = "z";
   const std::string raw = this->Switches ? this->Switches : "";
@@ -331,6 +335,10 @@ std::string vtkTetGenTetrahedralize::GetEffectiveSwitches(
     if (this->PreserveSurface)
     {
       s += 'Y';
+    }
+    if (sized)
+    {
+      s += 'm';
     }
     s += "O" + std::to_string(this->OptimizationLevel);
     if (this->MaxDihedralAngle > 0.0)
@@ -428,6 +436,31 @@ int vtkTetGenTetrahedralize::RequestData(
   }
   const std::size_t numberOfTriangles = tris.size() / 3;
 
+  // The wanted edge length per surface point, when the surface has the array.
+  vtkDataArray* meshSize = this->GetInputArrayToProcess(0, triangles);
+  if (meshSize)
+  {
+    if (meshSize->GetNumberOfComponents() != 1)
+    {
+      vtkErrorMacro("The mesh size array " << meshSize->GetName() << " has "
+                                           << meshSize->GetNumberOfComponents()
+                                           << " components; give one edge length per point.");
+      return 0;
+    }
+    for (vtkIdType i = 0; i < numberOfPoints; ++i)
+    {
+      const double h = meshSize->GetComponent(i, 0);
+      if (!(h > 0.0) || !std::isfinite(h))
+      {
+        vtkErrorMacro("The mesh size array " << meshSize->GetName() << " is " << h
+                                             << " at point " << i
+                                             << "; every edge length must be positive and "
+                                                "finite.");
+        return 0;
+      }
+    }
+  }
+
   // 3. Topology: closed, manifold shells.
   const fracture::SurfaceTopology topology = fracture::AnalyzeSurface(tris.data(), numberOfTriangles);
   if (numberOfTriangles == 0 || topology.BoundaryEdges > 0)
@@ -509,7 +542,7 @@ int vtkTetGenTetrahedralize::RequestData(
     }
   }
   const bool severalRegions = regions.size() > 5;
-  const std::string switches = this->GetEffectiveSwitches(enclosedVolume, severalRegions);
+  const std::string switches = this->GetEffectiveSwitches(enclosedVolume, severalRegions, meshSize != nullptr);
   vtkDebugMacro("TetGen switches: " << switches);
 
   this->UpdateProgress(0.1);
@@ -538,6 +571,15 @@ int vtkTetGenTetrahedralize::RequestData(
     for (int k = 0; k < 3; ++k)
     {
       f.polygonlist->vertexlist[k] = static_cast<int>(tris[3 * t + k]);
+    }
+  }
+  if (meshSize)
+  {
+    in.numberofpointmtrs = 1;
+    in.pointmtrlist = new REAL[numberOfPoints];
+    for (vtkIdType i = 0; i < numberOfPoints; ++i)
+    {
+      in.pointmtrlist[i] = meshSize->GetComponent(i, 0);
     }
   }
   if (!holes.empty())

@@ -17,7 +17,10 @@
  * `RegionId` is always written.
  *
  * Mesh quality follows the named parameters (RadiusEdgeRatio, MinDihedralAngle, MaxVolume,
- * RelativeMaxVolume, PreserveSurface). Experts can give raw TetGen switches with
+ * RelativeMaxVolume, PreserveSurface). A graded mesh follows a point array of the surface,
+ * input array 0 (default `MeshSize`, used when present): the edge length wanted at each
+ * surface point, which TetGen interpolates inside (its `m`, a size per point); every value must
+ * be positive and finite. Experts can give raw TetGen switches with
  * SetSwitches(); they then replace the named parameters. The filter always adds `z`
  * (zero-based indices) and, unless `V` is given, `Q` (quiet); `A` is added when there are
  * several regions.
@@ -117,7 +120,8 @@ public:
   /**
    * The switches the next (or last) run passes to TetGen, built from the parameters.
    */
-  std::string GetEffectiveSwitches(double enclosedVolume, bool severalRegions) const;
+  std::string GetEffectiveSwitches(
+    double enclosedVolume, bool severalRegions, bool sized = false) const;
 
 protected:
   vtkTetGenTetrahedralize();

@@ -20,8 +20,24 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkDataSet" />
         </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"
+                          optional="1" />
         <Documentation>A closed surface, or a dataset whose outer surface is closed.</Documentation>
       </InputProperty>
+      <StringVectorProperty name="MeshSize" command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            default_values="0 0 0 0 MeshSize">
+        <ArrayListDomain name="array_list" attribute_type="Scalars"
+                         input_domain_name="input_array" none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          A point array of the surface giving the edge length wanted at each point (positive);
+          TetGen grades the mesh inside from it (TetGen m). None: no grading.
+        </Documentation>
+      </StringVectorProperty>
       <DoubleVectorProperty name="RadiusEdgeRatio" command="SetRadiusEdgeRatio"
                             number_of_elements="1" default_values="2.0">
         <DoubleRangeDomain name="range" min="0.0" max="10.0" />

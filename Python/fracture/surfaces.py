@@ -6,9 +6,9 @@ with merged points (a closed, manifold surface that vtkTetGenTetrahedralize acce
 """
 import math
 
-from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
-from vtkmodules.vtkFiltersCore import vtkCleanPolyData, vtkTriangleFilter
+from vtkmodules.vtkFiltersCore import vtkCleanPolyData, vtkDelaunay2D, vtkTriangleFilter
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 
 
@@ -47,9 +47,74 @@ def box(x0, x1):
     return _polydata(*_box_faces(x0, x1))
 
 
-def glass_slab(size=(0.5, 0.5), thickness=0.02):
-    """A square glass pane lying in the xy plane, its bottom face at z = 0."""
-    return box((0.0, 0.0, 0.0), (size[0], size[1], thickness))
+def glass_slab(size=(0.5, 0.5), thickness=0.02, fine=None):
+    """A square glass pane lying in the xy plane, its bottom face at z = 0.
+
+    With ``fine = (x, y, edge, radius)`` its faces are triangulated finer around (x, y): the
+    edge length is ``edge`` within ``radius`` and grows by half the distance beyond, up to the
+    pane's thickness. The point array ``MeshSize`` carries that edge length, so that
+    vtkTetGenTetrahedralize grades the inside the same way (a crack can then run through
+    several tets of the thickness where the pane is struck).
+    """
+    if fine is None:
+        return box((0.0, 0.0, 0.0), (size[0], size[1], thickness))
+    cx, cy, edge, radius = fine
+
+    def spacing(x, y):
+        return min(thickness, edge + 0.5 * max(0.0, math.hypot(x - cx, y - cy) - radius))
+
+    # The border, walked counter-clockwise with the local spacing (the corners kept).
+    corners = [(0.0, 0.0), (size[0], 0.0), (size[0], size[1]), (0.0, size[1])]
+    border = []
+    for (x0, y0), (x1, y1) in zip(corners, corners[1:] + corners[:1]):
+        length, t = math.hypot(x1 - x0, y1 - y0), 0.0
+        while True:
+            border.append((x0 + (x1 - x0) * t / length, y0 + (y1 - y0) * t / length))
+            h = spacing(*border[-1])
+            if t + 1.5 * h > length:  # the last gap, up to the next corner: 0.5 h to 1.5 h
+                break
+            t += h
+    # Inside: rings around (x, y), one spacing apart, each with points one spacing apart.
+    inside, r = [(cx, cy)], spacing(cx, cy)
+    while r < math.hypot(*size):
+        h = spacing(cx + r, cy)
+        n = max(6, round(2.0 * math.pi * r / h))
+        for k in range(n):
+            a = 2.0 * math.pi * (k + 0.5 * (len(inside) % 2)) / n
+            x, y = cx + r * math.cos(a), cy + r * math.sin(a)
+            margin = 0.5 * spacing(x, y)
+            if margin < x < size[0] - margin and margin < y < size[1] - margin:
+                inside.append((x, y))
+        r += h
+    xy = border + inside
+    flat = vtkPolyData()
+    flat.SetPoints(vtkPoints())
+    for x, y in xy:
+        flat.GetPoints().InsertNextPoint(x, y, 0.0)
+    delaunay = vtkDelaunay2D()
+    delaunay.SetInputData(flat)
+    delaunay.Update()
+    n = len(xy)
+    polygons = []
+    ids = vtkIdList()
+    triangles = delaunay.GetOutput().GetPolys()
+    triangles.InitTraversal()
+    while triangles.GetNextCell(ids):
+        a, b, c = (ids.GetId(k) for k in range(3))
+        (xa, ya), (xb, yb), (xc, yc) = xy[a], xy[b], xy[c]
+        if (xb - xa) * (yc - ya) - (yb - ya) * (xc - xa) < 0.0:
+            b, c = c, b
+        polygons += [(a, c, b), (a + n, b + n, c + n)]  # bottom faces down, top faces up
+    m = len(border)
+    polygons += [(k, (k + 1) % m, (k + 1) % m + n, k + n) for k in range(m)]
+    slab = _polydata([(x, y, 0.0) for x, y in xy] + [(x, y, thickness) for x, y in xy], polygons)
+    sizes = vtkDoubleArray()
+    sizes.SetName("MeshSize")
+    for i in range(slab.GetNumberOfPoints()):
+        x, y, _ = slab.GetPoint(i)
+        sizes.InsertNextValue(spacing(x, y))
+    slab.GetPointData().AddArray(sizes)
+    return slab
 
 
 def wall_on_ground(length=2.0, thickness=0.2, height=1.2, margin=0.2, slab_thickness=0.1):

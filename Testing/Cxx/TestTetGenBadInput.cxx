@@ -5,8 +5,10 @@
 #include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
 #include "vtkCubeSource.h"
+#include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -106,6 +108,18 @@ int TestTetGenBadInput(int, char*[])
   vtkSmartPointer<vtkPolyData> nan = Cube(0, 0, 0, 1);
   nan->GetPoints()->SetPoint(3, std::numeric_limits<double>::quiet_NaN(), 0, 0);
   failures += ExpectError("NaN", nan, "NaN or infinite coordinate");
+
+  // A mesh size array with a zero edge length.
+  {
+    vtkSmartPointer<vtkPolyData> cube = Cube(0, 0, 0, 1);
+    vtkNew<vtkDoubleArray> size;
+    size->SetName("MeshSize");
+    size->SetNumberOfValues(cube->GetNumberOfPoints());
+    size->Fill(0.1);
+    size->SetValue(5, 0.0);
+    cube->GetPointData()->AddArray(size);
+    failures += ExpectError("zero mesh size", cube, "every edge length must be positive");
+  }
 
   // Raw switches asking for quadratic tets.
   {

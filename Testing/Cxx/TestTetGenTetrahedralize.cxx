@@ -281,6 +281,54 @@ int TestTetGenTetrahedralize(int, char*[])
     ok &= Near("block volume", MeasureTets(tetgen->GetOutput()).TotalVolume, 1.0 * 1.5 * 2.0, 1e-12);
   }
 
+  // A graded mesh: MeshSize asks for edges of 0.1 in the upper half of a unit sphere and 0.4
+  // in the lower half (the surface triangles are about 0.26 long).
+  {
+    vtkSmartPointer<vtkPolyData> sphere = Sphere(1.0, 24);
+    vtkNew<vtkDoubleArray> size;
+    size->SetName("MeshSize");
+    for (vtkIdType i = 0; i < sphere->GetNumberOfPoints(); ++i)
+    {
+      size->InsertNextValue(sphere->GetPoint(i)[2] > 0.0 ? 0.1 : 0.4);
+    }
+    sphere->GetPointData()->AddArray(size);
+    tetgen->SetInputData(sphere);
+    ok &= CheckMeshOfSurface("sphere, graded by MeshSize", sphere, tetgen);
+    ok &= Check(tetgen->GetEffectiveSwitches(1.0, false, true).find('m') != std::string::npos,
+      "a mesh size array adds TetGen's m");
+    // The mean edge of the tets wholly above z = 0.3 and wholly below z = -0.3.
+    vtkUnstructuredGrid* grid = tetgen->GetOutput();
+    double sum[2] = { 0.0, 0.0 };
+    int count[2] = { 0, 0 };
+    for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+    {
+      double x[4][3];
+      TetCorners(grid, c, x);
+      double lowest = 1.0, highest = -1.0, edges = 0.0;
+      for (int i = 0; i < 4; ++i)
+      {
+        lowest = std::min(lowest, x[i][2]);
+        highest = std::max(highest, x[i][2]);
+        for (int j = i + 1; j < 4; ++j)
+        {
+          edges += std::sqrt(vtkMath::Distance2BetweenPoints(x[i], x[j])) / 6.0;
+        }
+      }
+      const int half = lowest > 0.3 ? 0 : highest < -0.3 ? 1 : -1;
+      if (half >= 0)
+      {
+        sum[half] += edges;
+        ++count[half];
+      }
+    }
+    const double fine = sum[0] / std::max(1, count[0]), coarse = sum[1] / std::max(1, count[1]);
+    std::cout << "graded sphere: mean edge " << fine << " above, " << coarse << " below ("
+              << count[0] << " and " << count[1] << " tets)\n";
+    ok &= Check(fine < 0.15, "the fine half's edges are near the asked 0.1");
+    ok &= Check(coarse > 0.2, "the coarse half keeps edges near the surface's 0.26");
+    sphere->GetPointData()->RemoveArray("MeshSize");
+  }
+
   std::cout << "effective default switches: " << tetgen->GetEffectiveSwitches(1.0, false) << "\n";
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
