@@ -236,26 +236,32 @@ def cmd_levelset(args):
 def _scene_for(args):
     """The named scene, or one made from a user's file and the command-line materials."""
     from . import scenes
+    # What the command line gives replaces the scene's own (a user's file starts from the
+    # glass's constants of Table 1).
+    given = {}
+    if args.lame:
+        given.update(lam=args.lame[0], mu=args.lame[1])
+    if args.damping:
+        given.update(phi=args.damping[0], psi=args.damping[1])
+    for key, value in (("rho", args.density), ("tau", args.toughness)):
+        if value is not None:
+            given[key] = value
+    if args.max_volume > 0:  # a coarser or finer mesh of the same scene
+        given["max_volume"] = args.max_volume
+    if args.ball:  # another obstacle
+        x, y, z, r, m, vx, vy, vz = args.ball
+        given["ball"] = dict(center=(x, y, z), radius=r, mass=m, velocity=(vx, vy, vz))
+    if args.velocity:
+        given["initial_velocity"] = tuple(args.velocity)
     if args.scene in scenes.SCENES:
-        scene = scenes.SCENES[args.scene]
-        if args.max_volume > 0:  # a coarser or finer mesh of the same scene
-            scene = dataclasses.replace(scene, max_volume=args.max_volume)
-        if args.ball:  # another obstacle for the same scene
-            x, y, z, r, m, vx, vy, vz = args.ball
-            scene = dataclasses.replace(scene, ball=dict(center=(x, y, z), radius=r, mass=m,
-                                                         velocity=(vx, vy, vz)))
-        return scene, None
+        return dataclasses.replace(scenes.SCENES[args.scene], **given), None
     data = read_data(args.scene)
     name = os.path.splitext(os.path.basename(args.scene))[0]
+    glass = scenes.GLASS
     scene = scenes.Scene(name, f"the user's {args.scene}", lambda: data, args.max_volume,
-                         lam=args.lame[0], mu=args.lame[1], phi=args.damping[0],
-                         psi=args.damping[1], rho=args.density, tau=args.toughness,
+                         **{**glass, **given},
                          end_time=args.end_time or 0.05, frame_interval=args.frame_interval or 0.002,
                          paper_minutes_per_second=float("nan"))
-    if args.ball:
-        x, y, z, r, m, vx, vy, vz = args.ball
-        scene.ball = dict(center=(x, y, z), radius=r, mass=m, velocity=(vx, vy, vz))
-    scene.initial_velocity = tuple(args.velocity)
     bounds = data.GetBounds()
     scene.camera = dict(focal_point=[(bounds[2 * i] + bounds[2 * i + 1]) / 2 for i in range(3)])
     size = max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
@@ -373,6 +379,8 @@ def cmd_simulate(args):
         "removed_volume_fraction": sim.GetRemovedVolumeFraction(),
         "softened_volume_fraction": sim.GetSoftenedVolumeFraction(),
         "wall_time": round(seconds or 0.0, 3), "failed": failed,
+        "material": {"lambda": scene.lam, "mu": scene.mu, "phi": scene.phi, "psi": scene.psi,
+                     "rho": scene.rho, "tau": scene.tau},
     }
     # The rest of the filter's time: frames (fragments, checks, field data) and their files.
     summary["frames_and_output_seconds"] = round(
@@ -383,7 +391,25 @@ def cmd_simulate(args):
         summary["tet_steps_per_second"] = (sim.GetNumberOfSteps() * (tets + summary["tets_initial"])
                                            / 2 / seconds)
 
+    def write_summary():
+        with open(os.path.join(args.out, "summary.json"), "w") as f:
+            json.dump(summary, f, indent=2)
+
+    # The level sets and the summary first: a picture that cannot be made loses nothing else.
     if not failed and not args.no_pictures:
+        vdb = vtkOpenVDBWriter()
+        vdb.SetInputData(sim.GetOutput())
+        vdb.SetFileName(os.path.join(args.out, scene.name + ".vdb"))
+        vdb.SetDensity(scene.rho)
+        if vdb.Write():
+            summary["vdb"] = vdb.GetFileName()
+    write_summary()
+    # VTK's X11 render window aborts the process without an X server: no pictures then.
+    can_render = bool(os.environ.get("DISPLAY")) or sys.platform in ("win32", "darwin")
+    if not failed and not args.no_pictures and not can_render:
+        print("no pictures: DISPLAY is not set (run under xvfb-run for the PNGs and the "
+              "animation); the frames, summary.json and the .vdb are written", file=sys.stderr)
+    if not failed and not args.no_pictures and can_render:
         from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
         times = sim.GetOutputInformation(0).Get(vtkStreamingDemandDrivenPipeline.TIME_STEPS())
         renderer = FrameRenderer(scene.camera, scene.ground_height)
@@ -409,16 +435,14 @@ def cmd_simulate(args):
         write_png(renderer.window, os.path.join(args.out, scene.name + ".png"))
         renderer.close()
         summary["png"] = os.path.join(args.out, scene.name + ".png")
+        for view, camera in scene.views.items():
+            other = FrameRenderer(camera, scene.ground_height)
+            other.show(sim.GetOutput(), sim.GetCrackSurface(), sim.GetObstacleSurface())
+            summary[f"png_{view}"] = os.path.join(args.out, f"{scene.name}_{view}.png")
+            write_png(other.window, summary[f"png_{view}"])
+            other.close()
         summary["animation"] = movie.GetFileName()
-
-        vdb = vtkOpenVDBWriter()
-        vdb.SetInputData(sim.GetOutput())
-        vdb.SetFileName(os.path.join(args.out, scene.name + ".vdb"))
-        vdb.SetDensity(scene.rho)
-        if vdb.Write():
-            summary["vdb"] = vdb.GetFileName()
-    with open(os.path.join(args.out, "summary.json"), "w") as f:
-        json.dump(summary, f, indent=2)
+        write_summary()
     print(json.dumps(summary))
     return 1 if failed else 0
 
@@ -506,14 +530,16 @@ def build_parser():
     m.add_argument("--crack-speed", type=float,
                    help="the fastest a crack runs, m/s (default 0: the Rayleigh wave speed)")
     m.add_argument("--no-pictures", action="store_true", help="skip PNG, animation and .vdb")
-    u = m.add_argument_group("for a user's file (constants as in the paper's Table 1)")
-    u.add_argument("--lame", type=float, nargs=2, default=(1.04e8, 1.04e8), metavar=("LAMBDA", "MU"))
-    u.add_argument("--damping", type=float, nargs=2, default=(0.0, 6760.0), metavar=("PHI", "PSI"))
-    u.add_argument("--density", type=float, default=2588.0)
-    u.add_argument("--toughness", type=float, default=10140.0)
+    u = m.add_argument_group(
+        "material and set-up: replace a scene's own; a user's file starts from Table 1's glass "
+        "(lambda = mu = 1.04e8, phi 0, psi 6760, rho 2588, tau 10140)")
+    u.add_argument("--lame", type=float, nargs=2, metavar=("LAMBDA", "MU"))
+    u.add_argument("--damping", type=float, nargs=2, metavar=("PHI", "PSI"))
+    u.add_argument("--density", type=float)
+    u.add_argument("--toughness", type=float)
     u.add_argument("--max-volume", type=float, default=0.0,
-                   help="TetGen's largest tet (m^3) for a surface; also overrides a scene's")
-    u.add_argument("--velocity", type=float, nargs=3, default=(0.0, 0.0, 0.0), help="initial velocity")
+                   help="TetGen's largest tet (m^3) for a surface")
+    u.add_argument("--velocity", type=float, nargs=3, help="initial velocity")
     u.add_argument("--ball", type=float, nargs=8, metavar=("X", "Y", "Z", "R", "MASS", "VX", "VY", "VZ"),
                    help="a rigid ball obstacle")
     m.set_defaults(run=cmd_simulate)

@@ -32,6 +32,7 @@ class Scene:
     ground_height: float = 0.0
     initial_velocity: Tuple[float, float, float] = (0.0, 0.0, 0.0)
     camera: dict = field(default_factory=dict)  # position, focal point, view up
+    views: dict = field(default_factory=dict)   # more pictures of the last frame: name -> camera
 
 
 def _moved(surface, dx=0.0, dy=0.0, dz=0.0):
@@ -48,8 +49,13 @@ def _moved(surface, dx=0.0, dy=0.0, dz=0.0):
 
 def _glass():
     from .surfaces import glass_slab
-    # A 60 x 60 x 5 cm glass slab held at its rim, 30 cm above the ground, centred on z.
-    return _moved(glass_slab(size=(0.6, 0.6), thickness=0.05), -0.3, -0.3, 0.3)
+    # A 60 x 60 x 9 cm glass slab held at its rim, 30 cm above the ground, centred on z;
+    # three tets through its thickness within 15 cm of the impact, coarser towards the rim.
+    # Table 1's toughness is a force, so the stress a mesh breaks at grows as its tets shrink
+    # (about tau / h^2): tets of 3 cm crack at a few per cent of strain, as the paper's glass
+    # does, and three of them make a 9 cm slab (README, "The glass slab").
+    return _moved(glass_slab(size=(0.6, 0.6), thickness=0.09, fine=(0.32, 0.31, 0.03, 0.15)),
+                  -0.3, -0.3, 0.3)
 
 
 def _wall():
@@ -85,12 +91,16 @@ SCENES = {
         "glass", "a glass slab held at its rim, struck in the middle by a heavy weight (Fig. 1)",
         _glass, max_volume=2e-5, **GLASS, end_time=0.03, frame_interval=0.001,
         paper_minutes_per_second=273.0,
-        # An 80 kg steel ball (7,850 kg/m^3: 13.5 cm radius) 1 mm above the slab at 25 m/s
-        # (a 32 m drop): at 12 m/s the slab bends it back with a ring of cracks, unbroken.
-        ball=dict(center=(0.02, 0.01, 0.351 + 0.135), radius=0.135, mass=80.0,
-                  velocity=(0.0, 0.0, -25.0)),
+        # An 80 kg steel ball (7,850 kg/m^3: 13.5 cm radius) 1 mm above the slab at 40 m/s
+        # (an 82 m drop): at 25 m/s the slab cracks radially underneath and in a ring on top
+        # but stays one piece.
+        ball=dict(center=(0.02, 0.01, 0.391 + 0.135), radius=0.135, mass=80.0,
+                  velocity=(0.0, 0.0, -40.0)),
         fixed_rim=0.03,
-        camera=dict(position=(0.9, -1.1, 1.0), focal_point=(0.0, 0.0, 0.25), view_up=(0, 0, 1))),
+        camera=dict(position=(0.9, -1.1, 1.0), focal_point=(0.0, 0.0, 0.25), view_up=(0, 0, 1)),
+        # The underside, where the radial cracks run.
+        views={"below": dict(position=(0.3, -0.5, -0.6), focal_point=(0.0, 0.0, 0.3),
+                             view_up=(0, 0, 1))}),
     "wall": _wall_scene("wall", "an adobe wall fixed to the ground, hit by a wrecking ball (Fig. 7)",
                         ADOBE, ball_mass=400.0, paper_minutes=399.0),
     "wall-heavy": _wall_scene("wall-heavy",

@@ -26,10 +26,10 @@ def test_glass_scene_short_run(tmp_path, display, baseline_dir, image_check):
     assert summary["fracture_events"] > 0
     assert summary["tets_final"] > summary["tets_initial"]
     assert abs(summary["simulated_time"] - 0.002) < 1e-5
-    for name in ("glass.pvd", "glass.png", "glass.ogv", "glass.vdb"):
+    for name in ("glass.pvd", "glass.png", "glass_below.png", "glass.ogv", "glass.vdb"):
         assert (out / name).stat().st_size > 0
 
-    # The last frame: the material volume of the 60 x 60 x 5 cm slab, exactly.
+    # The last frame: the material volume of the 60 x 60 x 9 cm slab, exactly.
     reader = vtkXMLUnstructuredGridReader()
     reader.SetFileName(str(out / "glass" / "glass_4.vtu"))
     reader.Update()
@@ -38,12 +38,13 @@ def test_glass_scene_short_run(tmp_path, display, baseline_dir, image_check):
     c = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
     volumes = np.linalg.det(np.stack([X[c[:, k]] - X[c[:, 0]] for k in (1, 2, 3)], axis=1)) / 6
     assert volumes.min() > 0
-    assert volumes.sum() == pytest.approx(0.6 * 0.6 * 0.05, rel=1e-12)
-    # The ball pushed the slab's middle down; the clamped rim did not move.
+    assert volumes.sum() == pytest.approx(0.6 * 0.6 * 0.09, rel=1e-12)
+    # The ball pushed the slab's middle down; the outer centimetre of the clamped 3 cm rim did
+    # not move (a crack that reaches the rim adds free nodes on edges from it into the slab).
     x = vtk_to_numpy(grid.GetPoints().GetData())
     u = x - X
     middle = np.hypot(X[:, 0], X[:, 1]) < 0.05
-    rim = (np.abs(X[:, 0]) > 0.28) | (np.abs(X[:, 1]) > 0.28)
+    rim = (np.abs(X[:, 0]) > 0.29) | (np.abs(X[:, 1]) > 0.29)
     assert u[middle, 2].mean() < -1e-3
     assert np.abs(u[rim]).max() == 0.0
 
@@ -78,11 +79,11 @@ def test_glass_scene_short_run(tmp_path, display, baseline_dir, image_check):
     crack_set = {tuple(f) for f in np.sort(faces, axis=1)}
     assert len(crack_set) == len(faces)
     # ... and the crack is exactly the cracked mesh's boundary off the slab's six faces (in
-    # material coordinates, x, y = +-0.3 and z = 0.3, 0.35): nothing cracked is left out.
+    # material coordinates, x, y = +-0.3 and z = 0.3, 0.39): nothing cracked is left out.
     def on_slab_face(f):
         p = X[list(f)]
         return any(np.abs(p[:, i] - v).max() < 1e-9
-                   for i, values in ((0, (-0.3, 0.3)), (1, (-0.3, 0.3)), (2, (0.3, 0.35)))
+                   for i, values in ((0, (-0.3, 0.3)), (1, (-0.3, 0.3)), (2, (0.3, 0.39)))
                    for v in values)
     boundary = {f for f, count in tet_faces.items() if count == 1}
     assert crack_set == {f for f in boundary if not on_slab_face(f)}
@@ -95,8 +96,8 @@ def test_glass_scene_short_run(tmp_path, display, baseline_dir, image_check):
     reference_area = 0.5 * np.linalg.norm(np.cross(X[faces[:, 1]] - X[faces[:, 0]],
                                                    X[faces[:, 2]] - X[faces[:, 0]]), axis=1).sum()
     assert area > 0 and 1 <= sheets <= len(faces) // 2
-    # The ball: 13.5 cm radius, above (0.02, 0.01), down from 0.486 m by less than its
-    # 25 m/s would take it in 2 ms (the slab brakes it), touching the slab's top (no node
+    # The ball: 13.5 cm radius, above (0.02, 0.01), down from 0.526 m by less than its
+    # 40 m/s would take it in 2 ms (the slab brakes it), touching the slab's top (no node
     # more than 2 % of its radius inside the ball or off it).
     balls = vtkXMLPolyDataReader()
     balls.SetFileName(str(out / "glass" / "glass_obstacle_4.vtp"))
@@ -106,8 +107,8 @@ def test_glass_scene_short_run(tmp_path, display, baseline_dir, image_check):
     radius = np.linalg.norm(ball - centre, axis=1)
     assert radius.min() == pytest.approx(0.135, rel=1e-5) and radius.max() == pytest.approx(0.135, rel=1e-5)
     assert centre[:2] == pytest.approx([0.02, 0.01], abs=1e-3)
-    drop = 0.486 - centre[2]
-    assert 0 < drop < 25.0 * summary["simulated_time"]
+    drop = 0.526 - centre[2]
+    assert 0 < drop < 40.0 * summary["simulated_time"]
     gap = np.linalg.norm(x - centre, axis=1).min() / 0.135
     assert 0.98 < gap < 1.02
     print(f"glass at {summary['simulated_time']:.4g} s: {n} fragments, fractions "

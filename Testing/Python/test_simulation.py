@@ -4,6 +4,7 @@ pulled apart breaking in two at the notch, conservation across splits, bad input
 the command line's summary."""
 import json
 import math
+import os
 import subprocess
 import sys
 
@@ -252,15 +253,24 @@ def test_command_line_simulates_a_user_mesh(tmp_path):
     writer.SetFileName(str(mesh))
     writer.Write()
     out = tmp_path / "run"
+    # As on a cluster node: no X server. The frames, summary.json and the level sets are
+    # written all the same, the pictures skipped with one line.
+    headless = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
     result = subprocess.run(
         [sys.executable, "-m", "fracture", "simulate", str(mesh), "--out", str(out),
-         "--end-time", "0.01", "--frame-interval", "0.005", "--no-pictures",
+         "--end-time", "0.01", "--frame-interval", "0.005",
          "--lame", "2e7", "2e7", "--density", "2500", "--toughness", "1e9",
          "--snap-distance", "0.1", "--snap-angle", "0.2", "--min-step-fraction", "0.2",
          "--crack-speed", "100"],
-        capture_output=True, text=True)
+        capture_output=True, text=True, env=headless)
     assert result.returncode == 0, result.stderr
+    assert result.stderr.count("no pictures: DISPLAY is not set") == 1
+    assert (out / "cube.vdb").stat().st_size > 0 and not (out / "cube.png").exists()
     summary = json.loads((out / "summary.json").read_text())
+    assert summary["vdb"] == str(out / "cube.vdb")
+    # A user's file starts from Table 1's glass; what the command line gives replaces it.
+    assert summary["material"] == {"lambda": 2e7, "mu": 2e7, "phi": 0.0, "psi": 6760.0,
+                                   "rho": 2500.0, "tau": 1e9}
     for key in ("tets_initial", "tets_final", "nodes_final", "fragments", "fracture_events",
                 "steps", "simulated_time", "wall_time"):
         assert key in summary
@@ -269,6 +279,20 @@ def test_command_line_simulates_a_user_mesh(tmp_path):
     assert abs(summary["simulated_time"] - 0.01) < 1e-4
     assert 0.0 <= summary["softened_volume_fraction"] <= 1.0
     assert (out / "cube.pvd").exists()
+
+
+def test_command_line_options_replace_a_scenes_own(tmp_path):
+    out = tmp_path / "bowl"
+    result = subprocess.run(
+        [sys.executable, "-m", "fracture", "simulate", "bowl-1", "--out", str(out),
+         "--end-time", "2e-5", "--no-pictures", "--max-volume", "1e-5",
+         "--lame", "3e6", "4e6", "--damping", "100", "200", "--toughness", "20"],
+        capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    summary = json.loads((out / "summary.json").read_text())
+    # Given: lambda, mu, phi, psi, tau; kept: bowl-1's density (Table 1).
+    assert summary["material"] == {"lambda": 3e6, "mu": 4e6, "phi": 100.0, "psi": 200.0,
+                                   "rho": 1013.0, "tau": 20.0}
 
 
 @pytest.mark.slow
