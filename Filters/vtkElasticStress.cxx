@@ -110,6 +110,14 @@ vtkSmartPointer<vtkDoubleArray> NewArray(bool wanted, const char* name, int comp
   auto a = vtkSmartPointer<vtkDoubleArray>::New();
   a->SetName(name);
   a->SetNumberOfComponents(components);
+  // Tensors name their components, so that readers (vtkFractureCriterion, ParaView) know
+  // the layout: symmetric in VTK's order, full row-major.
+  static const char* const symmetric[6] = { "XX", "YY", "ZZ", "XY", "YZ", "XZ" };
+  static const char* const full[9] = { "XX", "XY", "XZ", "YX", "YY", "YZ", "ZX", "ZY", "ZZ" };
+  for (int k = 0; (components == 6 || components == 9) && k < components; ++k)
+  {
+    a->SetComponentName(k, components == 6 ? symmetric[k] : full[k]);
+  }
   const vtkIdType values = static_cast<vtkIdType>(components) * tuples;
   if (zeroed)
   {

@@ -21,6 +21,7 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkCellArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -74,20 +75,21 @@ void ForEachCell(vtkDataSet* data, Visit&& visit)
   }
 }
 
-// The tensor as 6 doubles per entity: the array's own memory when it already is that,
-// else a symmetric copy (9 components, or another type).
-std::vector<double> SymmetricTensors(vtkDataArray* a, const double*& data)
+// The tensor as 6 doubles per entity in VTK's order, symmetric component k from input
+// component order[k]: the array's own memory when it already is that, else a copy.
+std::vector<double> SymmetricTensors(vtkDataArray* a, const int order[6], const double*& data)
 {
   std::vector<double> copy;
   vtkDoubleArray* d = vtkDoubleArray::FastDownCast(a);
-  if (d && a->GetNumberOfComponents() == 6)
+  const bool full = a->GetNumberOfComponents() == 9;
+  const bool inOrder = std::is_sorted(order, order + 6);
+  if (d && !full && inOrder)
   {
     data = d->GetPointer(0);
     return copy;
   }
   const vtkIdType n = a->GetNumberOfTuples();
   copy.resize(6 * n);
-  const bool full = a->GetNumberOfComponents() == 9;
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     double t[9];
     for (vtkIdType i = begin; i < end; ++i)
@@ -99,12 +101,22 @@ std::vector<double> SymmetricTensors(vtkDataArray* a, const double*& data)
       }
       else
       {
-        std::copy(t, t + 6, &copy[6 * i]);
+        for (int k = 0; k < 6; ++k)
+        {
+          copy[6 * i + k] = t[order[k]];
+        }
       }
     }
   });
   data = copy.data();
   return copy;
+}
+
+const char* LayoutText(int layout)
+{
+  static const char* const text[3] = { "VTK (XX YY ZZ XY YZ XZ)", "Abaqus (S11 S22 S33 S12 S13 S23)",
+    "Voigt (XX YY ZZ YZ XZ XY)" };
+  return text[layout];
 }
 }
 
@@ -226,7 +238,27 @@ int vtkFractureCriterion::RequestData(
 
   // 3. Evaluate every entity.
   const double* tensors = nullptr;
-  const std::vector<double> copy = SymmetricTensors(tensor, tensors);
+  // The components' order: from their names, else the layout property (said in a warning).
+  int order[6];
+  fracture::SymmetricTensorOrder(static_cast<fracture::TensorLayout>(this->TensorLayout), order);
+  if (components == 6)
+  {
+    const char* names[6];
+    for (int k = 0; k < 6; ++k)
+    {
+      names[k] = tensor->GetComponentName(k);
+    }
+    if (!fracture::SymmetricTensorOrderFromNames(names, order))
+    {
+      vtkWarningMacro("The tensor array `" << (tensor->GetName() ? tensor->GetName() : "")
+                                           << "` does not name its components as axis pairs; "
+                                              "it is read in the "
+                                           << LayoutText(this->TensorLayout)
+                                           << " layout. Set TensorLayout (VTK, Abaqus, Voigt) "
+                                              "if the solver wrote another order.");
+    }
+  }
+  const std::vector<double> copy = SymmetricTensors(tensor, order, tensors);
   fracture::CriterionParameters parameters;
   parameters.Kind = static_cast<fracture::Criterion>(this->Criterion);
   parameters.TensileToCompressive = this->Threshold / this->CompressiveStrength;
@@ -338,6 +370,7 @@ void vtkFractureCriterion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Criterion: " << this->Criterion << "\n";
   os << indent << "Threshold: " << this->Threshold << "\n";
   os << indent << "CompressiveStrength: " << this->CompressiveStrength << "\n";
+  os << indent << "TensorLayout: " << LayoutText(this->TensorLayout) << "\n";
   os << indent << "NumberOfCandidates: " << this->NumberOfCandidates << "\n";
   os << indent << "WorstMargin: " << this->WorstMargin << "\n";
 }

@@ -3,7 +3,10 @@
  * @brief   tag where a body would fracture, and along which plane, from a stress field
  *
  * Input array 0 (SetInputArrayToProcess) is a symmetric tensor on points or cells, with 6
- * components (XX, YY, ZZ, XY, YZ, XZ) or 9 (row-major; its symmetric part is used). Without
+ * components or 9 (row-major; its symmetric part is used). The order of 6 components comes
+ * from their names when they name the six pairs of axes (XX, Sxx, S11, s_xx, ... in any
+ * case, after any prefix: see fracture::SymmetricTensorOrderFromNames), else from
+ * TensorLayout (VTK's XX YY ZZ XY YZ XZ by default; a warning then names the layout). Without
  * a selection the filter takes the point array `SeparationTensor`, else the cell array
  * `CauchyStress`, else the point array `CauchyStress`. The tensor may come from
  * vtkElasticStress or from another solver's result file (e.g. a CalculiX or Abaqus export).
@@ -90,6 +93,26 @@ public:
 
   ///@{
   /**
+   * The order of a 6-component tensor whose components are not named: VTK (XX YY ZZ XY YZ
+   * XZ; also CalculiX's XX YY ZZ XY YZ ZX), ABAQUS (S11 S22 S33 S12 S13 S23, also
+   * Code_Aster's) or VOIGT (XX YY ZZ YZ XZ XY). Named components take precedence.
+   * Default VTK.
+   */
+  enum TensorLayouts
+  {
+    VTK_LAYOUT = 0,
+    ABAQUS_LAYOUT = 1,
+    VOIGT_LAYOUT = 2
+  };
+  vtkSetClampMacro(TensorLayout, int, VTK_LAYOUT, VOIGT_LAYOUT);
+  vtkGetMacro(TensorLayout, int);
+  void SetTensorLayoutToVTK() { this->SetTensorLayout(VTK_LAYOUT); }
+  void SetTensorLayoutToAbaqus() { this->SetTensorLayout(ABAQUS_LAYOUT); }
+  void SetTensorLayoutToVoigt() { this->SetTensorLayout(VOIGT_LAYOUT); }
+  ///@}
+
+  ///@{
+  /**
    * Results of the last execution: the number of candidate nodes and the largest margin.
    */
   vtkGetMacro(NumberOfCandidates, vtkIdType);
@@ -105,6 +128,7 @@ protected:
   int Criterion = SEPARATION_TENSOR;
   double Threshold = 1e6;
   double CompressiveStrength = 1e7;
+  int TensorLayout = VTK_LAYOUT;
   vtkIdType NumberOfCandidates = 0;
   double WorstMargin = 0.0;
 

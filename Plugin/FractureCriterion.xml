@@ -73,6 +73,19 @@
                                    property="Criterion" value="4" />
         </Hints>
       </DoubleVectorProperty>
+      <IntVectorProperty name="TensorLayout" command="SetTensorLayout" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="VTK (XX YY ZZ XY YZ XZ)" />
+          <Entry value="1" text="Abaqus (S11 S22 S33 S12 S13 S23)" />
+          <Entry value="2" text="Voigt (XX YY ZZ YZ XZ XY)" />
+        </EnumerationDomain>
+        <Documentation>
+          The order of a 6-component tensor whose components are not named. Components named
+          as pairs of axes (XX, Sxx, S11, s_xx, ...) are read by their names; otherwise this
+          layout is used and a warning says so.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Fracture" />
       </Hints>

@@ -4,8 +4,9 @@
 #include "ElasticityBatch.h"
 
 #include <algorithm>
-
+#include <cctype>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace fracture
@@ -111,6 +112,55 @@ void EvaluateCriteria(const double* tensors, std::ptrdiff_t count, const Criteri
       values[entity[l]] = FromEigen(s, v1, v3, p, normals + 3 * entity[l]);
     }
   }
+}
+
+
+void SymmetricTensorOrder(TensorLayout layout, int order[6])
+{
+  static const int orders[3][6] = { { 0, 1, 2, 3, 4, 5 }, { 0, 1, 2, 3, 5, 4 },
+    { 0, 1, 2, 5, 3, 4 } };
+  const int* o = orders[static_cast<int>(layout)];
+  std::copy(o, o + 6, order);
+}
+
+bool SymmetricTensorOrderFromNames(const char* const names[6], int order[6])
+{
+  int found[6];
+  bool seen[6] = { false, false, false, false, false, false };
+  for (int c = 0; c < 6; ++c)
+  {
+    // The last two characters that are letters or digits.
+    const char* name = names[c] ? names[c] : "";
+    int axes[2] = { -1, -1 }, count = 0;
+    for (std::size_t i = std::strlen(name); i-- > 0 && count < 2;)
+    {
+      if (!std::isalnum(static_cast<unsigned char>(name[i])))
+      {
+        continue;
+      }
+      const char* axis = std::strchr("xyz123", std::tolower(static_cast<unsigned char>(name[i])));
+      if (!axis)
+      {
+        return false;
+      }
+      axes[1 - count++] = static_cast<int>(axis - "xyz123") % 3;
+    }
+    if (count < 2)
+    {
+      return false;
+    }
+    // VTK's index of the pair: the diagonal 0-2, then XY 3, YZ 4, XZ 5.
+    const int a = std::min(axes[0], axes[1]), b = std::max(axes[0], axes[1]);
+    const int k = a == b ? a : (a == 0 && b == 1) ? 3 : (a == 1 && b == 2) ? 4 : 5;
+    if (seen[k])
+    {
+      return false;
+    }
+    seen[k] = true;
+    found[k] = c;
+  }
+  std::copy(found, found + 6, order);
+  return true;
 }
 
 }

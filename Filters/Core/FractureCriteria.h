@@ -44,6 +44,22 @@ double EvaluateCriterion(const double* t, const CriterionParameters& p, double n
 void EvaluateCriteria(const double* tensors, std::ptrdiff_t count, const CriterionParameters& p,
   double* values, double* normals);
 
+// The orders in which solvers write a symmetric tensor's 6 components.
+enum class TensorLayout : int
+{
+  VTK = 0,    // XX YY ZZ XY YZ XZ (vtkMath; CalculiX's XX YY ZZ XY YZ ZX is the same)
+  Abaqus = 1, // S11 S22 S33 S12 S13 S23: XX YY ZZ XY XZ YZ (also Code_Aster's SIXX .. SIYZ)
+  Voigt = 2   // XX YY ZZ YZ XZ XY (Voigt notation)
+};
+
+// order[k]: the input component that holds VTK's component k (XX YY ZZ XY YZ XZ).
+void SymmetricTensorOrder(TensorLayout layout, int order[6]);
+
+// The order from the components' names, when each of the six names ends in a distinct pair of
+// axes: x, y, z or 1, 2, 3, any case, after any prefix ("S11", "Sxx", "s_xx", "XX",
+// "Stress-ZX"). Returns false (order untouched) otherwise.
+bool SymmetricTensorOrderFromNames(const char* const names[6], int order[6]);
+
 // A 9-component row-major tensor as its symmetric part (6 components).
 inline void SymmetricPart(const double* full, double* sym)
 {

@@ -3,7 +3,7 @@
 Subcommands read and write files VTK can read:
     tetrahedralize SURFACE --out MESH.vtu [--png PICTURE.png] [quality options]
     stress MESH --out RESULT.vtu [--youngs-modulus E] [--poisson-ratio NU] [--law LAW]
-    criterion DATA --out TAGGED.vtu [--tensor NAME --cells] [--criterion C] [--threshold T]
+    criterion DATA --out TAGGED.vtu [--tensor NAME --cells] [--tensor-layout L] [--criterion C] [--threshold T]
     split TAGGED.vtu --out PIECES.vtu [--cracks CRACKS.vtp] [--snap-distance D] [--snap-angle A]
     levelset PIECES.vtu --out FRAGMENTS.vdb [--surfaces SMOOTH.vtp] [--voxel-size H]
     simulate SCENE --out DIR [--end-time SECONDS] [material and run options]
@@ -169,6 +169,7 @@ def cmd_criterion(args):
     getattr(criterion, "SetCriterionTo" + CRITERIA[args.criterion])()
     criterion.SetThreshold(args.threshold)
     criterion.SetCompressiveStrength(args.compressive_strength)
+    getattr(criterion, "SetTensorLayoutTo" + {"vtk": "VTK", "abaqus": "Abaqus", "voigt": "Voigt"}[args.tensor_layout])()
     if args.tensor:
         criterion.SetInputArrayToProcess(0, 0, 0, 1 if args.cells else 0, args.tensor)
     criterion.SetInputData(data)
@@ -488,6 +489,10 @@ def build_parser():
     c.add_argument("--threshold", type=float, default=1e6,
                    help="toughness (separation) or strength")
     c.add_argument("--compressive-strength", type=float, default=1e7, help="Mohr-Coulomb only")
+    c.add_argument("--tensor-layout", choices=("vtk", "abaqus", "voigt"), default="vtk",
+                   help="order of a 6-component tensor whose components are not named: "
+                        "vtk XX YY ZZ XY YZ XZ, abaqus S11 S22 S33 S12 S13 S23, "
+                        "voigt XX YY ZZ YZ XZ XY (named components are read by name)")
     c.set_defaults(run=cmd_criterion)
 
     p = sub.add_parser("split", help="split the mesh along the fracture planes of its candidates")

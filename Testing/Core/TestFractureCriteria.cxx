@@ -2,6 +2,7 @@
 #include "FractureCriteria.h"
 #include "KernelTest.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -187,6 +188,34 @@ int main()
         }
         FRACTURE_CHECK_NEAR(dot, 1.0, 1e-9);
       }
+    }
+  }
+
+  // Component orders: by layout, and from names (order[k]: the input component of VTK's k).
+  {
+    int order[6];
+    const int vtk[6] = { 0, 1, 2, 3, 4, 5 }, abaqus[6] = { 0, 1, 2, 3, 5, 4 },
+              voigt[6] = { 0, 1, 2, 5, 3, 4 };
+    SymmetricTensorOrder(TensorLayout::VTK, order);
+    FRACTURE_CHECK(std::equal(order, order + 6, vtk));
+    SymmetricTensorOrder(TensorLayout::Abaqus, order);
+    FRACTURE_CHECK(std::equal(order, order + 6, abaqus));
+    SymmetricTensorOrder(TensorLayout::Voigt, order);
+    FRACTURE_CHECK(std::equal(order, order + 6, voigt));
+    const char* const s11[6] = { "S11", "S22", "S33", "S12", "S13", "S23" };
+    FRACTURE_CHECK(SymmetricTensorOrderFromNames(s11, order) && std::equal(order, order + 6, abaqus));
+    const char* const sxx[6] = { "Stress_XX", "stress_yy", "Szz", "s-yz", "sxz", "SXY" };
+    FRACTURE_CHECK(SymmetricTensorOrderFromNames(sxx, order) && std::equal(order, order + 6, voigt));
+    const char* const zx[6] = { "XX", "YY", "ZZ", "XY", "YZ", "ZX" }; // CalculiX
+    FRACTURE_CHECK(SymmetricTensorOrderFromNames(zx, order) && std::equal(order, order + 6, vtk));
+    // Not six distinct pairs: a repeat, a word, a missing name, a single axis.
+    const char* const bad[4][6] = { { "XX", "YY", "ZZ", "XY", "YX", "XZ" },
+      { "XX", "YY", "ZZ", "XY", "YZ", "Energy" }, { "XX", "YY", "ZZ", "XY", "YZ", nullptr },
+      { "X", "YY", "ZZ", "XY", "YZ", "XZ" } };
+    for (const auto& names : bad)
+    {
+      int untouched[6] = { 9, 9, 9, 9, 9, 9 };
+      FRACTURE_CHECK(!SymmetricTensorOrderFromNames(names, untouched) && untouched[0] == 9);
     }
   }
   return FRACTURE_TEST_RESULT();

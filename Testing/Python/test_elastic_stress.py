@@ -67,6 +67,13 @@ def test_homogeneous_deformation_matches_numpy(mesh, law):
         "MaxPrincipalStress", "MaxPrincipalDirection", "VonMisesStress", "VolumeRatio")}
     np.testing.assert_allclose(got["DeformationGradient"], np.tile(F.reshape(9),
                                (mesh.GetNumberOfCells(), 1)), atol=1e-12)
+    # The tensors name their components (vtkFractureCriterion and ParaView read the order).
+    def names(array):
+        return [array.GetComponentName(k) for k in range(array.GetNumberOfComponents())]
+    assert names(cd.GetArray("DeformationGradient")) == ["XX", "XY", "XZ", "YX", "YY", "YZ",
+                                                         "ZX", "ZY", "ZZ"]
+    for name in ("GreenStrain", "PK2Stress", "CauchyStress"):
+        assert names(cd.GetArray(name)) == ["XX", "YY", "ZZ", "XY", "YZ", "XZ"]
     np.testing.assert_allclose(got["GreenStrain"], np.tile(sym6(0.5 * (F.T @ F - I)),
                                (mesh.GetNumberOfCells(), 1)), atol=1e-12)
     np.testing.assert_allclose(got["PK2Stress"] / scale, np.tile(sym6(S) / scale,

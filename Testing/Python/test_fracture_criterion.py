@@ -96,6 +96,63 @@ def test_six_and_nine_components_agree(plate, criterion):
     np.testing.assert_allclose(res[0][0], res[1][0], rtol=0, atol=1e-9 * SIGMA)
 
 
+def _warnings_of(f):
+    warnings = []
+
+    def on_warning(caller, event, calldata=None):
+        warnings.append(calldata)
+    on_warning.CallDataType = VTK_STRING
+    f.AddObserver(vtkCommand.WarningEvent, on_warning)
+    return warnings
+
+
+@pytest.mark.parametrize("criterion", ["SeparationTensor", "MaxPrincipalStress", "MohrCoulomb"])
+def test_tensor_layouts_by_name_and_by_property(plate, criterion):
+    # The plate's stresses in VTK's order (XX YY ZZ XY YZ XZ, read as the reference), then
+    # written as Abaqus (S11 S22 S33 S12 S13 S23) and Voigt (XX YY ZZ YZ XZ XY) do.
+    s6 = vtk_to_numpy(plate.GetPointData().GetArray("S")).astype(float)
+    s6[:, 4] = 0.3 * s6[:, 3]  # out-of-plane shears, so that every order matters
+    s6[:, 5] = -0.2 * s6[:, 0]
+
+    def margins(values, names=None, layout=None):
+        data = with_array(plate, "T", values)
+        if names:
+            array = data.GetPointData().GetArray("T")
+            for k, name in enumerate(names):
+                array.SetComponentName(k, name)
+        f = vtkFractureCriterion()
+        f.SetInputData(data)
+        f.SetInputArrayToProcess(0, 0, 0, POINTS, "T")
+        getattr(f, "SetCriterionTo" + criterion)()
+        f.SetThreshold(1.5 * SIGMA)
+        if layout:
+            getattr(f, "SetTensorLayoutTo" + layout)()
+        warnings = _warnings_of(f)
+        assert f.GetExecutive().Update() == 1
+        out = f.GetOutput().GetPointData()
+        return (vtk_to_numpy(out.GetArray("FractureMargin")).copy(),
+                np.abs(vtk_to_numpy(out.GetArray("FractureNormal"))).copy(), warnings)
+
+    reference, normals, warnings = margins(s6, ["XX", "YY", "ZZ", "XY", "YZ", "XZ"])
+    assert warnings == []
+    abaqus = s6[:, [0, 1, 2, 3, 5, 4]]
+    voigt = s6[:, [0, 1, 2, 4, 5, 3]]
+    for values, names, layout in ((abaqus, ["S11", "S22", "S33", "S12", "S13", "S23"], None),
+                                  (abaqus, ["s_xx", "s_yy", "s_zz", "s_xy", "s_xz", "s_yz"], None),
+                                  (voigt, ["Sxx", "Syy", "Szz", "Syz", "Sxz", "Sxy"], None),
+                                  (abaqus, None, "Abaqus"), (voigt, None, "Voigt")):
+        m, n, warnings = margins(values, names, layout)
+        np.testing.assert_allclose(m, reference, rtol=0, atol=1e-9 * SIGMA)
+        np.testing.assert_allclose(n, normals, rtol=0, atol=1e-9)
+        # Names read: no warning; a layout taken on trust: a warning that names it.
+        assert len(warnings) == (1 if layout else 0)
+        assert not layout or f"read in the {layout} (" in warnings[0]
+    # Abaqus's order read as VTK's is misread (XZ and YZ swapped), and the warning says so.
+    m, n, warnings = margins(abaqus)
+    assert np.abs(m - reference).max() > 0.01 * SIGMA
+    assert len(warnings) == 1 and "read in the VTK (XX YY ZZ XY YZ XZ) layout" in warnings[0]
+
+
 def test_hand_fields_and_compression(plate):
     n = plate.GetNumberOfPoints()
     # Uniaxial compression: never fails under max principal or separation; fails under
