@@ -65,6 +65,19 @@ vtk_module_build(
   TEST_DATA_TARGET FractureData
   TEST_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
 
+# The CMake package: find_package(Fracture) gives Fracture::Filters to other projects.
+include(CMakePackageConfigHelpers)
+set(FRACTURE_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/Fracture")
+install(EXPORT Fracture NAMESPACE Fracture:: FILE FractureTargets.cmake
+  DESTINATION "${FRACTURE_CMAKE_DESTINATION}")
+configure_package_config_file(FractureConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/FractureConfig.cmake" INSTALL_DESTINATION "${FRACTURE_CMAKE_DESTINATION}")
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/FractureConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/FractureConfig.cmake"
+  "${CMAKE_BINARY_DIR}/FractureConfigVersion.cmake" DESTINATION "${FRACTURE_CMAKE_DESTINATION}")
+install(FILES LICENSE DESTINATION "${CMAKE_INSTALL_DATADIR}/doc/fracture")
+
 # Python package `fracture`: the wrapped classes plus the pure-Python command line.
 vtk_module_wrap_python(
   MODULES ${_fracture_modules}

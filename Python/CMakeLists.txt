@@ -19,3 +19,8 @@ foreach (_file IN LISTS _fracture_python_files)
   install(FILES "fracture/${_file}" DESTINATION "${FRACTURE_PYTHON_DESTINATION}/fracture")
 endforeach ()
 add_custom_target(FracturePythonFiles ALL DEPENDS ${_fracture_python_outputs})
+
+# The version, from project() alone (the plugin and the CMake package take it from there too).
+set(_version_file "${CMAKE_BINARY_DIR}/${FRACTURE_PYTHON_DESTINATION}/fracture/_version.py")
+file(WRITE "${_version_file}" "__version__ = \"${PROJECT_VERSION}\"\n")
+install(FILES "${_version_file}" DESTINATION "${FRACTURE_PYTHON_DESTINATION}/fracture")

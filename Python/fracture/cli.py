@@ -451,6 +451,8 @@ def cmd_simulate(args):
 def build_parser():
     parser = argparse.ArgumentParser(prog="python3 -m fracture", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
+    from . import __version__
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
     t = sub.add_parser("tetrahedralize", help="fill a closed surface with tets (TetGen)")
     t.add_argument("surface", help="surface file or bundled surface name")

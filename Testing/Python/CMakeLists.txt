@@ -33,13 +33,22 @@ if (FRACTURE_ENABLE_SANITIZERS)
   set_tests_properties(FracturePython-pytest PROPERTIES TIMEOUT 3600)
 endif ()
 
-# After `cmake --install`, the package imports from the install tree alone.
-add_test(NAME FractureInstall-import
-  COMMAND sh -c "rm -rf \"$1\" && \"$2\" --install \"$3\" --prefix \"$1\" >/dev/null && PYTHONPATH=\"$1/${FRACTURE_PYTHON_DESTINATION}\" \"$4\" -c 'from fracture import vtkTetGenTetrahedralize as T; print(T().GetClassName())'"
-          sh "${CMAKE_BINARY_DIR}/Testing/Temporary/install" "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}" "${Python3_EXECUTABLE}")
-set_tests_properties(FractureInstall-import PROPERTIES ENVIRONMENT "${_env}")
-
 find_program(FRACTURE_PVPYTHON pvpython)
+
+# After `cmake --install`: the Python package, a C++ consumer (find_package(Fracture)) and
+# the plugin in pvpython, each from the install tree alone.
+set(_plugin_check)
+if (FRACTURE_BUILD_PLUGIN AND FRACTURE_PVPYTHON)
+  set(_plugin_check "${FRACTURE_PVPYTHON}"
+    "${CMAKE_INSTALL_LIBDIR}/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
+endif ()
+add_test(NAME FractureInstall
+  COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/../Install/check_install.sh"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/install" "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}"
+    "${Python3_EXECUTABLE}" "${FRACTURE_PYTHON_DESTINATION}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/../Install/consumer" "${PROJECT_VERSION}" ${_plugin_check})
+set_tests_properties(FractureInstall PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 600)
+
 if (NOT FRACTURE_BUILD_PLUGIN OR NOT FRACTURE_PVPYTHON)
   return ()
 endif ()
