@@ -711,6 +711,16 @@ int vtkElasticStress::RequestData(
       outPD->AddArray(a);
     }
   }
+  // The stresses as the active tensors: what tensor glyphs, ParaView's array defaults and
+  // vtkFractureCriterion's fallback pick.
+  if (Ca)
+  {
+    outCD->SetActiveTensors("CauchyStress");
+  }
+  if (Sn)
+  {
+    outPD->SetActiveTensors("SeparationTensor");
+  }
   if (this->NumberOfInvertedTets > 0)
   {
     vtkWarningMacro(<< this->NumberOfInvertedTets

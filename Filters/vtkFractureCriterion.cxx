@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -121,7 +122,13 @@ const char* LayoutText(int layout)
 }
 
 //------------------------------------------------------------------------------
-vtkFractureCriterion::vtkFractureCriterion() = default;
+vtkFractureCriterion::vtkFractureCriterion()
+{
+  // The default selection; when the input has no such point array the filter falls back to
+  // CauchyStress (RequestData). ParaView's proxy has the same default.
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "SeparationTensor");
+}
 
 //------------------------------------------------------------------------------
 int vtkFractureCriterion::RequestData(
@@ -141,7 +148,10 @@ int vtkFractureCriterion::RequestData(
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   vtkDataArray* tensor = nullptr;
   vtkInformation* selection = this->GetInputArrayInformation(0);
-  if (selection && selection->Has(vtkDataObject::FIELD_NAME()))
+  const bool byDefault = !selection || !selection->Has(vtkDataObject::FIELD_NAME()) ||
+    (std::strcmp(selection->Get(vtkDataObject::FIELD_NAME()), "SeparationTensor") == 0 &&
+      selection->Get(vtkDataObject::FIELD_ASSOCIATION()) == vtkDataObject::FIELD_ASSOCIATION_POINTS);
+  if (!byDefault)
   {
     tensor = this->GetInputArrayToProcess(0, inputVector, association);
     if (!tensor)

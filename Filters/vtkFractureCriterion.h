@@ -6,9 +6,10 @@
  * components or 9 (row-major; its symmetric part is used). The order of 6 components comes
  * from their names when they name the six pairs of axes (XX, Sxx, S11, s_xx, ... in any
  * case, after any prefix: see fracture::SymmetricTensorOrderFromNames), else from
- * TensorLayout (VTK's XX YY ZZ XY YZ XZ by default; a warning then names the layout). Without
- * a selection the filter takes the point array `SeparationTensor`, else the cell array
- * `CauchyStress`, else the point array `CauchyStress`. The tensor may come from
+ * TensorLayout (VTK's XX YY ZZ XY YZ XZ by default; a warning then names the layout). The
+ * default selection, the point array `SeparationTensor`, falls back to the cell array
+ * `CauchyStress`, else the point array `CauchyStress`, when the input has none; any other
+ * selection must be in the input. The tensor may come from
  * vtkElasticStress or from another solver's result file (e.g. a CalculiX or Abaqus export).
  * Any vtkDataSet works; all input arrays pass through.
  *

@@ -27,7 +27,7 @@
       </InputProperty>
       <StringVectorProperty name="Displacement" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"
-                            default_values="0">
+                            default_values_delimiter=";" default_values="0;0;0;0;Displacement">
         <ArrayListDomain name="array_list" attribute_type="Vectors"
                          input_domain_name="input_array">
           <RequiredProperties>
@@ -37,6 +37,9 @@
         <Documentation>
           The point displacement u = x - X (3 components); the mesh points are X.
         </Documentation>
+        <Hints>
+          <NoDefault />
+        </Hints>
       </StringVectorProperty>
       <IntVectorProperty name="MaterialLaw" command="SetMaterialLaw" number_of_elements="1"
                          default_values="0">

@@ -27,16 +27,21 @@
       </InputProperty>
       <StringVectorProperty name="Tensor" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"
-                            default_values="0">
-        <ArrayListDomain name="array_list" input_domain_name="input_array">
+                            default_values_delimiter=";" default_values="0;0;0;0;SeparationTensor">
+        <ArrayListDomain name="array_list" attribute_type="Tensors"
+                         input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input" />
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>
           The tensor to evaluate: SeparationTensor for the paper's criterion, a Cauchy stress
-          for the engineering ones.
+          for the engineering ones. The default, the point SeparationTensor, falls back to
+          the cell (else point) CauchyStress when the input has none.
         </Documentation>
+        <Hints>
+          <NoDefault />
+        </Hints>
       </StringVectorProperty>
       <IntVectorProperty name="Criterion" command="SetCriterion" number_of_elements="1"
                          default_values="0">

@@ -26,7 +26,7 @@
       </InputProperty>
       <StringVectorProperty name="MeshSize" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"
-                            default_values="0 0 0 0 MeshSize">
+                            default_values_delimiter=";" default_values="0;0;0;0;MeshSize">
         <ArrayListDomain name="array_list" attribute_type="Scalars"
                          input_domain_name="input_array" none_string="None">
           <RequiredProperties>
@@ -37,6 +37,9 @@
           A point array of the surface giving the edge length wanted at each point (positive);
           TetGen grades the mesh inside from it (TetGen m). None: no grading.
         </Documentation>
+        <Hints>
+          <NoDefault />
+        </Hints>
       </StringVectorProperty>
       <DoubleVectorProperty name="RadiusEdgeRatio" command="SetRadiusEdgeRatio"
                             number_of_elements="1" default_values="2.0">

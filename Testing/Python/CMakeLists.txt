@@ -55,3 +55,6 @@ endif ()
 add_test(NAME FracturePython-pvpython-plugin
   COMMAND "${FRACTURE_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/pvpython_plugin.py")
 set_tests_properties(FracturePython-pvpython-plugin PROPERTIES ENVIRONMENT "${_env}")
+add_test(NAME FracturePython-pvpython-defaults
+  COMMAND "${FRACTURE_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/pvpython_defaults.py")
+set_tests_properties(FracturePython-pvpython-defaults PROPERTIES ENVIRONMENT "${_env}")
