@@ -1,6 +1,7 @@
 #include "vtkBrittleFractureSimulation.h"
 
 #include "FractureCrackSurface.h"
+#include "FractureDistributed.h"
 #include "FractureMeshAccess.h"
 #include "FractureSimulation.h"
 #include "vtkElasticStress.h"
@@ -663,6 +664,21 @@ int vtkBrittleFractureSimulation::RequestData(
 {
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
   Internals& in = *this->Internal;
+  // The remesher and the simulation work on the whole mesh: distributed data must be in one
+  // piece (an empty piece of such a run gives an empty output).
+  const int holders = fracture_vtk::PiecesWithCells(input, outputVector);
+  if (holders > 1)
+  {
+    vtkErrorMacro("The mesh is spread over " << holders << " pieces of a distributed run; the simulation "
+                  "needs it whole on one process. Run it without MPI (pvpython, or a builtin "
+                  "ParaView session), or on data that one process reads alone.");
+    return 0;
+  }
+  if (holders == 1 && input && input->GetNumberOfCells() == 0 &&
+    fracture_vtk::NumberOfPieces(outputVector) > 1)
+  {
+    return 1; // another process holds the mesh
+  }
   if (!input || input->GetNumberOfCells() == 0)
   {
     vtkErrorMacro("The input has no cells: give a tetrahedral mesh of the body (e.g. "

@@ -2,6 +2,7 @@
 
 #include "Elasticity.h"
 #include "ElasticityBatch.h"
+#include "FractureDistributed.h"
 #include "FractureMeshAccess.h"
 
 #include "vtkCellArray.h"
@@ -490,7 +491,10 @@ int vtkElasticStress::RequestUpdateExtent(
       }
     }
   }
-  return this->Superclass::RequestUpdateExtent(request, inInfo, outInfo);
+  (void)request;
+  // On distributed data, one more ghost level: a point's sums need all of its cells.
+  fracture_vtk::RequestOneMoreGhostLevel(inInfo, outInfo);
+  return 1;
 }
 
 //------------------------------------------------------------------------------
@@ -506,6 +510,23 @@ int vtkElasticStress::RequestData(
 {
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  // One piece of distributed data: the points it shares get their sums from every piece
+  // (collective calls, the same on every piece; see FractureDistributed.h).
+  fracture_vtk::SharedPoints shared(input, outputVector);
+  const bool forces = this->ComputeNodalForces;
+  const bool separation = this->ComputeSeparationTensor;
+  const bool scatter = forces || separation;
+  auto combineSums = [&](double* tensile, double* compressive, double* mDifference) {
+    if (scatter)
+    {
+      shared.Combine(tensile, 3, false);
+      shared.Combine(compressive, 3, false);
+    }
+    if (separation)
+    {
+      shared.Combine(mDifference, 6, false);
+    }
+  };
   this->NumberOfInvertedTets = 0;
   // The previous results are not kept past this execution, whatever its outcome.
   struct ReleasePrevious
@@ -515,6 +536,15 @@ int vtkElasticStress::RequestData(
   } releasePrevious{ this->PreviousOutputArrays };
   const vtkIdType numberOfTets = input ? input->GetNumberOfCells() : 0;
   const vtkIdType numberOfPoints = input ? input->GetNumberOfPoints() : 0;
+  if (input && numberOfTets == 0 && fracture_vtk::NumberOfPieces(outputVector) > 1)
+  {
+    output->ShallowCopy(input); // an empty piece of distributed data
+    if (shared.AllSucceeded(true))
+    {
+      combineSums(nullptr, nullptr, nullptr);
+    }
+    return 1;
+  }
   if (numberOfTets == 0 || numberOfPoints == 0)
   {
     vtkErrorMacro("The input has no cells: give a tetrahedral mesh, e.g. the output of "
@@ -531,7 +561,7 @@ int vtkElasticStress::RequestData(
   }
 
   int association = -1;
-  vtkDataArray* displacement = this->GetInputArrayToProcess(0, inputVector, association);
+  vtkDataArray* displacement = this->GetInputArrayToProcess(0, input, association);
   if (!displacement || association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
   {
     vtkErrorMacro("No point displacement array (input array 0, default name `Displacement`"
@@ -545,7 +575,7 @@ int vtkElasticStress::RequestData(
                                              << " components; it needs 3 (u = x - X).");
     return 0;
   }
-  vtkDataArray* velocity = this->GetInputArrayToProcess(1, inputVector, association);
+  vtkDataArray* velocity = this->GetInputArrayToProcess(1, input, association);
   if (velocity && (velocity->GetNumberOfComponents() != 3 ||
                     association != vtkDataObject::FIELD_ASSOCIATION_POINTS))
   {
@@ -590,9 +620,6 @@ int vtkElasticStress::RequestData(
   auto Da = NewArray(principal, "MaxPrincipalDirection", 3, numberOfTets, recycler);
   auto Va = NewArray(this->ComputeVonMisesStress, "VonMisesStress", 1, numberOfTets, recycler);
   auto Ja = NewArray(this->ComputeVolumeRatio, "VolumeRatio", 1, numberOfTets, recycler);
-  const bool forces = this->ComputeNodalForces;
-  const bool separation = this->ComputeSeparationTensor;
-  const bool scatter = forces || separation;
   auto Fn = NewArray(forces, "NodalForce", 3, numberOfPoints, recycler);
   // Tensile and compressive sums are needed for the separation tensor even when their own
   // outputs are off: then they live in scratch arrays that are not added to the output.
@@ -642,6 +669,14 @@ int vtkElasticStress::RequestData(
   const std::array<vtkIdType, 3> bad = cells->IsStorage64Bit()
     ? run(Connectivity<vtkTypeInt64>(cells))
     : run(Connectivity<vtkTypeInt32>(cells));
+  const bool failedHere = this->GetAbortExecute() || bad[0] || bad[1] || bad[2];
+  if (shared.IsActive() && !shared.AllSucceeded(!failedHere) && !failedHere)
+  {
+    vtkErrorMacro("Another piece of the distributed data failed (see its errors); no piece "
+                  "has complete sums at the points they share.");
+    output->Initialize();
+    return 0;
+  }
   if (this->GetAbortExecute())
   {
     output->Initialize();
@@ -668,6 +703,9 @@ int vtkElasticStress::RequestData(
     }
     return 0;
   }
+
+  combineSums(Pointer(Tn), Pointer(Cn), Pointer(Sn));
+  shared.MarkDuplicates(output);
 
   // Per node: the total force and the separation tensor from the sums.
   if (scatter)

@@ -1,6 +1,7 @@
 #include "vtkFractureCriterion.h"
 
 #include "FractureCriteria.h"
+#include "FractureDistributed.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -131,6 +132,14 @@ vtkFractureCriterion::vtkFractureCriterion()
 }
 
 //------------------------------------------------------------------------------
+int vtkFractureCriterion::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  fracture_vtk::RequestOneMoreGhostLevel(inputVector, outputVector);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkFractureCriterion::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -138,6 +147,19 @@ int vtkFractureCriterion::RequestData(
   vtkDataSet* output = vtkDataSet::GetData(outputVector);
   this->NumberOfCandidates = 0;
   this->WorstMargin = NaN;
+  // One piece of distributed data: a node takes the worst of its cells on every piece
+  // (collective calls, the same on every piece; see FractureDistributed.h). Whether the
+  // tensor is on cells is decided alike on every piece, from the selection and the arrays.
+  fracture_vtk::SharedPoints shared(input, outputVector);
+  if (input && input->GetNumberOfPoints() == 0 && fracture_vtk::NumberOfPieces(outputVector) > 1)
+  {
+    output->ShallowCopy(input); // an empty piece of distributed data
+    if (shared.AllSucceeded(true) && shared.Max(0))
+    {
+      shared.Combine(nullptr, 4, true); // the other pieces' cell tensor
+    }
+    return 1;
+  }
   if (!input || input->GetNumberOfPoints() == 0)
   {
     vtkErrorMacro("The input is empty: give a dataset with a stress or separation tensor.");
@@ -153,7 +175,7 @@ int vtkFractureCriterion::RequestData(
       selection->Get(vtkDataObject::FIELD_ASSOCIATION()) == vtkDataObject::FIELD_ASSOCIATION_POINTS);
   if (!byDefault)
   {
-    tensor = this->GetInputArrayToProcess(0, inputVector, association);
+    tensor = this->GetInputArrayToProcess(0, input, association);
     if (!tensor)
     {
       vtkErrorMacro("The selected tensor array `" << selection->Get(vtkDataObject::FIELD_NAME())
@@ -326,6 +348,28 @@ int vtkFractureCriterion::RequestData(
         }
       }
     });
+    if (shared.IsActive())
+    {
+      if (!shared.AllSucceeded(true))
+      {
+        vtkErrorMacro("Another piece of the distributed data failed (see its errors).");
+        return 0;
+      }
+      shared.Max(1);
+      // A shared node takes the worst cell of every piece: margin and normal together.
+      std::vector<double> entry(4 * numberOfPoints);
+      for (vtkIdType p = 0; p < numberOfPoints; ++p)
+      {
+        entry[4 * p] = pm[p];
+        std::copy(pn + 3 * p, pn + 3 * p + 3, &entry[4 * p + 1]);
+      }
+      shared.Combine(entry.data(), 4, true);
+      for (vtkIdType p = 0; p < numberOfPoints; ++p)
+      {
+        pm[p] = entry[4 * p];
+        std::copy(&entry[4 * p + 1], &entry[4 * p + 4], pn + 3 * p);
+      }
+    }
     unsigned char* pc = candidate->GetPointer(0);
     for (vtkIdType p = 0; p < numberOfPoints; ++p)
     {
@@ -340,15 +384,32 @@ int vtkFractureCriterion::RequestData(
     outPD->AddArray(margin);
     outPD->AddArray(normal);
     outPD->AddArray(fails);
+    // A point tensor is complete at shared points already (vtkElasticStress sums across
+    // pieces); the pieces only agree that no cell tensor is combined.
+    if (shared.IsActive() && shared.AllSucceeded(true) && shared.Max(0))
+    {
+      vtkErrorMacro("Other pieces of the distributed data evaluate a cell tensor, this one a "
+                    "point tensor: select the same array on every piece.");
+      std::vector<double> unused(4 * numberOfPoints, NaN);
+      shared.Combine(unused.data(), 4, true);
+      return 0;
+    }
   }
+  shared.MarkDuplicates(output);
 
-  // 4. Summary in field data.
+  // 4. Summary in field data, of the points this piece owns.
   const double* pointMargins =
     vtkDoubleArray::SafeDownCast(outPD->GetArray("FractureMargin"))->GetPointer(0);
   const unsigned char* candidates =
     vtkUnsignedCharArray::SafeDownCast(outPD->GetArray("FractureCandidate"))->GetPointer(0);
+  vtkUnsignedCharArray* ghostPoints = output->GetPointGhostArray();
+  const unsigned char* ghost = ghostPoints ? ghostPoints->GetPointer(0) : nullptr;
   for (vtkIdType p = 0; p < numberOfPoints; ++p)
   {
+    if (ghost && (ghost[p] & vtkDataSetAttributes::DUPLICATEPOINT))
+    {
+      continue;
+    }
     this->NumberOfCandidates += candidates[p];
     const double pm = pointMargins[p];
     if (!std::isnan(pm) && !(this->WorstMargin >= pm))

@@ -125,6 +125,8 @@ protected:
   ~vtkFractureCriterion() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  // One more ghost level on distributed data (a node takes the worst of its cells).
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Criterion = SEPARATION_TENSOR;
   double Threshold = 1e6;

@@ -58,3 +58,18 @@ set_tests_properties(FracturePython-pvpython-plugin PROPERTIES ENVIRONMENT "${_e
 add_test(NAME FracturePython-pvpython-defaults
   COMMAND "${FRACTURE_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/pvpython_defaults.py")
 set_tests_properties(FracturePython-pvpython-defaults PROPERTIES ENVIRONMENT "${_env}")
+
+# The filters on 2 and 3 MPI ranks give the serial result (pvbatch_distributed.py). Not under
+# the sanitizers: the MPI runtime and pvbatch are not instrumented.
+find_program(FRACTURE_MPIEXEC NAMES mpiexec)
+find_program(FRACTURE_PVBATCH pvbatch)
+if (FRACTURE_MPIEXEC AND FRACTURE_PVBATCH AND NOT FRACTURE_ENABLE_SANITIZERS)
+  foreach (_ranks 2 3)
+    add_test(NAME FracturePython-pvbatch-${_ranks}-ranks
+      COMMAND "${FRACTURE_MPIEXEC}" --oversubscribe -n ${_ranks} "${FRACTURE_PVBATCH}"
+              "${CMAKE_CURRENT_SOURCE_DIR}/pvbatch_distributed.py")
+    set_tests_properties(FracturePython-pvbatch-${_ranks}-ranks PROPERTIES
+      ENVIRONMENT "${_env};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+      PROCESSORS ${_ranks} TIMEOUT 300)
+  endforeach ()
+endif ()

@@ -1,0 +1,314 @@
+// What the filters that sum cells into points need on distributed data (one piece of several,
+// as in `mpiexec -n N pvbatch` or pvserver): every point that several pieces share must get
+// its sums over all of its cells, on every piece.
+//
+// With ghost cells from upstream (asked for like vtkGradientFilter does) the points a piece
+// owns already see all their cells. Without them, SharedPoints finds the points that pieces
+// share (by their exact coordinates, among the points on each piece's own boundary), adds up
+// their partial sums across the processes, and flags the copies that a lower-ranked piece also
+// holds as vtkGhostType DUPLICATEPOINT, so that each point is owned once.
+#ifndef FractureDistributed_h
+#define FractureDistributed_h
+
+#include "vtkCommunicator.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkDataSetSurfaceFilter.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <array>
+#include <cstring>
+#include <unordered_map>
+#include <vector>
+
+namespace fracture_vtk
+{
+using SDDP = vtkStreamingDemandDrivenPipeline;
+
+// The number of pieces the output is one of.
+inline int NumberOfPieces(vtkInformationVector* outputVector)
+{
+  vtkInformation* out = outputVector->GetInformationObject(0);
+  return out->Has(SDDP::UPDATE_NUMBER_OF_PIECES()) ? out->Get(SDDP::UPDATE_NUMBER_OF_PIECES()) : 1;
+}
+
+// For RequestUpdateExtent: the downstream request plus one ghost level when there are pieces.
+inline void RequestOneMoreGhostLevel(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* in = inputVector[0]->GetInformationObject(0);
+  vtkInformation* out = outputVector->GetInformationObject(0);
+  const int pieces = NumberOfPieces(outputVector);
+  const int ghosts = out->Has(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    ? out->Get(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    : 0;
+  in->Set(SDDP::UPDATE_PIECE_NUMBER(),
+    out->Has(SDDP::UPDATE_PIECE_NUMBER()) ? out->Get(SDDP::UPDATE_PIECE_NUMBER()) : 0);
+  in->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), pieces);
+  in->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts + (pieces > 1 ? 1 : 0));
+}
+
+inline bool HasGhostCells(vtkDataSet* data)
+{
+  vtkUnsignedCharArray* ghosts = data ? data->GetCellGhostArray() : nullptr;
+  const unsigned char* g = ghosts ? ghosts->GetPointer(0) : nullptr;
+  return g && std::any_of(g, g + ghosts->GetNumberOfValues(),
+                [](unsigned char v) { return (v & vtkDataSetAttributes::DUPLICATECELL) != 0; });
+}
+
+// For the filters that need the whole mesh in one piece (splitting, the simulation): the number
+// of pieces of a distributed run that hold cells (1 without MPI). Collective.
+inline int PiecesWithCells(vtkDataSet* piece, vtkInformationVector* outputVector)
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  int mine = piece && piece->GetNumberOfCells() > 0 ? 1 : 0;
+  if (NumberOfPieces(outputVector) <= 1 || !controller || controller->GetNumberOfProcesses() <= 1)
+  {
+    return mine;
+  }
+  int all = 0;
+  controller->AllReduce(&mine, &all, 1, vtkCommunicator::SUM_OP);
+  return all;
+}
+
+// Every call below is collective: each process of a distributed run makes the same calls in
+// the same order, empty pieces and failed ones included. The protocol: construct, then
+// AllSucceeded once (the destructor says "failed" for a piece that returns early), then,
+// only when all succeeded, Combine once per array.
+class SharedPoints
+{
+public:
+  SharedPoints(vtkDataSet* piece, vtkInformationVector* outputVector)
+  {
+    vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+    if (NumberOfPieces(outputVector) <= 1 || !controller || controller->GetNumberOfProcesses() <= 1)
+    {
+      return;
+    }
+    int ghosts = HasGhostCells(piece) ? 1 : 0, everywhere = 0;
+    controller->AllReduce(&ghosts, &everywhere, 1, vtkCommunicator::MIN_OP);
+    if (everywhere)
+    {
+      return; // owned points see all their cells already
+    }
+    this->Controller = controller;
+    // This piece's boundary points, and every piece's, by coordinates.
+    if (piece && piece->GetNumberOfCells() > 0)
+    {
+      vtkNew<vtkDataSetSurfaceFilter> surface;
+      surface->SetInputData(piece);
+      surface->PassThroughPointIdsOn();
+      surface->Update();
+      if (auto* ids = vtkIdTypeArray::SafeDownCast(
+            surface->GetOutput()->GetPointData()->GetArray(surface->GetOriginalPointIdsName())))
+      {
+        this->Boundary.assign(ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfValues());
+      }
+    }
+    std::vector<double> xyz(3 * this->Boundary.size());
+    for (std::size_t i = 0; i < this->Boundary.size(); ++i)
+    {
+      piece->GetPoint(this->Boundary[i], &xyz[3 * i]);
+    }
+    const std::vector<double> all = this->GatherAll(xyz.data(), 3);
+    std::unordered_map<Key, std::size_t, KeyHash> mine;
+    for (std::size_t i = 0; i < this->Boundary.size(); ++i)
+    {
+      mine.emplace(KeyOf(&xyz[3 * i]), i);
+    }
+    const int me = controller->GetLocalProcessId();
+    this->Copies.assign(this->Boundary.size(), {});
+    this->Owned.assign(this->Boundary.size(), 1);
+    for (int r = 0; r < controller->GetNumberOfProcesses(); ++r)
+    {
+      for (vtkIdType k = 0; k < this->Counts[r]; ++k)
+      {
+        const auto it = mine.find(KeyOf(&all[3 * (this->Offsets[r] + k)]));
+        if (it != mine.end() && r != me)
+        {
+          this->Copies[it->second].push_back(this->Offsets[r] + k);
+          this->Owned[it->second] &= r > me ? 1 : 0;
+        }
+      }
+    }
+  }
+  ~SharedPoints()
+  {
+    if (this->Controller && !this->Agreed)
+    {
+      this->AllSucceeded(false);
+    }
+  }
+  SharedPoints(const SharedPoints&) = delete;
+  SharedPoints& operator=(const SharedPoints&) = delete;
+
+  bool IsActive() const { return this->Controller != nullptr; }
+
+  // False on every process when any piece failed.
+  bool AllSucceeded(bool ok)
+  {
+    if (!this->Controller)
+    {
+      return ok;
+    }
+    this->Agreed = true;
+    int mine = ok ? 1 : 0, all = 0;
+    this->Controller->AllReduce(&mine, &all, 1, vtkCommunicator::MIN_OP);
+    return all == 1;
+  }
+
+  // The largest of every piece's value (to agree on a choice).
+  int Max(int value)
+  {
+    int all = value;
+    if (this->Controller)
+    {
+      this->Controller->AllReduce(&value, &all, 1, vtkCommunicator::MAX_OP);
+    }
+    return all;
+  }
+
+  // values: width doubles per point id of the piece. Each shared point gets the sum over all
+  // pieces' copies (in process order, the same on every piece), or with keepLargestFirst the
+  // whole entry of the copy whose first value is largest (NaN counts as smallest).
+  void Combine(double* values, int width, bool keepLargestFirst)
+  {
+    if (!this->Controller)
+    {
+      return;
+    }
+    std::vector<double> local(width * this->Boundary.size());
+    for (std::size_t i = 0; i < this->Boundary.size(); ++i)
+    {
+      std::copy(values + width * this->Boundary[i], values + width * (this->Boundary[i] + 1),
+        &local[width * i]);
+    }
+    const std::vector<double> all = this->GatherAll(local.data(), width);
+    const vtkIdType me = this->Offsets[this->Controller->GetLocalProcessId()];
+    for (std::size_t i = 0; i < this->Boundary.size(); ++i)
+    {
+      if (this->Copies[i].empty())
+      {
+        continue;
+      }
+      std::vector<vtkIdType> copies = this->Copies[i];
+      copies.push_back(me + static_cast<vtkIdType>(i));
+      std::sort(copies.begin(), copies.end()); // process order
+      double* v = values + width * this->Boundary[i];
+      if (keepLargestFirst)
+      {
+        const double* best = nullptr;
+        for (vtkIdType c : copies)
+        {
+          const double* entry = &all[width * c];
+          best = !best || entry[0] > best[0] || (std::isnan(best[0]) && !std::isnan(entry[0])) ? entry : best;
+        }
+        std::copy(best, best + width, v);
+      }
+      else
+      {
+        std::fill(v, v + width, 0.0);
+        for (vtkIdType c : copies)
+        {
+          for (int j = 0; j < width; ++j)
+          {
+            v[j] += all[width * c + j];
+          }
+        }
+      }
+    }
+  }
+
+  // vtkGhostType DUPLICATEPOINT on the shared points that a lower-ranked piece also holds.
+  void MarkDuplicates(vtkDataSet* output) const
+  {
+    if (!this->Controller || this->Boundary.empty())
+    {
+      return;
+    }
+    // A copy: the input's ghost array, if any, is shared with the output.
+    vtkNew<vtkUnsignedCharArray> ghosts;
+    ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+    if (vtkUnsignedCharArray* given = output->GetPointGhostArray())
+    {
+      ghosts->DeepCopy(given);
+    }
+    else
+    {
+      ghosts->SetNumberOfValues(output->GetNumberOfPoints());
+      ghosts->Fill(0);
+    }
+    output->GetPointData()->AddArray(ghosts);
+    for (std::size_t i = 0; i < this->Boundary.size(); ++i)
+    {
+      if (!this->Owned[i])
+      {
+        ghosts->SetValue(this->Boundary[i],
+          ghosts->GetValue(this->Boundary[i]) | vtkDataSetAttributes::DUPLICATEPOINT);
+      }
+    }
+  }
+
+private:
+  using Key = std::array<std::uint64_t, 3>;
+  struct KeyHash
+  {
+    std::size_t operator()(const Key& k) const
+    {
+      return static_cast<std::size_t>(k[0] * 0x9E3779B97F4A7C15ull ^ (k[1] + 0x632BE59BD9B4E019ull) * 31 ^ k[2]);
+    }
+  };
+  static Key KeyOf(const double* x)
+  {
+    Key k;
+    for (int i = 0; i < 3; ++i)
+    {
+      const double v = x[i] == 0.0 ? 0.0 : x[i]; // -0 and +0 are one point
+      std::memcpy(&k[i], &v, sizeof(double));
+    }
+    return k;
+  }
+  // Every process's `width` doubles per boundary point, in process order (Counts, Offsets in
+  // points per process).
+  std::vector<double> GatherAll(const double* local, int width)
+  {
+    const int n = this->Controller->GetNumberOfProcesses();
+    vtkIdType count = static_cast<vtkIdType>(this->Boundary.size());
+    this->Counts.assign(n, 0);
+    this->Controller->AllGather(&count, this->Counts.data(), 1);
+    this->Offsets.assign(n, 0);
+    std::vector<vtkIdType> lengths(n), offsets(n);
+    vtkIdType total = 0;
+    for (int r = 0; r < n; ++r)
+    {
+      this->Offsets[r] = total;
+      lengths[r] = width * this->Counts[r];
+      offsets[r] = width * total;
+      total += this->Counts[r];
+    }
+    std::vector<double> all(width * total);
+    this->Controller->AllGatherV(local, all.data(), width * count,
+      lengths.data(), offsets.data());
+    return all;
+  }
+
+  vtkMultiProcessController* Controller = nullptr;
+  bool Agreed = false;
+  std::vector<vtkIdType> Boundary; // this piece's boundary points
+  std::vector<std::vector<vtkIdType>> Copies; // per boundary point: its copies' indices in all
+  std::vector<char> Owned;                    // no lower-ranked piece holds it
+  std::vector<vtkIdType> Counts, Offsets;     // boundary points per process
+};
+}
+
+#endif
