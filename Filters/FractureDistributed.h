@@ -29,6 +29,7 @@
 #include <cstdint>
 #include <array>
 #include <cstring>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -66,19 +67,31 @@ inline bool HasGhostCells(vtkDataSet* data)
                 [](unsigned char v) { return (v & vtkDataSetAttributes::DUPLICATECELL) != 0; });
 }
 
-// For the filters that need the whole mesh in one piece (splitting, the simulation): the number
-// of pieces of a distributed run that hold cells (1 without MPI). Collective.
-inline int PiecesWithCells(vtkDataSet* piece, vtkInformationVector* outputVector)
+// For the filters that need the whole mesh in one piece (splitting, the simulation): where the
+// mesh of a distributed run is. Collective. Without MPI, or with one piece, it is Here.
+enum class WholeMesh
+{
+  Here,      // go on
+  Elsewhere, // an empty piece while another process holds the mesh: an empty output
+  Spread     // over several pieces: refuse, with SpreadMessage
+};
+inline WholeMesh WhereIsTheMesh(vtkDataSet* piece, vtkInformationVector* outputVector, int& holders)
 {
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   int mine = piece && piece->GetNumberOfCells() > 0 ? 1 : 0;
+  holders = mine;
   if (NumberOfPieces(outputVector) <= 1 || !controller || controller->GetNumberOfProcesses() <= 1)
   {
-    return mine;
+    return WholeMesh::Here;
   }
-  int all = 0;
-  controller->AllReduce(&mine, &all, 1, vtkCommunicator::SUM_OP);
-  return all;
+  controller->AllReduce(&mine, &holders, 1, vtkCommunicator::SUM_OP);
+  return holders > 1 ? WholeMesh::Spread : holders == 1 && !mine ? WholeMesh::Elsewhere : WholeMesh::Here;
+}
+inline std::string SpreadMessage(int holders, const char* what)
+{
+  return "The mesh is spread over " + std::to_string(holders) + " pieces of a distributed run; " +
+    what + " needs it whole on one process. Run it without MPI (pvpython, or a builtin ParaView "
+           "session), or on data that one process reads alone.";
 }
 
 // Every call below is collective: each process of a distributed run makes the same calls in

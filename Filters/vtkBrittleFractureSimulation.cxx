@@ -666,18 +666,16 @@ int vtkBrittleFractureSimulation::RequestData(
   Internals& in = *this->Internal;
   // The remesher and the simulation work on the whole mesh: distributed data must be in one
   // piece (an empty piece of such a run gives an empty output).
-  const int holders = fracture_vtk::PiecesWithCells(input, outputVector);
-  if (holders > 1)
+  int holders = 0;
+  switch (fracture_vtk::WhereIsTheMesh(input, outputVector, holders))
   {
-    vtkErrorMacro("The mesh is spread over " << holders << " pieces of a distributed run; the simulation "
-                  "needs it whole on one process. Run it without MPI (pvpython, or a builtin "
-                  "ParaView session), or on data that one process reads alone.");
-    return 0;
-  }
-  if (holders == 1 && input && input->GetNumberOfCells() == 0 &&
-    fracture_vtk::NumberOfPieces(outputVector) > 1)
-  {
-    return 1; // another process holds the mesh
+    case fracture_vtk::WholeMesh::Spread:
+      vtkErrorMacro(<< fracture_vtk::SpreadMessage(holders, "the simulation"));
+      return 0;
+    case fracture_vtk::WholeMesh::Elsewhere:
+      return 1;
+    case fracture_vtk::WholeMesh::Here:
+      break;
   }
   if (!input || input->GetNumberOfCells() == 0)
   {
