@@ -5,8 +5,9 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkStaticCleanPolyData.h"
 #include "vtkDataSetSurfaceFilter.h"
+#include "vtkFieldData.h"
+#include "vtkFillHolesFilter.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -16,8 +17,11 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkRemoveDuplicatePolys.h"
 #include "vtkSelectEnclosedPoints.h"
 #include "vtkSmartPointer.h"
+#include "vtkStaticCleanPolyData.h"
 #include "vtkTriangleFilter.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -235,7 +239,7 @@ bool PointInsideShell(const std::vector<double>& points, const std::vector<std::
 {
   using Vec = Eigen::Vector3d;
   double bestArea = -1.0;
-  Vec centre, normal;
+  Vec centre = Vec::Zero(), normal = Vec::Zero();
   double inradius = 0.0;
   for (std::size_t t = 0; t < shellOfTriangle.size(); ++t)
   {
@@ -270,6 +274,87 @@ bool PointInsideShell(const std::vector<double>& points, const std::vector<std::
     }
   }
   return false;
+}
+
+// What Repair changed, in the order of RepairReport's components.
+struct RepairCounts
+{
+  vtkIdType MergedPoints = 0, Degenerate = 0, Duplicates = 0, FilledTriangles = 0, Flipped = 0;
+};
+
+vtkIdType CountTriangles(vtkPolyData* p)
+{
+  return p->GetNumberOfPolys();
+}
+
+// The repairs of real-world surfaces, each a VTK filter: points closer than `tolerance` (a
+// fraction of the bounding box's diagonal) merged, the triangles that collapse dropped,
+// duplicate triangles removed, holes filled, orientation made consistent and outward.
+vtkSmartPointer<vtkPolyData> Repair(vtkPolyData* polygons, double tolerance, RepairCounts& counts)
+{
+  vtkNew<vtkTriangleFilter> split;
+  split->SetInputData(polygons);
+  split->PassLinesOff();
+  split->PassVertsOff();
+  split->Update();
+  const vtkIdType pointsBefore = split->GetOutput()->GetNumberOfPoints();
+  const vtkIdType trianglesBefore = CountTriangles(split->GetOutput());
+
+  vtkNew<vtkStaticCleanPolyData> merge;
+  merge->SetInputConnection(split->GetOutputPort());
+  merge->ToleranceIsAbsoluteOff();
+  merge->SetTolerance(tolerance);
+  merge->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  vtkNew<vtkTriangleFilter> dropCollapsed; // collapsed triangles became lines or vertices
+  dropCollapsed->SetInputConnection(merge->GetOutputPort());
+  dropCollapsed->PassLinesOff();
+  dropCollapsed->PassVertsOff();
+  dropCollapsed->Update();
+  counts.MergedPoints = pointsBefore - dropCollapsed->GetOutput()->GetNumberOfPoints();
+  counts.Degenerate = trianglesBefore - CountTriangles(dropCollapsed->GetOutput());
+
+  vtkNew<vtkRemoveDuplicatePolys> unique;
+  unique->SetInputConnection(dropCollapsed->GetOutputPort());
+  unique->Update();
+  counts.Duplicates = CountTriangles(dropCollapsed->GetOutput()) - CountTriangles(unique->GetOutput());
+
+  vtkNew<vtkFillHolesFilter> fill;
+  fill->SetInputConnection(unique->GetOutputPort());
+  double bounds[6];
+  unique->GetOutput()->GetBounds(bounds);
+  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  fill->SetHoleSize(10.0 * diagonal); // any hole
+  vtkNew<vtkTriangleFilter> fillTriangles;
+  fillTriangles->SetInputConnection(fill->GetOutputPort());
+  fillTriangles->Update();
+  counts.FilledTriangles = CountTriangles(fillTriangles->GetOutput()) - CountTriangles(unique->GetOutput());
+
+  vtkNew<vtkPolyDataNormals> orient;
+  orient->SetInputConnection(fillTriangles->GetOutputPort());
+  orient->ConsistencyOn();
+  orient->AutoOrientNormalsOn();
+  orient->SplittingOff();
+  orient->ComputePointNormalsOff();
+  orient->ComputeCellNormalsOn(); // without any normals to compute the filter reorders nothing
+  orient->Update();
+  vtkPolyData* before = fillTriangles->GetOutput();
+  vtkPolyData* after = orient->GetOutput();
+  for (vtkIdType c = 0; c < std::min(before->GetNumberOfCells(), after->GetNumberOfCells()); ++c)
+  {
+    vtkIdType n0, n1;
+    const vtkIdType *a, *b;
+    before->GetCellPoints(c, n0, a);
+    after->GetCellPoints(c, n1, b);
+    counts.Flipped += n0 == 3 && n1 == 3 && !(a[0] == b[0] && a[1] == b[1] && a[2] == b[2]) &&
+        !(a[0] == b[1] && a[1] == b[2] && a[2] == b[0]) && !(a[0] == b[2] && a[1] == b[0] && a[2] == b[1])
+      ? 1
+      : 0;
+  }
+  vtkSmartPointer<vtkPolyData> repaired = vtkSmartPointer<vtkPolyData>::New();
+  repaired->ShallowCopy(after);
+  repaired->GetCellData()->RemoveArray("Normals");
+  return repaired;
 }
 }
 
@@ -397,11 +482,16 @@ int vtkTetGenTetrahedralize::RequestData(
       return 0;
     }
   }
-  vtkNew<vtkPolyData> polygons;
+  vtkSmartPointer<vtkPolyData> polygons = vtkSmartPointer<vtkPolyData>::New();
   polygons->SetPoints(surface->GetPoints());
   polygons->SetPolys(surface->GetPolys());
   polygons->SetStrips(surface->GetStrips());
   polygons->GetPointData()->PassData(surface->GetPointData());
+  RepairCounts repairs;
+  if (this->Repair)
+  {
+    polygons = ::Repair(polygons, this->RepairTolerance, repairs);
+  }
 
   // 2. Merge exactly coincident points (faces written separately, e.g. by vtkCubeSource)
   // and split polygons into triangles.
@@ -685,6 +775,32 @@ int vtkTetGenTetrahedralize::RequestData(
       outPD->NullData(i);
     }
   }
+  if (this->Repair)
+  {
+    // What the repair changed: a one-row table in field data, and one warning line.
+    const vtkIdType changed[5] = { repairs.MergedPoints, repairs.Degenerate, repairs.Duplicates,
+      repairs.FilledTriangles, repairs.Flipped };
+    const char* names[5] = { "MergedPoints", "DegenerateTriangles", "DuplicateTriangles",
+      "HoleTriangles", "FlippedTriangles" };
+    vtkNew<vtkIdTypeArray> report;
+    report->SetName("RepairReport");
+    report->SetNumberOfComponents(5);
+    for (int k = 0; k < 5; ++k)
+    {
+      report->SetComponentName(k, names[k]);
+    }
+    report->InsertNextTypedTuple(changed);
+    output->GetFieldData()->AddArray(report);
+    if (std::any_of(changed, changed + 5, [](vtkIdType n) { return n > 0; }))
+    {
+      vtkWarningMacro("Repair merged " << repairs.MergedPoints << " points, dropped "
+                                       << repairs.Degenerate << " degenerate and "
+                                       << repairs.Duplicates << " duplicate triangles, filled "
+                                          "holes with "
+                                       << repairs.FilledTriangles << " triangles and flipped "
+                                       << repairs.Flipped << " (field data RepairReport).");
+    }
+  }
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -700,5 +816,6 @@ void vtkTetGenTetrahedralize::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxVolume: " << this->MaxVolume << "\n";
   os << indent << "RelativeMaxVolume: " << this->RelativeMaxVolume << "\n";
   os << indent << "PreserveSurface: " << this->PreserveSurface << "\n";
+  os << indent << "Repair: " << this->Repair << " (tolerance " << this->RepairTolerance << ")\n";
   os << indent << "Switches: " << (this->Switches ? this->Switches : "(none)") << "\n";
 }

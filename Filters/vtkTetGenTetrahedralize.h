@@ -96,6 +96,23 @@ public:
 
   ///@{
   /**
+   * Repair a real-world surface before meshing (default off): merge points closer than
+   * RepairTolerance times the bounding box's diagonal (default 1e-6; the gaps CAD exports
+   * leave between faces), drop the triangles that collapse and duplicate triangles, fill
+   * holes, and make the orientation consistent and outward. The output's field data
+   * `RepairReport` (one tuple: MergedPoints, DegenerateTriangles, DuplicateTriangles,
+   * HoleTriangles, FlippedTriangles) and one warning line say what changed. A surface that
+   * intersects itself is still refused (TetGen's own detection) with an error.
+   */
+  vtkSetMacro(Repair, bool);
+  vtkGetMacro(Repair, bool);
+  vtkBooleanMacro(Repair, bool);
+  vtkSetClampMacro(RepairTolerance, double, 0.0, 0.1);
+  vtkGetMacro(RepairTolerance, double);
+  ///@}
+
+  ///@{
+  /**
    * TetGen's mesh optimisation after meshing (TetGen `O`, `o/`): OptimizationLevel 0 (none)
    * to 9 (most passes of edge/face flips, smoothing and vertex insertion), TetGen's default
    * 2; MaxDihedralAngle (degrees, TetGen `o/`) the largest dihedral angle those passes aim
@@ -135,6 +152,8 @@ protected:
   double MaxVolume = 0.0;
   double RelativeMaxVolume = 0.0;
   bool PreserveSurface = false;
+  bool Repair = false;
+  double RepairTolerance = 1e-6;
   int OptimizationLevel = 2;
   double MaxDihedralAngle = 0.0;
   char* Switches = nullptr;

@@ -81,6 +81,27 @@
           (TetGen Y).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Repair" command="SetRepair" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Repair a real-world surface first: merge points closer than RepairTolerance times
+          the bounding box's diagonal (gaps between CAD faces), drop collapsed and duplicate
+          triangles, fill holes, orient consistently outward. Field data RepairReport and a
+          warning say what changed; a self-intersecting surface is still refused.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RepairTolerance" command="SetRepairTolerance"
+                            number_of_elements="1" default_values="1e-6">
+        <DoubleRangeDomain name="range" min="0.0" max="0.1" />
+        <Documentation>
+          Points closer than this fraction of the bounding box's diagonal are merged by Repair.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Repair"
+                                   value="1" />
+        </Hints>
+      </DoubleVectorProperty>
       <IntVectorProperty name="OptimizationLevel" command="SetOptimizationLevel"
                          number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="9" />

@@ -78,6 +78,51 @@ def main():
     print(f"{'vtkTetGenTetrahedralize':24}{f:10.3f}{filter_tets:10d}")
     print(f"{'tetgen program':24}{p:10.3f}{program_tets:10d}")
     print(f"ratio filter / program: {f / p:.3f} (target <= 1.10)")
+    bench_repair()
+
+
+def bench_repair():
+    """A scanned or exported part to repair: a sphere of about 100,000 triangles written as an
+    STL writes it (three points of its own per triangle, exact copies) with 20 triangles
+    missing (holes); Repair, then TetGen with its default switches. (With every copy moved by
+    up to 1e-9 as well, TetGen 1.5 aborts on some resolutions, 180 for one; the filter then
+    reports the crash as an error.)"""
+    import random
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+    sphere = vtkSphereSource()
+    sphere.SetThetaResolution(224)
+    sphere.SetPhiResolution(224)
+    sphere.Update()
+    source = sphere.GetOutput()
+    rng = random.Random(1)
+    points, cells = vtkPoints(), vtkCellArray()
+    points.SetDataTypeToDouble()
+    missing = set(rng.sample(range(source.GetNumberOfCells()), 20))
+    for c in range(source.GetNumberOfCells()):
+        if c in missing:
+            continue
+        ids = source.GetCell(c).GetPointIds()
+        corners = []
+        for k in range(ids.GetNumberOfIds()):
+            x = source.GetPoint(ids.GetId(k))
+            corners.append(points.InsertNextPoint(*x))
+        cells.InsertNextCell(len(corners), corners)
+    soup = vtkPolyData()
+    soup.SetPoints(points)
+    soup.SetPolys(cells)
+    tetgen = vtkTetGenTetrahedralize()
+    tetgen.SetInputData(soup)
+    tetgen.RepairOn()
+    start = time.perf_counter()
+    tetgen.Update()
+    seconds = time.perf_counter() - start
+    report = tetgen.GetOutput().GetFieldData().GetArray("RepairReport")
+    what = ", ".join(f"{report.GetComponentName(k)} {int(report.GetComponent(0, k))}"
+                     for k in range(report.GetNumberOfComponents())) if report else "no report"
+    print(f"repair + tetrahedralize: {soup.GetNumberOfPolys()} triangles "
+          f"({points.GetNumberOfPoints()} points) -> {tetgen.GetOutput().GetNumberOfCells()} tets "
+          f"in {seconds:.2f} s (target < 30 s); {what}")
 
 
 if __name__ == "__main__":

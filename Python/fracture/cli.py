@@ -101,6 +101,8 @@ def cmd_tetrahedralize(args):
     tetgen.SetPreserveSurface(args.preserve_surface)
     tetgen.SetOptimizationLevel(args.optimization_level)
     tetgen.SetMaxDihedralAngle(args.max_dihedral_angle)
+    tetgen.SetRepair(args.repair)
+    tetgen.SetRepairTolerance(args.repair_tolerance)
     if args.switches:
         tetgen.SetSwitches(args.switches)
     tetgen.SetInputData(surface)
@@ -468,6 +470,11 @@ def build_parser():
                    help="TetGen's mesh optimisation, 0 (none) to 9 (TetGen O; default 2)")
     t.add_argument("--max-dihedral-angle", type=float, default=0.0,
                    help="degrees the optimisation aims below (TetGen o/; 0: TetGen's 165)")
+    t.add_argument("--repair", action="store_true",
+                   help="repair the surface first: merge near points, drop collapsed and "
+                        "duplicate triangles, fill holes, orient outward")
+    t.add_argument("--repair-tolerance", type=float, default=1e-6,
+                   help="points closer than this fraction of the bounding box diagonal merge")
     t.add_argument("--switches", help="raw TetGen switches (replace the options above)")
     t.set_defaults(run=cmd_tetrahedralize)
 

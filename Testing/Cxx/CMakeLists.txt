@@ -11,6 +11,7 @@ vtk_add_test_cxx(FractureCxxTests tests
   TestFractureSplitSlab.cxx
   TestTetGenTetrahedralize.cxx,NO_VALID
   TestTetGenBadInput.cxx,NO_VALID
+  TestTetGenRepair.cxx,NO_VALID
   TestTetGenBowl.cxx)
 vtk_test_cxx_executable(FractureCxxTests tests RENDERING_FACTORY)
 target_compile_definitions(FractureCxxTests PRIVATE "FRACTURE_DATA_DIR=\"${FRACTURE_DATA_DIR}\"")
@@ -24,7 +25,7 @@ if (FRACTURE_ENABLE_SANITIZERS)
   set(_cxx_tests)
   foreach (_name IN ITEMS TestElasticStress TestElasticStressBadInput TestFractureSplit
       TestFractureSplitPropertyBowl TestFractureSplitPropertySphere TestTetGenTetrahedralize
-      TestTetGenBadInput)
+      TestTetGenBadInput TestTetGenRepair)
     list(APPEND _cxx_tests "Fracture::FiltersCxx-${_name}")
   endforeach ()
   set_property(TEST ${_cxx_tests} APPEND PROPERTY
