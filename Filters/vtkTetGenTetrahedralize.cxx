@@ -556,9 +556,10 @@ int vtkTetGenTetrahedralize::RequestData(
   if (numberOfTriangles == 0 || topology.BoundaryEdges > 0)
   {
     vtkErrorMacro("The surface is open: " << topology.BoundaryEdges
-                                          << " edges belong to only one triangle. Close the "
-                                             "holes (e.g. vtkFillHolesFilter) or merge the "
-                                             "points of touching faces first.");
+                                          << " edges belong to only one triangle. Turn on "
+                                             "Repair (it merges near points and fills holes), "
+                                             "or close the holes (e.g. vtkFillHolesFilter) "
+                                             "first.");
     return 0;
   }
   if (topology.NonManifoldEdges > 0)

@@ -139,3 +139,33 @@ def test_command_line_reports_bad_file(tmp_out):
                            "--out", str(tmp_out / "x.vtu")], capture_output=True, text=True)
     assert proc.returncode == 1
     assert "The surface is open: 3 edges" in proc.stderr
+
+
+def test_command_line_repairs_an_stl_with_a_hole(tmp_out):
+    # A box as an STL writes it (three points per triangle), one of its 12 triangles missing.
+    from vtkmodules.vtkIOGeometry import vtkSTLWriter
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+    box = surfaces.glass_slab()
+    polys = vtkCellArray()
+    for c in range(1, box.GetNumberOfCells()):
+        ids = box.GetCell(c).GetPointIds()
+        polys.InsertNextCell(3, [ids.GetId(k) for k in range(3)])
+    holed = vtkPolyData()
+    holed.SetPoints(box.GetPoints())
+    holed.SetPolys(polys)
+    stl = tmp_out / "holed.stl"
+    writer = vtkSTLWriter()
+    writer.SetInputData(holed)
+    writer.SetFileName(str(stl))
+    writer.Write()
+    command = [sys.executable, "-m", "fracture", "tetrahedralize", str(stl),
+               "--out", str(tmp_out / "holed.vtu")]
+    refused = subprocess.run(command, capture_output=True, text=True)
+    assert refused.returncode == 1 and "Turn on Repair" in refused.stderr
+    repaired = subprocess.run(command + ["--repair"], capture_output=True, text=True)
+    assert repaired.returncode == 0, repaired.stderr
+    assert "Repair merged" in repaired.stderr and "filled holes with 1 triangles" in repaired.stderr
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(str(tmp_out / "holed.vtu"))
+    reader.Update()
+    assert sum(tet_volumes(reader.GetOutput())) == pytest.approx(0.5 * 0.5 * 0.02, rel=1e-6)
