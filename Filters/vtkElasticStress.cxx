@@ -8,14 +8,18 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
+#include "vtkCellTypes.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkGenericCell.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkSMPThreadLocal.h"
+#include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
@@ -36,6 +40,135 @@
 #include <atomic>
 #include <cmath>
 #include <vector>
+
+namespace
+{
+// Where the generic path writes (null: not wanted).
+struct CellStressTargets
+{
+  double *F, *GreenStrain, *PK2, *Cauchy, *Principal, *MaxPrincipal, *MaxDirection, *VonMises,
+    *VolumeRatio;
+};
+
+// Stresses at the centre of every cell, from the isoparametric derivatives of its shape
+// functions (vtkCell::InterpolateDerivs): grad N = J^-T dN/dxi with J = sum X_i (dN_i/dxi)^T,
+// F = I + sum u_i grad N_i^T. Exact for a linear displacement on every cell type (the patch
+// test). Returns the degenerate reference cells, 0 (kept for the counts' order), the
+// impossible materials and the inverted deformed cells.
+std::array<vtkIdType, 4> CellCentreStresses(vtkUnstructuredGrid* grid, const double* U,
+  const double* V, const double* cellYoung, const double* cellPoisson, double young,
+  double poisson, double phi, double psi, fracture::MaterialLaw law,
+  double strainScale, const CellStressTargets& out)
+{
+  using fracture::Matrix3;
+  using fracture::Vector3;
+  vtkNew<vtkGenericCell> first;
+  grid->GetCell(0, first); // builds what GetCell needs before the threads share the grid
+  vtkSMPThreadLocalObject<vtkGenericCell> cells;
+  vtkSMPThreadLocal<std::array<vtkIdType, 4>> counts(std::array<vtkIdType, 4>{ 0, 0, 0, 0 });
+  vtkSMPTools::For(0, grid->GetNumberOfCells(), [&](vtkIdType begin, vtkIdType end) {
+    vtkGenericCell* cell = cells.Local();
+    std::array<vtkIdType, 4>& count = counts.Local();
+    std::vector<double> derivs;
+    for (vtkIdType c = begin; c < end; ++c)
+    {
+      grid->GetCell(c, cell);
+      const int n = cell->GetNumberOfPoints();
+      double pcoords[3];
+      cell->GetParametricCenter(pcoords);
+      derivs.resize(3 * n);
+      cell->InterpolateDerivs(pcoords, derivs.data());
+      Matrix3 J = Matrix3::Zero();
+      for (int i = 0; i < n; ++i)
+      {
+        double X[3];
+        cell->GetPoints()->GetPoint(i, X);
+        for (int a = 0; a < 3; ++a)
+        {
+          for (int b = 0; b < 3; ++b)
+          {
+            J(a, b) += X[a] * derivs[b * n + i];
+          }
+        }
+      }
+      // The sign of det J is the cell type's own convention (VTK's wedges are negative); only
+      // a vanishing one is an error.
+      if (!(std::abs(J.determinant()) > 1e-14 * std::pow(J.norm(), 3)))
+      {
+        ++count[0];
+        continue;
+      }
+      const Matrix3 JinvT = J.inverse().transpose();
+      Matrix3 H = Matrix3::Zero(), Hdot = Matrix3::Zero();
+      for (int i = 0; i < n; ++i)
+      {
+        const Vector3 grad = JinvT * Vector3(derivs[i], derivs[n + i], derivs[2 * n + i]);
+        const vtkIdType p = cell->GetPointId(i);
+        H += Vector3(U[3 * p], U[3 * p + 1], U[3 * p + 2]) * grad.transpose();
+        if (V)
+        {
+          Hdot += Vector3(V[3 * p], V[3 * p + 1], V[3 * p + 2]) * grad.transpose();
+        }
+      }
+      const double E = cellYoung ? cellYoung[c] : young, nu = cellPoisson ? cellPoisson[c] : poisson;
+      if (!(E > 0.0) || !(nu > -1.0 && nu < 0.5))
+      {
+        ++count[2];
+        continue;
+      }
+      fracture::ElasticMaterial m = fracture::MaterialFromYoungPoisson(E, nu);
+      m.Phi = phi;
+      m.Psi = psi;
+      fracture::TetStress s;
+      Matrix3 G;
+      const Matrix3 F = Matrix3::Identity() + H;
+      fracture::EvaluateStress(F, V ? &Hdot : nullptr, m, law, s, G);
+      count[3] += s.J <= 0.0 ? 1 : 0;
+      if (out.F)
+      {
+        Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(out.F + 9 * c) = F;
+      }
+      if (out.GreenStrain)
+      {
+        fracture::StoreSymmetric(strainScale * s.GreenStrain, out.GreenStrain + 6 * c);
+      }
+      if (out.PK2)
+      {
+        fracture::StoreSymmetric(s.PK2, out.PK2 + 6 * c);
+      }
+      if (out.Cauchy)
+      {
+        fracture::StoreSymmetric(s.Cauchy, out.Cauchy + 6 * c);
+      }
+      const Vector3& l = s.Principal;
+      if (out.Principal)
+      {
+        std::copy(l.data(), l.data() + 3, out.Principal + 3 * c);
+        out.MaxPrincipal[c] = l(0);
+        std::copy(s.Directions.col(0).data(), s.Directions.col(0).data() + 3, out.MaxDirection + 3 * c);
+      }
+      if (out.VonMises)
+      {
+        out.VonMises[c] = std::sqrt(0.5 * ((l(0) - l(1)) * (l(0) - l(1)) +
+                                            (l(1) - l(2)) * (l(1) - l(2)) + (l(2) - l(0)) * (l(2) - l(0))));
+      }
+      if (out.VolumeRatio)
+      {
+        out.VolumeRatio[c] = s.J;
+      }
+    }
+  });
+  std::array<vtkIdType, 4> total{ 0, 0, 0, 0 };
+  for (const auto& c : counts)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      total[k] += c[k];
+    }
+  }
+  return total;
+}
+}
 
 vtkStandardNewMacro(vtkElasticStress);
 
@@ -513,8 +646,10 @@ int vtkElasticStress::RequestData(
   // One piece of distributed data: the points it shares get their sums from every piece
   // (collective calls, the same on every piece; see FractureDistributed.h).
   fracture_vtk::SharedPoints shared(input, outputVector);
-  const bool forces = this->ComputeNodalForces;
-  const bool separation = this->ComputeSeparationTensor;
+  // Nodal forces and the separation tensor need linear tets (see the generic path below).
+  const bool tetsOnly = !input || fracture_vtk::NonTetMessage(input).empty();
+  const bool forces = this->ComputeNodalForces && tetsOnly;
+  const bool separation = this->ComputeSeparationTensor && tetsOnly;
   const bool scatter = forces || separation;
   auto combineSums = [&](double* tensile, double* compressive, double* mDifference) {
     if (scatter)
@@ -552,12 +687,21 @@ int vtkElasticStress::RequestData(
     return 0;
   }
 
-  // Tets only: every cell VTK_TETRA, so the connectivity is 4 ids per cell in order.
-  const std::string nonTets = fracture_vtk::NonTetMessage(input);
-  if (!nonTets.empty())
+  // Other 3D cells (hexahedra, wedges, pyramids, quadratic cells) take the generic path.
+  if (!tetsOnly)
   {
-    vtkErrorMacro(<< nonTets);
-    return 0;
+    for (vtkIdType c = 0; c < numberOfTets; ++c)
+    {
+      const int type = input->GetCellType(c);
+      if (vtkCellTypes::GetDimension(type) != 3 || type == VTK_POLYHEDRON ||
+        type == VTK_CONVEX_POINT_SET)
+      {
+        vtkErrorMacro("Cell " << c << " is a " << vtkCellTypes::GetClassNameFromTypeId(type)
+                              << ": the filter needs 3D cells with shape functions (tetrahedra, "
+                                 "hexahedra, wedges, pyramids and their quadratic forms).");
+        return 0;
+      }
+    }
   }
 
   int association = -1;
@@ -626,6 +770,54 @@ int vtkElasticStress::RequestData(
   auto Tn = NewArray(scatter, "TensileForce", 3, numberOfPoints, recycler, true);
   auto Cn = NewArray(scatter, "CompressiveForce", 3, numberOfPoints, recycler, true);
   auto Sn = NewArray(separation, "SeparationTensor", 6, numberOfPoints, recycler, true);
+
+  if (!tetsOnly)
+  {
+    if (this->ComputeNodalForces || this->ComputeSeparationTensor)
+    {
+      vtkWarningMacro("NodalForce, TensileForce, CompressiveForce and SeparationTensor are "
+                      "computed on meshes of linear tets only; skipped for this mesh of "
+                      << numberOfTets << " cells (" << fracture_vtk::NonTetMessage(input)
+                      << "). The cell outputs come from each cell's centre.");
+    }
+    const CellStressTargets targets{ Pointer(Fa), Pointer(Ea), Pointer(Sa), Pointer(Ca),
+      Pointer(Pa), Pointer(Ma), Pointer(Da), Pointer(Va), Pointer(Ja) };
+    const std::array<vtkIdType, 4> counts = CellCentreStresses(input, U.Data, V.Data,
+      cellYoung.Data, cellPoisson.Data, this->YoungsModulus, this->PoissonRatio,
+      this->DampingPhi, this->DampingPsi,
+      static_cast<fracture::MaterialLaw>(this->MaterialLaw),
+      this->PaperStrainConvention ? 2.0 : 1.0, targets);
+    this->NumberOfInvertedTets = counts[3];
+    if (counts[0] || counts[1] || counts[2])
+    {
+      output->Initialize();
+      vtkErrorMacro(<< counts[0] << " reference cells are degenerate at their centre (Jacobian "
+                       "determinant 0) and "
+                    << counts[2]
+                    << " have an impossible material; fix the mesh or the material arrays.");
+      return 0;
+    }
+    for (vtkDoubleArray* a : { Fa.Get(), Ea.Get(), Sa.Get(), Ca.Get(), Pa.Get(), Ma.Get(),
+           Da.Get(), Va.Get(), Ja.Get() })
+    {
+      if (a)
+      {
+        outCD->AddArray(a);
+      }
+    }
+    if (Ca)
+    {
+      outCD->SetActiveTensors("CauchyStress");
+    }
+    if (this->NumberOfInvertedTets > 0)
+    {
+      vtkWarningMacro(<< this->NumberOfInvertedTets
+                      << " deformed cells are inverted at their centre (VolumeRatio <= 0).");
+    }
+    shared.AllSucceeded(true);
+    this->UpdateProgress(1.0);
+    return 1;
+  }
 
   auto run = [&](auto* tets) {
     using TId = std::remove_const_t<std::remove_pointer_t<decltype(tets)>>;

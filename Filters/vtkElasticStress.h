@@ -3,9 +3,15 @@
  * @brief   strain, stress, principal stresses, nodal forces and the separation tensor of a
  *          displaced tetrahedral mesh
  *
- * The input is a vtkUnstructuredGrid of linear tetrahedra (VTK_TETRA only) whose points are
- * the reference (material) positions X, and a point vector array u (input array 0, default
- * `Displacement`): the deformed positions are x = X + u. An optional point array `Velocity`
+ * The input is a vtkUnstructuredGrid whose points are the reference (material) positions X,
+ * and a point vector array u (input array 0, default `Displacement`): the deformed positions
+ * are x = X + u. Meshes of linear tetrahedra take the vectorised path with every output
+ * below. Other 3D cells (hexahedra, voxels, wedges, pyramids and their quadratic forms, alone
+ * or mixed) get the cell outputs at each cell's centre, F = I + sum u_i grad N_i^T from the
+ * isoparametric derivatives of its shape functions (vtkCell::InterpolateDerivs), exact for a
+ * linear displacement on any cell; the point outputs (nodal forces, separation tensor) are
+ * for linear tets only and are skipped, with a warning that says so. 1D and 2D cells and
+ * polyhedra are refused with an error. An optional point array `Velocity`
  * (input array 1) adds the strain-rate damping stress of O'Brien & Hodgins.
  *
  * Per tet (cell data), with Dm and Ds the edge matrices [X1-X0, X2-X0, X3-X0] in material and

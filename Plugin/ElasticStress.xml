@@ -23,7 +23,11 @@
           <DataType value="vtkUnstructuredGrid" />
         </DataTypeDomain>
         <InputArrayDomain name="input_array" attribute_type="point" number_of_components="3" />
-        <Documentation>A mesh of linear tetrahedra with a point displacement array.</Documentation>
+        <Documentation>
+          A mesh of 3D cells with a point displacement array: linear tetrahedra get every
+          output; hexahedra, wedges, pyramids and quadratic cells the cell outputs at their
+          centres (nodal forces and the separation tensor are for tets only).
+        </Documentation>
       </InputProperty>
       <StringVectorProperty name="Displacement" command="SetInputArrayToProcess"
                             number_of_elements="5" element_types="0 0 0 0 2"

@@ -245,6 +245,46 @@ Matrix3 FirstPiolaKirchhoff(const Matrix3& F, const Matrix3* Fdot, const Elastic
   return P;
 }
 
+void EvaluateStress(const Matrix3& F, const Matrix3* Fdot, const ElasticMaterial& m,
+  MaterialLaw law, TetStress& out, Matrix3& G)
+{
+  const Matrix3 I = Matrix3::Identity();
+  const bool damped = Fdot && (m.Phi != 0.0 || m.Psi != 0.0);
+  const Matrix3 C = F.transpose() * F;
+  out.F = F;
+  out.GreenStrain = 0.5 * (C - I);
+  G = Cofactor(F); // the force map: P = sigma G
+  out.J = F.col(0).dot(G.col(0));
+  switch (law)
+  {
+    case MaterialLaw::StVenantKirchhoff:
+    {
+      out.PK2 = StVenantKirchhoffPK2(F, C, damped ? Fdot : nullptr, m);
+      out.P = F * out.PK2;
+      const Matrix3 sigma = out.P * F.transpose() / SafeJ(out.J);
+      out.Cauchy = 0.5 * (sigma + sigma.transpose());
+      break;
+    }
+    case MaterialLaw::Linear:
+      out.P = FirstPiolaKirchhoff(F, Fdot, m, law);
+      out.Cauchy = 0.5 * (out.P + out.P.transpose());
+      out.PK2 = out.Cauchy;
+      G = I;
+      break;
+    default:
+    {
+      out.P = FirstPiolaKirchhoff(F, Fdot, m, law);
+      const double Jsafe = SafeJ(out.J);
+      const Matrix3 sigma = out.P * F.transpose() / Jsafe;
+      out.Cauchy = 0.5 * (sigma + sigma.transpose());
+      const Matrix3 S = G.transpose() * out.P / Jsafe; // F^-1 P
+      out.PK2 = 0.5 * (S + S.transpose());
+    }
+  }
+
+  SymmetricEigen(out.Cauchy, out.Principal, out.Directions);
+}
+
 void EvaluateTet(const Matrix3& DmInverse, double volume, const double* const x[4],
   const double* const v[4], const ElasticMaterial& m, MaterialLaw law, TetStress& out)
 {
@@ -261,43 +301,10 @@ void EvaluateTet(const Matrix3& DmInverse, double volume, const double* const x[
       Dv(i, 2) = v[3][i] - v[0][i];
     }
   }
-  const Matrix3 I = Matrix3::Identity();
   const Matrix3 F = Ds * DmInverse;
   const Matrix3 Fdot = v ? Matrix3(Dv * DmInverse) : Matrix3::Zero();
-  const bool damped = v && (m.Phi != 0.0 || m.Psi != 0.0);
-  const Matrix3 C = F.transpose() * F;
-  out.F = F;
-  out.GreenStrain = 0.5 * (C - I);
-  Matrix3 G = Cofactor(F); // the force map: P = sigma G
-  out.J = F.col(0).dot(G.col(0));
-  switch (law)
-  {
-    case MaterialLaw::StVenantKirchhoff:
-    {
-      out.PK2 = StVenantKirchhoffPK2(F, C, damped ? &Fdot : nullptr, m);
-      out.P = F * out.PK2;
-      const Matrix3 sigma = out.P * F.transpose() / SafeJ(out.J);
-      out.Cauchy = 0.5 * (sigma + sigma.transpose());
-      break;
-    }
-    case MaterialLaw::Linear:
-      out.P = FirstPiolaKirchhoff(F, v ? &Fdot : nullptr, m, law);
-      out.Cauchy = 0.5 * (out.P + out.P.transpose());
-      out.PK2 = out.Cauchy;
-      G = I;
-      break;
-    default:
-    {
-      out.P = FirstPiolaKirchhoff(F, v ? &Fdot : nullptr, m, law);
-      const double Jsafe = SafeJ(out.J);
-      const Matrix3 sigma = out.P * F.transpose() / Jsafe;
-      out.Cauchy = 0.5 * (sigma + sigma.transpose());
-      const Matrix3 S = G.transpose() * out.P / Jsafe; // F^-1 P
-      out.PK2 = 0.5 * (S + S.transpose());
-    }
-  }
-
-  SymmetricEigen(out.Cauchy, out.Principal, out.Directions);
+  Matrix3 G;
+  EvaluateStress(F, v ? &Fdot : nullptr, m, law, out, G);
   // The tensile part sum over positive lambda_k of lambda_k v_k v_k^T, as a rank-one update
   // when one eigenvalue is of the other sign than the rest.
   const Matrix3 B = -volume * G * DmInverse.transpose();

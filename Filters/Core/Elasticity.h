@@ -157,6 +157,12 @@ struct TetStress
   NodalForces Tensile, Compressive;
 };
 
+// Everything but the nodal forces from a deformation gradient F (and its rate Fdot, may be
+// null) at a point: any cell's, e.g. at the centre of a hexahedron or a quadratic tet. G is
+// the force map (P = sigma G).
+void EvaluateStress(const Matrix3& F, const Matrix3* Fdot, const ElasticMaterial& material,
+  MaterialLaw law, TetStress& out, Matrix3& G);
+
 // Evaluate one tet from its reference shape and the world positions x (and velocities v,
 // may be null) of its vertices. Inverted tets (J <= 0) stay finite.
 void EvaluateTet(const Matrix3& DmInverse, double volume, const double* const x[4],

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <vector>
 
 namespace
 {
@@ -60,7 +61,18 @@ int TestElasticStressBadInput(int, char*[])
   int failures = 0;
   vtkNew<vtkUnstructuredGrid> empty;
   failures += Expect("empty", empty, "The input has no cells");
-  failures += Expect("hexahedra", Block(VTK_HEXAHEDRON), "cells are not linear tetrahedra");
+  failures += Expect("quadrilaterals", Block(VTK_QUAD), "is a vtkQuad: the filter needs 3D cells");
+  {
+    // A hexahedron flattened: its top face's points on its bottom face's.
+    auto grid = Block(VTK_HEXAHEDRON);
+    vtkIdType n;
+    const vtkIdType* ids;
+    grid->GetCellPoints(0, n, ids);
+    std::vector<vtkIdType> flat(ids, ids + n);
+    std::copy(flat.begin(), flat.begin() + 4, flat.begin() + 4);
+    grid->ReplaceCell(0, n, flat.data());
+    failures += Expect("flat hexahedron", grid, "1 reference cells are degenerate");
+  }
   {
     auto grid = Block(VTK_TETRA);
     grid->GetPointData()->RemoveArray("Displacement");

@@ -491,3 +491,74 @@ def test_separation_tensor_at_every_node_from_numpy_element_forces(mesh):
     largest = np.linalg.eigvalsh(sep)[:, -1]
     assert (largest > 1e-3 * scale).sum() > 10 and (largest < 1e-3 * scale).sum() > 10
     np.testing.assert_allclose(got, expected, atol=1e-9 * scale)
+
+
+def _cells_of(cell_type, distort):
+    """A 2 x 2 x 2 block of one VTK cell type (vtkCellTypeSource), its points moved smoothly
+    (mid-edge nodes included, so quadratic cells are curved) when `distort`."""
+    from vtkmodules.vtkFiltersSources import vtkCellTypeSource
+    source = vtkCellTypeSource()
+    source.SetCellType(cell_type)
+    source.SetBlocksDimensions(2, 2, 2)
+    source.SetOutputPrecision(1)  # double
+    source.Update()
+    grid = source.GetOutput()
+    if distort:
+        X = vtk_to_numpy(grid.GetPoints().GetData())
+        X += 0.06 * np.sin(np.stack([2.1 * X[:, 1] + 0.3, 1.7 * X[:, 2] + 0.2, 2.3 * X[:, 0] + 0.1], axis=1))
+        grid.GetPoints().Modified()
+    return grid
+
+
+CELL_TYPES = {"hexahedron": 12, "wedge": 13, "pyramid": 14, "quadratic tetra": 24,
+              "quadratic hexahedron": 25, "quadratic wedge": 26, "quadratic pyramid": 27,
+              "triquadratic hexahedron": 29}
+
+
+@pytest.mark.parametrize("name", sorted(CELL_TYPES))
+def test_patch_test_on_every_cell_type(name):
+    # A linear displacement u = A X gives F = I + A exactly in every isoparametric cell, however
+    # distorted; the stresses are then the closed-form St. Venant-Kirchhoff ones. Nodal forces
+    # and the separation tensor are for linear tets only: skipped here, with a warning.
+    grid = _cells_of(CELL_TYPES[name], distort=True)
+    rng = np.random.default_rng(7)
+    A = 0.01 * rng.standard_normal((3, 3))
+    X = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
+    out = _stress_of_displacement(grid, X @ A.T)
+    cd = out.GetCellData()
+    F = np.eye(3) + A
+    Eg = 0.5 * (F.T @ F - np.eye(3))
+    S = LAM * np.trace(Eg) * np.eye(3) + 2 * MU * Eg
+    sigma = F @ S @ F.T / np.linalg.det(F)
+    n = out.GetNumberOfCells()
+    np.testing.assert_allclose(vtk_to_numpy(cd.GetArray("DeformationGradient")),
+                               np.tile(F.reshape(9), (n, 1)), rtol=0, atol=1e-12)
+    scale = np.abs(sigma).max()
+    np.testing.assert_allclose(vtk_to_numpy(cd.GetArray("CauchyStress")) / scale,
+                               np.tile(sym6(sigma) / scale, (n, 1)), rtol=0, atol=1e-10)
+    np.testing.assert_allclose(vtk_to_numpy(cd.GetArray("VolumeRatio")), np.linalg.det(F), atol=1e-12)
+    assert out.GetPointData().GetArray("NodalForce") is None
+
+
+@pytest.mark.parametrize("name", ["quadratic tetra", "quadratic hexahedron", "quadratic wedge",
+                                  "triquadratic hexahedron"])
+def test_quadratic_cells_take_a_bending_field_exactly_at_their_centres(name):
+    # u quadratic in X (pure bending and more): quadratic cells with straight edges represent
+    # it exactly, so F at each cell's centre is I + grad u there (VTK maps the cell's
+    # parametric centre to that point).
+    grid = _cells_of(CELL_TYPES[name], distort=False)
+    X = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
+    x, y, z = X.T
+    u = np.stack([0.01 * x * y + 0.004 * z * z, -0.005 * x * x + 0.003 * y * z, 0.002 * x * z], axis=1)
+    out = _stress_of_displacement(grid, u)
+    from vtkmodules.vtkCommonCore import reference
+    F = vtk_to_numpy(out.GetCellData().GetArray("DeformationGradient")).reshape(-1, 3, 3)
+    for c in range(out.GetNumberOfCells()):
+        cell = grid.GetCell(c)
+        pc, xc, w = [0.0] * 3, [0.0] * 3, [0.0] * cell.GetNumberOfPoints()
+        cell.GetParametricCenter(pc)
+        cell.EvaluateLocation(reference(0), pc, xc, w)
+        a, b, cz = xc
+        grad = np.array([[0.01 * b, 0.01 * a, 0.008 * cz], [-0.01 * a, 0.003 * cz, 0.003 * b],
+                         [0.002 * cz, 0.0, 0.002 * a]])
+        np.testing.assert_allclose(F[c], np.eye(3) + grad, rtol=0, atol=1e-12)
