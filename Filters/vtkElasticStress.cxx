@@ -775,10 +775,13 @@ int vtkElasticStress::RequestData(
   {
     if (this->ComputeNodalForces || this->ComputeSeparationTensor)
     {
+      const unsigned char* type = input->GetCellTypesArray()->GetPointer(0);
       vtkWarningMacro("NodalForce, TensileForce, CompressiveForce and SeparationTensor are "
-                      "computed on meshes of linear tets only; skipped for this mesh of "
-                      << numberOfTets << " cells (" << fracture_vtk::NonTetMessage(input)
-                      << "). The cell outputs come from each cell's centre.");
+                      "computed on meshes of linear tets only; skipped here ("
+                      << numberOfTets - std::count(type, type + numberOfTets, VTK_TETRA) << " of "
+                      << numberOfTets
+                      << " cells are other 3D cells). The cell outputs come from each cell's "
+                         "centre.");
     }
     const CellStressTargets targets{ Pointer(Fa), Pointer(Ea), Pointer(Sa), Pointer(Ca),
       Pointer(Pa), Pointer(Ma), Pointer(Da), Pointer(Va), Pointer(Ja) };

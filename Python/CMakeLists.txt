@@ -3,6 +3,7 @@
 set(_fracture_python_files
   __init__.py
   __main__.py
+  calculix.py
   cli.py
   render.py
   scenes.py

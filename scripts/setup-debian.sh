@@ -9,7 +9,7 @@ packages=(
   libgdal-dev libglew-dev libtheora-dev libogg-dev liblz4-dev libdouble-conversion-dev
   libtiff-dev mpi-default-dev libtet1.5-dev tetgen libeigen3-dev libopenvdb-dev
   libboost-iostreams-dev libtbb-dev xvfb xauth mesa-utils python3-pytest python3-numpy
-  cmake ninja-build g++ libopenvdb-tools python3-openvdb openmpi-bin
+  cmake ninja-build g++ libopenvdb-tools python3-openvdb openmpi-bin calculix-ccx
 )
 missing=()
 for p in "${packages[@]}"; do

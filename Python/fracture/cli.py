@@ -33,8 +33,13 @@ def read_data(path):
         ".vtu": vtkIOXML.vtkXMLUnstructuredGridReader, ".vtk": vtkIOLegacy.vtkDataSetReader,
     }
     ext = os.path.splitext(path)[1].lower()
+    if ext == ".frd":  # CalculiX's result file
+        if not os.path.exists(path):
+            raise SystemExit(f"fracture: no such file '{path}'")
+        from .calculix import read_frd
+        return read_frd(path)
     if ext not in readers:
-        raise SystemExit(f"fracture: cannot read '{path}': use one of {', '.join(readers)}")
+        raise SystemExit(f"fracture: cannot read '{path}': use one of {', '.join(readers)}, .frd")
     if not os.path.exists(path):
         raise SystemExit(f"fracture: no such file '{path}'")
     reader = readers[ext]()
