@@ -646,8 +646,10 @@ int vtkElasticStress::RequestData(
   // One piece of distributed data: the points it shares get their sums from every piece
   // (collective calls, the same on every piece; see FractureDistributed.h).
   fracture_vtk::SharedPoints shared(input, outputVector);
-  // Nodal forces and the separation tensor need linear tets (see the generic path below).
-  const bool tetsOnly = !input || fracture_vtk::NonTetMessage(input).empty();
+  // Nodal forces and the separation tensor need linear tets (see the generic path below);
+  // every piece of distributed data takes the same path.
+  const bool tetsOnly =
+    shared.Max(input && !fracture_vtk::NonTetMessage(input).empty() ? 1 : 0) == 0;
   const bool forces = this->ComputeNodalForces && tetsOnly;
   const bool separation = this->ComputeSeparationTensor && tetsOnly;
   const bool scatter = forces || separation;
@@ -660,6 +662,68 @@ int vtkElasticStress::RequestData(
     if (separation)
     {
       shared.Combine(mDifference, 6, false);
+    }
+  };
+  // ComputePointStresses: the cell arrays averaged over the cells around each point (summed
+  // across pieces at the points they share).
+  auto averageToPoints = [&](vtkUnstructuredGrid* mesh, vtkCellData* cellData, vtkPointData* pointData) {
+    if (!this->ComputePointStresses)
+    {
+      return;
+    }
+    for (const char* name : { "GreenStrain", "PK2Stress", "CauchyStress", "VonMisesStress" })
+    {
+      vtkDoubleArray* cellArray =
+        cellData ? vtkDoubleArray::SafeDownCast(cellData->GetArray(name)) : nullptr;
+      const int width = !std::strcmp(name, "VonMisesStress") ? 1 : 6;
+      const bool wanted = !std::strcmp(name, "GreenStrain") ? this->ComputeGreenStrain
+        : !std::strcmp(name, "PK2Stress")                  ? this->ComputePK2Stress
+        : !std::strcmp(name, "CauchyStress")               ? this->ComputeCauchyStress
+                                                           : this->ComputeVonMisesStress;
+      if (!wanted)
+      {
+        continue;
+      }
+      const vtkIdType points = mesh ? mesh->GetNumberOfPoints() : 0;
+      std::vector<double> sums((width + 1) * points, 0.0);
+      for (vtkIdType c = 0; cellArray && c < mesh->GetNumberOfCells(); ++c)
+      {
+        vtkIdType n;
+        const vtkIdType* ids;
+        mesh->GetCellPoints(c, n, ids);
+        const double* v = cellArray->GetPointer(width * c);
+        for (vtkIdType k = 0; k < n; ++k)
+        {
+          double* sum = &sums[(width + 1) * ids[k]];
+          for (int i = 0; i < width; ++i)
+          {
+            sum[i] += v[i];
+          }
+          sum[width] += 1.0;
+        }
+      }
+      shared.Combine(sums.data(), width + 1, false);
+      if (!cellArray)
+      {
+        continue;
+      }
+      vtkNew<vtkDoubleArray> average;
+      average->SetName(name);
+      average->SetNumberOfComponents(width);
+      average->SetNumberOfTuples(points);
+      for (int i = 0; i < width && width == 6; ++i)
+      {
+        average->SetComponentName(i, cellArray->GetComponentName(i));
+      }
+      for (vtkIdType p = 0; p < points; ++p)
+      {
+        const double* sum = &sums[(width + 1) * p];
+        for (int i = 0; i < width; ++i)
+        {
+          average->SetTypedComponent(p, i, sum[width] > 0.0 ? sum[i] / sum[width] : 0.0);
+        }
+      }
+      pointData->AddArray(average);
     }
   };
   this->NumberOfInvertedTets = 0;
@@ -677,6 +741,7 @@ int vtkElasticStress::RequestData(
     if (shared.AllSucceeded(true))
     {
       combineSums(nullptr, nullptr, nullptr);
+      averageToPoints(nullptr, nullptr, nullptr);
     }
     return 1;
   }
@@ -818,6 +883,8 @@ int vtkElasticStress::RequestData(
                       << " deformed cells are inverted at their centre (VolumeRatio <= 0).");
     }
     shared.AllSucceeded(true);
+    averageToPoints(input, outCD, outPD);
+    shared.MarkDuplicates(output);
     this->UpdateProgress(1.0);
     return 1;
   }
@@ -944,6 +1011,7 @@ int vtkElasticStress::RequestData(
       outPD->AddArray(a);
     }
   }
+  averageToPoints(input, outCD, outPD);
   // The stresses as the active tensors: what tensor glyphs, ParaView's array defaults and
   // vtkFractureCriterion's fallback pick.
   if (Ca)
@@ -983,4 +1051,5 @@ void vtkElasticStress::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComputeVolumeRatio: " << this->ComputeVolumeRatio << "\n";
   os << indent << "ComputeNodalForces: " << this->ComputeNodalForces << "\n";
   os << indent << "ComputeSeparationTensor: " << this->ComputeSeparationTensor << "\n";
+  os << indent << "ComputePointStresses: " << this->ComputePointStresses << "\n";
 }

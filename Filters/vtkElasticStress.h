@@ -170,6 +170,17 @@ public:
   vtkBooleanMacro(ComputeSeparationTensor, bool);
   ///@}
 
+  ///@{
+  /**
+   * Also average GreenStrain, PK2Stress, CauchyStress and VonMisesStress to the points (each
+   * point: the mean over its cells; point arrays of the same names), as engineers plot
+   * nodal stresses. Default off.
+   */
+  vtkSetMacro(ComputePointStresses, bool);
+  vtkGetMacro(ComputePointStresses, bool);
+  vtkBooleanMacro(ComputePointStresses, bool);
+  ///@}
+
   /**
    * The number of tets with det F <= 0 found by the last execution.
    */
@@ -200,6 +211,7 @@ protected:
   bool ComputeVolumeRatio = true;
   bool ComputeNodalForces = true;
   bool ComputeSeparationTensor = true;
+  bool ComputePointStresses = false;
   vtkIdType NumberOfInvertedTets = 0;
   // The previous output's double arrays, held only while an execution runs.
   vtkNew<vtkFieldData> PreviousOutputArrays;

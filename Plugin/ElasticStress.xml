@@ -101,6 +101,14 @@
         <BooleanDomain name="bool" />
         <Documentation>The point SeparationTensor (the paper's fracture criterion).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ComputePointStresses" command="SetComputePointStresses"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Also average GreenStrain, PK2Stress, CauchyStress and VonMisesStress to the points
+          (nodal stresses: the mean over each point's cells).
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ComputeNodalForces" command="SetComputeNodalForces"
                          number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool" />

@@ -562,3 +562,34 @@ def test_quadratic_cells_take_a_bending_field_exactly_at_their_centres(name):
         grad = np.array([[0.01 * b, 0.01 * a, 0.008 * cz], [-0.01 * a, 0.003 * cz, 0.003 * b],
                          [0.002 * cz, 0.0, 0.002 * a]])
         np.testing.assert_allclose(F[c], np.eye(3) + grad, rtol=0, atol=1e-12)
+
+
+def test_point_stresses_are_the_mean_of_the_cells_around_each_point():
+    # ComputePointStresses on hexahedra under a non-uniform displacement: every point's
+    # CauchyStress and VonMisesStress are the means over its cells, counted by NumPy.
+    grid = _cells_of(CELL_TYPES["hexahedron"], distort=True)
+    X = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
+    u = np.stack([0.01 * X[:, 0] * X[:, 1], 0.003 * X[:, 2] ** 2, -0.002 * X[:, 0]], axis=1)
+    moved = grid.NewInstance()
+    moved.ShallowCopy(grid)
+    array = numpy_to_vtk(u, deep=1)
+    array.SetName("Displacement")
+    moved.GetPointData().AddArray(array)
+    f = vtkElasticStress()
+    f.SetYoungsModulus(E)
+    f.SetPoissonRatio(NU)
+    f.ComputePointStressesOn()
+    f.SetInputData(moved)
+    f.Update()
+    out = f.GetOutput()
+    conn = vtk_to_numpy(out.GetCells().GetConnectivityArray()).reshape(-1, 8)
+    for name, width in (("CauchyStress", 6), ("VonMisesStress", 1)):
+        cells = vtk_to_numpy(out.GetCellData().GetArray(name)).reshape(-1, width)
+        sums = np.zeros((out.GetNumberOfPoints(), width))
+        counts = np.zeros(out.GetNumberOfPoints())
+        for c, ids in enumerate(conn):
+            sums[ids] += cells[c]
+            counts[ids] += 1
+        points = vtk_to_numpy(out.GetPointData().GetArray(name)).reshape(-1, width)
+        np.testing.assert_allclose(points, sums / counts[:, None], rtol=1e-12, atol=1e-9)
+    assert counts.max() == 8 and counts.min() == 1  # inner and corner points of the block
