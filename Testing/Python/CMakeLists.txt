@@ -73,3 +73,16 @@ if (FRACTURE_MPIEXEC AND FRACTURE_PVBATCH AND NOT FRACTURE_ENABLE_SANITIZERS)
       PROCESSORS ${_ranks} TIMEOUT 300)
   endforeach ()
 endif ()
+
+# Examples/calculix_notched_bar.py (CalculiX) and its ParaView state file, which must open the
+# example's result and tag what the filter tags.
+find_program(FRACTURE_CCX ccx)
+if (FRACTURE_CCX)
+  set(_example_out "${CMAKE_BINARY_DIR}/Testing/Temporary/calculix_notched_bar")
+  add_test(NAME FracturePython-calculix-example-state
+    COMMAND sh -c "\"$1\" \"$2\" \"$3\" >/dev/null && \"$4\" \"$5\" \"$6\" \"$3\""
+            sh "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/../../Examples/calculix_notched_bar.py"
+            "${_example_out}" "${FRACTURE_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/pvpython_calculix_state.py"
+            "${CMAKE_CURRENT_SOURCE_DIR}/../../Examples/calculix_notched_bar.pvsm")
+  set_tests_properties(FracturePython-calculix-example-state PROPERTIES ENVIRONMENT "${_env}")
+endif ()
