@@ -170,6 +170,158 @@ std::array<vtkIdType, 4> CellCentreStresses(vtkUnstructuredGrid* grid, const dou
 }
 }
 
+namespace
+{
+// Gauss rules in VTK's parametric coordinates (r, s, t, weight; the weights add up to the
+// parametric cell's volume), for the cells whose nodal forces the filter integrates:
+// 2 x 2 x 2 on linear hexahedra and voxels, 3 x 3 x 3 on quadratic ones, the 4-point rule on
+// quadratic tets, 3 (triangle) x 2 or 3 (line) on wedges, the centroid on linear tets. Null
+// for the others (pyramids: their rational shape functions need a rule of their own).
+const std::vector<std::array<double, 4>>* IntegrationRule(int type)
+{
+  auto line = [](int n) {
+    const double a = std::sqrt(3.0 / 5.0), b = 1.0 / std::sqrt(3.0);
+    return n == 2 ? std::vector<std::array<double, 2>>{ { 0.5 - 0.5 * b, 0.5 }, { 0.5 + 0.5 * b, 0.5 } }
+                  : std::vector<std::array<double, 2>>{ { 0.5 - 0.5 * a, 5.0 / 18 }, { 0.5, 8.0 / 18 },
+                      { 0.5 + 0.5 * a, 5.0 / 18 } };
+  };
+  auto box = [&](int n) {
+    std::vector<std::array<double, 4>> rule;
+    for (const auto& x : line(n))
+      for (const auto& y : line(n))
+        for (const auto& z : line(n))
+          rule.push_back({ x[0], y[0], z[0], x[1] * y[1] * z[1] });
+    return rule;
+  };
+  auto wedge = [&](int n) {
+    std::vector<std::array<double, 4>> rule;
+    const double triangle[3][2] = { { 1.0 / 6, 1.0 / 6 }, { 2.0 / 3, 1.0 / 6 }, { 1.0 / 6, 2.0 / 3 } };
+    for (const auto& p : triangle)
+      for (const auto& z : line(n))
+        rule.push_back({ p[0], p[1], z[0], z[1] / 6.0 });
+    return rule;
+  };
+  static const std::vector<std::array<double, 4>> hex2 = box(2), hex3 = box(3),
+                                                  wedge2 = wedge(2), wedge3 = wedge(3);
+  static const std::vector<std::array<double, 4>> tet1 = { { 0.25, 0.25, 0.25, 1.0 / 6 } };
+  static const std::vector<std::array<double, 4>> tet4 = [] {
+    const double a = 0.5854101966249685, b = 0.1381966011250105;
+    return std::vector<std::array<double, 4>>{ { b, b, b, 1.0 / 24 }, { a, b, b, 1.0 / 24 },
+      { b, a, b, 1.0 / 24 }, { b, b, a, 1.0 / 24 } };
+  }();
+  switch (type)
+  {
+    case VTK_TETRA:
+      return &tet1;
+    case VTK_QUADRATIC_TETRA:
+      return &tet4;
+    case VTK_HEXAHEDRON:
+    case VTK_VOXEL:
+      return &hex2;
+    case VTK_QUADRATIC_HEXAHEDRON:
+    case VTK_TRIQUADRATIC_HEXAHEDRON:
+      return &hex3;
+    case VTK_WEDGE:
+      return &wedge2;
+    case VTK_QUADRATIC_WEDGE:
+      return &wedge3;
+    default:
+      return nullptr;
+  }
+}
+
+bool EveryCellHasARule(vtkUnstructuredGrid* grid)
+{
+  for (vtkIdType c = 0; grid && c < grid->GetNumberOfCells(); ++c)
+  {
+    if (!IntegrationRule(grid->GetCellType(c)))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// The nodal forces of every cell integrated at its Gauss points,
+// f_i = -sum_q w_q |det J_q| sigma_q G_q grad N_i(q) (P = sigma G, as for tets), split into the
+// tensile part (sigma's positive part) and the rest, and added into the node sums the tet
+// kernel makes: tensile (3), compressive (3) and m(f+) - m(f-) (6) per node.
+void CellNodalForces(vtkUnstructuredGrid* grid, const double* U, const double* V,
+  const double* cellYoung, const double* cellPoisson, double young, double poisson, double phi,
+  double psi, fracture::MaterialLaw law, double* tensile, double* compressive, double* mDifference)
+{
+  using fracture::Matrix3;
+  using fracture::Vector3;
+  vtkNew<vtkGenericCell> cell;
+  std::vector<double> derivs;
+  std::vector<Vector3> grad, plus, minus;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    grid->GetCell(c, cell);
+    const std::vector<std::array<double, 4>>& rule = *IntegrationRule(cell->GetCellType());
+    const int n = cell->GetNumberOfPoints();
+    derivs.resize(3 * n);
+    grad.resize(n);
+    plus.assign(n, Vector3::Zero());
+    minus.assign(n, Vector3::Zero());
+    fracture::ElasticMaterial m = fracture::MaterialFromYoungPoisson(
+      cellYoung ? cellYoung[c] : young, cellPoisson ? cellPoisson[c] : poisson);
+    m.Phi = phi;
+    m.Psi = psi;
+    for (const auto& q : rule)
+    {
+      cell->InterpolateDerivs(const_cast<double*>(q.data()), derivs.data());
+      Matrix3 J = Matrix3::Zero();
+      for (int i = 0; i < n; ++i)
+      {
+        const double* X = cell->GetPoints()->GetPoint(i);
+        for (int a = 0; a < 3; ++a)
+        {
+          J.row(a) += X[a] * Vector3(derivs[i], derivs[n + i], derivs[2 * n + i]).transpose();
+        }
+      }
+      const Matrix3 JinvT = J.inverse().transpose();
+      Matrix3 H = Matrix3::Zero(), Hdot = Matrix3::Zero();
+      for (int i = 0; i < n; ++i)
+      {
+        grad[i] = JinvT * Vector3(derivs[i], derivs[n + i], derivs[2 * n + i]);
+        const vtkIdType p = cell->GetPointId(i);
+        H += Vector3(U[3 * p], U[3 * p + 1], U[3 * p + 2]) * grad[i].transpose();
+        if (V)
+        {
+          Hdot += Vector3(V[3 * p], V[3 * p + 1], V[3 * p + 2]) * grad[i].transpose();
+        }
+      }
+      fracture::TetStress s;
+      Matrix3 G;
+      fracture::EvaluateStress(Matrix3::Identity() + H, V ? &Hdot : nullptr, m, law, s, G);
+      const double weight = q[3] * std::abs(J.determinant());
+      const Matrix3 positive = fracture::PositivePart(s.Cauchy);
+      const Matrix3 Pplus = -weight * positive * G, Pminus = -weight * (s.Cauchy - positive) * G;
+      for (int i = 0; i < n; ++i)
+      {
+        plus[i] += Pplus * grad[i];
+        minus[i] += Pminus * grad[i];
+      }
+    }
+    for (int i = 0; i < n; ++i)
+    {
+      const vtkIdType p = cell->GetPointId(i);
+      for (int a = 0; a < 3; ++a)
+      {
+        tensile[3 * p + a] += plus[i](a);
+        compressive[3 * p + a] += minus[i](a);
+      }
+      if (mDifference)
+      {
+        fracture::AddOuterOverNorm(plus[i].data(), 1.0, mDifference + 6 * p);
+        fracture::AddOuterOverNorm(minus[i].data(), -1.0, mDifference + 6 * p);
+      }
+    }
+  }
+}
+}
+
 vtkStandardNewMacro(vtkElasticStress);
 
 namespace
@@ -650,8 +802,10 @@ int vtkElasticStress::RequestData(
   // every piece of distributed data takes the same path.
   const bool tetsOnly =
     shared.Max(input && !fracture_vtk::NonTetMessage(input).empty() ? 1 : 0) == 0;
-  const bool forces = this->ComputeNodalForces && tetsOnly;
-  const bool separation = this->ComputeSeparationTensor && tetsOnly;
+  // Other cells integrate their nodal forces at Gauss points, when every cell has a rule.
+  const bool integrable = tetsOnly || shared.Max(EveryCellHasARule(input) ? 0 : 1) == 0;
+  const bool forces = this->ComputeNodalForces && integrable;
+  const bool separation = this->ComputeSeparationTensor && integrable;
   const bool scatter = forces || separation;
   auto combineSums = [&](double* tensile, double* compressive, double* mDifference) {
     if (scatter)
@@ -836,59 +990,6 @@ int vtkElasticStress::RequestData(
   auto Cn = NewArray(scatter, "CompressiveForce", 3, numberOfPoints, recycler, true);
   auto Sn = NewArray(separation, "SeparationTensor", 6, numberOfPoints, recycler, true);
 
-  if (!tetsOnly)
-  {
-    if (this->ComputeNodalForces || this->ComputeSeparationTensor)
-    {
-      const unsigned char* type = input->GetCellTypesArray()->GetPointer(0);
-      vtkWarningMacro("NodalForce, TensileForce, CompressiveForce and SeparationTensor are "
-                      "computed on meshes of linear tets only; skipped here ("
-                      << numberOfTets - std::count(type, type + numberOfTets, VTK_TETRA) << " of "
-                      << numberOfTets
-                      << " cells are other 3D cells). The cell outputs come from each cell's "
-                         "centre.");
-    }
-    const CellStressTargets targets{ Pointer(Fa), Pointer(Ea), Pointer(Sa), Pointer(Ca),
-      Pointer(Pa), Pointer(Ma), Pointer(Da), Pointer(Va), Pointer(Ja) };
-    const std::array<vtkIdType, 4> counts = CellCentreStresses(input, U.Data, V.Data,
-      cellYoung.Data, cellPoisson.Data, this->YoungsModulus, this->PoissonRatio,
-      this->DampingPhi, this->DampingPsi,
-      static_cast<fracture::MaterialLaw>(this->MaterialLaw),
-      this->PaperStrainConvention ? 2.0 : 1.0, targets);
-    this->NumberOfInvertedTets = counts[3];
-    if (counts[0] || counts[1] || counts[2])
-    {
-      output->Initialize();
-      vtkErrorMacro(<< counts[0] << " reference cells are degenerate at their centre (Jacobian "
-                       "determinant 0) and "
-                    << counts[2]
-                    << " have an impossible material; fix the mesh or the material arrays.");
-      return 0;
-    }
-    for (vtkDoubleArray* a : { Fa.Get(), Ea.Get(), Sa.Get(), Ca.Get(), Pa.Get(), Ma.Get(),
-           Da.Get(), Va.Get(), Ja.Get() })
-    {
-      if (a)
-      {
-        outCD->AddArray(a);
-      }
-    }
-    if (Ca)
-    {
-      outCD->SetActiveTensors("CauchyStress");
-    }
-    if (this->NumberOfInvertedTets > 0)
-    {
-      vtkWarningMacro(<< this->NumberOfInvertedTets
-                      << " deformed cells are inverted at their centre (VolumeRatio <= 0).");
-    }
-    shared.AllSucceeded(true);
-    averageToPoints(input, outCD, outPD);
-    shared.MarkDuplicates(output);
-    this->UpdateProgress(1.0);
-    return 1;
-  }
-
   auto run = [&](auto* tets) {
     using TId = std::remove_const_t<std::remove_pointer_t<decltype(tets)>>;
     StressWorker<TId> w;
@@ -927,10 +1028,38 @@ int vtkElasticStress::RequestData(
     return std::array<vtkIdType, 3>{ w.Total(w.Degenerate), w.Total(w.InvertedReference),
       w.Total(w.BadMaterial) };
   };
-  vtkCellArray* cells = input->GetCells();
-  const std::array<vtkIdType, 3> bad = cells->IsStorage64Bit()
-    ? run(Connectivity<vtkTypeInt64>(cells))
-    : run(Connectivity<vtkTypeInt32>(cells));
+  std::array<vtkIdType, 3> bad{ 0, 0, 0 };
+  if (tetsOnly)
+  {
+    vtkCellArray* cells = input->GetCells();
+    bad = cells->IsStorage64Bit() ? run(Connectivity<vtkTypeInt64>(cells))
+                                  : run(Connectivity<vtkTypeInt32>(cells));
+  }
+  else
+  {
+    // Other 3D cells: the cell outputs at each cell's centre, the nodal forces integrated at
+    // its Gauss points (when every cell has a rule).
+    if (!integrable && (this->ComputeNodalForces || this->ComputeSeparationTensor))
+    {
+      vtkWarningMacro("NodalForce, TensileForce, CompressiveForce and SeparationTensor are "
+                      "integrated on tets, hexahedra, voxels, wedges and their quadratic forms; "
+                      "skipped here: some cells have no integration rule (pyramids).");
+    }
+    const CellStressTargets targets{ Pointer(Fa), Pointer(Ea), Pointer(Sa), Pointer(Ca),
+      Pointer(Pa), Pointer(Ma), Pointer(Da), Pointer(Va), Pointer(Ja) };
+    const auto law = static_cast<fracture::MaterialLaw>(this->MaterialLaw);
+    const std::array<vtkIdType, 4> counts = CellCentreStresses(input, U.Data, V.Data,
+      cellYoung.Data, cellPoisson.Data, this->YoungsModulus, this->PoissonRatio,
+      this->DampingPhi, this->DampingPsi, law, this->PaperStrainConvention ? 2.0 : 1.0, targets);
+    this->NumberOfInvertedTets = counts[3];
+    bad = { counts[0], 0, counts[2] };
+    if (scatter && !counts[0] && !counts[2])
+    {
+      CellNodalForces(input, U.Data, V.Data, cellYoung.Data, cellPoisson.Data,
+        this->YoungsModulus, this->PoissonRatio, this->DampingPhi, this->DampingPsi, law,
+        Pointer(Tn), Pointer(Cn), separation ? Pointer(Sn) : nullptr);
+    }
+  }
   const bool failedHere = this->GetAbortExecute() || bad[0] || bad[1] || bad[2];
   if (shared.IsActive() && !shared.AllSucceeded(!failedHere) && !failedHere)
   {
@@ -949,7 +1078,10 @@ int vtkElasticStress::RequestData(
     output->Initialize();
     if (bad[0])
     {
-      vtkErrorMacro(<< bad[0] << " reference tets have (nearly) zero volume; remove them or "
+      vtkErrorMacro(<< bad[0] << (tetsOnly ? " reference tets have (nearly) zero volume"
+                                            : " reference cells are degenerate at their centre "
+                                              "(Jacobian determinant 0)")
+                    << "; remove them or "
                                  "remesh (vtkTetGenTetrahedralize with a quality bound).");
     }
     if (bad[1])

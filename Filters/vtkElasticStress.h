@@ -9,9 +9,11 @@
  * below. Other 3D cells (hexahedra, voxels, wedges, pyramids and their quadratic forms, alone
  * or mixed) get the cell outputs at each cell's centre, F = I + sum u_i grad N_i^T from the
  * isoparametric derivatives of its shape functions (vtkCell::InterpolateDerivs), exact for a
- * linear displacement on any cell; the point outputs (nodal forces, separation tensor) are
- * for linear tets only and are skipped, with a warning that says so. 1D and 2D cells and
- * polyhedra are refused with an error. An optional point array `Velocity`
+ * linear displacement on any cell; the point outputs (nodal forces, their tensile and
+ * compressive parts, the separation tensor) integrate each cell's forces at its Gauss points
+ * (2 x 2 x 2 on hexahedra and voxels, 3 x 3 x 3 on quadratic hexahedra, 4 points on quadratic
+ * tets, 3 x 2 or 3 x 3 on wedges); on a mesh with pyramids they are skipped, with a warning
+ * that says so. 1D and 2D cells and polyhedra are refused with an error. An optional point array `Velocity`
  * (input array 1) adds the strain-rate damping stress of O'Brien & Hodgins.
  *
  * Per tet (cell data), with Dm and Ds the edge matrices [X1-X0, X2-X0, X3-X0] in material and

@@ -518,8 +518,7 @@ CELL_TYPES = {"hexahedron": 12, "wedge": 13, "pyramid": 14, "quadratic tetra": 2
 @pytest.mark.parametrize("name", sorted(CELL_TYPES))
 def test_patch_test_on_every_cell_type(name):
     # A linear displacement u = A X gives F = I + A exactly in every isoparametric cell, however
-    # distorted; the stresses are then the closed-form St. Venant-Kirchhoff ones. Nodal forces
-    # and the separation tensor are for linear tets only: skipped here, with a warning.
+    # distorted; the stresses are then the closed-form St. Venant-Kirchhoff ones.
     grid = _cells_of(CELL_TYPES[name], distort=True)
     rng = np.random.default_rng(7)
     A = 0.01 * rng.standard_normal((3, 3))
@@ -537,7 +536,8 @@ def test_patch_test_on_every_cell_type(name):
     np.testing.assert_allclose(vtk_to_numpy(cd.GetArray("CauchyStress")) / scale,
                                np.tile(sym6(sigma) / scale, (n, 1)), rtol=0, atol=1e-10)
     np.testing.assert_allclose(vtk_to_numpy(cd.GetArray("VolumeRatio")), np.linalg.det(F), atol=1e-12)
-    assert out.GetPointData().GetArray("NodalForce") is None
+    # Nodal forces are integrated at Gauss points, but on pyramids (no rule): skipped there.
+    assert (out.GetPointData().GetArray("NodalForce") is None) == ("pyramid" in name)
 
 
 @pytest.mark.parametrize("name", ["quadratic tetra", "quadratic hexahedron", "quadratic wedge",
@@ -593,3 +593,36 @@ def test_point_stresses_are_the_mean_of_the_cells_around_each_point():
         points = vtk_to_numpy(out.GetPointData().GetArray(name)).reshape(-1, width)
         np.testing.assert_allclose(points, sums / counts[:, None], rtol=1e-12, atol=1e-9)
     assert counts.max() == 8 and counts.min() == 1  # inner and corner points of the block
+
+
+@pytest.mark.parametrize("name, distort", [("hexahedron", True), ("wedge", True),
+                                           ("quadratic tetra", False), ("quadratic hexahedron", False),
+                                           ("triquadratic hexahedron", False), ("quadratic wedge", False)])
+def test_nodal_forces_of_other_cells_balance_a_uniform_stress(name, distort):
+    # Under a uniform stress (u = A X) a node inside the block feels no net force, and the
+    # nodes of the face x = max carry the stress's resultant over it, -sigma . n times its area
+    # (exact with the filter's Gauss rules; for the distorted linear cells too). The tensile
+    # and compressive parts add up to the force; the separation tensor is there.
+    grid = _cells_of(CELL_TYPES[name], distort=False)
+    X = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
+    lo, hi = X.min(axis=0), X.max(axis=0)
+    inside = np.all((X > lo + 1e-9) & (X < hi - 1e-9), axis=1)
+    face = np.abs(X[:, 0] - hi[0]) < 1e-12
+    area = (hi[1] - lo[1]) * (hi[2] - lo[2])
+    if distort:  # the block's faces stay flat: only the inner points move
+        moved = X + 0.03 * np.sin(np.stack([5 * X[:, 1] + 0.3, 4 * X[:, 2] + 0.2, 6 * X[:, 0] + 0.1], axis=1))
+        X = np.where(inside[:, None], moved, X)
+        grid.GetPoints().SetData(numpy_to_vtk(np.ascontiguousarray(X), deep=1))
+    A = np.array([[0.002, 0.0005, 0.0], [0.0005, -0.0006, 0.0003], [0.0, 0.0003, -0.0006]])
+    out = _stress_of_displacement(grid, X @ A.T, law=1)  # small strain: sigma exactly uniform
+    pd = out.GetPointData()
+    force = vtk_to_numpy(pd.GetArray("NodalForce"))
+    eps = 0.5 * (A + A.T)
+    sigma = LAM * np.trace(eps) * np.eye(3) + 2 * MU * eps
+    scale = np.abs(sigma).max()
+    np.testing.assert_allclose(force[inside] / scale, 0.0, atol=1e-9)
+    np.testing.assert_allclose(force[face].sum(axis=0) / scale, -area * sigma[:, 0] / scale,
+                               rtol=0, atol=1e-9)
+    np.testing.assert_allclose(vtk_to_numpy(pd.GetArray("TensileForce")) +
+                               vtk_to_numpy(pd.GetArray("CompressiveForce")), force, atol=1e-9 * scale)
+    assert pd.GetArray("SeparationTensor") is not None
