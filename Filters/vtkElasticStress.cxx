@@ -53,8 +53,8 @@ struct CellStressTargets
 // Stresses at the centre of every cell, from the isoparametric derivatives of its shape
 // functions (vtkCell::InterpolateDerivs): grad N = J^-T dN/dxi with J = sum X_i (dN_i/dxi)^T,
 // F = I + sum u_i grad N_i^T. Exact for a linear displacement on every cell type (the patch
-// test). Returns the degenerate reference cells, 0 (kept for the counts' order), the
-// impossible materials and the inverted deformed cells.
+// test). Returns the degenerate and the inside-out reference cells, the impossible materials
+// and the inverted deformed cells.
 std::array<vtkIdType, 4> CellCentreStresses(vtkUnstructuredGrid* grid, const double* U,
   const double* V, const double* cellYoung, const double* cellPoisson, double young,
   double poisson, double phi, double psi, fracture::MaterialLaw law,
@@ -91,11 +91,21 @@ std::array<vtkIdType, 4> CellCentreStresses(vtkUnstructuredGrid* grid, const dou
           }
         }
       }
-      // The sign of det J is the cell type's own convention (VTK's wedges are negative); only
-      // a vanishing one is an error.
-      if (!(std::abs(J.determinant()) > 1e-14 * std::pow(J.norm(), 3)))
+      // det J > 0 in VTK's node order, but for wedges, whose parametric base triangle turns
+      // the other way (vtkCellTypeSource's wedges have det J < 0): the other sign is a cell
+      // turned inside out.
+      const double detJ = J.determinant();
+      if (!(std::abs(detJ) > 1e-14 * std::pow(J.norm(), 3)))
       {
         ++count[0];
+        continue;
+      }
+      const int type = cell->GetCellType();
+      const bool wedge = type == VTK_WEDGE || type == VTK_QUADRATIC_WEDGE ||
+        type == VTK_QUADRATIC_LINEAR_WEDGE || type == VTK_BIQUADRATIC_QUADRATIC_WEDGE;
+      if ((detJ < 0.0) != wedge)
+      {
+        ++count[1];
         continue;
       }
       const Matrix3 JinvT = J.inverse().transpose();
@@ -1052,8 +1062,8 @@ int vtkElasticStress::RequestData(
       cellYoung.Data, cellPoisson.Data, this->YoungsModulus, this->PoissonRatio,
       this->DampingPhi, this->DampingPsi, law, this->PaperStrainConvention ? 2.0 : 1.0, targets);
     this->NumberOfInvertedTets = counts[3];
-    bad = { counts[0], 0, counts[2] };
-    if (scatter && !counts[0] && !counts[2])
+    bad = { counts[0], counts[1], counts[2] };
+    if (scatter && !counts[0] && !counts[1] && !counts[2])
     {
       CellNodalForces(input, U.Data, V.Data, cellYoung.Data, cellPoisson.Data,
         this->YoungsModulus, this->PoissonRatio, this->DampingPhi, this->DampingPsi, law,
@@ -1086,8 +1096,11 @@ int vtkElasticStress::RequestData(
     }
     if (bad[1])
     {
-      vtkErrorMacro(<< bad[1] << " reference tets are inverted (negative volume in VTK's "
-                                 "vertex order); swap two vertices of each.");
+      vtkErrorMacro(<< bad[1]
+                    << (tetsOnly ? " reference tets are inverted (negative volume in VTK's "
+                                   "vertex order); swap two vertices of each."
+                                 : " reference cells are inside out at their centre (VTK's "
+                                   "node order turned over); renumber their nodes."));
     }
     if (bad[2])
     {

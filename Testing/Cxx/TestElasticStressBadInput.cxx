@@ -74,6 +74,17 @@ int TestElasticStressBadInput(int, char*[])
     failures += Expect("flat hexahedron", grid, "1 reference cells are degenerate");
   }
   {
+    // A hexahedron inside out: its bottom and top faces swapped.
+    auto grid = Block(VTK_HEXAHEDRON);
+    vtkIdType n;
+    const vtkIdType* ids;
+    grid->GetCellPoints(0, n, ids);
+    std::vector<vtkIdType> turned(ids + 4, ids + 8);
+    turned.insert(turned.end(), ids, ids + 4);
+    grid->ReplaceCell(0, n, turned.data());
+    failures += Expect("inside-out hexahedron", grid, "1 reference cells are inside out");
+  }
+  {
     auto grid = Block(VTK_TETRA);
     grid->GetPointData()->RemoveArray("Displacement");
     failures += Expect("no displacement", grid, "No point displacement array");

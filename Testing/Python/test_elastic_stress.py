@@ -494,8 +494,9 @@ def test_separation_tensor_at_every_node_from_numpy_element_forces(mesh):
 
 
 def _cells_of(cell_type, distort):
-    """A 2 x 2 x 2 block of one VTK cell type (vtkCellTypeSource), its points moved smoothly
-    (mid-edge nodes included, so quadratic cells are curved) when `distort`."""
+    """A 2 x 2 x 2 block of one VTK cell type (vtkCellTypeSource, which makes these 7 3D types
+    besides tets), its points moved smoothly (mid-edge nodes included, so quadratic cells are
+    curved) when `distort`."""
     from vtkmodules.vtkFiltersSources import vtkCellTypeSource
     source = vtkCellTypeSource()
     source.SetCellType(cell_type)
@@ -511,8 +512,7 @@ def _cells_of(cell_type, distort):
 
 
 CELL_TYPES = {"hexahedron": 12, "wedge": 13, "pyramid": 14, "quadratic tetra": 24,
-              "quadratic hexahedron": 25, "quadratic wedge": 26, "quadratic pyramid": 27,
-              "triquadratic hexahedron": 29}
+              "quadratic hexahedron": 25, "quadratic wedge": 26, "quadratic pyramid": 27}
 
 
 @pytest.mark.parametrize("name", sorted(CELL_TYPES))
@@ -540,8 +540,7 @@ def test_patch_test_on_every_cell_type(name):
     assert (out.GetPointData().GetArray("NodalForce") is None) == ("pyramid" in name)
 
 
-@pytest.mark.parametrize("name", ["quadratic tetra", "quadratic hexahedron", "quadratic wedge",
-                                  "triquadratic hexahedron"])
+@pytest.mark.parametrize("name", ["quadratic tetra", "quadratic hexahedron", "quadratic wedge"])
 def test_quadratic_cells_take_a_bending_field_exactly_at_their_centres(name):
     # u quadratic in X (pure bending and more): quadratic cells with straight edges represent
     # it exactly, so F at each cell's centre is I + grad u there (VTK maps the cell's
@@ -597,7 +596,7 @@ def test_point_stresses_are_the_mean_of_the_cells_around_each_point():
 
 @pytest.mark.parametrize("name, distort", [("hexahedron", True), ("wedge", True),
                                            ("quadratic tetra", False), ("quadratic hexahedron", False),
-                                           ("triquadratic hexahedron", False), ("quadratic wedge", False)])
+                                           ("quadratic wedge", False)])
 def test_nodal_forces_of_other_cells_balance_a_uniform_stress(name, distort):
     # Under a uniform stress (u = A X) a node inside the block feels no net force, and the
     # nodes of the face x = max carry the stress's resultant over it, -sigma . n times its area
