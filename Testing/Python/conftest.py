@@ -164,3 +164,12 @@ def update_errors():
 def pytest_configure(config):
     # Whole simulations: the sanitizer build (10-50x slower) leaves them out, see CMakeLists.txt.
     config.addinivalue_line("markers", "slow: runs a scene-sized simulation")
+
+
+def load_example(name):
+    """Examples/<name>.py as a module (the tests run the README's examples)."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(name, ROOT / "Examples" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module

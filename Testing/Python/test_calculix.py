@@ -5,8 +5,6 @@ E and nu) gives, per element, the mean of CalculiX's own integration-point stres
 file): for these affine elements the strain is linear (C3D4: constant) or its Gauss rule
 symmetric, so that mean is the centre value. vtkFractureCriterion on CalculiX's nodal stress
 `S` (components named SXX .. SZX) finds the peak at the notch, with the peak's value."""
-import importlib.util
-import pathlib
 import shutil
 import subprocess
 import sys
@@ -16,21 +14,10 @@ import pytest
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkDataObject
 
+from conftest import load_example
 from fracture import vtkElasticStress, vtkFractureCriterion
 
-ROOT = pathlib.Path(__file__).parents[2]
-
-
-def load_example():
-    """Examples/calculix_notched_bar.py: the bar, its CalculiX deck and the run."""
-    spec = importlib.util.spec_from_file_location(
-        "calculix_notched_bar", ROOT / "Examples" / "calculix_notched_bar.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-example = load_example()
+example = load_example("calculix_notched_bar")
 E, NU = example.E, example.NU
 
 

@@ -30,7 +30,7 @@ def _stress_of(mesh, F, law, offset=(0.0, 0.0, 0.0)):
     return _stress_of_displacement(mesh, X @ F.T - X + np.asarray(offset, float), law)
 
 
-def _stress_of_displacement(mesh, u, law=0):
+def _stress_of_displacement(mesh, u, law=0, point_stresses=False):
     """vtkElasticStress's output for the point displacements u."""
     grid = mesh.NewInstance()
     grid.ShallowCopy(mesh)
@@ -41,6 +41,7 @@ def _stress_of_displacement(mesh, u, law=0):
     f.SetYoungsModulus(E)
     f.SetPoissonRatio(NU)
     f.SetMaterialLaw(law)
+    f.SetComputePointStresses(point_stresses)
     f.SetInputData(grid)
     assert f.GetExecutive().Update() == 1
     return f.GetOutput()
@@ -569,18 +570,7 @@ def test_point_stresses_are_the_mean_of_the_cells_around_each_point():
     grid = _cells_of(CELL_TYPES["hexahedron"], distort=True)
     X = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
     u = np.stack([0.01 * X[:, 0] * X[:, 1], 0.003 * X[:, 2] ** 2, -0.002 * X[:, 0]], axis=1)
-    moved = grid.NewInstance()
-    moved.ShallowCopy(grid)
-    array = numpy_to_vtk(u, deep=1)
-    array.SetName("Displacement")
-    moved.GetPointData().AddArray(array)
-    f = vtkElasticStress()
-    f.SetYoungsModulus(E)
-    f.SetPoissonRatio(NU)
-    f.ComputePointStressesOn()
-    f.SetInputData(moved)
-    f.Update()
-    out = f.GetOutput()
+    out = _stress_of_displacement(grid, u, point_stresses=True)
     conn = vtk_to_numpy(out.GetCells().GetConnectivityArray()).reshape(-1, 8)
     for name, width in (("CauchyStress", 6), ("VonMisesStress", 1)):
         cells = vtk_to_numpy(out.GetCellData().GetArray(name)).reshape(-1, width)

@@ -4,7 +4,6 @@ renders what the baseline image shows: VTK's image comparison and the tight colo
 FractureMargin is Kirsch's largest principal stress there less the threshold, and the
 colour map's ends are the threshold's -2.6 SIGMA (blue, the hole's flanks, where the hoop
 stress is compressive) and 3 SIGMA - 2.6 SIGMA (red, at (0, +-A))."""
-import importlib.util
 import math
 import pathlib
 
@@ -12,16 +11,12 @@ import numpy as np
 import pytest
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
+from conftest import load_example
+
 ROOT = pathlib.Path(__file__).parents[2]
 SIGMA, A, STRENGTH = 1.0e6, 0.01, 2.6e6
 
 
-def load_example():
-    spec = importlib.util.spec_from_file_location(
-        "solver_stress_cracks", ROOT / "Examples" / "solver_stress_cracks.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def kirsch_max_principal(x, y):
@@ -38,7 +33,7 @@ def kirsch_max_principal(x, y):
 
 
 def test_example_tags_and_renders(display, baseline_dir, image_check):
-    example = load_example()
+    example = load_example("solver_stress_cracks")
     criterion = example.tag(str(ROOT / "Data" / "plate_with_hole_S.vtu"))
     assert criterion.GetNumberOfCandidates() > 0
     assert criterion.GetThreshold() == STRENGTH
