@@ -4,7 +4,7 @@
 //
 // With ghost cells from upstream (asked for like vtkGradientFilter does) the points a piece
 // owns already see all their cells. Without them, SharedPoints finds the points that pieces
-// share (by their exact coordinates, among the points on each piece's own boundary), adds up
+// share (by their exact coordinates, among the points inside another piece's bounding box), adds up
 // their partial sums across the processes, and flags the copies that a lower-ranked piece also
 // holds as vtkGhostType DUPLICATEPOINT, so that each point is owned once.
 #ifndef FractureDistributed_h
@@ -13,14 +13,11 @@
 #include "vtkCommunicator.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
-#include "vtkDataSetSurfaceFilter.h"
-#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
-#include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -115,17 +112,31 @@ public:
       return; // owned points see all their cells already
     }
     this->Controller = controller;
-    // This piece's boundary points, and every piece's, by coordinates.
-    if (piece && piece->GetNumberOfCells() > 0)
+    // The points another piece may hold: those inside another piece's bounding box (a point
+    // two pieces share lies in both boxes). Cheap: a box per process, then one scan.
+    const int processes = controller->GetNumberOfProcesses();
+    const int me = controller->GetLocalProcessId();
+    const vtkIdType numberOfPoints = piece ? piece->GetNumberOfPoints() : 0;
+    double box[6] = { 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 }; // empty
+    if (numberOfPoints > 0)
     {
-      vtkNew<vtkDataSetSurfaceFilter> surface;
-      surface->SetInputData(piece);
-      surface->PassThroughPointIdsOn();
-      surface->Update();
-      if (auto* ids = vtkIdTypeArray::SafeDownCast(
-            surface->GetOutput()->GetPointData()->GetArray(surface->GetOriginalPointIdsName())))
+      piece->GetBounds(box);
+    }
+    std::vector<double> boxes(6 * processes);
+    controller->AllGather(box, boxes.data(), 6);
+    for (vtkIdType p = 0; p < numberOfPoints; ++p)
+    {
+      double x[3];
+      piece->GetPoint(p, x);
+      for (int r = 0; r < processes; ++r)
       {
-        this->Boundary.assign(ids->GetPointer(0), ids->GetPointer(0) + ids->GetNumberOfValues());
+        const double* b = &boxes[6 * r];
+        if (r != me && x[0] >= b[0] && x[0] <= b[1] && x[1] >= b[2] && x[1] <= b[3] &&
+          x[2] >= b[4] && x[2] <= b[5])
+        {
+          this->Boundary.push_back(p);
+          break;
+        }
       }
     }
     std::vector<double> xyz(3 * this->Boundary.size());
@@ -139,10 +150,9 @@ public:
     {
       mine.emplace(KeyOf(&xyz[3 * i]), i);
     }
-    const int me = controller->GetLocalProcessId();
     this->Copies.assign(this->Boundary.size(), {});
     this->Owned.assign(this->Boundary.size(), 1);
-    for (int r = 0; r < controller->GetNumberOfProcesses(); ++r)
+    for (int r = 0; r < processes; ++r)
     {
       for (vtkIdType k = 0; k < this->Counts[r]; ++k)
       {
@@ -317,7 +327,7 @@ private:
 
   vtkMultiProcessController* Controller = nullptr;
   bool Agreed = false;
-  std::vector<vtkIdType> Boundary; // this piece's boundary points
+  std::vector<vtkIdType> Boundary; // this piece's points that another piece may hold
   std::vector<std::vector<vtkIdType>> Copies; // per boundary point: its copies' indices in all
   std::vector<char> Owned;                    // no lower-ranked piece holds it
   std::vector<vtkIdType> Counts, Offsets;     // boundary points per process
