@@ -1,17 +1,22 @@
 #include "vtkFragmentLevelSet.h"
 
+#include "FractureDistributed.h"
 #include "FractureFragments.h"
 
+#include "vtkAppendFilter.h"
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkTable.h"
+#include "vtkUnstructuredGrid.h"
 
 vtkStandardNewMacro(vtkFragmentLevelSet);
 
@@ -48,6 +53,36 @@ int vtkFragmentLevelSet::RequestData(
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
   vtkPolyData* surfaces = vtkPolyData::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
+  // Distributed data: a fragment's level set needs all of its tets, so the pieces are gathered
+  // on the first process (shared points merged), which makes every level set and the table;
+  // the others output nothing. (Collective: every piece takes this path.)
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  vtkSmartPointer<vtkUnstructuredGrid> gathered;
+  if (fracture_vtk::NumberOfPieces(outputVector) > 1 && controller &&
+    controller->GetNumberOfProcesses() > 1)
+  {
+    // Every piece to the first process, appended there with the shared points merged.
+    std::vector<vtkSmartPointer<vtkDataObject>> pieces;
+    vtkNew<vtkUnstructuredGrid> mine;
+    if (input)
+    {
+      mine->ShallowCopy(input);
+    }
+    controller->Gather(mine, pieces, 0);
+    if (controller->GetLocalProcessId() != 0)
+    {
+      return 1;
+    }
+    vtkNew<vtkAppendFilter> append;
+    append->MergePointsOn();
+    for (const auto& piece : pieces)
+    {
+      append->AddInputData(piece);
+    }
+    append->Update();
+    gathered = append->GetOutput();
+    input = gathered;
+  }
   if (this->VoxelSize < 0.0 || (this->VoxelSize == 0.0 && !(this->RelativeVoxelSize > 0.0)))
   {
     vtkErrorMacro("The voxel size must be positive: set VoxelSize > 0, or VoxelSize 0 and "

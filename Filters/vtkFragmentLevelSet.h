@@ -14,6 +14,10 @@
  * `Mass` (Density, or cell `Density`, times material volume), `Centroid` (3), `Bounds` (6),
  * `VoxelSize`.
  *
+ * On distributed data (MPI pieces) the pieces are gathered on the first process, shared points
+ * merged, so that a fragment spread over several pieces is one level set with one row; the
+ * other processes output nothing.
+ *
  * Fragments smaller than a voxel get no level set; a warning counts them. A voxel size that
  * would need more than MaxVoxels narrow-band voxels in all is refused before anything is
  * allocated.

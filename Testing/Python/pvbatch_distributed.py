@@ -5,8 +5,9 @@ ranks by ParaView's RedistributeDataSet; Elastic Stress, then Fracture Criterion
 SeparationTensor and on the cell CauchyStress run on the pieces; the pieces are gathered and
 every point and cell that a piece owns (no vtkGhostType duplicate flag) must carry the values
 the same filters give on the whole mesh in one process, to 1e-12 of each array's largest
-value. Each owned point and cell appears exactly once. Fracture Split and the simulation refuse
-pieces."""
+value. Each owned point and cell appears exactly once. Fragment Level Set makes one level set
+and one table row per fragment, as in serial, when the fragments span the pieces. Fracture
+Split and the simulation refuse pieces."""
 import os
 import sys
 import tempfile
@@ -147,6 +148,49 @@ compare("Fracture Criterion (cell CauchyStress)", cauchy.GetOutput(), gathered(p
         "points", ["FractureMargin", "FractureNormal", "FractureCandidate"])
 compare("Fracture Criterion (cell CauchyStress)", cauchy.GetOutput(), gathered(pcauchy),
         "cells", ["FractureMargin", "CellFails"])
+
+# Fragment level sets: four fragments (by quadrant), each spread over the pieces, give one
+# level set and one table row each, as in serial.
+quadrant = numpy_to_vtk(((X[:, 0] > 0.02).astype(int) + 2 * (X[:, 1] > 0.0)).astype(np.int32), deep=1)
+quadrant.SetName("FragmentId")
+fragmented = mesh.NewInstance()
+fragmented.DeepCopy(mesh)
+cell_fragment = vtk_to_numpy(quadrant)[vtk_to_numpy(mesh.GetCells().GetConnectivityArray())
+                                       .reshape(-1, 4)].max(axis=1).astype(np.int32)
+cell_array = numpy_to_vtk(cell_fragment, deep=1)
+cell_array.SetName("FragmentId")
+fragmented.GetCellData().AddArray(cell_array)
+fragments_path = os.path.join(os.path.dirname(path), "fragments.vtu")
+writer.SetInputData(fragmented)
+writer.SetFileName(fragments_path)
+writer.Write()
+levels = fracture.vtkFragmentLevelSet()
+levels.SetInputData(fragmented)
+levels.SetVoxelSize(0.01)
+levels.Update()
+serial_table = levels.GetOutputDataObject(1)
+plevels = FragmentLevelSet(Input=RedistributeDataSet(  # noqa: F821
+    Input=XMLUnstructuredGridReader(FileName=[fragments_path])))
+plevels.VoxelSize = 0.01
+plevels.UpdatePipeline()
+table = servermanager.Fetch(plevels, idx=1)
+print(f"Fragment Level Set: {table.GetNumberOfRows()} rows from {ranks} ranks "
+      f"({serial_table.GetNumberOfRows()} in serial)")
+if table.GetNumberOfRows() != serial_table.GetNumberOfRows():
+    failures.append(f"Fragment Level Set: {table.GetNumberOfRows()} rows, serial "
+                    f"{serial_table.GetNumberOfRows()}")
+else:
+    # Rows in FragmentId order (the gathered cells come in another order).
+    ids_serial = vtk_to_numpy(serial_table.GetColumnByName("FragmentId")).astype(int)
+    ids = vtk_to_numpy(table.GetColumnByName("FragmentId")).astype(int)
+    order_serial, order = np.argsort(ids_serial), np.argsort(ids)
+    for column in ("FragmentId", "Volume", "Mass", "LevelSetVolume"):
+        a = vtk_to_numpy(serial_table.GetColumnByName(column)).astype(float)[order_serial]
+        b = vtk_to_numpy(table.GetColumnByName(column)).astype(float)[order]
+        error = np.abs(a - b).max() / max(np.abs(a).max(), 1e-300)
+        print(f"  {column}: largest difference {error:.2e} of its largest value")
+        if not error <= 1e-9:
+            failures.append(f"Fragment Level Set: {column} differs by {error:.3g}")
 
 # Splitting and the simulation need the whole mesh in one piece: they refuse pieces (with an
 # error naming the number of pieces) and make nothing.
