@@ -71,6 +71,15 @@ if (FRACTURE_MPIEXEC AND FRACTURE_PVBATCH AND NOT FRACTURE_ENABLE_SANITIZERS)
     set_tests_properties(FracturePython-pvbatch-${_ranks}-ranks PROPERTIES
       ENVIRONMENT "${_env};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
       PROCESSORS ${_ranks} TIMEOUT 300)
+    # Pieces that arrive with ghost cells (every rank runs the script: --symmetric).
+    set(_ghost_out "${CMAKE_BINARY_DIR}/Testing/Temporary/ghost_cells_${_ranks}")
+    file(MAKE_DIRECTORY "${_ghost_out}")
+    add_test(NAME FracturePython-pvbatch-ghost-cells-${_ranks}-ranks
+      COMMAND "${FRACTURE_MPIEXEC}" --oversubscribe -n ${_ranks} "${FRACTURE_PVBATCH}" --symmetric
+              "${CMAKE_CURRENT_SOURCE_DIR}/pvbatch_ghost_cells.py" "${_ghost_out}")
+    set_tests_properties(FracturePython-pvbatch-ghost-cells-${_ranks}-ranks PROPERTIES
+      ENVIRONMENT "${_env};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+      PROCESSORS ${_ranks} TIMEOUT 300)
   endforeach ()
 endif ()
 
