@@ -10,6 +10,8 @@
 #ifndef FractureDistributed_h
 #define FractureDistributed_h
 
+#include "vtkAppendFilter.h"
+#include "vtkAppendPolyData.h"
 #include "vtkCommunicator.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
@@ -18,8 +20,11 @@
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -89,6 +94,73 @@ inline std::string SpreadMessage(int holders, const char* what)
   return "The mesh is spread over " + std::to_string(holders) + " pieces of a distributed run; " +
     what + " needs it whole on one process. Run it without MPI (pvpython, or a builtin ParaView "
            "session), or on data that one process reads alone.";
+}
+
+// For the filters that need all of the data on one process (meshing a surface, a fragment's
+// level set): on a distributed run, every piece gathered on the first process, appended with
+// the shared points merged; null on the other processes (they output nothing), the input
+// itself without MPI or with one piece. Collective.
+inline vtkSmartPointer<vtkDataSet> GatherOnFirstProcess(vtkDataSet* piece, vtkInformationVector* outputVector)
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (NumberOfPieces(outputVector) <= 1 || !controller || controller->GetNumberOfProcesses() <= 1)
+  {
+    return piece;
+  }
+  std::vector<vtkSmartPointer<vtkDataObject>> pieces;
+  vtkSmartPointer<vtkDataObject> mine;
+  if (piece)
+  {
+    mine.TakeReference(piece->NewInstance());
+    if (HasGhostCells(piece)) // their owners send them
+    {
+      mine->DeepCopy(piece);
+      if (auto* grid = vtkUnstructuredGrid::SafeDownCast(mine))
+      {
+        grid->RemoveGhostCells();
+      }
+      else if (auto* polys = vtkPolyData::SafeDownCast(mine))
+      {
+        polys->RemoveGhostCells();
+      }
+    }
+    else
+    {
+      mine->ShallowCopy(piece);
+    }
+  }
+  else
+  {
+    mine = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  }
+  controller->Gather(mine, pieces, 0);
+  if (controller->GetLocalProcessId() != 0)
+  {
+    return nullptr;
+  }
+  const bool polygons = piece && vtkPolyData::SafeDownCast(piece);
+  vtkSmartPointer<vtkAlgorithm> append;
+  if (polygons)
+  {
+    auto appendPolys = vtkSmartPointer<vtkAppendPolyData>::New();
+    for (const auto& p : pieces)
+    {
+      appendPolys->AddInputData(vtkPolyData::SafeDownCast(p));
+    }
+    append = appendPolys;
+  }
+  else
+  {
+    auto appendCells = vtkSmartPointer<vtkAppendFilter>::New();
+    appendCells->MergePointsOn();
+    for (const auto& p : pieces)
+    {
+      appendCells->AddInputData(p);
+    }
+    append = appendCells;
+  }
+  append->Update();
+  return vtkDataSet::SafeDownCast(append->GetOutputDataObject(0));
 }
 
 // Every call below is collective: each process of a distributed run makes the same calls in

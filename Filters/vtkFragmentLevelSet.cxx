@@ -3,13 +3,11 @@
 #include "FractureDistributed.h"
 #include "FractureFragments.h"
 
-#include "vtkAppendFilter.h"
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
@@ -56,33 +54,12 @@ int vtkFragmentLevelSet::RequestData(
   // Distributed data: a fragment's level set needs all of its tets, so the pieces are gathered
   // on the first process (shared points merged), which makes every level set and the table;
   // the others output nothing. (Collective: every piece takes this path.)
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  vtkSmartPointer<vtkUnstructuredGrid> gathered;
-  if (fracture_vtk::NumberOfPieces(outputVector) > 1 && controller &&
-    controller->GetNumberOfProcesses() > 1)
+  const vtkSmartPointer<vtkDataSet> gathered = fracture_vtk::GatherOnFirstProcess(input, outputVector);
+  if (input && !gathered)
   {
-    // Every piece to the first process, appended there with the shared points merged.
-    std::vector<vtkSmartPointer<vtkDataObject>> pieces;
-    vtkNew<vtkUnstructuredGrid> mine;
-    if (input)
-    {
-      mine->ShallowCopy(input);
-    }
-    controller->Gather(mine, pieces, 0);
-    if (controller->GetLocalProcessId() != 0)
-    {
-      return 1;
-    }
-    vtkNew<vtkAppendFilter> append;
-    append->MergePointsOn();
-    for (const auto& piece : pieces)
-    {
-      append->AddInputData(piece);
-    }
-    append->Update();
-    gathered = append->GetOutput();
-    input = gathered;
+    return 1; // another process makes the level sets
   }
+  input = vtkUnstructuredGrid::SafeDownCast(gathered);
   if (this->VoxelSize < 0.0 || (this->VoxelSize == 0.0 && !(this->RelativeVoxelSize > 0.0)))
   {
     vtkErrorMacro("The voxel size must be positive: set VoxelSize > 0, or VoxelSize 0 and "

@@ -1,5 +1,6 @@
 #include "vtkTetGenTetrahedralize.h"
 
+#include "FractureDistributed.h"
 #include "SurfaceTopology.h"
 
 #include "vtkCellArray.h"
@@ -446,6 +447,13 @@ int vtkTetGenTetrahedralize::RequestData(
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   output->Initialize();
+  // Distributed: the surface's pieces gathered and meshed on the first process (collective).
+  const vtkSmartPointer<vtkDataSet> whole = fracture_vtk::GatherOnFirstProcess(input, outputVector);
+  if (input && !whole)
+  {
+    return 1; // the first process meshes the whole surface
+  }
+  input = whole;
   if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
   {
     vtkErrorMacro("The input is empty (no points or no cells). Give a closed surface, e.g. a "

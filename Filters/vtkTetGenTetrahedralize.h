@@ -25,6 +25,9 @@
  * (zero-based indices) and, unless `V` is given, `Q` (quiet); `A` is added when there are
  * several regions.
  *
+ * On distributed data (MPI pieces) the surface's pieces are gathered and meshed on the first
+ * process; the other processes output nothing (an empty piece is no error there).
+ *
  * Bad input (empty, no polygons, NaN coordinates, an open or non-manifold surface, a
  * self-intersecting surface, or any error TetGen reports) gives an error naming the
  * problem, an empty output and a failed request; TetGen never ends the process.

@@ -192,6 +192,38 @@ else:
         if not error <= 1e-9:
             failures.append(f"Fragment Level Set: {column} differs by {error:.3g}")
 
+# TetGen on a surface file that one process reads (the others get empty pieces): meshed on one
+# process, the same mesh as in serial.
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter  # noqa: E402
+from paraview.simple import XMLPolyDataReader  # noqa: E402
+surface_path = os.path.join(os.path.dirname(path), "sphere.vtp")
+surface_writer = vtkXMLPolyDataWriter()
+surface_writer.SetInputData(surfaces.sphere(radius=0.1, resolution=16))
+surface_writer.SetFileName(surface_path)
+surface_writer.Write()
+ptets = TetGenTetrahedralize(Input=XMLPolyDataReader(FileName=[surface_path]))  # noqa: F821
+ptets.RelativeMaxVolume = 2e-3
+ptets.UpdatePipeline()
+serial_tets = fracture.vtkTetGenTetrahedralize()
+serial_tets.SetInputData(surfaces.sphere(radius=0.1, resolution=16))
+serial_tets.SetRelativeMaxVolume(2e-3)
+serial_tets.Update()
+
+
+def tet_volume(grid):
+    points = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
+    c = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    return np.linalg.det(np.stack([points[c[:, k]] - points[c[:, 0]] for k in (1, 2, 3)], axis=1)).sum() / 6
+
+
+meshed = gathered(ptets)
+print(f"TetGen Tetrahedralize on {ranks} ranks: {meshed.GetNumberOfCells()} tets, volume "
+      f"{tet_volume(meshed):.9g} (serial {serial_tets.GetOutput().GetNumberOfCells()} tets, "
+      f"{tet_volume(serial_tets.GetOutput()):.9g})")
+if meshed.GetNumberOfCells() != serial_tets.GetOutput().GetNumberOfCells() or \
+        not abs(tet_volume(meshed) - tet_volume(serial_tets.GetOutput())) <= 1e-12 * tet_volume(serial_tets.GetOutput()):
+    failures.append("TetGen on a surface read by one process is not the serial mesh")
+
 # Splitting and the simulation need the whole mesh in one piece: they refuse pieces (with an
 # error naming the number of pieces) and make nothing.
 for make, name in ((lambda: FractureSplit(Input=pseparation), "Fracture Split"),  # noqa: F821
