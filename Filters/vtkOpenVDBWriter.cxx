@@ -83,9 +83,10 @@ void vtkOpenVDBWriter::WriteData()
         vtkErrorMacro(<< problem);
         return;
       }
-      for (const auto& f : fragments)
+      for (std::size_t k = 0; k < fragments.size(); ++k)
       {
-        tiny += addLevelSet(f, points.data()) ? 0 : 1;
+        tiny += addLevelSet(fragments[k], points.data()) ? 0 : 1;
+        this->UpdateProgress(0.9 * (k + 1) / fragments.size());
       }
     }
     else if (vtkPolyData* surfaces = vtkPolyData::SafeDownCast(input))
@@ -181,6 +182,7 @@ void vtkOpenVDBWriter::WriteData()
     openvdb::io::File file(this->FileName);
     file.write(grids);
     file.close();
+    this->UpdateProgress(1.0);
   }
   catch (const std::exception& e)
   {

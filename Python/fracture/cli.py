@@ -409,6 +409,7 @@ def cmd_simulate(args):
         vdb.SetInputData(sim.GetOutput())
         vdb.SetFileName(os.path.join(args.out, scene.name + ".vdb"))
         vdb.SetDensity(scene.rho)
+        _progress_line(vdb, f"write {scene.name}.vdb")
         if vdb.Write():
             summary["vdb"] = vdb.GetFileName()
     write_summary()
@@ -433,6 +434,10 @@ def cmd_simulate(args):
         movie.Start()
         pictures = {0, len(times) // 2, len(times) - 1}
         for k, t in enumerate(times):
+            # One line per phase, rewritten in place: the frames rendered so far.
+            sys.stderr.write(f"\rrender {scene.name}: {k + 1}/{len(times)} frames"
+                             + ("\n" if k + 1 == len(times) else ""))
+            sys.stderr.flush()
             sim.UpdateTimeStep(t)
             renderer.show(sim.GetOutput(), sim.GetCrackSurface(), sim.GetObstacleSurface())
             grab.Modified()
