@@ -3,8 +3,11 @@
 #include "FractureDistributed.h"
 #include "SurfaceTopology.h"
 
+#include "vtkAppendPolyData.h"
+#include "vtkBooleanOperationPolyDataFilter.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkCleanPolyData.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkFieldData.h"
@@ -13,11 +16,13 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkIntersectionPolyDataFilter.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataConnectivityFilter.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkRemoveDuplicatePolys.h"
 #include "vtkSelectEnclosedPoints.h"
@@ -280,8 +285,92 @@ bool PointInsideShell(const std::vector<double>& points, const std::vector<std::
 // What Repair changed, in the order of RepairReport's components.
 struct RepairCounts
 {
-  vtkIdType MergedPoints = 0, Degenerate = 0, Duplicates = 0, FilledTriangles = 0, Flipped = 0;
+  vtkIdType MergedPoints = 0, Degenerate = 0, Duplicates = 0, FilledTriangles = 0, Flipped = 0,
+            UnitedShells = 0;
 };
+
+// Closed shells that cross each other are replaced by their union (VTK's
+// vtkBooleanOperationPolyDataFilter), one crossing pair at a time; nested or apart, they stay.
+vtkSmartPointer<vtkPolyData> UniteCrossingShells(vtkPolyData* surface, vtkIdType& united)
+{
+  vtkNew<vtkPolyDataConnectivityFilter> regions;
+  regions->SetInputData(surface);
+  regions->SetExtractionModeToAllRegions();
+  regions->Update();
+  const int count = regions->GetNumberOfExtractedRegions();
+  vtkSmartPointer<vtkPolyData> result = surface;
+  if (count < 2)
+  {
+    return result;
+  }
+  std::vector<vtkSmartPointer<vtkPolyData>> shells;
+  for (int r = 0; r < count; ++r)
+  {
+    vtkNew<vtkPolyDataConnectivityFilter> one;
+    one->SetInputData(surface);
+    one->SetExtractionModeToSpecifiedRegions();
+    one->AddSpecifiedRegion(r);
+    vtkNew<vtkCleanPolyData> compact; // drop the other shells' points
+    compact->SetInputConnection(one->GetOutputPort());
+    compact->PointMergingOff();
+    compact->Update();
+    shells.push_back(compact->GetOutput());
+  }
+  auto overlap = [](vtkPolyData* a, vtkPolyData* b) {
+    double p[6], q[6];
+    a->GetBounds(p);
+    b->GetBounds(q);
+    return p[0] <= q[1] && q[0] <= p[1] && p[2] <= q[3] && q[2] <= p[3] && p[4] <= q[5] && q[4] <= p[5];
+  };
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    for (std::size_t i = 0; i < shells.size() && !changed; ++i)
+    {
+      for (std::size_t j = i + 1; j < shells.size() && !changed; ++j)
+      {
+        if (!overlap(shells[i], shells[j]))
+        {
+          continue;
+        }
+        vtkNew<vtkIntersectionPolyDataFilter> crossing;
+        crossing->SetInputData(0, shells[i]);
+        crossing->SetInputData(1, shells[j]);
+        crossing->SplitFirstOutputOff();
+        crossing->SplitSecondOutputOff();
+        crossing->Update();
+        if (crossing->GetNumberOfIntersectionPoints() == 0)
+        {
+          continue;
+        }
+        vtkNew<vtkBooleanOperationPolyDataFilter> unite;
+        unite->SetOperationToUnion();
+        unite->SetInputData(0, shells[i]);
+        unite->SetInputData(1, shells[j]);
+        unite->Update();
+        shells[i] = unite->GetOutput();
+        shells.erase(shells.begin() + static_cast<std::ptrdiff_t>(j));
+        ++united;
+        changed = true;
+      }
+    }
+  }
+  if (united == 0)
+  {
+    return result;
+  }
+  vtkNew<vtkAppendPolyData> append;
+  for (const auto& shell : shells)
+  {
+    append->AddInputData(shell);
+  }
+  vtkNew<vtkStaticCleanPolyData> merge; // the union's seams share points again
+  merge->SetInputConnection(append->GetOutputPort());
+  merge->SetTolerance(0.0);
+  merge->Update();
+  result = merge->GetOutput();
+  return result;
+}
 
 vtkIdType CountTriangles(vtkPolyData* p)
 {
@@ -355,7 +444,7 @@ vtkSmartPointer<vtkPolyData> Repair(vtkPolyData* polygons, double tolerance, Rep
   vtkSmartPointer<vtkPolyData> repaired = vtkSmartPointer<vtkPolyData>::New();
   repaired->ShallowCopy(after);
   repaired->GetCellData()->RemoveArray("Normals");
-  return repaired;
+  return UniteCrossingShells(repaired, counts.UnitedShells);
 }
 }
 
@@ -787,27 +876,29 @@ int vtkTetGenTetrahedralize::RequestData(
   if (this->Repair)
   {
     // What the repair changed: a one-row table in field data, and one warning line.
-    const vtkIdType changed[5] = { repairs.MergedPoints, repairs.Degenerate, repairs.Duplicates,
-      repairs.FilledTriangles, repairs.Flipped };
-    const char* names[5] = { "MergedPoints", "DegenerateTriangles", "DuplicateTriangles",
-      "HoleTriangles", "FlippedTriangles" };
+    const vtkIdType changed[6] = { repairs.MergedPoints, repairs.Degenerate, repairs.Duplicates,
+      repairs.FilledTriangles, repairs.Flipped, repairs.UnitedShells };
+    const char* names[6] = { "MergedPoints", "DegenerateTriangles", "DuplicateTriangles",
+      "HoleTriangles", "FlippedTriangles", "UnitedShells" };
     vtkNew<vtkIdTypeArray> report;
     report->SetName("RepairReport");
-    report->SetNumberOfComponents(5);
-    for (int k = 0; k < 5; ++k)
+    report->SetNumberOfComponents(6);
+    for (int k = 0; k < 6; ++k)
     {
       report->SetComponentName(k, names[k]);
     }
     report->InsertNextTypedTuple(changed);
     output->GetFieldData()->AddArray(report);
-    if (std::any_of(changed, changed + 5, [](vtkIdType n) { return n > 0; }))
+    if (std::any_of(changed, changed + 6, [](vtkIdType n) { return n > 0; }))
     {
       vtkWarningMacro("Repair merged " << repairs.MergedPoints << " points, dropped "
                                        << repairs.Degenerate << " degenerate and "
                                        << repairs.Duplicates << " duplicate triangles, filled "
                                           "holes with "
-                                       << repairs.FilledTriangles << " triangles and flipped "
-                                       << repairs.Flipped << " (field data RepairReport).");
+                                       << repairs.FilledTriangles << " triangles, flipped "
+                                       << repairs.Flipped << " and united "
+                                       << repairs.UnitedShells
+                                       << " pairs of crossing shells (field data RepairReport).");
     }
   }
   this->UpdateProgress(1.0);

@@ -29,7 +29,8 @@
  * process; the other processes output nothing (an empty piece is no error there).
  *
  * Bad input (empty, no polygons, NaN coordinates, an open or non-manifold surface, a
- * self-intersecting surface, or any error TetGen reports) gives an error naming the
+ * self-intersecting surface (Repair unites closed shells that cross each other, but not a
+ * shell that crosses itself), or any error TetGen reports) gives an error naming the
  * problem, an empty output and a failed request; TetGen never ends the process.
  */
 #ifndef vtkTetGenTetrahedralize_h
@@ -102,10 +103,11 @@ public:
    * Repair a real-world surface before meshing (default off): merge points closer than
    * RepairTolerance times the bounding box's diagonal (default 1e-6; the gaps CAD exports
    * leave between faces), drop the triangles that collapse and duplicate triangles, fill
-   * holes, and make the orientation consistent and outward. The output's field data
-   * `RepairReport` (one tuple: MergedPoints, DegenerateTriangles, DuplicateTriangles,
-   * HoleTriangles, FlippedTriangles) and one warning line say what changed. A surface that
-   * intersects itself is still refused (TetGen's own detection) with an error.
+   * holes, make the orientation consistent and outward, and replace closed shells that cross
+   * each other by their union. The output's field data `RepairReport` (one tuple:
+   * MergedPoints, DegenerateTriangles, DuplicateTriangles, HoleTriangles, FlippedTriangles,
+   * UnitedShells) and one warning line say what changed. A single shell that crosses itself
+   * is still refused (TetGen's own detection) with an error.
    */
   vtkSetMacro(Repair, bool);
   vtkGetMacro(Repair, bool);

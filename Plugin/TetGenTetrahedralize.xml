@@ -87,8 +87,9 @@
         <Documentation>
           Repair a real-world surface first: merge points closer than RepairTolerance times
           the bounding box's diagonal (gaps between CAD faces), drop collapsed and duplicate
-          triangles, fill holes, orient consistently outward. Field data RepairReport and a
-          warning say what changed; a self-intersecting surface is still refused.
+          triangles, fill holes, orient consistently outward, and replace closed shells that
+          cross each other by their union. Field data RepairReport and a warning say what
+          changed; a single shell that crosses itself is still refused.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="RepairTolerance" command="SetRepairTolerance"

@@ -2,8 +2,8 @@
 // unit cube of 12 triangles whose volume (1) and repair counts are known: a gap between faces,
 // a hole, duplicated triangles, a flipped patch, a collapsed triangle. Each is refused without
 // Repair (or, for the last two, meshed as it is) and meshed with it, every tet positive,
-// the volume 1 to 1e-9, and RepairReport saying what changed. Two crossing shells stay an
-// error that names the intersection.
+// the volume 1 to 1e-9, and RepairReport saying what changed. Two crossing cubes are an error
+// that names the intersection without Repair, and their union (volume 1.875) with it.
 #include "FractureTestHelpers.h"
 #include "vtkTetGenTetrahedralize.h"
 
@@ -88,7 +88,7 @@ vtkSmartPointer<vtkPolyData> Surface(const std::vector<std::array<double, 3>>& p
 }
 
 // Meshes `surface`; returns whether the request succeeded, and the report when it did.
-bool Mesh(vtkPolyData* surface, bool repair, std::array<vtkIdType, 5>& report, std::string& errors,
+bool Mesh(vtkPolyData* surface, bool repair, std::array<vtkIdType, 6>& report, std::string& errors,
   double& volume)
 {
   vtkNew<vtkTetGenTetrahedralize> tetgen;
@@ -108,7 +108,7 @@ bool Mesh(vtkPolyData* surface, bool repair, std::array<vtkIdType, 5>& report, s
     volume = s.MinVolume > 0.0 ? s.TotalVolume : -1.0;
     if (auto* r = vtkIdTypeArray::SafeDownCast(tetgen->GetOutput()->GetFieldData()->GetArray("RepairReport")))
     {
-      for (int k = 0; k < 5; ++k)
+      for (int k = 0; k < 6; ++k)
       {
         report[k] = r->GetTypedComponent(0, k);
       }
@@ -118,9 +118,9 @@ bool Mesh(vtkPolyData* surface, bool repair, std::array<vtkIdType, 5>& report, s
 }
 
 bool Case(const char* name, vtkPolyData* surface, bool refusedWithout,
-  const std::array<vtkIdType, 5>& expected)
+  const std::array<vtkIdType, 6>& expected)
 {
-  std::array<vtkIdType, 5> report;
+  std::array<vtkIdType, 6> report;
   std::string errors;
   double volume;
   bool ok = true;
@@ -137,7 +137,7 @@ bool Case(const char* name, vtkPolyData* surface, bool refusedWithout,
   }
   std::cout << name << ": volume " << volume << ", report merged " << report[0] << " degenerate "
             << report[1] << " duplicates " << report[2] << " hole triangles " << report[3]
-            << " flipped " << report[4] << "\n";
+            << " flipped " << report[4] << " united " << report[5] << "\n";
   ok &= Check(std::abs(volume - 1.0) < 1e-9, "the repaired cube's tets fill volume 1");
   ok &= Check(report == expected, "the report counts what was changed");
   return ok;
@@ -171,7 +171,7 @@ int TestTetGenRepair(int, char*[])
         }
       }
     }
-    ok &= Case("gap", Surface(points, triangles), true, { 4, 0, 0, 0, 0 });
+    ok &= Case("gap", Surface(points, triangles), true, { 4, 0, 0, 0, 0, 0 });
   }
   // A hole: one triangle missing (vtkFillHolesFilter's patch comes inward: flipped too).
   {
@@ -179,7 +179,7 @@ int TestTetGenRepair(int, char*[])
     Triangles triangles;
     Cube(points, triangles);
     triangles.pop_back();
-    ok &= Case("hole", Surface(points, triangles), true, { 0, 0, 0, 1, 1 });
+    ok &= Case("hole", Surface(points, triangles), true, { 0, 0, 0, 1, 1, 0 });
   }
   // Duplicates: two triangles written twice (the second copy reversed).
   {
@@ -188,7 +188,7 @@ int TestTetGenRepair(int, char*[])
     Cube(points, triangles);
     triangles.push_back(triangles[0]);
     triangles.push_back({ triangles[1][2], triangles[1][1], triangles[1][0] });
-    ok &= Case("duplicates", Surface(points, triangles), true, { 0, 0, 2, 0, 0 });
+    ok &= Case("duplicates", Surface(points, triangles), true, { 0, 0, 2, 0, 0, 0 });
   }
   // A flipped patch: one face's two triangles inward. TetGen meshes it as it is; Repair turns
   // them outward.
@@ -200,7 +200,7 @@ int TestTetGenRepair(int, char*[])
     {
       std::swap(triangles[k][1], triangles[k][2]);
     }
-    ok &= Case("flipped patch", Surface(points, triangles), false, { 0, 0, 0, 0, 2 });
+    ok &= Case("flipped patch", Surface(points, triangles), false, { 0, 0, 0, 0, 2, 0 });
   }
   // A collapsed triangle: a face's triangle split at a copy of its corner 1e-9 away. TetGen
   // meshes it as it is (into needles at that corner); Repair merges the copy, which
@@ -219,9 +219,10 @@ int TestTetGenRepair(int, char*[])
     triangles[0] = { t[0], t[1], extra };
     triangles.push_back({ t[1], t[2], extra });
     triangles.push_back({ extra, t[2], t[0] });
-    ok &= Case("collapsed triangle", Surface(points, triangles), false, { 1, 2, 0, 0, 0 });
+    ok &= Case("collapsed triangle", Surface(points, triangles), false, { 1, 2, 0, 0, 0, 0 });
   }
-  // Two crossing cubes: still refused, with Repair on, naming the intersection.
+  // Two crossing cubes, [0, 1]^3 and [0.5, 1.5]^3: refused without Repair (the error names the
+  // intersection); with it, their union, of volume 1 + 1 - 0.5^3 = 1.875.
   {
     std::vector<std::array<double, 3>> points;
     Triangles triangles;
@@ -235,13 +236,17 @@ int TestTetGenRepair(int, char*[])
     {
       triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
     }
-    std::array<vtkIdType, 5> report;
+    vtkSmartPointer<vtkPolyData> crossing = Surface(points, triangles);
+    std::array<vtkIdType, 6> report;
     std::string errors;
     double volume;
-    ok &= Check(!Mesh(Surface(points, triangles), true, report, errors, volume),
-      "crossing shells are refused with Repair on");
+    ok &= Check(!Mesh(crossing, false, report, errors, volume), "crossing shells are refused");
     ok &= Check(errors.find("intersects itself") != std::string::npos,
       "the error names the intersection");
+    ok &= Check(Mesh(crossing, true, report, errors, volume), "Repair meshes their union");
+    std::cout << "crossing cubes: volume " << volume << ", united " << report[5] << "\n";
+    ok &= Check(std::abs(volume - 1.875) < 1e-9, "the union's tets fill 1.875");
+    ok &= Check(report[5] == 1, "one pair of shells united");
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
