@@ -739,7 +739,13 @@ int vtkBrittleFractureSimulation::RequestData(
         this->UpdateProgress(std::min(1.0, sim.GetTime() / goal));
         if (this->GetAbortExecute())
         {
-          vtkWarningMacro("Aborted at t = " << sim.GetTime() << " s; the frames so far are kept.");
+          vtkWarningMacro("Aborted at t = " << sim.GetTime() << " s; the frames so far are kept, "
+                                                "and the next request goes on from here.");
+          // VTK 9.2 leaves the flag set, and setting it marked the filter modified: cleared,
+          // and the run keyed again, so that the next request neither aborts at once nor
+          // starts over.
+          this->SetAbortExecute(0);
+          in.StartedFor = std::max(this->GetMTime(), input->GetMTime());
           return 0;
         }
       }

@@ -15,9 +15,9 @@
  * symplectic Euler; then the separation-tensor fracture test at every node, and the nodes
  * whose largest eigenvalue exceeds the toughness are split along the plane normal to its
  * eigenvector, largest margin first (see fracture::FractureSimulation and
- * fracture::CrackRemesher). The time step is CourantNumber times the stable limit of the
- * smallest tet (an upper bound of its highest frequency, damping included), re-checked after
- * splits, unless TimeStep is set.
+ * fracture::CrackRemesher). The time step is CourantNumber times a stable limit (the larger
+ * of two upper bounds of the highest frequency, damping included: each tet's own, and each
+ * node's with its whole mass), re-checked every step, unless TimeStep is set.
  *
  * Output frames are spaced FrameInterval apart from 0 to EndTime, advertised as
  * TIME_STEPS so that ParaView's animation controls step through them. A request for a
@@ -120,8 +120,8 @@ public:
   /**
    * Time: simulated end time (s, default 0.1), spacing of output frames (s, default 0.005),
    * time step (s, 0 = automatic, the default) and the fraction of the stable limit the
-   * automatic step uses (default 0.8; the limit is a per-element bound, updated every step
-   * for the stiffening of stretched tets).
+   * automatic step uses (default 0.8; the limit is the larger of a per-tet and a per-node
+   * bound, updated every step for the stiffening of stretched tets).
    */
   vtkSetMacro(EndTime, double);
   vtkGetMacro(EndTime, double);

@@ -122,9 +122,9 @@
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.001" max="1" />
         <Documentation>
-          Fraction of the stable limit that the automatic time step uses: a per-element
-          bound, re-evaluated every step for stretched tets (the damping counts only when
-          it is explicit).
+          Fraction of the stable limit that the automatic time step uses: the larger of a
+          per-tet and a per-node bound, re-evaluated every step for stretched tets (the
+          damping counts only when it is explicit).
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ImplicitDamping" command="SetImplicitDamping"

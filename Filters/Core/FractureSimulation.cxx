@@ -158,6 +158,8 @@ FractureSimulation::FractureSimulation(
       this->LeastToughness = std::min(this->LeastToughness, settings.TetToughnesses[t]);
     }
     this->Damped |= m.Phi != 0.0 || m.Psi != 0.0;
+    this->NodalDampingRatio =
+      std::max(this->NodalDampingRatio, (m.Phi + 2.0 * m.Psi) / (2.0 * (m.Lambda + 2.0 * m.Mu)));
     fastest = std::max(fastest, (m.Lambda + 2.0 * m.Mu) / rho);
     // Viktorov's approximation of the Rayleigh wave speed: c_s (0.862 + 1.14 nu) / (1 + nu).
     const double poisson = m.Lambda / (2.0 * (m.Lambda + m.Mu));
@@ -182,7 +184,6 @@ FractureSimulation::FractureSimulation(
   }
 
   this->Fixed.assign(numberOfPoints, 0);
-  this->StableStep = std::numeric_limits<double>::infinity();
   std::vector<Id> all(numberOfTets);
   for (Id t = 0; t < numberOfTets; ++t)
   {
@@ -253,24 +254,34 @@ void FractureSimulation::InitializeStep()
   // mesh nor the slivers of later splits set the step of the whole mesh. Tets under it,
   // from the start on, are softened (see UpdateTets).
   this->StepFloor = this->Settings.MinimumStepFraction * this->MedianTetStep;
-  this->StableStep = std::numeric_limits<double>::infinity();
   std::vector<Id> all(numberOfTets);
   for (Id t = 0; t < numberOfTets; ++t)
   {
     all[t] = t;
   }
   this->UpdateTets(all);
-  if (!std::isfinite(this->StableStep))
-  {
-    this->StableStep = this->MinimumTetStep; // every tet is fixed
-  }
   const SimulationSettings& s = this->Settings;
-  this->Dt = s.TimeStep > 0.0 ? s.TimeStep : s.CourantNumber * this->GetStableTimeStep();
-  this->ImplicitNow = this->Damped && s.ImplicitDamping; // the automatic step may revise it
-  // Fixed from the start: a stiffer spring after a split shrank the step would kick the nodes
-  // that are already in contact.
+  // The penalty spring, fixed from the start (a stiffer spring after a split shrank the step
+  // would kick the nodes already in contact): k dt^2 = 1/4 at the smallest tet's step.
+  const double reference =
+    s.TimeStep > 0.0 ? s.TimeStep : s.CourantNumber * std::max(this->MinimumTetStep, this->StepFloor);
   this->ContactStiffness =
-    s.ContactStiffness > 0.0 ? s.ContactStiffness : 0.25 / (this->Dt * this->Dt);
+    s.ContactStiffness > 0.0 ? s.ContactStiffness : 0.25 / (reference * reference);
+  // The reference shapes' step, as every step's (Step): tets of fixed nodes only never deform.
+  for (Id t = 0; t < numberOfTets; ++t)
+  {
+    this->StepLimit[t] = this->AllFixed(t) ? 0.0 : this->Frequency[t];
+  }
+  this->StableStep = this->AutomaticStep();
+  if (s.TimeStep > 0.0)
+  {
+    this->Dt = s.TimeStep;
+    this->ImplicitNow = this->Damped && s.ImplicitDamping;
+  }
+  else
+  {
+    this->Dt = s.CourantNumber * this->StableStep;
+  }
 }
 
 void FractureSimulation::SetWorldPoints(const std::vector<double>& world)
@@ -323,6 +334,7 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
   this->Broken.resize(n, 0);
   this->Frequency.resize(n, 0.0);
   this->StepLimit.resize(n, 0.0);
+  this->CornerWeight.resize(4 * n, 0.0);
   const std::vector<double>& X = this->Mesh.GetMaterialPoints();
   const Id* connectivity = this->Mesh.GetTets().data();
   for (Id t : tets)
@@ -335,6 +347,7 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
     this->Volume[t] = volume;
     this->StressCacheSlot[t] = -1;
     this->Softening[t] = 1.0;
+    std::fill_n(&this->CornerWeight[4 * t], 4, 0.0);
     double omega = 0.0;
     if (volume > 0.0)
     {
@@ -347,9 +360,24 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
         this->Softening[t] = s;
         omega *= std::sqrt(s);
       }
-      if (!this->AllFixed(t))
+      // The nodal bound's shares (see AutomaticStep), in units of this tet's omega^2.
+      const ElasticMaterial& m = this->MaterialOf(t);
+      double norms[4], sum = 0.0, squares = 0.0;
+      norms[0] = inverse.colwise().sum().norm();
+      for (int k = 1; k < 4; ++k)
       {
-        this->StableStep = std::min(this->StableStep, std::max(step, this->StepFloor));
+        norms[k] = inverse.row(k - 1).norm();
+      }
+      for (double g : norms)
+      {
+        sum += g;
+        squares += g * g;
+      }
+      const double share = this->DensityOf(t) * volume * (m.Lambda + 2.0 * m.Mu) /
+        ((3.0 * m.Lambda + 2.0 * m.Mu) * 4.0 * squares);
+      for (int k = 0; k < 4; ++k)
+      {
+        this->CornerWeight[4 * t + k] = share * norms[k] * sum;
       }
     }
     this->Frequency[t] = omega * omega;
@@ -1353,6 +1381,7 @@ void FractureSimulation::RemoveBrokenTets()
     {
       std::copy_n(&this->DmInverse[9 * moved], 9, &this->DmInverse[9 * t]);
       std::copy_n(&this->TetForces[16 * moved], 16, &this->TetForces[16 * t]);
+      std::copy_n(&this->CornerWeight[4 * moved], 4, &this->CornerWeight[4 * t]);
       for (std::vector<double>* a : { &this->Volume, &this->Softening, &this->StepSoftening,
              &this->Frequency, &this->StepLimit })
       {
@@ -1364,6 +1393,7 @@ void FractureSimulation::RemoveBrokenTets()
     const Id n = this->Mesh.GetNumberOfTets();
     this->DmInverse.resize(9 * n);
     this->TetForces.resize(16 * n);
+    this->CornerWeight.resize(4 * n);
     for (std::vector<double>* a : { &this->Volume, &this->Softening, &this->StepSoftening,
            &this->Frequency, &this->StepLimit })
     {
@@ -1393,6 +1423,88 @@ void FractureSimulation::EndPhase(Phase phase)
   this->PhaseStart = now;
 }
 
+// Two upper bounds of the highest frequency of M^-1 K, each a sufficient condition for the
+// step, and the step is the larger. The element bound: no mode is faster than the fastest tet
+// alone with lumped masses rho V / 4 (the element eigenvalue theorem). The nodal bound:
+// Gershgorin's circles by 3x3 blocks of M^-1 K, |K_ij| <= (lambda + 2 mu) V |grad N_i||grad N_j|
+// per tet, row by row of the free nodes; it sees a node's whole mass, so that a small or thin
+// tet among large ones (the splits' leftovers) no longer sets the step alone. The damping
+// matrix has the same blocks with phi and psi, hence each bound's own damping ratio.
+double FractureSimulation::AutomaticStep()
+{
+  const SimulationSettings& s = this->Settings;
+  // A node in contact also has the penalty spring, k per unit mass: w^2 = omega^2 + k. The
+  // damping r omega^2 (zeta = r omega alone) is then zeta = r omega^2 / w.
+  const double k = s.Ground || !s.Spheres.empty() || s.FragmentContact ? this->ContactStiffness : 0.0;
+  const double inf = std::numeric_limits<double>::infinity();
+  auto limits = [k, inf](double omega2, double ratio, double& elastic, double& damped) {
+    if (!(omega2 > 0.0))
+    {
+      elastic = damped = inf; // never deforms
+      return;
+    }
+    const double w = std::sqrt(omega2 + k), zeta = ratio * omega2 / w;
+    elastic = 2.0 / w;
+    damped = elastic * (std::sqrt(1.0 + zeta * zeta) - zeta);
+  };
+  double elastic = inf, damped = inf;
+  if (s.TetMaterials.empty())
+  {
+    // One material's ratio: the stiffest tet decides.
+    limits(*std::max_element(this->StepLimit.begin(), this->StepLimit.end()),
+      DampingRatio(s.Material), elastic, damped);
+  }
+  else
+  {
+    for (Id t = 0; t < this->Mesh.GetNumberOfTets(); ++t)
+    {
+      double e, d;
+      limits(this->StepLimit[t], DampingRatio(this->MaterialOf(t)), e, d);
+      elastic = std::min(elastic, e);
+      damped = std::min(damped, d);
+    }
+  }
+  const double nodal = this->LargestNodalFrequency();
+  if (nodal > 0.0)
+  {
+    double e, d;
+    limits(nodal, this->NodalDampingRatio, e, d);
+    elastic = std::max(elastic, e);
+    damped = std::max(damped, d);
+  }
+  // The damping solve costs about two force passes a step: it pays where the damping would
+  // at least halve the explicit step (the paper's glass and bowls, not its coarse walls).
+  this->ImplicitNow = this->Damped && s.ImplicitDamping && elastic > 2.0 * damped;
+  const double step = this->ImplicitNow ? elastic : damped;
+  return std::isfinite(step) ? step : this->MinimumTetStep; // else every tet is fixed
+}
+
+double FractureSimulation::LargestNodalFrequency()
+{
+  if (this->IncidenceStale)
+  {
+    this->UpdateIncidence();
+    this->IncidenceStale = false;
+  }
+  const Id points = this->Mesh.GetNumberOfPoints();
+  this->NodeFrequency.resize(points);
+  this->ParallelFor(points, [this](Id begin, Id end) {
+    for (Id p = begin; p < end; ++p)
+    {
+      double sum = 0.0;
+      for (Id i = this->IncidenceStart[p]; i < this->IncidenceStart[p + 1]; ++i)
+      {
+        const Id offset = this->Incidence[i]; // 16 t + k
+        const Id t = offset >> 4;
+        sum += this->StepLimit[t] * this->CornerWeight[4 * t + (offset & 15)];
+      }
+      const double m = this->Mass[p];
+      this->NodeFrequency[p] = this->Fixed[p] || !(m > 0.0) ? 0.0 : sum / m;
+    }
+  });
+  return points > 0 ? *std::max_element(this->NodeFrequency.begin(), this->NodeFrequency.end()) : 0.0;
+}
+
 std::string FractureSimulation::Step()
 {
   this->PhaseStart = std::chrono::steady_clock::now();
@@ -1410,37 +1522,14 @@ std::string FractureSimulation::Step()
   this->Reshaped.clear();
   if (!(this->Settings.TimeStep > 0.0))
   {
-    // zeta / omega = (3 phi + 2 psi) / (2 (3 lambda + 2 mu)) for every tet of one material
-    // (softening scales both alike), so the step limits fall with omega alone: the stiffest
-    // tet decides. Several materials: each tet's own limits.
-    auto limit = [](double omega, double zeta) {
-      return (2.0 / omega) * (std::sqrt(1.0 + zeta * zeta) - zeta);
-    };
-    double elastic = std::numeric_limits<double>::infinity(), damped = elastic;
-    if (this->Settings.TetMaterials.empty())
+    // The step shrinks at once when it must, and grows only by 10 % or more: a step that
+    // followed every wobble of the bound (the stretch of a vibrating tet) would pump energy
+    // into the fastest mode, as a swing pumped at twice its frequency.
+    const double wanted = this->Settings.CourantNumber * this->AutomaticStep();
+    if (wanted < this->Dt || wanted > 1.1 * this->Dt)
     {
-      const double omega = std::sqrt(*std::max_element(this->StepLimit.begin(), this->StepLimit.end()));
-      elastic = 2.0 / omega;
-      damped = limit(omega, DampingRatio(this->Settings.Material) * omega);
+      this->Dt = wanted;
     }
-    else
-    {
-      for (Id t = 0; t < this->Mesh.GetNumberOfTets(); ++t)
-      {
-        const double omega = std::sqrt(this->StepLimit[t]);
-        elastic = std::min(elastic, 2.0 / omega);
-        damped = std::min(damped, limit(omega, DampingRatio(this->MaterialOf(t)) * omega));
-      }
-    }
-    // The damping solve costs about two force passes a step: it pays where the damping would
-    // at least halve the explicit step (the paper's glass and bowls, not its coarse walls).
-    this->ImplicitNow = this->Damped && this->Settings.ImplicitDamping && elastic > 2.0 * damped;
-    double step = this->ImplicitNow ? elastic : damped;
-    if (!std::isfinite(step))
-    {
-      step = this->StableStep; // every tet is fixed
-    }
-    this->Dt = this->Settings.CourantNumber * step;
   }
   return this->Integrate();
 }

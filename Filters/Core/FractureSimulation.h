@@ -79,8 +79,9 @@ struct SimulationSettings
   bool Ground = false;        // a ground plane z = GroundHeight
   double GroundHeight = 0.0;
   double Friction = 0.5; // Coulomb friction coefficient with the ground
-  // Penalty contact stiffness per unit nodal mass (1/s^2). 0: (0.5 / dt)^2 with the initial
-  // time step, as stiff as that step allows. ContactDamping is the fraction of critical damping of that spring.
+  // Penalty contact stiffness per unit nodal mass (1/s^2). 0: (0.5 / dt)^2 with dt the
+  // Courant number times the smallest initial tet's step (or TimeStep); the automatic step
+  // counts it. ContactDamping is the fraction of critical damping of that spring.
   double ContactStiffness = 0.0;
   double ContactDamping = 0.5;
   // Contact between fragments and across cracks (penalty, friction as the ground's; see
@@ -155,7 +156,9 @@ public:
   long GetNumberOfFractureEvents() const { return this->FractureEvents; }
   double GetTimeStep() const { return this->Dt; }
   // The stable limit of the explicit scheme for the mesh at its reference shape (before the
-  // Courant factor); each step also accounts for the stiffening of stretched tets.
+  // Courant factor); each step also accounts for the stiffening of stretched tets. It is the
+  // larger of two upper bounds of the highest frequency (AutomaticStep): each tet's own, and
+  // each node's, which sees the node's whole mass.
   double GetStableTimeStep() const;
   // The stable steps of the initial mesh's tets (not counting tets whose nodes are all fixed,
   // before the Courant factor and any softening): the median and the smallest.
@@ -286,11 +289,21 @@ private:
   // Per tet: Dm^-1 (9, row-major), reference volume, and the step's 3x4 nodal forces
   // followed by the 4 separation bounds (16).
   std::vector<double> DmInverse, Volume, TetForces;
-  double StableStep = 0.0; // the smallest element's stable step
+  double StableStep = 0.0; // the stable step of the initial mesh (AutomaticStep)
   double StepFloor = 0.0;  // MinimumStepFraction of the median tet's stable step
   std::vector<double> Softening; // per tet: 1, or the scale of a softened sliver
   std::vector<double> StepSoftening; // per tet: the softening of this step's force pass
   double ElementStableStep(Id tet, const Matrix3& DmInverse, double& omega) const;
+  // The automatic step before the Courant number, from this step's StepLimit; decides whether
+  // the damping is implicit (ImplicitNow).
+  double AutomaticStep();
+  // The largest of the free nodes' Gershgorin bounds of omega^2 (0 if none moves).
+  double LargestNodalFrequency();
+  // Per tet corner: the node's share of the nodal bound per unit of the tet's StepLimit,
+  // rho V (lambda + 2 mu) |grad N_k| sum_j |grad N_j| / ((3 lambda + 2 mu) 4 sum_j |grad N_j|^2).
+  std::vector<double> CornerWeight;
+  std::vector<double> NodeFrequency; // per point, this step's nodal bound
+  double NodalDampingRatio = 0.0;    // the largest (phi + 2 psi) / (2 (lambda + 2 mu))
   // A tet's softening at its current C = F^T F and its highest frequency squared there (the
   // automatic step's limit): softened tets get softer when stretched past the floor.
   double CurrentSoftening(Id tet, const Matrix3& C, double& frequency) const;

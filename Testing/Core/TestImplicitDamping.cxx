@@ -6,6 +6,9 @@
 #include "KernelTest.h"
 #include "KuhnBox.h"
 
+#include <Eigen/Dense>
+
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <vector>
@@ -269,10 +272,99 @@ void TestFixedTetsDoNotSetTheStep()
   std::cout << "squashed bar: step " << free << " s free, " << clamped << " s clamped" << std::endl;
   FRACTURE_CHECK(clamped > 5.0 * free);
   FRACTURE_CHECK_NEAR(sim.GetTimeStep(), s.CourantNumber * clamped, 1e-15);
-  FRACTURE_CHECK(sim.GetMinimumTetStep() == clamped);
+  FRACTURE_CHECK(clamped >= sim.GetMinimumTetStep()); // at least the smallest moving tet's
   FRACTURE_CHECK(sim.Step().empty());
   FRACTURE_CHECK(sim.GetTimeStep() > 5.0 * s.CourantNumber * free); // the step kept it
 }
+}
+
+void TestStepBoundsTheHighestFrequency()
+{
+  // A thin layer among thick tets, as splits leave them: the second cubes along x 1 mm long,
+  // the others 1 cm. The step's frequency bound must hold (the step at most 2 / omega_max of the
+  // assembled M^-1 K, by Eigen) and must not be the thin tets' own: their nodes also carry
+  // the thick neighbours' mass.
+  fracture_test::KuhnBox box(5, 2, 2, 0.01);
+  for (std::size_t p = 0; p < box.Points.size() / 3; ++p)
+  {
+    double& x = box.Points[3 * p];
+    x = x < 0.015 ? x : x - 0.009; // x = 0.02 -> 0.011, the others follow
+  }
+  SimulationSettings s;
+  s.Material = fracture::MaterialFromYoungPoisson(1e8, 0.3);
+  s.Density = 2500.0;
+  s.Gravity[2] = 0.0;
+  s.CourantNumber = 0.99;
+  s.FragmentContact = false; // no penalty spring in the bound: elasticity alone
+  FractureSimulation sim(box.Points, box.Tets, s);
+
+  // Linear elasticity at the reference shape, assembled: K_ij = V (lambda a b^T + mu b a^T +
+  // mu (a . b) I) per tet with a, b the gradients of N_i, N_j; lumped masses rho V / 4.
+  const int n = static_cast<int>(box.Points.size() / 3);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(3 * n, 3 * n);
+  Eigen::VectorXd mass = Eigen::VectorXd::Zero(3 * n);
+  for (std::size_t t = 0; t < box.Tets.size() / 4; ++t)
+  {
+    const std::int64_t* v = &box.Tets[4 * t];
+    Eigen::Matrix3d Dm;
+    for (int c = 0; c < 3; ++c)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        Dm(i, c) = box.Points[3 * v[c + 1] + i] - box.Points[3 * v[0] + i];
+      }
+    }
+    const double volume = Dm.determinant() / 6.0;
+    const Eigen::Matrix3d inverse = Dm.inverse();
+    Eigen::Vector3d grad[4];
+    grad[0] = -inverse.colwise().sum().transpose();
+    for (int k = 1; k < 4; ++k)
+    {
+      grad[k] = inverse.row(k - 1).transpose();
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      mass.segment<3>(3 * v[i]).array() += s.Density * volume / 4.0;
+      for (int j = 0; j < 4; ++j)
+      {
+        K.block<3, 3>(3 * v[i], 3 * v[j]) += volume *
+          (s.Material.Lambda * grad[i] * grad[j].transpose() +
+            s.Material.Mu * grad[j] * grad[i].transpose() +
+            s.Material.Mu * grad[i].dot(grad[j]) * Eigen::Matrix3d::Identity());
+      }
+    }
+  }
+  const Eigen::VectorXd scale = mass.cwiseSqrt().cwiseInverse();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> modes(scale.asDiagonal() * K * scale.asDiagonal());
+  const double omega = std::sqrt(modes.eigenvalues().maxCoeff());
+  const double step = sim.GetStableTimeStep(), thinnest = sim.GetMinimumTetStep();
+  std::cout << "thin layer: smallest tet's step " << thinnest << " s, the step's bound " << step
+            << " s, the exact limit 2 / omega_max " << 2.0 / omega << " s" << std::endl;
+  FRACTURE_CHECK(step <= 2.0 / omega);
+  FRACTURE_CHECK(step > 3.0 * thinnest);
+
+  // At 0.99 of that bound, the fastest mode itself stays bounded (no growth over 4000 steps).
+  const Eigen::VectorXd fastest = scale.asDiagonal() * modes.eigenvectors().col(3 * n - 1);
+  std::vector<double> x = box.Points;
+  const double amplitude = 1e-7 / fastest.cwiseAbs().maxCoeff();
+  for (int i = 0; i < 3 * n; ++i)
+  {
+    x[i] += amplitude * fastest(i);
+  }
+  sim.SetWorldPoints(x);
+  // The automatic step: the bound wobbles with the vibration, and a step that followed it
+  // every step would pump energy into the mode (by 2.7 % per 500 steps, before the step kept
+  // still within 10 % of the bound).
+  double early = 0.0, late = 0.0;
+  for (int i = 0; i < 4000; ++i)
+  {
+    FRACTURE_CHECK(sim.Step().empty());
+    double& largest = i < 500 ? early : late;
+    largest = std::max(largest, sim.ComputeEnergies().Total());
+  }
+  std::cout << "  fastest mode at 0.99 of the bound: largest energy, steps 0-500 " << early
+            << " J, steps 500-4000 " << late << " J" << std::endl;
+  FRACTURE_CHECK(early > 0.0 && late <= 1.001 * early);
 }
 
 int main()
@@ -281,5 +373,6 @@ int main()
   TestRigidMotionIsNotDamped();
   TestUndampedIsSymplecticEuler();
   TestFixedTetsDoNotSetTheStep();
+  TestStepBoundsTheHighestFrequency();
   return FRACTURE_TEST_RESULT();
 }

@@ -25,3 +25,32 @@ foreach (_case IN ITEMS "TestGuiTetGen|${FRACTURE_DATA_DIR}/bowl.vtp"
   set_tests_properties(FractureGui-${_name} PROPERTIES FIXTURES_REQUIRED FractureGuiData
     TIMEOUT 300)
 endforeach ()
+
+# Abort during a long run (TestGuiAbort.xml). ParaView 5.11's abort button is dead (never
+# enabled, wired to nothing) and no script event plays while a filter runs, so the test-only
+# plugin FractureGuiAbort (AbortHelper/: see its pqFractureGuiAbort.h) does what ParaView 6.1
+# does and presses the button at 1 % of the run; it prints "FractureGuiAbort: ERROR" when the
+# button was not pressed or the filter computes again instead of keeping its frames. It is
+# built by FractureGui-abort-helper as a project of its own: neither in this build nor
+# installed.
+set(_abort_helper "${_gui_out}/abort-helper")
+add_test(NAME FractureGui-abort-helper
+  COMMAND "${CMAKE_COMMAND}" "-DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/AbortHelper"
+          "-DBINARY=${_abort_helper}" "-DGENERATOR=${CMAKE_GENERATOR}"
+          "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}" "-DC_COMPILER=${CMAKE_C_COMPILER}"
+          "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}" "-DParaView_DIR=${ParaView_DIR}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/build_abort_helper.cmake")
+set_tests_properties(FractureGui-abort-helper PROPERTIES
+  FIXTURES_SETUP FractureGuiAbortHelper TIMEOUT 600)
+add_test(NAME FractureGui-TestGuiAbort
+  COMMAND "${FRACTURE_PARAVIEW}" --dr
+          "--plugin-search-paths=$<TARGET_FILE_DIR:BrittleFracture>,${_abort_helper}/lib/plugins/FractureGuiAbort"
+          --plugins=BrittleFracture,FractureGuiAbort
+          "--data=${_gui_out}/gui_bowl.vtu" "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/TestGuiAbort.xml"
+          "--test-baseline=${_baselines}/TestGuiAbort.png" "--test-directory=${_gui_out}" --exit)
+# Without the abort the run takes minutes: the timeout catches it.
+set_tests_properties(FractureGui-TestGuiAbort PROPERTIES
+  FIXTURES_REQUIRED "FractureGuiData;FractureGuiAbortHelper"
+  ENVIRONMENT "FRACTURE_GUI_ABORT_FILTER=BrittleFractureSimulation;FRACTURE_GUI_ABORT_AT_PERCENT=1"
+  FAIL_REGULAR_EXPRESSION "FractureGuiAbort: ERROR"
+  TIMEOUT 120)

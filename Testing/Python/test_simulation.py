@@ -181,7 +181,9 @@ def test_stretched_bar_breaks_and_conserves_mass():
     out = sim.GetOutput()
     assert sim.GetNumberOfFractureEvents() > 0
     assert sim.GetNumberOfFragments() >= 2
-    assert out.GetNumberOfCells() > grid.GetNumberOfCells()
+    # Split nodes are duplicated; the tets may all stay (a crack along existing faces).
+    assert out.GetNumberOfPoints() > grid.GetNumberOfPoints()
+    assert out.GetNumberOfCells() >= grid.GetNumberOfCells()
     R = vtk_to_numpy(out.GetPointData().GetArray("ReferencePosition"))
     c = vtk_to_numpy(out.GetCells().GetConnectivityArray()).reshape(-1, 4)
     e = np.stack([R[c[:, k]] - R[c[:, 0]] for k in (1, 2, 3)], axis=1)
@@ -357,3 +359,37 @@ def test_column_settles_under_its_weight_with_table1_constants_as_printed():
     assert settled == pytest.approx(expected, rel=0.01)
     # Implicit damping: the step is elastic, not the viscous limit rho h^2 / (16 (2 psi)).
     assert sim.GetNumberOfSteps() < 1000
+
+
+def test_abort_keeps_the_frames_and_the_next_request_goes_on():
+    def run(abort_at=None):
+        sim = vtkBrittleFractureSimulation()
+        sim.SetInputData(block(lift=0.02))
+        glass_like(sim)
+        sim.SetDampingPsi(2e4)
+        sim.SetEndTime(0.06)
+        sim.SetFrameInterval(0.01)
+        if abort_at is not None:
+            fired = []
+
+            def on_progress(caller, event):
+                if caller.GetProgress() >= abort_at and not fired:
+                    fired.append(caller.GetProgress())
+                    caller.SetAbortExecute(1)  # as ParaView's abort button
+            sim.AddObserver("ProgressEvent", on_progress)
+        sim.UpdateTimeStep(0.06)
+        return sim
+
+    straight = run()
+    aborted = run(abort_at=0.5)
+    steps = aborted.GetNumberOfSteps()
+    assert 0 < steps < straight.GetNumberOfSteps()  # it stopped on the way
+    assert aborted.GetAbortExecute() == 0
+    aborted.UpdateTimeStep(0.02)  # a frame before the abort: kept, no step taken
+    assert aborted.GetNumberOfSteps() == steps
+    assert aborted.GetOutput().GetFieldData().GetArray("SimulationTime").GetValue(0) == pytest.approx(0.02, abs=1e-4)
+    aborted.UpdateTimeStep(0.06)  # goes on from where it stopped, to the same bits
+    assert aborted.GetNumberOfSteps() == straight.GetNumberOfSteps()
+    a = vtk_to_numpy(aborted.GetOutput().GetPoints().GetData())
+    b = vtk_to_numpy(straight.GetOutput().GetPoints().GetData())
+    assert np.array_equal(a, b)
