@@ -119,7 +119,9 @@ class FrameRenderer:
         ground.GetProperty().SetAmbient(0.55)  # seen at a grazing angle: keep it light
         ground.GetProperty().SetDiffuse(0.45)
         self.renderer = vtkRenderer()
-        for actor in (ground, self.body, self.cracks, self.ball):
+        # Seen from below (the underside of a slab), the ground would hide everything.
+        below = camera.get("position", (1, -1, 1))[2] < ground_height
+        for actor in (self.body, self.cracks, self.ball) if below else (ground, self.body, self.cracks, self.ball):
             self.renderer.AddActor(actor)
         self.renderer.SetBackground(1, 1, 1)
         self.window = vtkRenderWindow()

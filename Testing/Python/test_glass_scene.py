@@ -28,6 +28,14 @@ def test_glass_scene_short_run(tmp_path, display, baseline_dir, image_check):
     assert abs(summary["simulated_time"] - 0.002) < 1e-5
     for name in ("glass.pvd", "glass.png", "glass_below.png", "glass.ogv", "glass.vdb"):
         assert (out / name).stat().st_size > 0
+    # The view from below shows the slab (the ground once hid it: one flat grey picture).
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    png = vtkPNGReader()
+    png.SetFileName(str(out / "glass_below.png"))
+    png.Update()
+    pixels = vtk_to_numpy(png.GetOutput().GetPointData().GetScalars())[:, :3].astype(float)
+    slab = np.abs(pixels - [205, 140, 95]).max(axis=1) < 40  # the body's orange, lit
+    assert slab.mean() > 0.3
 
     # The last frame: the material volume of the 60 x 60 x 9 cm slab, exactly.
     reader = vtkXMLUnstructuredGridReader()
