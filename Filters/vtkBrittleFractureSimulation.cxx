@@ -426,14 +426,6 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
   }
   fracture::FractureSimulation& sim = *in.Simulation;
   sim.SetParallelFor([](Id count, const std::function<void(Id, Id)>& body) {
-    // Small loops in the calling thread: VTK 9.2's STDThread backend starts its threads on
-    // every For (about 0.1 ms), more than a loop of a few thousand tets or nodes takes
-    // (bowl-4, 7,483 tets, 5 ms: 12.1 s so, 17.3 s with loops of 2,000 items threaded).
-    if (count < 20000)
-    {
-      body(0, count);
-      return;
-    }
     vtkSMPTools::For(0, count, [&body](vtkIdType begin, vtkIdType end) { body(begin, end); });
   });
 

@@ -128,7 +128,8 @@ public:
   // or impossible settings.
   FractureSimulation(std::vector<double> material, std::vector<Id> tets, const SimulationSettings& settings);
 
-  void SetParallelFor(ParallelForFunction parallelFor) { this->ParallelFor = std::move(parallelFor); }
+  // Loops too short to pay for threads stay in the calling thread (see the definition).
+  void SetParallelFor(ParallelForFunction parallelFor);
   // Initial state (defaults: world = material, at rest, nothing fixed).
   void SetWorldPoints(const std::vector<double>& world);
   void SetVelocities(const std::vector<double>& velocity);

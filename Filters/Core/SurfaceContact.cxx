@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <unordered_map>
 #include <utility>
 
@@ -287,28 +288,53 @@ void SurfaceContact::BuildPairs(const std::vector<double>& x)
   // The pairs to test until the next build: per surface point, the triangles whose box holds
   // it, that are not its own piece's outer surface nor hold its canonical point, and whose
   // plane it is near (it and they may move by the slack meanwhile).
+  // Each range of points lists its pairs apart; the ranges are then joined in order.
+  struct Range
+  {
+    Id Begin;
+    std::vector<Id> Ends, Faces; // per point, the end of its pairs in Faces
+  };
+  std::vector<Range> ranges;
+  std::mutex joining;
+  this->ParallelFor(static_cast<Id>(this->Points.size()), [&](Id begin, Id end) {
+    Range range{ begin, {}, {} };
+    range.Ends.reserve(end - begin);
+    for (Id i = begin; i < end; ++i)
+    {
+      const Id p = this->Points[i];
+      const V3 xp = Load(x, p);
+      const Id own = this->PointFragment[p], c = this->Canonical[p];
+      const double q[3] = { xp.X, xp.Y, xp.Z };
+      this->Tree.Visit(q, own, [&](Id face) {
+        const double* plane = &this->Normals[5 * face];
+        const double d = Dot(xp, V3{ plane[0], plane[1], plane[2] }) - plane[3];
+        if (!(d < 2.0 * slack && -d < plane[4] + 2.0 * slack))
+        {
+          return;
+        }
+        const Id* v = &this->Faces[3 * face];
+        if (this->Canonical[v[0]] != c && this->Canonical[v[1]] != c &&
+          this->Canonical[v[2]] != c && this->Canonical[this->Opposite[face]] != c)
+        {
+          range.Faces.push_back(face);
+        }
+      });
+      range.Ends.push_back(static_cast<Id>(range.Faces.size()));
+    }
+    const std::lock_guard<std::mutex> guard(joining);
+    ranges.push_back(std::move(range));
+  });
+  std::sort(ranges.begin(), ranges.end(), [](const Range& a, const Range& b) { return a.Begin < b.Begin; });
   this->PairStart.assign(1, 0);
   this->PairFaces.clear();
-  for (Id p : this->Points)
+  for (const Range& range : ranges)
   {
-    const V3 xp = Load(x, p);
-    const Id own = this->PointFragment[p], c = this->Canonical[p];
-    const double q[3] = { xp.X, xp.Y, xp.Z };
-    this->Tree.Visit(q, own, [&](Id face) {
-      const double* plane = &this->Normals[5 * face];
-      const double d = Dot(xp, V3{ plane[0], plane[1], plane[2] }) - plane[3];
-      if (!(d < 2.0 * slack && -d < plane[4] + 2.0 * slack))
-      {
-        return;
-      }
-      const Id* v = &this->Faces[3 * face];
-      if (this->Canonical[v[0]] != c && this->Canonical[v[1]] != c &&
-        this->Canonical[v[2]] != c && this->Canonical[this->Opposite[face]] != c)
-      {
-        this->PairFaces.push_back(face);
-      }
-    });
-    this->PairStart.push_back(static_cast<Id>(this->PairFaces.size()));
+    const Id offset = static_cast<Id>(this->PairFaces.size());
+    this->PairFaces.insert(this->PairFaces.end(), range.Faces.begin(), range.Faces.end());
+    for (Id e : range.Ends)
+    {
+      this->PairStart.push_back(offset + e);
+    }
   }
 }
 
@@ -348,94 +374,118 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
     V3 Normal;
     bool Holds;
   };
-  std::vector<Candidate> candidates;
-  for (std::size_t i = 0; i < this->Points.size(); ++i)
+  // The search runs per range of points (in parallel); each range keeps its points' contacts
+  // in order, and f is then called in point order: the same forces whatever the threads.
+  struct Range
   {
-    const Id p = this->Points[i];
-    const V3 xp = Load(x, p);
-    const Id c = this->Canonical[p];
-    candidates.clear();
-    // Candidates: the pairs the last build found, p behind (not too deep) and over the triangle;
-    // the gate: one whose tet holds p.
-    for (Id k = this->PairStart[i]; k < this->PairStart[i + 1]; ++k)
+    Id Begin;
+    std::vector<std::pair<Id, Candidate>> Hits; // point, its contact
+  };
+  std::vector<Range> ranges;
+  std::mutex joining;
+  this->ParallelFor(static_cast<Id>(this->Points.size()), [&](Id first, Id last) {
+    Range range{ first, {} };
+    std::vector<Candidate> candidates;
+    for (Id i = first; i < last; ++i)
     {
-      const Id face = this->PairFaces[k];
-      const double* plane = &this->Normals[5 * face];
-      const V3 n{ plane[0], plane[1], plane[2] };
-      const double d = Dot(xp, n) - plane[3];
-      if (!(d < -touching && -d < plane[4])) // coincident (a fresh crack) is not inside
+      const Id p = this->Points[i];
+      const V3 xp = Load(x, p);
+      const Id c = this->Canonical[p];
+      candidates.clear();
+      // Candidates: the pairs the last build found, p behind (not too deep) and over the
+      // triangle; the gate: one whose tet holds p.
+      for (Id k = this->PairStart[i]; k < this->PairStart[i + 1]; ++k)
+      {
+        const Id face = this->PairFaces[k];
+        const double* plane = &this->Normals[5 * face];
+        const V3 n{ plane[0], plane[1], plane[2] };
+        const double d = Dot(xp, n) - plane[3];
+        if (!(d < -touching && -d < plane[4])) // coincident (a fresh crack) is not inside
+        {
+          continue;
+        }
+        const Id* v = &this->Faces[3 * face];
+        const Id o = this->Opposite[face];
+        if (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c || this->Canonical[v[2]] == c ||
+          this->Canonical[o] == c)
+        {
+          continue; // one of its own tets, or the tet of its other side across a crack
+        }
+        const V3 a = Load(x, v[0]), b = Load(x, v[1]), cc = Load(x, v[2]);
+        Candidate candidate;
+        // Over the triangle, its edges included (a vertex may meet one exactly).
+        // In barycentric units: a vertex at a (bent) edge meets both sides.
+        const double edge = -1e-3;
+        if (!Barycentric(xp, a, b, cc, candidate.W) || candidate.W[0] < edge ||
+          candidate.W[1] < edge || candidate.W[2] < edge)
+        {
+          continue;
+        }
+        double sum = 0.0;
+        for (double& w : candidate.W)
+        {
+          sum += (w = std::max(w, 0.0));
+        }
+        for (double& w : candidate.W)
+        {
+          w /= sum; // weights of one, so that the two sides' forces cancel exactly
+        }
+        // Inside the tet behind the face: on the inner side of its three other faces too.
+        const V3 to = Load(x, o);
+        const V3 corners[3] = { a, b, cc };
+        bool inside = true;
+        for (int k = 0; k < 3 && inside; ++k)
+        {
+          const V3& e0 = corners[k];
+          const V3& e1 = corners[(k + 1) % 3];
+          const V3 side = Cross(e1 - e0, to - e0); // a face (e0, e1, o)
+          const V3& other = corners[(k + 2) % 3];
+          const double scale = std::sqrt(Dot(side, side));
+          inside = Dot(side, other - e0) >= 0.0 ? Dot(side, xp - e0) >= -1e-9 * this->SmallEdge * scale
+                                                : Dot(side, xp - e0) <= 1e-9 * this->SmallEdge * scale;
+        }
+        candidate.Face = face;
+        candidate.Depth = -d;
+        candidate.Normal = n;
+        candidate.Holds = inside;
+        candidates.push_back(candidate);
+      }
+      const Candidate* gate = nullptr;
+      for (const Candidate& k : candidates)
+      {
+        if (k.Holds && (!gate || k.Depth < gate->Depth))
+        {
+          gate = &k;
+        }
+      }
+      if (!gate)
       {
         continue;
       }
-    const Id* v = &this->Faces[3 * face];
-    const Id o = this->Opposite[face];
-    if (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c || this->Canonical[v[2]] == c ||
-      this->Canonical[o] == c)
-    {
-      continue; // one of its own tets, or the tet of its other side across a crack
-    }
-    const V3 a = Load(x, v[0]), b = Load(x, v[1]), cc = Load(x, v[2]);
-    Candidate candidate;
-    // Over the triangle, its edges included (a vertex may meet one exactly).
-    const double edge = -1e-3; // in barycentric units: a vertex at a (bent) edge meets both sides
-    if (!Barycentric(xp, a, b, cc, candidate.W) || candidate.W[0] < edge || candidate.W[1] < edge || candidate.W[2] < edge)
-    {
-      continue;
-    }
-    double sum = 0.0;
-    for (double& w : candidate.W)
-    {
-      sum += (w = std::max(w, 0.0));
-    }
-    for (double& w : candidate.W)
-    {
-      w /= sum; // weights of one, so that the two sides' forces cancel exactly
-    }
-    // Inside the tet behind the face: on the inner side of its three other faces too.
-    const V3 to = Load(x, o);
-    const V3 corners[3] = { a, b, cc };
-    bool inside = true;
-    for (int k = 0; k < 3 && inside; ++k)
-    {
-      const V3& e0 = corners[k];
-      const V3& e1 = corners[(k + 1) % 3];
-      const V3 side = Cross(e1 - e0, to - e0); // a face (e0, e1, o)
-      const V3& other = corners[(k + 2) % 3];
-      const double scale = std::sqrt(Dot(side, side));
-      inside = Dot(side, other - e0) >= 0.0 ? Dot(side, xp - e0) >= -1e-9 * this->SmallEdge * scale
-                                            : Dot(side, xp - e0) <= 1e-9 * this->SmallEdge * scale;
-    }
-    candidate.Face = face;
-    candidate.Depth = -d;
-    candidate.Normal = n;
-    candidate.Holds = inside;
-    candidates.push_back(candidate);
-    }
-    const Candidate* gate = nullptr;
-    for (const Candidate& k : candidates)
-    {
-      if (k.Holds && (!gate || k.Depth < gate->Depth))
+      const Id piece = this->FaceFragment[gate->Face];
+      const Candidate* best = gate;
+      if (piece != this->PointFragment[p])
       {
-        gate = &k;
-      }
-    }
-    if (!gate)
-    {
-      continue;
-    }
-    const Id piece = this->FaceFragment[gate->Face];
-    const Candidate* best = gate;
-    if (piece != this->PointFragment[p])
-    {
-      for (const Candidate& k : candidates) // out through that piece's nearest triangle
-      {
-        if (this->FaceFragment[k.Face] == piece && k.Depth < best->Depth)
+        for (const Candidate& k : candidates) // out through that piece's nearest triangle
         {
-          best = &k;
+          if (this->FaceFragment[k.Face] == piece && k.Depth < best->Depth)
+          {
+            best = &k;
+          }
         }
       }
+      range.Hits.emplace_back(p, *best);
     }
-    f(p, best->Face, best->Depth, best->Normal, best->W);
+    const std::lock_guard<std::mutex> guard(joining);
+    ranges.push_back(std::move(range));
+  });
+  std::sort(ranges.begin(), ranges.end(), [](const Range& a, const Range& b) { return a.Begin < b.Begin; });
+  for (const Range& range : ranges)
+  {
+    for (const auto& hit : range.Hits)
+    {
+      f(hit.first, hit.second.Face, hit.second.Depth, hit.second.Normal, hit.second.W);
+    }
   }
 }
 

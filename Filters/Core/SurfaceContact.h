@@ -15,11 +15,14 @@
 // penetration tracked (30 % of the triangle's longest edge) plus a slack, rebuilt at
 // O(surface log surface) cost only when a surface point has moved by more than the slack
 // since (or the surface changed). Each build lists, per surface vertex, the triangles whose
-// box holds it and near whose planes it lies; every step tests only those.
+// box holds it and near whose planes it lies; every step tests only those. Both the search and
+// each step's test run over ranges of points (SetParallelFor); the forces are then applied in
+// point order, so threads change no bit.
 #ifndef fracture_SurfaceContact_h
 #define fracture_SurfaceContact_h
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace fracture
@@ -30,6 +33,12 @@ class SurfaceContact
 {
 public:
   using Id = std::int64_t;
+  // Runs body(begin, end) over [0, count), possibly in parallel; the default is a plain loop.
+  using ParallelForFunction =
+    std::function<void(Id count, const std::function<void(Id begin, Id end)>& body)>;
+  // The pair search of every build runs through it (each point's own list: the same pairs,
+  // in the same order, whatever the threads).
+  void SetParallelFor(ParallelForFunction parallelFor) { this->ParallelFor = std::move(parallelFor); }
 
   struct Parameters
   {
@@ -103,6 +112,9 @@ private:
   std::vector<double> PairPositions; // of the surface points when the pairs were built
   std::vector<Id> PairStart, PairFaces; // per surface point (CSR): the triangles to test
   bool PairsStale = true;
+  ParallelForFunction ParallelFor = [](Id count, const std::function<void(Id, Id)>& body) {
+    body(0, count);
+  };
 
 };
 

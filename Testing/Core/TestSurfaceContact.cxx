@@ -1,11 +1,13 @@
 // Surface contact of FractureSimulation against what must hold without it: two blocks thrown
 // into each other stop at each other's surface (no vertex deeper than 10 % of an edge) and
 // conserve momentum exactly; a small ball dropped onto the middle of one large face, between
-// its vertices, bounces off it instead of sinking in.
+// its vertices, bounces off it instead of sinking in; the contact search in ranges, run in any
+// order (as threads do), gives the same bits as one loop.
 #include "FractureSimulation.h"
 #include "KernelTest.h"
 #include "KuhnBox.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <vector>
@@ -115,11 +117,61 @@ void TestBallBetweenVertices()
   // sqrt(0.75)) = 16 % of the speed (more, as the damper never pulls).
   FRACTURE_CHECK(sim.GetSpheres()[0].Velocity[2] > 0.1);
 }
+
+void TestContactInRangesIsTheSame()
+{
+  // Two blocks of 8 x 8 x 8 cubes (over 500 surface points each, so that the contact search
+  // is split) pressed into each other, once in one loop and once in ranges of 37 items run
+  // last first.
+  const fracture_test::KuhnBox box(8, 8, 8, 0.005);
+  std::vector<double> points = box.Points;
+  std::vector<Id> tets = box.Tets;
+  const Id n = static_cast<Id>(box.Points.size() / 3);
+  for (Id p = 0; p < n; ++p)
+  {
+    points.insert(points.end(),
+      { box.Points[3 * p] + 0.0402, box.Points[3 * p + 1] + 0.0017, box.Points[3 * p + 2] + 0.0017 });
+  }
+  for (Id id : box.Tets)
+  {
+    tets.push_back(id + n);
+  }
+  std::vector<double> velocity(points.size(), 0.0);
+  for (Id p = 0; p < 2 * n; ++p)
+  {
+    velocity[3 * p] = p < n ? 2.0 : -2.0;
+  }
+  std::vector<double> end[2];
+  for (int ranges = 0; ranges < 2; ++ranges)
+  {
+    FractureSimulation sim(points, tets, Stiff());
+    if (ranges)
+    {
+      sim.SetParallelFor([](Id count, const std::function<void(Id, Id)>& body) {
+        for (Id begin = (count - 1) / 37 * 37; begin >= 0; begin -= 37)
+        {
+          body(begin, std::min(count, begin + 37));
+        }
+      });
+    }
+    sim.SetVelocities(velocity);
+    double deepest = 0.0;
+    while (sim.GetTime() < 0.002)
+    {
+      FRACTURE_CHECK(sim.Step().empty());
+      deepest = std::max(deepest, sim.GetDeepestPenetration());
+    }
+    FRACTURE_CHECK(deepest > 0.0); // they met
+    end[ranges] = sim.GetWorldPoints();
+  }
+  FRACTURE_CHECK(end[0] == end[1]);
+}
 }
 
 int main()
 {
   TestBlocksCollide();
   TestBallBetweenVertices();
+  TestContactInRangesIsTheSame();
   return FRACTURE_TEST_RESULT();
 }
