@@ -28,7 +28,7 @@ damping solve, update, and frames with their output.
 A scene whose run fails (non-zero exit, or over the timeout) gets a row saying "failed" with
 the last error line of its stderr ("fracture simulate X failed: ...").
 The SMP backend is the one VTK_SMP_BACKEND_IN_USE names (the command line's default:
-STDThread, for loops of at least 20,000 items; the scenes' meshes are smaller).
+STDThread, for loops of at least 20,000 tets or nodes, or 500 contact surface points).
 """
 import argparse
 import json
@@ -232,7 +232,7 @@ def main():
     if unknown:
         parser.error(f"unknown scene(s) {', '.join(unknown)}: use {', '.join(SCENES)}")
 
-    backend = os.environ.get("VTK_SMP_BACKEND_IN_USE") or "STDThread (loops >= 20,000 items)"
+    backend = os.environ.get("VTK_SMP_BACKEND_IN_USE") or "STDThread (loops >= 20,000 tets or nodes, 500 contact points)"
     if args.compare_damping:
         print(f"machine: {os.cpu_count()} CPUs, {cpu_model()}; SMP backend: {backend}")
         with tempfile.TemporaryDirectory(prefix="bench_damping_") as tmp:
