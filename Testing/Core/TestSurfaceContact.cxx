@@ -27,34 +27,53 @@ SimulationSettings Stiff()
   return s;
 }
 
+// Two copies of a box side by side along x (the second moved by offset), closing at speed
+// each: points, tets and velocities.
+struct TwoBlocks
+{
+  std::vector<double> Points, Velocity;
+  std::vector<Id> Tets;
+  Id PerBlock = 0;
+
+  TwoBlocks(const fracture_test::KuhnBox& box, const double offset[3], double speed)
+    : Points(box.Points)
+    , Tets(box.Tets)
+    , PerBlock(static_cast<Id>(box.Points.size() / 3))
+  {
+    const Id n = this->PerBlock;
+    for (Id p = 0; p < n; ++p)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        this->Points.push_back(box.Points[3 * p + i] + offset[i]);
+      }
+    }
+    for (Id id : box.Tets)
+    {
+      this->Tets.push_back(id + n);
+    }
+    this->Velocity.assign(this->Points.size(), 0.0);
+    for (Id p = 0; p < 2 * n; ++p)
+    {
+      this->Velocity[3 * p] = p < n ? speed : -speed;
+    }
+  }
+};
+
 void TestBlocksCollide()
 {
   // Two 4 cm cubes side by side along x, 1 mm apart and shifted by a third of a cell (so that
   // vertices meet faces), closing at 2 m/s each.
   const fracture_test::KuhnBox box(2, 2, 2, 0.02);
-  std::vector<double> points = box.Points;
-  std::vector<Id> tets = box.Tets;
-  const Id n = static_cast<Id>(box.Points.size() / 3);
-  for (Id p = 0; p < n; ++p)
-  {
-    points.insert(points.end(),
-      { box.Points[3 * p] + 0.041, box.Points[3 * p + 1] + 0.007, box.Points[3 * p + 2] + 0.007 });
-  }
-  for (Id id : box.Tets)
-  {
-    tets.push_back(id + n);
-  }
-  std::vector<double> velocity(points.size(), 0.0);
-  for (Id p = 0; p < 2 * n; ++p)
-  {
-    velocity[3 * p] = p < n ? 2.0 : -2.0;
-  }
+  const double offset[3] = { 0.041, 0.007, 0.007 };
+  const TwoBlocks blocks(box, offset, 2.0);
+  const Id n = blocks.PerBlock;
   for (const bool contact : { false, true })
   {
     SimulationSettings s = Stiff();
     s.FragmentContact = contact;
-    FractureSimulation sim(points, tets, s);
-    sim.SetVelocities(velocity);
+    FractureSimulation sim(blocks.Points, blocks.Tets, s);
+    sim.SetVelocities(blocks.Velocity);
     double deepest = 0.0;
     while (sim.GetTime() < 0.01)
     {
@@ -124,27 +143,12 @@ void TestContactInRangesIsTheSame()
   // is split) pressed into each other, once in one loop and once in ranges of 37 items run
   // last first.
   const fracture_test::KuhnBox box(8, 8, 8, 0.005);
-  std::vector<double> points = box.Points;
-  std::vector<Id> tets = box.Tets;
-  const Id n = static_cast<Id>(box.Points.size() / 3);
-  for (Id p = 0; p < n; ++p)
-  {
-    points.insert(points.end(),
-      { box.Points[3 * p] + 0.0402, box.Points[3 * p + 1] + 0.0017, box.Points[3 * p + 2] + 0.0017 });
-  }
-  for (Id id : box.Tets)
-  {
-    tets.push_back(id + n);
-  }
-  std::vector<double> velocity(points.size(), 0.0);
-  for (Id p = 0; p < 2 * n; ++p)
-  {
-    velocity[3 * p] = p < n ? 2.0 : -2.0;
-  }
+  const double offset[3] = { 0.0402, 0.0017, 0.0017 };
+  const TwoBlocks blocks(box, offset, 2.0);
   std::vector<double> end[2];
   for (int ranges = 0; ranges < 2; ++ranges)
   {
-    FractureSimulation sim(points, tets, Stiff());
+    FractureSimulation sim(blocks.Points, blocks.Tets, Stiff());
     if (ranges)
     {
       sim.SetParallelFor([](Id count, const std::function<void(Id, Id)>& body) {
@@ -154,7 +158,7 @@ void TestContactInRangesIsTheSame()
         }
       });
     }
-    sim.SetVelocities(velocity);
+    sim.SetVelocities(blocks.Velocity);
     double deepest = 0.0;
     while (sim.GetTime() < 0.002)
     {

@@ -88,13 +88,19 @@ def test_free_fall_frames_and_time_steps():
     assert sim.GetNumberOfSteps() == steps
 
 
-def test_landing_and_pvd_written_frame_by_frame(tmp_path):
+def dropped_block(end_time, frame_interval):
+    """A damped glass-like block 2 cm above the ground."""
     sim = vtkBrittleFractureSimulation()
     sim.SetInputData(block(lift=0.02))
     glass_like(sim)
     sim.SetDampingPsi(2e4)
-    sim.SetEndTime(0.12)
-    sim.SetFrameInterval(0.03)
+    sim.SetEndTime(end_time)
+    sim.SetFrameInterval(frame_interval)
+    return sim
+
+
+def test_landing_and_pvd_written_frame_by_frame(tmp_path):
+    sim = dropped_block(0.12, 0.03)
     pvd = tmp_path / "drop.pvd"
     sim.SetFileName(str(pvd))
     sim.UpdateTimeStep(0.03)
@@ -363,12 +369,7 @@ def test_column_settles_under_its_weight_with_table1_constants_as_printed():
 
 def test_abort_keeps_the_frames_and_the_next_request_goes_on():
     def run(abort_at=None):
-        sim = vtkBrittleFractureSimulation()
-        sim.SetInputData(block(lift=0.02))
-        glass_like(sim)
-        sim.SetDampingPsi(2e4)
-        sim.SetEndTime(0.06)
-        sim.SetFrameInterval(0.01)
+        sim = dropped_block(0.06, 0.01)
         if abort_at is not None:
             fired = []
 
