@@ -1,6 +1,8 @@
 # The ParaView client itself, played by XML test scripts (QtTesting: menus, the properties
 # panel's Apply, the toolbars), each ending in a baseline image: what pvpython cannot check.
 # The plugin is loaded by name from the build tree; the inputs come from make_gui_data.py.
+# --test-threshold=5 instead of ParaView's 12: a Fracture Split that split nothing differed
+# from the 14-piece baseline by only 11.8 (this machine renders the baselines exactly: 0).
 find_program(FRACTURE_PARAVIEW paraview)
 if (NOT FRACTURE_BUILD_PLUGIN OR NOT FRACTURE_PARAVIEW OR FRACTURE_ENABLE_SANITIZERS)
   return ()
@@ -21,7 +23,7 @@ foreach (_case IN ITEMS "TestGuiTetGen|${FRACTURE_DATA_DIR}/bowl.vtp"
     COMMAND "${FRACTURE_PARAVIEW}" --dr
             "--plugin-search-paths=$<TARGET_FILE_DIR:BrittleFracture>" --plugins=BrittleFracture
             "--data=${_data}" "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/${_name}.xml"
-            "--test-baseline=${_baselines}/${_name}.png" "--test-directory=${_gui_out}" --exit)
+            "--test-baseline=${_baselines}/${_name}.png" "--test-directory=${_gui_out}" --test-threshold=5 --exit)
   set_tests_properties(FractureGui-${_name} PROPERTIES FIXTURES_REQUIRED FractureGuiData
     TIMEOUT 300)
 endforeach ()
@@ -47,7 +49,7 @@ add_test(NAME FractureGui-TestGuiAbort
           "--plugin-search-paths=$<TARGET_FILE_DIR:BrittleFracture>,${_abort_helper}/lib/plugins/FractureGuiAbort"
           --plugins=BrittleFracture,FractureGuiAbort
           "--data=${_gui_out}/gui_bowl.vtu" "--test-script=${CMAKE_CURRENT_SOURCE_DIR}/TestGuiAbort.xml"
-          "--test-baseline=${_baselines}/TestGuiAbort.png" "--test-directory=${_gui_out}" --exit)
+          "--test-baseline=${_baselines}/TestGuiAbort.png" "--test-directory=${_gui_out}" --test-threshold=5 --exit)
 # Without the abort the run takes minutes: the timeout catches it.
 set_tests_properties(FractureGui-TestGuiAbort PROPERTIES
   FIXTURES_REQUIRED "FractureGuiData;FractureGuiAbortHelper"
