@@ -337,10 +337,24 @@ void TestStepBoundsTheHighestFrequency()
   const Eigen::VectorXd scale = mass.cwiseSqrt().cwiseInverse();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> modes(scale.asDiagonal() * K * scale.asDiagonal());
   const double omega = std::sqrt(modes.eigenvalues().maxCoeff());
+  // Gershgorin's bound by blocks of the assembled matrix, max_i (1/m_i) sum_j |K_ij|_2: the
+  // simulation's per-tet sums can only be larger (triangle inequality), so its step smaller.
+  double gershgorin = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    double row = 0.0;
+    for (int j = 0; j < n; ++j)
+    {
+      row += K.block<3, 3>(3 * i, 3 * j).operatorNorm();
+    }
+    gershgorin = std::max(gershgorin, row / mass(3 * i));
+  }
   const double step = sim.GetStableTimeStep(), thinnest = sim.GetMinimumTetStep();
   std::cout << "thin layer: smallest tet's step " << thinnest << " s, the step's bound " << step
+            << " s, the assembled matrix's Gershgorin step " << 2.0 / std::sqrt(gershgorin)
             << " s, the exact limit 2 / omega_max " << 2.0 / omega << " s" << std::endl;
-  FRACTURE_CHECK(step <= 2.0 / omega);
+  FRACTURE_CHECK(step <= 2.0 / std::sqrt(gershgorin) && 2.0 / std::sqrt(gershgorin) <= 2.0 / omega);
+  FRACTURE_CHECK(step > 0.7 * 2.0 / std::sqrt(gershgorin)); // and not much smaller
   FRACTURE_CHECK(step > 3.0 * thinnest);
 
   // At 0.99 of that bound, the fastest mode itself stays bounded (no growth over 4000 steps).
