@@ -733,9 +733,9 @@ int vtkBrittleFractureSimulation::RequestData(
         {
           vtkWarningMacro("Aborted at t = " << sim.GetTime() << " s; the frames so far are kept, "
                                                 "and the next request goes on from here.");
-          // VTK 9.2 leaves the flag set, and setting it marked the filter modified: cleared,
-          // and the run keyed again, so that the next request neither aborts at once nor
-          // starts over.
+          // Setting the flag marked the filter modified, and so would VTK's clearing it at
+          // the next request: cleared here and the run keyed again, so that the next request
+          // goes on instead of starting over.
           this->SetAbortExecute(0);
           in.StartedFor = std::max(this->GetMTime(), input->GetMTime());
           return 0;

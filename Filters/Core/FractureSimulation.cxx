@@ -160,6 +160,8 @@ FractureSimulation::FractureSimulation(
     this->Damped |= m.Phi != 0.0 || m.Psi != 0.0;
     this->NodalDampingRatio =
       std::max(this->NodalDampingRatio, (m.Phi + 2.0 * m.Psi) / (2.0 * (m.Lambda + 2.0 * m.Mu)));
+    this->NodalStretchRatio =
+      std::max(this->NodalStretchRatio, (3.0 * m.Lambda + 2.0 * m.Mu) / (m.Lambda + 2.0 * m.Mu));
     fastest = std::max(fastest, (m.Lambda + 2.0 * m.Mu) / rho);
     // Viktorov's approximation of the Rayleigh wave speed: c_s (0.862 + 1.14 nu) / (1 + nu).
     const double poisson = m.Lambda / (2.0 * (m.Lambda + m.Mu));
@@ -267,6 +269,7 @@ void FractureSimulation::InitializeStep()
     s.TimeStep > 0.0 ? s.TimeStep : s.CourantNumber * std::max(this->MinimumTetStep, this->StepFloor);
   this->ContactStiffness =
     s.ContactStiffness > 0.0 ? s.ContactStiffness : 0.25 / (reference * reference);
+  this->ContactStepLimit = 0.5 / (s.CourantNumber * std::sqrt(this->ContactStiffness));
   // The reference shapes' step, as every step's (Step): tets of fixed nodes only never deform.
   for (Id t = 0; t < numberOfTets; ++t)
   {
@@ -1471,7 +1474,7 @@ double FractureSimulation::AutomaticStep()
   if (s.TetMaterials.empty())
   {
     // One material's ratio: the stiffest tet decides.
-    limits(*std::max_element(this->StepLimit.begin(), this->StepLimit.end()),
+    limits(this->StepLimit.empty() ? 0.0 : *std::max_element(this->StepLimit.begin(), this->StepLimit.end()),
       DampingRatio(s.Material), elastic, damped);
   }
   else
@@ -1491,6 +1494,13 @@ double FractureSimulation::AutomaticStep()
     limits(nodal, this->NodalDampingRatio, e, d);
     elastic = std::max(elastic, e);
     damped = std::max(damped, d);
+  }
+  if (k > 0.0)
+  {
+    // Several damped springs on one node (a vertex, its edges and faces on a ball; several
+    // pieces) are only stable at about the step that sets k: never beyond it.
+    elastic = std::min(elastic, this->ContactStepLimit);
+    damped = std::min(damped, this->ContactStepLimit);
   }
   // The damping solve costs about two force passes a step: it pays where the damping would
   // at least halve the explicit step (the paper's glass and bowls, not its coarse walls).
@@ -1516,7 +1526,18 @@ double FractureSimulation::LargestNodalFrequency()
       {
         const Id offset = this->Incidence[i]; // 16 t + k
         const Id t = offset >> 4;
-        sum += this->StepLimit[t] * this->CornerWeight[4 * t + (offset & 15)];
+        const double limit = this->StepLimit[t];
+        if (!(limit > 0.0))
+        {
+          continue;
+        }
+        // StepLimit carries the element bound's stiffening 1.5 s - 0.5 (s = |F|^2). The blocks
+        // of a stretched tet grow by s (material) plus |S| <= (3 lambda + 2 mu)(s - 1) / 2
+        // (geometric), in units of lambda + 2 mu: s + r (s - 1) / 2.
+        const double stiffening = std::max(1.0, limit / this->Frequency[t]); // >= 1 unless softened
+        const double stretch = (stiffening + 0.5) / 1.5;
+        const double blocks = stretch + 0.5 * this->NodalStretchRatio * (stretch - 1.0);
+        sum += this->Frequency[t] * blocks * this->CornerWeight[4 * t + (offset & 15)];
       }
       const double m = this->Mass[p];
       this->NodeFrequency[p] = this->Fixed[p] || !(m > 0.0) ? 0.0 : sum / m;

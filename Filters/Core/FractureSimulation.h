@@ -305,6 +305,10 @@ private:
   std::vector<double> CornerWeight;
   std::vector<double> NodeFrequency; // per point, this step's nodal bound
   double NodalDampingRatio = 0.0;    // the largest (phi + 2 psi) / (2 (lambda + 2 mu))
+  double NodalStretchRatio = 1.0;    // the largest (3 lambda + 2 mu) / (lambda + 2 mu)
+  // The step before the Courant number at which k dt^2 = 1/4 (no step exceeds it while
+  // anything can touch: a node may sit in several damped penalty springs at once).
+  double ContactStepLimit = 0.0;
   // A tet's softening at its current C = F^T F and its highest frequency squared there (the
   // automatic step's limit): softened tets get softer when stretched past the floor.
   double CurrentSoftening(Id tet, const Matrix3& C, double& frequency) const;

@@ -139,7 +139,7 @@ void TestBallBetweenVertices()
 
 void TestContactInRangesIsTheSame()
 {
-  // Two blocks of 8 x 8 x 8 cubes (over 500 surface points each, so that the contact search
+  // Two blocks of 8 x 8 x 8 cubes (772 surface points together, so that the contact search
   // is split) pressed into each other, once in one loop and once in ranges of 37 items run
   // last first.
   const fracture_test::KuhnBox box(8, 8, 8, 0.005);
