@@ -412,6 +412,10 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
   }
   settings.Split.SnapDistance = this->SnapDistance;
   settings.Split.SnapAngle = this->SnapAngle;
+  settings.Split.MinimumQuality = this->MinimumQuality;
+  settings.Split.MinimumSize = this->MinimumSize;
+  settings.Split.MaximumSnapDistance = std::max(this->MaximumSnapDistance, this->SnapDistance);
+  settings.Split.RefuseScore = this->RefuseScore;
   settings.MaxSplitsPerStep = this->MaxSplitsPerStep;
   settings.MaximumCrackSpeed = this->MaximumCrackSpeed;
   try
@@ -798,6 +802,10 @@ void vtkBrittleFractureSimulation::PrintSelf(ostream& os, vtkIndent indent)
      << " mass " << this->ObstacleMass << "\n";
   os << indent << "SnapDistance: " << this->SnapDistance << "\n";
   os << indent << "SnapAngle: " << this->SnapAngle << "\n";
+  os << indent << "MinimumQuality: " << this->MinimumQuality << "\n";
+  os << indent << "MinimumSize: " << this->MinimumSize << "\n";
+  os << indent << "MaximumSnapDistance: " << this->MaximumSnapDistance << "\n";
+  os << indent << "RefuseScore: " << this->RefuseScore << "\n";
   os << indent << "MaxSplitsPerStep: " << this->MaxSplitsPerStep << "\n";
   os << indent << "MaximumCrackSpeed: " << this->MaximumCrackSpeed << "\n";
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";

@@ -212,6 +212,10 @@ int vtkFractureSplit::RequestData(
   fracture::SplitOptions options;
   options.SnapDistance = this->SnapDistance;
   options.SnapAngle = this->SnapAngle;
+  options.MinimumQuality = this->MinimumQuality;
+  options.MinimumSize = this->MinimumSize;
+  options.MaximumSnapDistance = std::max(this->MaximumSnapDistance, this->SnapDistance);
+  options.RefuseScore = this->RefuseScore;
   vtkIdType isolated = 0;
   const std::size_t count = std::min<std::size_t>(order.size(), static_cast<std::size_t>(this->MaxSplits));
   for (std::size_t i = 0; i < count; ++i)
@@ -311,6 +315,10 @@ void vtkFractureSplit::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SnapDistance: " << this->SnapDistance << "\n";
   os << indent << "SnapAngle: " << this->SnapAngle << "\n";
+  os << indent << "MinimumQuality: " << this->MinimumQuality << "\n";
+  os << indent << "MinimumSize: " << this->MinimumSize << "\n";
+  os << indent << "MaximumSnapDistance: " << this->MaximumSnapDistance << "\n";
+  os << indent << "RefuseScore: " << this->RefuseScore << "\n";
   os << indent << "MaxSplits: " << this->MaxSplits << "\n";
   os << indent << "NumberOfSplits: " << this->NumberOfSplits << "\n";
   os << indent << "NumberOfFragments: " << this->NumberOfFragments << "\n";

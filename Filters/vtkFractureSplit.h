@@ -65,6 +65,26 @@ public:
 
   ///@{
   /**
+   * Quality-aware snapping (Filters/Core/CrackRemesher.h): a cut that would leave a tet whose
+   * shape quality (0 flat, 1 regular) is under MinimumQuality, or whose size is under
+   * MinimumSize times the median input tet's, snaps farther (up to MaximumSnapDistance of an
+   * edge, then with the plane turned by SnapAngle). When even the best option leaves a tet
+   * under RefuseScore times either bound, the node is not split (it may split later, when
+   * its plane has turned): such a tet would be a sliver, or would set the time step.
+   * Defaults 0.2, 0.3, 0.5 and 0.25; 0 turns a check off.
+   */
+  vtkSetClampMacro(MinimumQuality, double, 0.0, 1.0);
+  vtkGetMacro(MinimumQuality, double);
+  vtkSetClampMacro(MinimumSize, double, 0.0, 1.0);
+  vtkGetMacro(MinimumSize, double);
+  vtkSetClampMacro(MaximumSnapDistance, double, 0.0, 0.5);
+  vtkGetMacro(MaximumSnapDistance, double);
+  vtkSetClampMacro(RefuseScore, double, 0.0, 1.0);
+  vtkGetMacro(RefuseScore, double);
+  ///@}
+
+  ///@{
+  /**
    * At most this many splits per execution, largest margins first. Default 1000000.
    */
   vtkSetClampMacro(MaxSplits, vtkIdType, 0, VTK_ID_MAX);
@@ -92,6 +112,10 @@ protected:
 
   double SnapDistance = 0.05;
   double SnapAngle = 0.1;
+  double MinimumQuality = 0.2;
+  double MinimumSize = 0.3;
+  double MaximumSnapDistance = 0.5;
+  double RefuseScore = 0.25;
   vtkIdType MaxSplits = 1000000;
   vtkIdType NumberOfSplits = 0;
   vtkIdType NumberOfFragments = 0;

@@ -279,6 +279,43 @@
           fracture plane counts as on the plane.
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumQuality" command="SetMinimumQuality"
+                            number_of_elements="1" default_values="0.2"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Quality-aware snapping: a cut that would leave a tet of shape quality under this
+          (0 flat, 1 regular) snaps farther or turns its plane instead. 0: not checked.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumSize" command="SetMinimumSize"
+                            number_of_elements="1" default_values="0.3"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Quality-aware snapping: a cut that would leave a tet smaller than this fraction of
+          the median input tet snaps farther or turns its plane instead (small tets set the
+          time step). 0: not checked.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumSnapDistance" command="SetMaximumSnapDistance"
+                            number_of_elements="1" default_values="0.5"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.5" />
+        <Documentation>
+          The farthest the quality-aware snapping moves a cut (a fraction of the edge); at
+          0.5 every cut may go onto the nearer end of its edge.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RefuseScore" command="SetRefuseScore"
+                            number_of_elements="1" default_values="0.25"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          A node is not split when every snap still leaves a tet under this fraction of the
+          quality or size bound (it may split later). 0: always split.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="MaxSplitsPerStep" command="SetMaxSplitsPerStep"
                          number_of_elements="1" default_values="32"
                          panel_visibility="advanced">
@@ -350,6 +387,10 @@
       <PropertyGroup label="Splitting">
         <Property name="SnapDistance" />
         <Property name="SnapAngle" />
+        <Property name="MinimumQuality" />
+        <Property name="MinimumSize" />
+        <Property name="MaximumSnapDistance" />
+        <Property name="RefuseScore" />
         <Property name="MaxSplitsPerStep" />
         <Property name="MaximumCrackSpeed" />
       </PropertyGroup>

@@ -190,6 +190,30 @@ def cmd_criterion(args):
     return 0
 
 
+def add_split_quality_arguments(parser):
+    """The quality-aware snapping's bounds (vtkFractureSplit and the simulation alike)."""
+    parser.add_argument("--min-quality", type=float,
+                        help="no cut leaves a tet of shape quality under this (0 flat, 1 regular; "
+                             "default 0.2)")
+    parser.add_argument("--min-size", type=float,
+                        help="no cut leaves a tet under this fraction of the median input tet's "
+                             "size (default 0.3)")
+    parser.add_argument("--max-snap-distance", type=float,
+                        help="the farthest a cut snaps, a fraction of its edge (default 0.5)")
+    parser.add_argument("--refuse-score", type=float,
+                        help="a node is not split when every snap leaves a tet under this "
+                             "fraction of either bound (default 0.25; 0: always split)")
+
+
+def set_split_quality(algorithm, args):
+    for value, setter in ((args.min_quality, algorithm.SetMinimumQuality),
+                          (args.min_size, algorithm.SetMinimumSize),
+                          (args.max_snap_distance, algorithm.SetMaximumSnapDistance),
+                          (args.refuse_score, algorithm.SetRefuseScore)):
+        if value is not None:
+            setter(value)
+
+
 def cmd_split(args):
     from . import vtkFractureSplit
     split = vtkFractureSplit()
@@ -197,6 +221,7 @@ def cmd_split(args):
     split.SetSnapDistance(args.snap_distance)
     split.SetSnapAngle(args.snap_angle)
     split.SetMaxSplits(args.max_splits)
+    set_split_quality(split, args)
     seconds = run_filter(split, "split")
     if seconds is None:
         return 1
@@ -358,6 +383,7 @@ def cmd_simulate(args):
                           (args.crack_speed, sim.SetMaximumCrackSpeed)):
         if value is not None:
             setter(value)
+    set_split_quality(sim, args)
     pvd = os.path.join(args.out, scene.name + ".pvd")
     sim.SetFileName(pvd)
 
@@ -522,6 +548,7 @@ def build_parser():
                    help="relative to the mean edge length at the node")
     p.add_argument("--snap-angle", type=float, default=0.1, help="radians")
     p.add_argument("--max-splits", type=int, default=1000000)
+    add_split_quality_arguments(p)
     p.set_defaults(run=cmd_split)
 
     v = sub.add_parser("levelset", help="fragments as OpenVDB level sets (.vdb)")
@@ -548,6 +575,7 @@ def build_parser():
                    help="cuts closer to a vertex than this fraction of the local edge length "
                         "snap to it (default 0.05)")
     m.add_argument("--snap-angle", type=float, help="radians (default 0.1)")
+    add_split_quality_arguments(m)
     m.add_argument("--min-step-fraction", type=float,
                    help="tets whose stable step is under this fraction of the median tet's are "
                         "softened, a last resort for bad input meshes (default 0: off)")

@@ -2,7 +2,8 @@
 in pvpython without updating anything first (so that the array domains are still empty when
 each proxy is made): each filter's output must not be empty, and the array selections must be
 what the filter itself would pick (Displacement; SeparationTensor, else CauchyStress;
-MeshSize)."""
+MeshSize). And every numeric property's XML default is what a freshly made filter holds, so
+a ParaView user and a Python user start from the same settings."""
 import os
 import sys
 
@@ -59,6 +60,31 @@ if candidates is None or candidates.GetComponentRange(0)[0] != 1.0:
 # The mesh size defaults to MeshSize, and an input without it meshes ungraded.
 if list(tets.MeshSize) != ["POINTS", "MeshSize"]:
     failures.append(f"TetGen's MeshSize defaults to {list(tets.MeshSize)}")
+
+import fracture  # noqa: E402
+from paraview import servermanager as sm  # noqa: E402
+
+compared = 0
+for label in ("TetGenTetrahedralize", "ElasticStress", "FractureCriterion", "FractureSplit",
+              "FragmentLevelSet", "BrittleFractureSimulation"):
+    proxy = globals()[label](Input=None)  # untouched: its elements are the XML defaults
+    smproxy = proxy.SMProxy
+    fresh = getattr(fracture, smproxy.GetVTKClassName())()
+    for name in proxy.ListProperties():
+        prop = smproxy.GetProperty(name)
+        command = prop.GetCommand() or ""
+        getter = getattr(fresh, "Get" + command[3:], None)
+        if not command.startswith("Set") or getter is None or not isinstance(
+                prop, (sm.vtkSMDoubleVectorProperty, sm.vtkSMIntVectorProperty,
+                       sm.vtkSMIdTypeVectorProperty)):
+            continue
+        xml = [prop.GetElement(i) for i in range(prop.GetNumberOfElements())]
+        value = getter()
+        cpp = list(value) if isinstance(value, (tuple, list)) else [value]
+        compared += 1
+        if len(cpp) != len(xml) or any(abs(a - b) > 1e-12 * max(1.0, abs(b)) for a, b in zip(xml, cpp)):
+            failures.append(f"{label} {name}: XML default {xml}, the filter's {cpp}")
+print(f"{compared} XML defaults compared with the filters' own")
 
 if failures:
     print("ERROR: " + "; ".join(failures), file=sys.stderr)

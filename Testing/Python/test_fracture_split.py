@@ -74,3 +74,65 @@ def test_pipeline_splits_a_stretched_slab(tmp_path):
     c.SetFileName(str(tmp_path / "cracks.vtp"))
     c.Update()
     assert c.GetOutput().GetCellData().GetArray("CrackId") is not None
+
+
+def tet_sizes(grid):
+    """sqrt(6 / sum |grad N|^2) per tet (the remesher's size: the edge of a regular tet)."""
+    X = vtk_to_numpy(grid.GetPointData().GetArray("ReferencePosition")) \
+        if grid.GetPointData().GetArray("ReferencePosition") else vtk_to_numpy(grid.GetPoints().GetData())
+    c = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    inverse = np.linalg.inv(np.stack([X[c[:, k]] - X[c[:, 0]] for k in (1, 2, 3)], axis=2))
+    gradients = (inverse ** 2).sum(axis=(1, 2)) + (inverse.sum(axis=1) ** 2).sum(axis=1)
+    return np.sqrt(6.0 / gradients)
+
+
+def test_quality_bounds_reach_the_remesher(tmp_path):
+    """The quality-aware snapping's bounds are the filter's: with the size bound the splits
+    leave no tet under RefuseScore x MinimumSize of the median input tet; with both bounds off
+    the plain 5 % snap cuts smaller ones; RefuseScore 1 refuses more nodes than 0."""
+    tetgen = vtkTetGenTetrahedralize()
+    from fracture import surfaces
+    tetgen.SetInputData(surfaces.glass_slab())
+    tetgen.SetRelativeMaxVolume(5e-4)
+    tetgen.Update()
+    slab = tetgen.GetOutput()
+    median = np.median(tet_sizes(slab))
+    rng = np.random.default_rng(3)
+    n = slab.GetNumberOfPoints()
+    for name, values in (("FractureCandidate", np.ones(n)),
+                         ("FractureNormal", rng.normal(size=(n, 3))),
+                         ("FractureMargin", rng.uniform(size=n))):
+        array = numpy_to_vtk(values, deep=1)
+        array.SetName(name)
+        slab.GetPointData().AddArray(array)
+
+    def split(**bounds):
+        f = vtkFractureSplit()
+        f.SetInputData(slab)
+        f.SetMaxSplits(60)
+        for key, value in bounds.items():
+            getattr(f, "Set" + key)(value)
+        f.Update()
+        return f.GetNumberOfSplits(), tet_sizes(f.GetOutput()).min() / median
+
+    splits, smallest = split()
+    print(f"defaults: {splits} splits, smallest tet {smallest:.3f} of the median")
+    assert splits > 20 and smallest >= 0.25 * 0.3 * (1 - 1e-9)
+    loose_splits, loose_smallest = split(MinimumQuality=0.0, MinimumSize=0.0)
+    print(f"no bounds: {loose_splits} splits, smallest tet {loose_smallest:.3f} of the median")
+    assert loose_splits >= splits and loose_smallest < 0.5 * smallest
+    strict, _ = split(RefuseScore=1.0)
+    always, _ = split(RefuseScore=0.0)
+    print(f"RefuseScore 1: {strict} splits, 0: {always}")
+    assert strict < always
+
+    # The command line passes the same bounds.
+    w = vtkXMLUnstructuredGridWriter()
+    w.SetFileName(str(tmp_path / "tagged.vtu"))
+    w.SetInputData(slab)
+    w.Write()
+    proc = subprocess.run([sys.executable, "-m", "fracture", "split", str(tmp_path / "tagged.vtu"),
+                           "--out", str(tmp_path / "pieces.vtu"), "--max-splits", "60",
+                           "--min-quality", "0", "--min-size", "0"],
+                          capture_output=True, text=True, check=True)
+    assert json.loads(proc.stdout.strip().splitlines()[-1])["splits"] == loose_splits
