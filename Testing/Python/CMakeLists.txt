@@ -25,13 +25,20 @@ set(_select)
 if (FRACTURE_ENABLE_SANITIZERS)
   set(_select -m "not slow")
 endif ()
-add_test(NAME FracturePython-pytest
-  COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider ${_select} "${CMAKE_CURRENT_SOURCE_DIR}")
-set_tests_properties(FracturePython-pytest PROPERTIES ENVIRONMENT "${_env}")
-if (FRACTURE_ENABLE_SANITIZERS)
-  # 21 min under the sanitizers (session 3), near ctest's default 25 min limit.
-  set_tests_properties(FracturePython-pytest PROPERTIES TIMEOUT 3600)
-endif ()
+# One ctest entry per pytest file, so that a failure names its file and ctest -j spreads them.
+file(GLOB _pytest_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.py")
+foreach (_file IN LISTS _pytest_files)
+  get_filename_component(_name "${_file}" NAME_WE)
+  string(REGEX REPLACE "^test_" "" _name "${_name}")
+  add_test(NAME FracturePython-${_name}
+    COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider ${_select} "${_file}")
+  # pytest's 5: every test of the file deselected (the slow ones under the sanitizers).
+  set_tests_properties(FracturePython-${_name} PROPERTIES ENVIRONMENT "${_env}" SKIP_RETURN_CODE 5)
+  if (FRACTURE_ENABLE_SANITIZERS)
+    # The whole pytest suite took 21 min under the sanitizers: leave each file room.
+    set_tests_properties(FracturePython-${_name} PROPERTIES TIMEOUT 3600)
+  endif ()
+endforeach ()
 
 find_program(FRACTURE_PVPYTHON pvpython)
 
