@@ -800,6 +800,136 @@ int vtkElasticStress::FillInputPortInformation(int, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
+// One execution: the input's views, the output arrays (null where not wanted) and what
+// the checks decided. TensileForce, CompressiveForce and SeparationTensor hold the nodal
+// sums whenever they are needed, as scratch when their own outputs are off.
+struct vtkElasticStress::Execution
+{
+  vtkUnstructuredGrid* Input = nullptr;
+  vtkIdType Tets = 0;
+  vtkIdType Points = 0;
+  bool TetsOnly = true;   // linear tets only, on every piece: the vectorised path
+  bool Integrable = true; // every cell has an integration rule for its nodal forces
+  bool Forces = false;
+  bool Separation = false;
+  bool Scatter = false; // sums into the points at all
+  vtkDataArray* Displacement = nullptr;
+  vtkDataArray* Velocity = nullptr;
+  DoubleView X{ nullptr }, U{ nullptr }, V{ nullptr }, CellYoung{ nullptr }, CellPoisson{ nullptr };
+  vtkSmartPointer<vtkDoubleArray> F, GreenStrain, PK2, Cauchy, Principal, MaxPrincipal,
+    MaxDirection, VonMises, VolumeRatio, NodalForce, Tensile, Compressive, SeparationTensor;
+  std::array<vtkIdType, 3> Bad{ 0, 0, 0 }; // degenerate, inverted, bad material
+};
+
+namespace
+{
+// ComputePointStresses: the cell arrays averaged over the cells around each point (summed
+// across pieces at the points they share). wanted: GreenStrain, PK2Stress, CauchyStress and
+// VonMisesStress. On distributed data every piece calls it, with its mesh or without one.
+void AverageToPoints(const bool wanted[4], fracture_vtk::SharedPoints& shared,
+  vtkUnstructuredGrid* mesh, vtkCellData* cellData, vtkPointData* pointData)
+{
+  const char* const names[4] = { "GreenStrain", "PK2Stress", "CauchyStress", "VonMisesStress" };
+  for (int k = 0; k < 4; ++k)
+  {
+    if (!wanted[k])
+    {
+      continue;
+    }
+    const char* name = names[k];
+    vtkDoubleArray* cellArray =
+      cellData ? vtkDoubleArray::SafeDownCast(cellData->GetArray(name)) : nullptr;
+    const int width = k == 3 ? 1 : 6;
+    const vtkIdType points = mesh ? mesh->GetNumberOfPoints() : 0;
+    std::vector<double> sums((width + 1) * points, 0.0);
+    for (vtkIdType c = 0; cellArray && c < mesh->GetNumberOfCells(); ++c)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      mesh->GetCellPoints(c, n, ids);
+      const double* v = cellArray->GetPointer(width * c);
+      for (vtkIdType j = 0; j < n; ++j)
+      {
+        double* sum = &sums[(width + 1) * ids[j]];
+        for (int i = 0; i < width; ++i)
+        {
+          sum[i] += v[i];
+        }
+        sum[width] += 1.0;
+      }
+    }
+    shared.Combine(sums.data(), width + 1, false);
+    if (!cellArray)
+    {
+      continue;
+    }
+    vtkNew<vtkDoubleArray> average;
+    average->SetName(name);
+    average->SetNumberOfComponents(width);
+    average->SetNumberOfTuples(points);
+    for (int i = 0; i < width && width == 6; ++i)
+    {
+      average->SetComponentName(i, cellArray->GetComponentName(i));
+    }
+    for (vtkIdType p = 0; p < points; ++p)
+    {
+      const double* sum = &sums[(width + 1) * p];
+      for (int i = 0; i < width; ++i)
+      {
+        average->SetTypedComponent(p, i, sum[width] > 0.0 ? sum[i] / sum[width] : 0.0);
+      }
+    }
+    pointData->AddArray(average);
+  }
+}
+
+// The nodal sums of every piece at the points they share (collective: every piece calls it,
+// with null sums where it has none).
+void CombineSums(fracture_vtk::SharedPoints& shared, bool scatter, bool separation,
+  double* tensile, double* compressive, double* mDifference)
+{
+  if (scatter)
+  {
+    shared.Combine(tensile, 3, false);
+    shared.Combine(compressive, 3, false);
+  }
+  if (separation)
+  {
+    shared.Combine(mDifference, 6, false);
+  }
+}
+
+// Per node: the total force and the separation tensor from the sums.
+void FinishNodalSums(
+  double* tensile, double* compressive, double* force, double* separation, vtkIdType points)
+{
+  vtkSMPTools::For(0, points, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      if (force)
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          force[3 * p + i] = tensile[3 * p + i] + compressive[3 * p + i];
+        }
+      }
+      if (separation)
+      {
+        double sum[6];
+        std::copy(separation + 6 * p, separation + 6 * p + 6, sum);
+        fracture::SeparationTensor(tensile + 3 * p, compressive + 3 * p, sum, separation + 6 * p);
+      }
+    }
+  });
+}
+
+bool AllFinite(const double* values, vtkIdType count)
+{
+  return !values || std::all_of(values, values + count, [](double a) { return std::isfinite(a); });
+}
+}
+
+//------------------------------------------------------------------------------
 int vtkElasticStress::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -808,88 +938,22 @@ int vtkElasticStress::RequestData(
   // One piece of distributed data: the points it shares get their sums from every piece
   // (collective calls, the same on every piece; see FractureDistributed.h).
   fracture_vtk::SharedPoints shared(input, outputVector);
+  Execution e;
+  e.Input = input;
   // Nodal forces and the separation tensor need linear tets (see the generic path below);
   // every piece of distributed data takes the same path.
-  const bool tetsOnly =
-    shared.Max(input && !fracture_vtk::NonTetMessage(input).empty() ? 1 : 0) == 0;
+  e.TetsOnly = shared.Max(input && !fracture_vtk::NonTetMessage(input).empty() ? 1 : 0) == 0;
   // Other cells integrate their nodal forces at Gauss points, when every cell has a rule.
-  const bool integrable = tetsOnly || shared.Max(EveryCellHasARule(input) ? 0 : 1) == 0;
-  const bool forces = this->ComputeNodalForces && integrable;
-  const bool separation = this->ComputeSeparationTensor && integrable;
-  const bool scatter = forces || separation;
-  auto combineSums = [&](double* tensile, double* compressive, double* mDifference) {
-    if (scatter)
-    {
-      shared.Combine(tensile, 3, false);
-      shared.Combine(compressive, 3, false);
-    }
-    if (separation)
-    {
-      shared.Combine(mDifference, 6, false);
-    }
-  };
-  // ComputePointStresses: the cell arrays averaged over the cells around each point (summed
-  // across pieces at the points they share).
-  auto averageToPoints = [&](vtkUnstructuredGrid* mesh, vtkCellData* cellData, vtkPointData* pointData) {
-    if (!this->ComputePointStresses)
-    {
-      return;
-    }
-    for (const char* name : { "GreenStrain", "PK2Stress", "CauchyStress", "VonMisesStress" })
-    {
-      vtkDoubleArray* cellArray =
-        cellData ? vtkDoubleArray::SafeDownCast(cellData->GetArray(name)) : nullptr;
-      const int width = !std::strcmp(name, "VonMisesStress") ? 1 : 6;
-      const bool wanted = !std::strcmp(name, "GreenStrain") ? this->ComputeGreenStrain
-        : !std::strcmp(name, "PK2Stress")                  ? this->ComputePK2Stress
-        : !std::strcmp(name, "CauchyStress")               ? this->ComputeCauchyStress
-                                                           : this->ComputeVonMisesStress;
-      if (!wanted)
-      {
-        continue;
-      }
-      const vtkIdType points = mesh ? mesh->GetNumberOfPoints() : 0;
-      std::vector<double> sums((width + 1) * points, 0.0);
-      for (vtkIdType c = 0; cellArray && c < mesh->GetNumberOfCells(); ++c)
-      {
-        vtkIdType n;
-        const vtkIdType* ids;
-        mesh->GetCellPoints(c, n, ids);
-        const double* v = cellArray->GetPointer(width * c);
-        for (vtkIdType k = 0; k < n; ++k)
-        {
-          double* sum = &sums[(width + 1) * ids[k]];
-          for (int i = 0; i < width; ++i)
-          {
-            sum[i] += v[i];
-          }
-          sum[width] += 1.0;
-        }
-      }
-      shared.Combine(sums.data(), width + 1, false);
-      if (!cellArray)
-      {
-        continue;
-      }
-      vtkNew<vtkDoubleArray> average;
-      average->SetName(name);
-      average->SetNumberOfComponents(width);
-      average->SetNumberOfTuples(points);
-      for (int i = 0; i < width && width == 6; ++i)
-      {
-        average->SetComponentName(i, cellArray->GetComponentName(i));
-      }
-      for (vtkIdType p = 0; p < points; ++p)
-      {
-        const double* sum = &sums[(width + 1) * p];
-        for (int i = 0; i < width; ++i)
-        {
-          average->SetTypedComponent(p, i, sum[width] > 0.0 ? sum[i] / sum[width] : 0.0);
-        }
-      }
-      pointData->AddArray(average);
-    }
-  };
+  e.Integrable = e.TetsOnly || shared.Max(EveryCellHasARule(input) ? 0 : 1) == 0;
+  e.Forces = this->ComputeNodalForces && e.Integrable;
+  e.Separation = this->ComputeSeparationTensor && e.Integrable;
+  e.Scatter = e.Forces || e.Separation;
+  bool pointStresses[4] = { this->ComputeGreenStrain, this->ComputePK2Stress,
+    this->ComputeCauchyStress, this->ComputeVonMisesStress };
+  if (!this->ComputePointStresses)
+  {
+    std::fill(pointStresses, pointStresses + 4, false);
+  }
   this->NumberOfInvertedTets = 0;
   // The previous results are not kept past this execution, whatever its outcome.
   struct ReleasePrevious
@@ -897,29 +961,86 @@ int vtkElasticStress::RequestData(
     vtkFieldData* Arrays;
     ~ReleasePrevious() { this->Arrays->Initialize(); }
   } releasePrevious{ this->PreviousOutputArrays };
-  const vtkIdType numberOfTets = input ? input->GetNumberOfCells() : 0;
-  const vtkIdType numberOfPoints = input ? input->GetNumberOfPoints() : 0;
-  if (input && numberOfTets == 0 && fracture_vtk::NumberOfPieces(outputVector) > 1)
+  e.Tets = input ? input->GetNumberOfCells() : 0;
+  e.Points = input ? input->GetNumberOfPoints() : 0;
+  if (input && e.Tets == 0 && fracture_vtk::NumberOfPieces(outputVector) > 1)
   {
     output->ShallowCopy(input); // an empty piece of distributed data
     if (shared.AllSucceeded(true))
     {
-      combineSums(nullptr, nullptr, nullptr);
-      averageToPoints(nullptr, nullptr, nullptr);
+      CombineSums(shared, e.Scatter, e.Separation, nullptr, nullptr, nullptr);
+      AverageToPoints(pointStresses, shared, nullptr, nullptr, nullptr);
     }
     return 1;
   }
-  if (numberOfTets == 0 || numberOfPoints == 0)
+  if (!this->CheckInput(e))
   {
-    vtkErrorMacro("The input has no cells: give a tetrahedral mesh, e.g. the output of "
-                  "vtkTetGenTetrahedralize.");
     return 0;
   }
 
-  // Other 3D cells (hexahedra, wedges, pyramids, quadratic cells) take the generic path.
-  if (!tetsOnly)
+  output->ShallowCopy(input);
+  this->MakeOutputArrays(e);
+  if (e.TetsOnly)
   {
-    for (vtkIdType c = 0; c < numberOfTets; ++c)
+    this->EvaluateTets(e);
+  }
+  else
+  {
+    this->EvaluateOtherCells(e);
+  }
+  const bool failedHere = this->GetAbortExecute() || e.Bad[0] || e.Bad[1] || e.Bad[2];
+  if (shared.IsActive() && !shared.AllSucceeded(!failedHere) && !failedHere)
+  {
+    vtkErrorMacro("Another piece of the distributed data failed (see its errors); no piece "
+                  "has complete sums at the points they share.");
+    output->Initialize();
+    return 0;
+  }
+  if (failedHere)
+  {
+    output->Initialize();
+    if (!this->GetAbortExecute())
+    {
+      this->ReportBadCells(e);
+    }
+    return 0;
+  }
+
+  CombineSums(shared, e.Scatter, e.Separation, Pointer(e.Tensile), Pointer(e.Compressive),
+    Pointer(e.SeparationTensor));
+  shared.MarkDuplicates(output);
+  if (e.Scatter)
+  {
+    FinishNodalSums(Pointer(e.Tensile), Pointer(e.Compressive), Pointer(e.NodalForce),
+      Pointer(e.SeparationTensor), e.Points);
+  }
+  this->AddOutputArrays(e, output);
+  AverageToPoints(pointStresses, shared, input, output->GetCellData(), output->GetPointData());
+  if (this->NumberOfInvertedTets > 0)
+  {
+    vtkWarningMacro(<< this->NumberOfInvertedTets
+                    << " deformed tets are inverted or flat (VolumeRatio <= 0); their "
+                       "stresses are finite but describe a non-physical state.");
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkElasticStress::CheckInput(Execution& e)
+{
+  vtkUnstructuredGrid* input = e.Input;
+  if (e.Tets == 0 || e.Points == 0)
+  {
+    vtkErrorMacro("The input has no cells: give a tetrahedral mesh, e.g. the output of "
+                  "vtkTetGenTetrahedralize.");
+    return false;
+  }
+
+  // Other 3D cells (hexahedra, wedges, pyramids, quadratic cells) take the generic path.
+  if (!e.TetsOnly)
+  {
+    for (vtkIdType c = 0; c < e.Tets; ++c)
     {
       const int type = input->GetCellType(c);
       if (vtkCellTypes::GetDimension(type) != 3 || type == VTK_POLYHEDRON ||
@@ -928,7 +1049,7 @@ int vtkElasticStress::RequestData(
         vtkErrorMacro("Cell " << c << " is a " << vtkCellTypes::GetClassNameFromTypeId(type)
                               << ": the filter needs 3D cells with shape functions (tetrahedra, "
                                  "hexahedra, wedges, pyramids and their quadratic forms).");
-        return 0;
+        return false;
       }
     }
   }
@@ -939,14 +1060,14 @@ int vtkElasticStress::RequestData(
   {
     vtkErrorMacro("No point displacement array (input array 0, default name `Displacement`"
                   "): add one, or select the point vector array that holds u = x - X.");
-    return 0;
+    return false;
   }
   if (displacement->GetNumberOfComponents() != 3)
   {
     vtkErrorMacro("The displacement array `" << (displacement->GetName() ? displacement->GetName() : "")
                                              << "` has " << displacement->GetNumberOfComponents()
                                              << " components; it needs 3 (u = x - X).");
-    return 0;
+    return false;
   }
   vtkDataArray* velocity = this->GetInputArrayToProcess(1, input, association);
   if (velocity && (velocity->GetNumberOfComponents() != 3 ||
@@ -961,220 +1082,188 @@ int vtkElasticStress::RequestData(
                                                           << " must be > 0 and Poisson's ratio "
                                                           << this->PoissonRatio
                                                           << " must lie in (-1, 0.5).");
-    return 0;
+    return false;
   }
 
-  const DoubleView X(input->GetPoints()->GetData());
-  const DoubleView U(displacement);
-  const DoubleView V(velocity);
+  e.X = DoubleView(input->GetPoints()->GetData());
+  e.U = DoubleView(displacement);
+  e.V = DoubleView(velocity);
   vtkCellData* inCD = input->GetCellData();
-  const DoubleView cellYoung(inCD->GetArray("YoungsModulus"));
-  const DoubleView cellPoisson(inCD->GetArray("PoissonRatio"));
-  if (!std::all_of(X.Data, X.Data + 3 * numberOfPoints, [](double a) { return std::isfinite(a); }) ||
-    !std::all_of(U.Data, U.Data + 3 * numberOfPoints, [](double a) { return std::isfinite(a); }) ||
-    (V.Data && !std::all_of(V.Data, V.Data + 3 * numberOfPoints, [](double a) { return std::isfinite(a); })))
+  e.CellYoung = DoubleView(inCD->GetArray("YoungsModulus"));
+  e.CellPoisson = DoubleView(inCD->GetArray("PoissonRatio"));
+  if (!AllFinite(e.X.Data, 3 * e.Points) || !AllFinite(e.U.Data, 3 * e.Points) ||
+    !AllFinite(e.V.Data, 3 * e.Points))
   {
     vtkErrorMacro("The points, the displacement or the velocity hold NaN or infinite values; "
                   "fix the input (e.g. with the Calculator, or by masking failed nodes).");
-    return 0;
+    return false;
   }
+  return true;
+}
 
-  output->ShallowCopy(input);
+//------------------------------------------------------------------------------
+void vtkElasticStress::MakeOutputArrays(Execution& e)
+{
   vtkFieldData* recycler = this->PreviousOutputArrays;
-  vtkCellData* outCD = output->GetCellData();
-  vtkPointData* outPD = output->GetPointData();
   const bool principal = this->ComputePrincipalStresses;
-  auto Fa = NewArray(this->ComputeDeformationGradient, "DeformationGradient", 9, numberOfTets, recycler);
-  auto Ea = NewArray(this->ComputeGreenStrain, "GreenStrain", 6, numberOfTets, recycler);
-  auto Sa = NewArray(this->ComputePK2Stress, "PK2Stress", 6, numberOfTets, recycler);
-  auto Ca = NewArray(this->ComputeCauchyStress, "CauchyStress", 6, numberOfTets, recycler);
-  auto Pa = NewArray(principal, "PrincipalStresses", 3, numberOfTets, recycler);
-  auto Ma = NewArray(principal, "MaxPrincipalStress", 1, numberOfTets, recycler);
-  auto Da = NewArray(principal, "MaxPrincipalDirection", 3, numberOfTets, recycler);
-  auto Va = NewArray(this->ComputeVonMisesStress, "VonMisesStress", 1, numberOfTets, recycler);
-  auto Ja = NewArray(this->ComputeVolumeRatio, "VolumeRatio", 1, numberOfTets, recycler);
-  auto Fn = NewArray(forces, "NodalForce", 3, numberOfPoints, recycler);
+  const vtkIdType tets = e.Tets, points = e.Points;
+  e.F = NewArray(this->ComputeDeformationGradient, "DeformationGradient", 9, tets, recycler);
+  e.GreenStrain = NewArray(this->ComputeGreenStrain, "GreenStrain", 6, tets, recycler);
+  e.PK2 = NewArray(this->ComputePK2Stress, "PK2Stress", 6, tets, recycler);
+  e.Cauchy = NewArray(this->ComputeCauchyStress, "CauchyStress", 6, tets, recycler);
+  e.Principal = NewArray(principal, "PrincipalStresses", 3, tets, recycler);
+  e.MaxPrincipal = NewArray(principal, "MaxPrincipalStress", 1, tets, recycler);
+  e.MaxDirection = NewArray(principal, "MaxPrincipalDirection", 3, tets, recycler);
+  e.VonMises = NewArray(this->ComputeVonMisesStress, "VonMisesStress", 1, tets, recycler);
+  e.VolumeRatio = NewArray(this->ComputeVolumeRatio, "VolumeRatio", 1, tets, recycler);
+  e.NodalForce = NewArray(e.Forces, "NodalForce", 3, points, recycler);
   // Tensile and compressive sums are needed for the separation tensor even when their own
   // outputs are off: then they live in scratch arrays that are not added to the output.
-  auto Tn = NewArray(scatter, "TensileForce", 3, numberOfPoints, recycler, true);
-  auto Cn = NewArray(scatter, "CompressiveForce", 3, numberOfPoints, recycler, true);
-  auto Sn = NewArray(separation, "SeparationTensor", 6, numberOfPoints, recycler, true);
+  e.Tensile = NewArray(e.Scatter, "TensileForce", 3, points, recycler, true);
+  e.Compressive = NewArray(e.Scatter, "CompressiveForce", 3, points, recycler, true);
+  e.SeparationTensor = NewArray(e.Separation, "SeparationTensor", 6, points, recycler, true);
+}
 
+//------------------------------------------------------------------------------
+void vtkElasticStress::EvaluateTets(Execution& e)
+{
   auto run = [&](auto* tets) {
     using TId = std::remove_const_t<std::remove_pointer_t<decltype(tets)>>;
     StressWorker<TId> w;
     w.Tets = tets;
-    w.X = X.Data;
-    w.U = U.Data;
-    w.V = V.Data;
-    w.CellYoung = cellYoung.Data;
-    w.CellPoisson = cellPoisson.Data;
+    w.X = e.X.Data;
+    w.U = e.U.Data;
+    w.V = e.V.Data;
+    w.CellYoung = e.CellYoung.Data;
+    w.CellPoisson = e.CellPoisson.Data;
     w.Young = this->YoungsModulus;
     w.Poisson = this->PoissonRatio;
     w.Phi = this->DampingPhi;
     w.Psi = this->DampingPsi;
     w.PaperScale = this->PaperStrainConvention ? 2.0 : 1.0;
     w.Law = static_cast<fracture::MaterialLaw>(this->MaterialLaw);
-    w.F = Pointer(Fa);
-    w.GreenStrain = Pointer(Ea);
-    w.PK2 = Pointer(Sa);
-    w.Cauchy = Pointer(Ca);
-    w.Principal = Pointer(Pa);
-    w.MaxPrincipal = Pointer(Ma);
-    w.MaxDirection = Pointer(Da);
-    w.VonMises = Pointer(Va);
-    w.VolumeRatio = Pointer(Ja);
-    w.Scatter = scatter;
-    w.Targets = { Pointer(Tn), Pointer(Cn), Pointer(Sn), numberOfPoints };
+    w.F = Pointer(e.F);
+    w.GreenStrain = Pointer(e.GreenStrain);
+    w.PK2 = Pointer(e.PK2);
+    w.Cauchy = Pointer(e.Cauchy);
+    w.Principal = Pointer(e.Principal);
+    w.MaxPrincipal = Pointer(e.MaxPrincipal);
+    w.MaxDirection = Pointer(e.MaxDirection);
+    w.VonMises = Pointer(e.VonMises);
+    w.VolumeRatio = Pointer(e.VolumeRatio);
+    w.Scatter = e.Scatter;
+    w.Targets = { Pointer(e.Tensile), Pointer(e.Compressive), Pointer(e.SeparationTensor),
+      e.Points };
     // Batches between progress reports and abort checks.
-    const vtkIdType batches = std::min<vtkIdType>(10, numberOfTets);
+    const vtkIdType batches = std::min<vtkIdType>(10, e.Tets);
     for (vtkIdType b = 0; b < batches && !this->GetAbortExecute(); ++b)
     {
-      vtkSMPTools::For(b * numberOfTets / batches, (b + 1) * numberOfTets / batches, w);
+      vtkSMPTools::For(b * e.Tets / batches, (b + 1) * e.Tets / batches, w);
       this->UpdateProgress(0.9 * (b + 1) / batches);
     }
     w.ReduceSums();
     this->NumberOfInvertedTets = w.Total(w.Inverted);
-    return std::array<vtkIdType, 3>{ w.Total(w.Degenerate), w.Total(w.InvertedReference),
-      w.Total(w.BadMaterial) };
+    e.Bad = { w.Total(w.Degenerate), w.Total(w.InvertedReference), w.Total(w.BadMaterial) };
   };
-  std::array<vtkIdType, 3> bad{ 0, 0, 0 };
-  if (tetsOnly)
+  vtkCellArray* cells = e.Input->GetCells();
+  if (cells->IsStorage64Bit())
   {
-    vtkCellArray* cells = input->GetCells();
-    bad = cells->IsStorage64Bit() ? run(Connectivity<vtkTypeInt64>(cells))
-                                  : run(Connectivity<vtkTypeInt32>(cells));
+    run(Connectivity<vtkTypeInt64>(cells));
   }
   else
   {
-    // Other 3D cells: the cell outputs at each cell's centre, the nodal forces integrated at
-    // its Gauss points (when every cell has a rule).
-    if (!integrable && (this->ComputeNodalForces || this->ComputeSeparationTensor))
-    {
-      vtkWarningMacro("NodalForce, TensileForce, CompressiveForce and SeparationTensor are "
-                      "integrated on tets, hexahedra, voxels, wedges and their quadratic forms; "
-                      "skipped here: some cells have no integration rule (pyramids).");
-    }
-    const CellStressTargets targets{ Pointer(Fa), Pointer(Ea), Pointer(Sa), Pointer(Ca),
-      Pointer(Pa), Pointer(Ma), Pointer(Da), Pointer(Va), Pointer(Ja) };
-    const auto law = static_cast<fracture::MaterialLaw>(this->MaterialLaw);
-    const std::array<vtkIdType, 4> counts = CellCentreStresses(input, U.Data, V.Data,
-      cellYoung.Data, cellPoisson.Data, this->YoungsModulus, this->PoissonRatio,
-      this->DampingPhi, this->DampingPsi, law, this->PaperStrainConvention ? 2.0 : 1.0, targets);
-    this->NumberOfInvertedTets = counts[3];
-    bad = { counts[0], counts[1], counts[2] };
-    if (scatter && !counts[0] && !counts[1] && !counts[2])
-    {
-      CellNodalForces(input, U.Data, V.Data, cellYoung.Data, cellPoisson.Data,
-        this->YoungsModulus, this->PoissonRatio, this->DampingPhi, this->DampingPsi, law,
-        Pointer(Tn), Pointer(Cn), separation ? Pointer(Sn) : nullptr);
-    }
+    run(Connectivity<vtkTypeInt32>(cells));
   }
-  const bool failedHere = this->GetAbortExecute() || bad[0] || bad[1] || bad[2];
-  if (shared.IsActive() && !shared.AllSucceeded(!failedHere) && !failedHere)
+}
+
+//------------------------------------------------------------------------------
+void vtkElasticStress::EvaluateOtherCells(Execution& e)
+{
+  // Other 3D cells: the cell outputs at each cell's centre, the nodal forces integrated at
+  // its Gauss points (when every cell has a rule).
+  if (!e.Integrable && (this->ComputeNodalForces || this->ComputeSeparationTensor))
   {
-    vtkErrorMacro("Another piece of the distributed data failed (see its errors); no piece "
-                  "has complete sums at the points they share.");
-    output->Initialize();
-    return 0;
+    vtkWarningMacro("NodalForce, TensileForce, CompressiveForce and SeparationTensor are "
+                    "integrated on tets, hexahedra, voxels, wedges and their quadratic forms; "
+                    "skipped here: some cells have no integration rule (pyramids).");
   }
-  if (this->GetAbortExecute())
+  const CellStressTargets targets{ Pointer(e.F), Pointer(e.GreenStrain), Pointer(e.PK2),
+    Pointer(e.Cauchy), Pointer(e.Principal), Pointer(e.MaxPrincipal), Pointer(e.MaxDirection),
+    Pointer(e.VonMises), Pointer(e.VolumeRatio) };
+  const auto law = static_cast<fracture::MaterialLaw>(this->MaterialLaw);
+  const std::array<vtkIdType, 4> counts = CellCentreStresses(e.Input, e.U.Data, e.V.Data,
+    e.CellYoung.Data, e.CellPoisson.Data, this->YoungsModulus, this->PoissonRatio,
+    this->DampingPhi, this->DampingPsi, law, this->PaperStrainConvention ? 2.0 : 1.0, targets);
+  this->NumberOfInvertedTets = counts[3];
+  e.Bad = { counts[0], counts[1], counts[2] };
+  if (e.Scatter && !counts[0] && !counts[1] && !counts[2])
   {
-    output->Initialize();
-    return 0;
+    CellNodalForces(e.Input, e.U.Data, e.V.Data, e.CellYoung.Data, e.CellPoisson.Data,
+      this->YoungsModulus, this->PoissonRatio, this->DampingPhi, this->DampingPsi, law,
+      Pointer(e.Tensile), Pointer(e.Compressive),
+      e.Separation ? Pointer(e.SeparationTensor) : nullptr);
   }
-  if (bad[0] || bad[1] || bad[2])
+}
+
+//------------------------------------------------------------------------------
+void vtkElasticStress::ReportBadCells(const Execution& e)
+{
+  if (e.Bad[0])
   {
-    output->Initialize();
-    if (bad[0])
-    {
-      vtkErrorMacro(<< bad[0] << (tetsOnly ? " reference tets have (nearly) zero volume"
-                                            : " reference cells are degenerate at their centre "
-                                              "(Jacobian determinant 0)")
-                    << "; remove them or "
-                                 "remesh (vtkTetGenTetrahedralize with a quality bound).");
-    }
-    if (bad[1])
-    {
-      vtkErrorMacro(<< bad[1]
-                    << (tetsOnly ? " reference tets are inverted (negative volume in VTK's "
+    vtkErrorMacro(<< e.Bad[0] << (e.TetsOnly ? " reference tets have (nearly) zero volume"
+                                             : " reference cells are degenerate at their centre "
+                                               "(Jacobian determinant 0)")
+                  << "; remove them or "
+                     "remesh (vtkTetGenTetrahedralize with a quality bound).");
+  }
+  if (e.Bad[1])
+  {
+    vtkErrorMacro(<< e.Bad[1]
+                  << (e.TetsOnly ? " reference tets are inverted (negative volume in VTK's "
                                    "vertex order); swap two vertices of each."
                                  : " reference cells are inside out at their centre (VTK's "
                                    "node order turned over); renumber their nodes."));
-    }
-    if (bad[2])
-    {
-      vtkErrorMacro(<< bad[2] << " cells have an impossible material in the `YoungsModulus` "
+  }
+  if (e.Bad[2])
+  {
+    vtkErrorMacro(<< e.Bad[2] << " cells have an impossible material in the `YoungsModulus` "
                                  "(must be > 0) or `PoissonRatio` (must lie in (-1, 0.5)) "
                                  "cell arrays.");
-    }
-    return 0;
   }
+}
 
-  combineSums(Pointer(Tn), Pointer(Cn), Pointer(Sn));
-  shared.MarkDuplicates(output);
-
-  // Per node: the total force and the separation tensor from the sums.
-  if (scatter)
-  {
-    double* t = Pointer(Tn);
-    double* c = Pointer(Cn);
-    double* f = Pointer(Fn);
-    double* s = Pointer(Sn);
-    vtkSMPTools::For(0, numberOfPoints, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType p = begin; p < end; ++p)
-      {
-        if (f)
-        {
-          for (int i = 0; i < 3; ++i)
-          {
-            f[3 * p + i] = t[3 * p + i] + c[3 * p + i];
-          }
-        }
-        if (s)
-        {
-          double sum[6];
-          std::copy(s + 6 * p, s + 6 * p + 6, sum);
-          fracture::SeparationTensor(t + 3 * p, c + 3 * p, sum, s + 6 * p);
-        }
-      }
-    });
-  }
-  for (vtkDoubleArray* a : { Fa.Get(), Ea.Get(), Sa.Get(), Ca.Get(), Pa.Get(), Ma.Get(),
-         Da.Get(), Va.Get(), Ja.Get() })
+//------------------------------------------------------------------------------
+void vtkElasticStress::AddOutputArrays(const Execution& e, vtkUnstructuredGrid* output)
+{
+  vtkCellData* outCD = output->GetCellData();
+  vtkPointData* outPD = output->GetPointData();
+  for (vtkDoubleArray* a : { e.F.Get(), e.GreenStrain.Get(), e.PK2.Get(), e.Cauchy.Get(),
+         e.Principal.Get(), e.MaxPrincipal.Get(), e.MaxDirection.Get(), e.VonMises.Get(),
+         e.VolumeRatio.Get() })
   {
     if (a)
     {
       outCD->AddArray(a);
     }
   }
-  for (vtkDoubleArray* a : { Fn.Get(), forces ? Tn.Get() : nullptr,
-         forces ? Cn.Get() : nullptr, Sn.Get() })
+  for (vtkDoubleArray* a : { e.NodalForce.Get(), e.Forces ? e.Tensile.Get() : nullptr,
+         e.Forces ? e.Compressive.Get() : nullptr, e.SeparationTensor.Get() })
   {
     if (a)
     {
       outPD->AddArray(a);
     }
   }
-  averageToPoints(input, outCD, outPD);
   // The stresses as the active tensors: what tensor glyphs, ParaView's array defaults and
   // vtkFractureCriterion's fallback pick.
-  if (Ca)
+  if (e.Cauchy)
   {
     outCD->SetActiveTensors("CauchyStress");
   }
-  if (Sn)
+  if (e.SeparationTensor)
   {
     outPD->SetActiveTensors("SeparationTensor");
   }
-  if (this->NumberOfInvertedTets > 0)
-  {
-    vtkWarningMacro(<< this->NumberOfInvertedTets
-                    << " deformed tets are inverted or flat (VolumeRatio <= 0); their "
-                       "stresses are finite but describe a non-physical state.");
-  }
-  this->UpdateProgress(1.0);
-  return 1;
 }
 
 //------------------------------------------------------------------------------

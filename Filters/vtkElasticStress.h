@@ -219,6 +219,15 @@ protected:
   vtkNew<vtkFieldData> PreviousOutputArrays;
 
 private:
+  // RequestData's steps, on one execution's state (vtkElasticStress.cxx).
+  struct Execution;
+  bool CheckInput(Execution& e);
+  void MakeOutputArrays(Execution& e);
+  void EvaluateTets(Execution& e);
+  void EvaluateOtherCells(Execution& e);
+  void ReportBadCells(const Execution& e);
+  void AddOutputArrays(const Execution& e, vtkUnstructuredGrid* output);
+
   vtkElasticStress(const vtkElasticStress&) = delete;
   void operator=(const vtkElasticStress&) = delete;
 };
