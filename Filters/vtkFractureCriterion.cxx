@@ -139,6 +139,151 @@ int vtkFractureCriterion::RequestUpdateExtent(
   return 1;
 }
 
+namespace
+{
+// The criterion's results on every point or cell.
+struct Tags
+{
+  vtkSmartPointer<vtkDoubleArray> Margin, Normal;
+  vtkSmartPointer<vtkUnsignedCharArray> Fails;
+  vtkIdType NaNs = 0;
+};
+
+// Thresholds from the cell `Toughness` (a node takes its cells' minimum); none without it.
+// Returns the number of cells whose toughness is not positive (then nothing is filled).
+vtkIdType ToughnessThresholds(
+  vtkDataSet* input, bool onCells, double fixed, std::vector<double>& threshold)
+{
+  vtkDataArray* toughness = input->GetCellData()->GetArray("Toughness");
+  if (!toughness)
+  {
+    return 0;
+  }
+  const vtkIdType cells = input->GetNumberOfCells();
+  vtkIdType bad = 0;
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    bad += toughness->GetComponent(c, 0) > 0.0 ? 0 : 1;
+  }
+  if (bad)
+  {
+    return bad;
+  }
+  if (onCells)
+  {
+    threshold.resize(cells);
+    for (vtkIdType c = 0; c < cells; ++c)
+    {
+      threshold[c] = toughness->GetComponent(c, 0);
+    }
+    return 0;
+  }
+  const vtkIdType points = input->GetNumberOfPoints();
+  threshold.assign(points, fixed);
+  std::vector<bool> seen(points, false);
+  ForEachCell(input, [&](vtkIdType c, vtkIdType npts, const vtkIdType* pts) {
+    const double t = toughness->GetComponent(c, 0);
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      threshold[pts[k]] = seen[pts[k]] ? std::min(threshold[pts[k]], t) : t;
+      seen[pts[k]] = true;
+    }
+  });
+  return 0;
+}
+
+// The criterion on n symmetric tensors (6 each, VTK's order): its value less the fixed
+// threshold or each entity's own is the margin; NaN tensors are counted, never tagged.
+Tags Evaluate(const double* tensors, vtkIdType n, const fracture::CriterionParameters& parameters,
+  double fixedThreshold, const std::vector<double>& threshold, bool onCells)
+{
+  Tags tags;
+  tags.Margin = NewDoubles("FractureMargin", 1, n);
+  tags.Normal = NewDoubles("FractureNormal", 3, n);
+  tags.Fails = NewFlags(onCells ? "CellFails" : "FractureCandidate", n);
+  double* m = tags.Margin->GetPointer(0);
+  double* nrm = tags.Normal->GetPointer(0);
+  unsigned char* f = tags.Fails->GetPointer(0);
+  vtkSMPThreadLocal<vtkIdType> nanCount(0);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    vtkIdType& nans = nanCount.Local();
+    fracture::EvaluateCriteria(tensors + 6 * begin, end - begin, parameters, m + begin, nrm + 3 * begin);
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      nans += std::isnan(m[i]) ? 1 : 0;
+      m[i] -= threshold.empty() ? fixedThreshold : threshold[i]; // the value, then the margin
+      f[i] = m[i] > 0.0 ? 1 : 0; // false for NaN
+    }
+  });
+  for (vtkIdType c : nanCount)
+  {
+    tags.NaNs += c;
+  }
+  return tags;
+}
+
+// The node's worst cell decides (on every piece of distributed data: margin and normal
+// together). False when another piece failed.
+bool WorstCellsToPoints(
+  vtkDataSet* input, const Tags& cells, fracture_vtk::SharedPoints& shared, vtkPointData* outPD)
+{
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  const double* m = cells.Margin->GetPointer(0);
+  const double* nrm = cells.Normal->GetPointer(0);
+  auto pointMargin = NewDoubles("FractureMargin", 1, numberOfPoints);
+  auto pointNormal = NewDoubles("FractureNormal", 3, numberOfPoints);
+  auto candidate = NewFlags("FractureCandidate", numberOfPoints);
+  pointMargin->FillValue(NaN);
+  pointNormal->FillValue(0.0);
+  double* pm = pointMargin->GetPointer(0);
+  double* pn = pointNormal->GetPointer(0);
+  ForEachCell(input, [&](vtkIdType c, vtkIdType npts, const vtkIdType* pts) {
+    if (std::isnan(m[c]))
+    {
+      return;
+    }
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      const vtkIdType p = pts[k];
+      if (!(pm[p] >= m[c]))
+      {
+        pm[p] = m[c];
+        std::copy(nrm + 3 * c, nrm + 3 * c + 3, pn + 3 * p);
+      }
+    }
+  });
+  if (shared.IsActive())
+  {
+    if (!shared.AllSucceeded(true))
+    {
+      return false;
+    }
+    shared.Max(1);
+    std::vector<double> entry(4 * numberOfPoints);
+    for (vtkIdType p = 0; p < numberOfPoints; ++p)
+    {
+      entry[4 * p] = pm[p];
+      std::copy(pn + 3 * p, pn + 3 * p + 3, &entry[4 * p + 1]);
+    }
+    shared.Combine(entry.data(), 4, true);
+    for (vtkIdType p = 0; p < numberOfPoints; ++p)
+    {
+      pm[p] = entry[4 * p];
+      std::copy(&entry[4 * p + 1], &entry[4 * p + 4], pn + 3 * p);
+    }
+  }
+  unsigned char* pc = candidate->GetPointer(0);
+  for (vtkIdType p = 0; p < numberOfPoints; ++p)
+  {
+    pc[p] = pm[p] > 0.0 ? 1 : 0;
+  }
+  outPD->AddArray(pointMargin);
+  outPD->AddArray(pointNormal);
+  outPD->AddArray(candidate);
+  return true;
+}
+}
+
 //------------------------------------------------------------------------------
 int vtkFractureCriterion::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -166,8 +311,81 @@ int vtkFractureCriterion::RequestData(
     return 0;
   }
 
-  // 1. The tensor: the selected array, or the first of the usual names.
+  // 1. The tensor, the parameters and the thresholds.
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* tensor = this->SelectTensor(input, association);
+  if (!tensor)
+  {
+    return 0;
+  }
+  if (!(this->Threshold > 0.0) ||
+    (this->Criterion == MOHR_COULOMB && !(this->CompressiveStrength > 0.0)))
+  {
+    vtkErrorMacro("The threshold (" << this->Threshold << ") and, for Mohr-Coulomb, the "
+                                    << "compressive strength (" << this->CompressiveStrength
+                                    << ") must be positive.");
+    return 0;
+  }
+  const bool onCells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+  const vtkIdType n = onCells ? input->GetNumberOfCells() : input->GetNumberOfPoints();
+  std::vector<double> threshold;
+  if (const vtkIdType bad = ToughnessThresholds(input, onCells, this->Threshold, threshold))
+  {
+    vtkErrorMacro(<< bad << " cells have a `Toughness` that is not positive.");
+    return 0;
+  }
+
+  // 2. Evaluate every entity, its components in the order their names give, else the
+  // layout property's (said in a warning).
+  int order[6];
+  this->ComponentOrder(tensor, order);
+  const double* tensors = nullptr;
+  const std::vector<double> copy = SymmetricTensors(tensor, order, tensors);
+  fracture::CriterionParameters parameters;
+  parameters.Kind = static_cast<fracture::Criterion>(this->Criterion);
+  parameters.TensileToCompressive = this->Threshold / this->CompressiveStrength;
+  const Tags tags = Evaluate(tensors, n, parameters, this->Threshold, threshold, onCells);
+
+  // 3. The tags on the output; a cell tensor's also on the points.
+  output->ShallowCopy(input);
+  vtkPointData* outPD = output->GetPointData();
+  vtkDataSetAttributes* own = onCells ? static_cast<vtkDataSetAttributes*>(output->GetCellData())
+                                      : static_cast<vtkDataSetAttributes*>(outPD);
+  own->AddArray(tags.Margin);
+  own->AddArray(tags.Normal);
+  own->AddArray(tags.Fails);
+  if (onCells && !WorstCellsToPoints(input, tags, shared, outPD))
+  {
+    vtkErrorMacro("Another piece of the distributed data failed (see its errors).");
+    return 0;
+  }
+  // A point tensor is complete at shared points already (vtkElasticStress sums across
+  // pieces); the pieces only agree that no cell tensor is combined.
+  if (!onCells && shared.IsActive() && shared.AllSucceeded(true) && shared.Max(0))
+  {
+    vtkErrorMacro("Other pieces of the distributed data evaluate a cell tensor, this one a "
+                  "point tensor: select the same array on every piece.");
+    std::vector<double> unused(4 * input->GetNumberOfPoints(), NaN);
+    shared.Combine(unused.data(), 4, true);
+    return 0;
+  }
+  shared.MarkDuplicates(output);
+
+  // 4. Summary in field data, of the points this piece owns.
+  this->Summarize(output);
+  if (tags.NaNs > 0)
+  {
+    vtkWarningMacro(<< tags.NaNs << (onCells ? " cells" : " points")
+                    << " have NaN in the tensor `" << (tensor->GetName() ? tensor->GetName() : "")
+                    << "`; they are not tagged (FractureMargin NaN).");
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkDataArray* vtkFractureCriterion::SelectTensor(vtkDataSet* input, int& association)
+{
+  // The selected array, or the first of the usual names.
   vtkDataArray* tensor = nullptr;
   vtkInformation* selection = this->GetInputArrayInformation(0);
   const bool byDefault = !selection || !selection->Has(vtkDataObject::FIELD_NAME()) ||
@@ -180,7 +398,7 @@ int vtkFractureCriterion::RequestData(
     {
       vtkErrorMacro("The selected tensor array `" << selection->Get(vtkDataObject::FIELD_NAME())
                                                   << "` is not in the input.");
-      return 0;
+      return nullptr;
     }
   }
   else if ((tensor = input->GetPointData()->GetArray("SeparationTensor")))
@@ -200,7 +418,7 @@ int vtkFractureCriterion::RequestData(
     vtkErrorMacro("No tensor to evaluate: the input has no point `SeparationTensor` and no "
                   "`CauchyStress`. Select a 6- or 9-component point or cell stress array "
                   "(SetInputArrayToProcess), or run vtkElasticStress first.");
-    return 0;
+    return nullptr;
   }
   const int components = tensor->GetNumberOfComponents();
   if (components != 6 && components != 9)
@@ -209,202 +427,52 @@ int vtkFractureCriterion::RequestData(
                                        << "` has " << components
                                        << " components; a symmetric tensor needs 6 (XX YY ZZ "
                                           "XY YZ XZ) or 9 (row-major).");
-    return 0;
+    return nullptr;
   }
   if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS &&
     association != vtkDataObject::FIELD_ASSOCIATION_CELLS)
   {
     vtkErrorMacro("The tensor must be a point or a cell array.");
-    return 0;
+    return nullptr;
   }
-  if (!(this->Threshold > 0.0) ||
-    (this->Criterion == MOHR_COULOMB && !(this->CompressiveStrength > 0.0)))
-  {
-    vtkErrorMacro("The threshold (" << this->Threshold << ") and, for Mohr-Coulomb, the "
-                                    << "compressive strength (" << this->CompressiveStrength
-                                    << ") must be positive.");
-    return 0;
-  }
-  const bool onCells = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
-  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  const vtkIdType numberOfCells = input->GetNumberOfCells();
-  const vtkIdType n = onCells ? numberOfCells : numberOfPoints;
+  return tensor;
+}
 
-  // 2. Thresholds: the parameter, or the cell `Toughness` (a node takes its cells' minimum).
-  vtkDataArray* toughness = input->GetCellData()->GetArray("Toughness");
-  std::vector<double> threshold;
-  if (toughness)
-  {
-    vtkIdType bad = 0;
-    for (vtkIdType c = 0; c < numberOfCells; ++c)
-    {
-      bad += toughness->GetComponent(c, 0) > 0.0 ? 0 : 1;
-    }
-    if (bad)
-    {
-      vtkErrorMacro(<< bad << " cells have a `Toughness` that is not positive.");
-      return 0;
-    }
-    if (onCells)
-    {
-      threshold.resize(n);
-      for (vtkIdType c = 0; c < n; ++c)
-      {
-        threshold[c] = toughness->GetComponent(c, 0);
-      }
-    }
-    else
-    {
-      threshold.assign(n, this->Threshold);
-      std::vector<bool> seen(n, false);
-      ForEachCell(input, [&](vtkIdType c, vtkIdType npts, const vtkIdType* pts) {
-        const double t = toughness->GetComponent(c, 0);
-        for (vtkIdType k = 0; k < npts; ++k)
-        {
-          threshold[pts[k]] = seen[pts[k]] ? std::min(threshold[pts[k]], t) : t;
-          seen[pts[k]] = true;
-        }
-      });
-    }
-  }
-
-  // 3. Evaluate every entity.
-  const double* tensors = nullptr;
-  // The components' order: from their names, else the layout property (said in a warning).
-  int order[6];
+//------------------------------------------------------------------------------
+void vtkFractureCriterion::ComponentOrder(vtkDataArray* tensor, int order[6])
+{
   fracture::SymmetricTensorOrder(static_cast<fracture::TensorLayout>(this->TensorLayout), order);
-  if (components == 6)
+  if (tensor->GetNumberOfComponents() != 6)
   {
-    const char* names[6];
-    for (int k = 0; k < 6; ++k)
-    {
-      names[k] = tensor->GetComponentName(k);
-    }
-    if (!fracture::SymmetricTensorOrderFromNames(names, order))
-    {
-      vtkWarningMacro("The tensor array `" << (tensor->GetName() ? tensor->GetName() : "")
-                                           << "` does not name its components as axis pairs; "
-                                              "it is read in the "
-                                           << LayoutText(this->TensorLayout)
-                                           << " layout. Set TensorLayout (VTK, Abaqus, Voigt) "
-                                              "if the solver wrote another order.");
-    }
+    return;
   }
-  const std::vector<double> copy = SymmetricTensors(tensor, order, tensors);
-  fracture::CriterionParameters parameters;
-  parameters.Kind = static_cast<fracture::Criterion>(this->Criterion);
-  parameters.TensileToCompressive = this->Threshold / this->CompressiveStrength;
-  auto margin = NewDoubles("FractureMargin", 1, n);
-  auto normal = NewDoubles("FractureNormal", 3, n);
-  auto fails = NewFlags(onCells ? "CellFails" : "FractureCandidate", n);
-  double* m = margin->GetPointer(0);
-  double* nrm = normal->GetPointer(0);
-  unsigned char* f = fails->GetPointer(0);
-  vtkSMPThreadLocal<vtkIdType> nanCount(0);
-  const double fixedThreshold = this->Threshold;
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    vtkIdType& nans = nanCount.Local();
-    fracture::EvaluateCriteria(tensors + 6 * begin, end - begin, parameters, m + begin, nrm + 3 * begin);
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      nans += std::isnan(m[i]) ? 1 : 0;
-      m[i] -= threshold.empty() ? fixedThreshold : threshold[i]; // the value, then the margin
-      f[i] = m[i] > 0.0 ? 1 : 0; // false for NaN
-    }
-  });
-  vtkIdType nans = 0;
-  for (vtkIdType c : nanCount)
+  const char* names[6];
+  for (int k = 0; k < 6; ++k)
   {
-    nans += c;
+    names[k] = tensor->GetComponentName(k);
   }
+  if (!fracture::SymmetricTensorOrderFromNames(names, order))
+  {
+    vtkWarningMacro("The tensor array `" << (tensor->GetName() ? tensor->GetName() : "")
+                                         << "` does not name its components as axis pairs; "
+                                            "it is read in the "
+                                         << LayoutText(this->TensorLayout)
+                                         << " layout. Set TensorLayout (VTK, Abaqus, Voigt) "
+                                            "if the solver wrote another order.");
+  }
+}
 
-  output->ShallowCopy(input);
+//------------------------------------------------------------------------------
+void vtkFractureCriterion::Summarize(vtkDataSet* output)
+{
   vtkPointData* outPD = output->GetPointData();
-  if (onCells)
-  {
-    output->GetCellData()->AddArray(margin);
-    output->GetCellData()->AddArray(normal);
-    output->GetCellData()->AddArray(fails);
-    // The node's worst cell decides.
-    auto pointMargin = NewDoubles("FractureMargin", 1, numberOfPoints);
-    auto pointNormal = NewDoubles("FractureNormal", 3, numberOfPoints);
-    auto candidate = NewFlags("FractureCandidate", numberOfPoints);
-    pointMargin->FillValue(NaN);
-    pointNormal->FillValue(0.0);
-    double* pm = pointMargin->GetPointer(0);
-    double* pn = pointNormal->GetPointer(0);
-    ForEachCell(input, [&](vtkIdType c, vtkIdType npts, const vtkIdType* pts) {
-      if (std::isnan(m[c]))
-      {
-        return;
-      }
-      for (vtkIdType k = 0; k < npts; ++k)
-      {
-        const vtkIdType p = pts[k];
-        if (!(pm[p] >= m[c]))
-        {
-          pm[p] = m[c];
-          std::copy(nrm + 3 * c, nrm + 3 * c + 3, pn + 3 * p);
-        }
-      }
-    });
-    if (shared.IsActive())
-    {
-      if (!shared.AllSucceeded(true))
-      {
-        vtkErrorMacro("Another piece of the distributed data failed (see its errors).");
-        return 0;
-      }
-      shared.Max(1);
-      // A shared node takes the worst cell of every piece: margin and normal together.
-      std::vector<double> entry(4 * numberOfPoints);
-      for (vtkIdType p = 0; p < numberOfPoints; ++p)
-      {
-        entry[4 * p] = pm[p];
-        std::copy(pn + 3 * p, pn + 3 * p + 3, &entry[4 * p + 1]);
-      }
-      shared.Combine(entry.data(), 4, true);
-      for (vtkIdType p = 0; p < numberOfPoints; ++p)
-      {
-        pm[p] = entry[4 * p];
-        std::copy(&entry[4 * p + 1], &entry[4 * p + 4], pn + 3 * p);
-      }
-    }
-    unsigned char* pc = candidate->GetPointer(0);
-    for (vtkIdType p = 0; p < numberOfPoints; ++p)
-    {
-      pc[p] = pm[p] > 0.0 ? 1 : 0;
-    }
-    outPD->AddArray(pointMargin);
-    outPD->AddArray(pointNormal);
-    outPD->AddArray(candidate);
-  }
-  else
-  {
-    outPD->AddArray(margin);
-    outPD->AddArray(normal);
-    outPD->AddArray(fails);
-    // A point tensor is complete at shared points already (vtkElasticStress sums across
-    // pieces); the pieces only agree that no cell tensor is combined.
-    if (shared.IsActive() && shared.AllSucceeded(true) && shared.Max(0))
-    {
-      vtkErrorMacro("Other pieces of the distributed data evaluate a cell tensor, this one a "
-                    "point tensor: select the same array on every piece.");
-      std::vector<double> unused(4 * numberOfPoints, NaN);
-      shared.Combine(unused.data(), 4, true);
-      return 0;
-    }
-  }
-  shared.MarkDuplicates(output);
-
-  // 4. Summary in field data, of the points this piece owns.
   const double* pointMargins =
     vtkDoubleArray::SafeDownCast(outPD->GetArray("FractureMargin"))->GetPointer(0);
   const unsigned char* candidates =
     vtkUnsignedCharArray::SafeDownCast(outPD->GetArray("FractureCandidate"))->GetPointer(0);
   vtkUnsignedCharArray* ghostPoints = output->GetPointGhostArray();
   const unsigned char* ghost = ghostPoints ? ghostPoints->GetPointer(0) : nullptr;
-  for (vtkIdType p = 0; p < numberOfPoints; ++p)
+  for (vtkIdType p = 0; p < output->GetNumberOfPoints(); ++p)
   {
     if (ghost && (ghost[p] & vtkDataSetAttributes::DUPLICATEPOINT))
     {
@@ -425,13 +493,6 @@ int vtkFractureCriterion::RequestData(
   worst->InsertNextValue(this->WorstMargin);
   output->GetFieldData()->AddArray(count);
   output->GetFieldData()->AddArray(worst);
-  if (nans > 0)
-  {
-    vtkWarningMacro(<< nans << (onCells ? " cells" : " points")
-                    << " have NaN in the tensor `" << (tensor->GetName() ? tensor->GetName() : "")
-                    << "`; they are not tagged (FractureMargin NaN).");
-  }
-  return 1;
 }
 
 //------------------------------------------------------------------------------

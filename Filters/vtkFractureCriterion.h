@@ -136,6 +136,12 @@ protected:
   double WorstMargin = 0.0;
 
 private:
+  // RequestData's steps: the tensor to evaluate (null after an error), the order of its six
+  // components, the summary of the tags in field data.
+  vtkDataArray* SelectTensor(vtkDataSet* input, int& association);
+  void ComponentOrder(vtkDataArray* tensor, int order[6]);
+  void Summarize(vtkDataSet* output);
+
   vtkFractureCriterion(const vtkFractureCriterion&) = delete;
   void operator=(const vtkFractureCriterion&) = delete;
 };
