@@ -67,6 +67,167 @@ vtkDataArray* PointVectors(vtkPointData* pd, const char* name)
   vtkDataArray* a = pd->GetArray(name);
   return a && a->GetNumberOfComponents() == 3 ? a : nullptr;
 }
+
+// Material positions X (ReferencePosition, else the points) and world positions x = X + u
+// (Displacement, else the points), 3 per point.
+void Positions(vtkUnstructuredGrid* input, vtkDataArray* reference, vtkDataArray* displacement,
+  std::vector<double>& material, std::vector<double>& world)
+{
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  material.resize(3 * numberOfPoints);
+  world.resize(3 * numberOfPoints);
+  for (vtkIdType p = 0; p < numberOfPoints; ++p)
+  {
+    double point[3];
+    input->GetPoint(p, point);
+    double* X = &material[3 * p];
+    double* x = &world[3 * p];
+    if (reference)
+    {
+      reference->GetTuple(p, X);
+    }
+    else
+    {
+      std::copy(point, point + 3, X);
+    }
+    if (displacement)
+    {
+      const double* u = displacement->GetTuple3(p);
+      x[0] = X[0] + u[0];
+      x[1] = X[1] + u[1];
+      x[2] = X[2] + u[2];
+    }
+    else
+    {
+      std::copy(point, point + 3, x);
+    }
+  }
+}
+
+// The candidates, largest margin first; those with a zero or NaN normal or a NaN margin are
+// left out and counted in `unusable`.
+std::vector<Id> OrderCandidates(vtkDataArray* candidate, vtkDataArray* normal,
+  vtkDataArray* margin, vtkIdType numberOfPoints, vtkIdType& unusable)
+{
+  struct Candidate
+  {
+    double Margin;
+    Id Node;
+  };
+  std::vector<Candidate> order;
+  unusable = 0;
+  for (vtkIdType p = 0; p < numberOfPoints; ++p)
+  {
+    if (candidate->GetComponent(p, 0) == 0.0)
+    {
+      continue;
+    }
+    const double* n = normal->GetTuple3(p);
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    const double m = margin->GetComponent(p, 0);
+    if (!(length > 0.0) || !std::isfinite(length) || std::isnan(m))
+    {
+      ++unusable;
+      continue;
+    }
+    order.push_back({ m, p });
+  }
+  std::stable_sort(order.begin(), order.end(),
+    [](const Candidate& a, const Candidate& b) { return a.Margin > b.Margin; });
+  std::vector<Id> nodes(order.size());
+  std::transform(order.begin(), order.end(), nodes.begin(), [](const Candidate& c) { return c.Node; });
+  return nodes;
+}
+
+// Splits the first `count` candidates in order, each on the mesh as the splits before it left
+// it, with progress; false when aborted. isolated: candidates that belong to no tet.
+bool SplitInOrder(vtkAlgorithm* self, Remesher& mesh, const std::vector<Id>& order,
+  std::size_t count, vtkDataArray* normal, const fracture::SplitOptions& options,
+  vtkIdType& splits, vtkIdType& isolated)
+{
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    if (i % 64 == 0)
+    {
+      self->UpdateProgress(0.8 * i / std::max<std::size_t>(1, count));
+      if (self->GetAbortExecute())
+      {
+        return false;
+      }
+    }
+    const Id node = order[i];
+    if (mesh.GetPointTets(node).empty())
+    {
+      ++isolated;
+      continue;
+    }
+    const double* n = normal->GetTuple3(node);
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    const double unit[3] = { n[0] / length, n[1] / length, n[2] / length };
+    splits += mesh.Split(node, unit, options) ? 1 : 0;
+  }
+  return true;
+}
+
+// Output 0 from the split mesh: points and point data extended, tets with their parents'
+// cell data, ReferencePosition when the input had none, FragmentId. Returns the fragments.
+Id WriteMesh(const Remesher& mesh, vtkUnstructuredGrid* input, bool hadReference,
+  vtkPoints* points, vtkUnstructuredGrid* output)
+{
+  const Id outPoints = mesh.GetNumberOfPoints(), outTets = mesh.GetNumberOfTets();
+  points->SetData(vtkDataArray::SafeDownCast(ExtendPointArray(input->GetPoints()->GetData(), mesh)));
+  output->SetPoints(points);
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfValues(4 * outTets);
+  std::copy(mesh.GetTets().begin(), mesh.GetTets().end(), connectivity->GetPointer(0));
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(4, connectivity);
+  output->SetCells(VTK_TETRA, cells);
+  vtkPointData* inPD = input->GetPointData();
+  vtkPointData* outPD = output->GetPointData();
+  for (int a = 0; a < inPD->GetNumberOfArrays(); ++a)
+  {
+    outPD->AddArray(ExtendPointArray(inPD->GetAbstractArray(a), mesh));
+  }
+  if (!hadReference)
+  {
+    vtkNew<vtkDoubleArray> X;
+    X->SetName("ReferencePosition");
+    X->SetNumberOfComponents(3);
+    X->SetNumberOfTuples(outPoints);
+    std::copy(mesh.GetMaterialPoints().begin(), mesh.GetMaterialPoints().end(), X->GetPointer(0));
+    outPD->AddArray(X);
+  }
+  vtkCellData* inCD = input->GetCellData();
+  vtkCellData* outCD = output->GetCellData();
+  const std::vector<Id>& parents = mesh.GetParents();
+  for (int a = 0; a < inCD->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* in = inCD->GetAbstractArray(a);
+    if (in->GetName() && std::string(in->GetName()) == "FragmentId")
+    {
+      continue;
+    }
+    vtkSmartPointer<vtkAbstractArray> out;
+    out.TakeReference(in->NewInstance());
+    out->SetName(in->GetName());
+    out->SetNumberOfComponents(in->GetNumberOfComponents());
+    out->SetNumberOfTuples(outTets);
+    for (Id t = 0; t < outTets; ++t)
+    {
+      out->SetTuple(t, parents[t], in);
+    }
+    outCD->AddArray(out);
+  }
+  std::vector<Id> fragmentOfTet;
+  const Id fragments = mesh.ComputeFragments(fragmentOfTet);
+  vtkNew<vtkIdTypeArray> fragment;
+  fragment->SetName("FragmentId");
+  fragment->SetNumberOfValues(outTets);
+  std::copy(fragmentOfTet.begin(), fragmentOfTet.end(), fragment->GetPointer(0));
+  outCD->AddArray(fragment);
+  return fragments;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -143,68 +304,15 @@ int vtkFractureSplit::RequestData(
     return 0;
   }
 
-  // Material positions X (ReferencePosition, else the points), world positions x = X + u
-  // (Displacement, else the points).
-  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  std::vector<double> material(3 * numberOfPoints), world(3 * numberOfPoints);
+  std::vector<double> material, world;
   vtkDataArray* reference = PointVectors(inPD, "ReferencePosition");
-  vtkDataArray* displacement = PointVectors(inPD, "Displacement");
-  for (vtkIdType p = 0; p < numberOfPoints; ++p)
+  Positions(input, reference, PointVectors(inPD, "Displacement"), material, world);
+  vtkIdType unusable = 0;
+  const std::vector<Id> order =
+    OrderCandidates(candidate, normal, margin, input->GetNumberOfPoints(), unusable);
+  if (unusable > 0)
   {
-    double point[3];
-    input->GetPoint(p, point);
-    double* X = &material[3 * p];
-    double* x = &world[3 * p];
-    if (reference)
-    {
-      reference->GetTuple(p, X);
-    }
-    else
-    {
-      std::copy(point, point + 3, X);
-    }
-    if (displacement)
-    {
-      const double* u = displacement->GetTuple3(p);
-      x[0] = X[0] + u[0];
-      x[1] = X[1] + u[1];
-      x[2] = X[2] + u[2];
-    }
-    else
-    {
-      std::copy(point, point + 3, x);
-    }
-  }
-
-  // Candidates, largest margin first; unusable ones are counted.
-  struct Candidate
-  {
-    double Margin;
-    Id Node;
-  };
-  std::vector<Candidate> order;
-  vtkIdType badNormals = 0;
-  for (vtkIdType p = 0; p < numberOfPoints; ++p)
-  {
-    if (candidate->GetComponent(p, 0) == 0.0)
-    {
-      continue;
-    }
-    const double* n = normal->GetTuple3(p);
-    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    const double m = margin->GetComponent(p, 0);
-    if (!(length > 0.0) || !std::isfinite(length) || std::isnan(m))
-    {
-      ++badNormals;
-      continue;
-    }
-    order.push_back({ m, p });
-  }
-  std::stable_sort(order.begin(), order.end(),
-    [](const Candidate& a, const Candidate& b) { return a.Margin > b.Margin; });
-  if (badNormals > 0)
-  {
-    vtkWarningMacro(<< badNormals << " candidates have a zero or NaN FractureNormal or a NaN "
+    vtkWarningMacro(<< unusable << " candidates have a zero or NaN FractureNormal or a NaN "
                     << "FractureMargin; they were skipped.");
   }
 
@@ -218,85 +326,17 @@ int vtkFractureSplit::RequestData(
   options.RefuseScore = this->RefuseScore;
   vtkIdType isolated = 0;
   const std::size_t count = std::min<std::size_t>(order.size(), static_cast<std::size_t>(this->MaxSplits));
-  for (std::size_t i = 0; i < count; ++i)
+  if (!SplitInOrder(this, mesh, order, count, normal, options, this->NumberOfSplits, isolated))
   {
-    if (i % 64 == 0)
-    {
-      this->UpdateProgress(0.8 * i / std::max<std::size_t>(1, count));
-      if (this->GetAbortExecute())
-      {
-        return 0;
-      }
-    }
-    const Id node = order[i].Node;
-    if (mesh.GetPointTets(node).empty())
-    {
-      ++isolated;
-      continue;
-    }
-    const double* n = normal->GetTuple3(node);
-    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    const double unit[3] = { n[0] / length, n[1] / length, n[2] / length };
-    this->NumberOfSplits += mesh.Split(node, unit, options) ? 1 : 0;
+    return 0;
   }
   if (isolated > 0)
   {
     vtkWarningMacro(<< isolated << " candidates belong to no tet; they were skipped.");
   }
 
-  // Output 0: points and point data extended, tets with their parents' cell data.
-  const Id outPoints = mesh.GetNumberOfPoints(), outTets = mesh.GetNumberOfTets();
   vtkNew<vtkPoints> points;
-  points->SetData(vtkDataArray::SafeDownCast(ExtendPointArray(input->GetPoints()->GetData(), mesh)));
-  output->SetPoints(points);
-  vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfValues(4 * outTets);
-  std::copy(mesh.GetTets().begin(), mesh.GetTets().end(), connectivity->GetPointer(0));
-  vtkNew<vtkCellArray> cells;
-  cells->SetData(4, connectivity);
-  output->SetCells(VTK_TETRA, cells);
-  vtkPointData* outPD = output->GetPointData();
-  for (int a = 0; a < inPD->GetNumberOfArrays(); ++a)
-  {
-    outPD->AddArray(ExtendPointArray(inPD->GetAbstractArray(a), mesh));
-  }
-  if (!reference)
-  {
-    vtkNew<vtkDoubleArray> X;
-    X->SetName("ReferencePosition");
-    X->SetNumberOfComponents(3);
-    X->SetNumberOfTuples(outPoints);
-    std::copy(mesh.GetMaterialPoints().begin(), mesh.GetMaterialPoints().end(), X->GetPointer(0));
-    outPD->AddArray(X);
-  }
-  vtkCellData* inCD = input->GetCellData();
-  vtkCellData* outCD = output->GetCellData();
-  const std::vector<Id>& parents = mesh.GetParents();
-  for (int a = 0; a < inCD->GetNumberOfArrays(); ++a)
-  {
-    vtkAbstractArray* in = inCD->GetAbstractArray(a);
-    if (in->GetName() && std::string(in->GetName()) == "FragmentId")
-    {
-      continue;
-    }
-    vtkSmartPointer<vtkAbstractArray> out;
-    out.TakeReference(in->NewInstance());
-    out->SetName(in->GetName());
-    out->SetNumberOfComponents(in->GetNumberOfComponents());
-    out->SetNumberOfTuples(outTets);
-    for (Id t = 0; t < outTets; ++t)
-    {
-      out->SetTuple(t, parents[t], in);
-    }
-    outCD->AddArray(out);
-  }
-  std::vector<Id> fragmentOfTet;
-  this->NumberOfFragments = mesh.ComputeFragments(fragmentOfTet);
-  vtkNew<vtkIdTypeArray> fragment;
-  fragment->SetName("FragmentId");
-  fragment->SetNumberOfValues(outTets);
-  std::copy(fragmentOfTet.begin(), fragmentOfTet.end(), fragment->GetPointer(0));
-  outCD->AddArray(fragment);
+  this->NumberOfFragments = WriteMesh(mesh, input, reference != nullptr, points, output);
   this->UpdateProgress(0.9);
 
   // Output 1: crack faces, numbered by connected sheet, opened at the input's time.
