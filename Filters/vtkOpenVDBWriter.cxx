@@ -34,6 +34,88 @@ int vtkOpenVDBWriter::FillInputPortInformation(int, vtkInformation* info)
   return 1;
 }
 
+namespace
+{
+// The triangles of each FragmentId of vtkFragmentLevelSet's surfaces, their bounds and the
+// bounds' centre; the surfaces' points into `points` (3 each).
+std::map<vtkIdType, fracture_vtk::Fragment> SurfaceFragments(
+  vtkPolyData* surfaces, vtkDataArray* fragmentId, std::vector<double>& points)
+{
+  points.resize(3 * surfaces->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < surfaces->GetNumberOfPoints(); ++p)
+  {
+    surfaces->GetPoint(p, &points[3 * p]);
+  }
+  std::map<vtkIdType, fracture_vtk::Fragment> fragmentOf;
+  vtkIdType npts;
+  const vtkIdType* pts;
+  vtkCellArray* polys = surfaces->GetPolys();
+  vtkIdType c = surfaces->GetNumberOfVerts() + surfaces->GetNumberOfLines();
+  for (polys->InitTraversal(); polys->GetNextCell(npts, pts); ++c)
+  {
+    if (npts != 3)
+    {
+      continue;
+    }
+    const vtkIdType id = static_cast<vtkIdType>(fragmentId->GetComponent(c, 0));
+    fracture_vtk::Fragment& f = fragmentOf[id];
+    f.Id = id;
+    for (int k = 0; k < 3; ++k)
+    {
+      f.Triangles.push_back(pts[k]);
+      for (int i = 0; i < 3; ++i)
+      {
+        f.Bounds[2 * i] = std::min(f.Bounds[2 * i], points[3 * pts[k] + i]);
+        f.Bounds[2 * i + 1] = std::max(f.Bounds[2 * i + 1], points[3 * pts[k] + i]);
+      }
+    }
+  }
+  for (auto& entry : fragmentOf)
+  {
+    fracture_vtk::Fragment& f = entry.second;
+    for (int i = 0; i < 3; ++i)
+    {
+      f.Centroid[i] = 0.5 * (f.Bounds[2 * i] + f.Bounds[2 * i + 1]);
+    }
+  }
+  return fragmentOf;
+}
+
+// An image's point scalars as a fog volume on its lattice (zero voxels left inactive).
+openvdb::FloatGrid::Ptr FogVolume(vtkImageData* image, vtkDataArray* scalars)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  double spacing[3], origin[3];
+  image->GetSpacing(spacing);
+  image->GetOrigin(origin);
+  openvdb::FloatGrid::Ptr fog = openvdb::FloatGrid::create(0.0f);
+  openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
+  m.preScale(openvdb::Vec3d(spacing[0], spacing[1], spacing[2]));
+  m.postTranslate(openvdb::Vec3d(origin[0], origin[1], origin[2]));
+  fog->setTransform(openvdb::math::Transform::createLinearTransform(m));
+  auto accessor = fog->getAccessor();
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      for (int i = 0; i < dims[0]; ++i)
+      {
+        const float v = static_cast<float>(
+          scalars->GetComponent(i + dims[0] * (j + static_cast<vtkIdType>(dims[1]) * k), 0));
+        if (v != 0.0f)
+        {
+          accessor.setValue(openvdb::Coord(i, j, k), v);
+        }
+      }
+    }
+  }
+  fog->setGridClass(openvdb::GRID_FOG_VOLUME);
+  fog->setName(scalars->GetName() ? scalars->GetName() : "density");
+  return fog;
+}
+}
+
 //------------------------------------------------------------------------------
 void vtkOpenVDBWriter::WriteData()
 {
@@ -97,43 +179,10 @@ void vtkOpenVDBWriter::WriteData()
         vtkErrorMacro("The surfaces have no cell array FragmentId (vtkFragmentLevelSet writes one).");
         return;
       }
-      std::vector<double> points(3 * surfaces->GetNumberOfPoints());
-      for (vtkIdType p = 0; p < surfaces->GetNumberOfPoints(); ++p)
+      std::vector<double> points;
+      for (const auto& entry : SurfaceFragments(surfaces, fragmentId, points))
       {
-        surfaces->GetPoint(p, &points[3 * p]);
-      }
-      std::map<vtkIdType, fracture_vtk::Fragment> fragmentOf;
-      vtkIdType npts;
-      const vtkIdType* pts;
-      vtkCellArray* polys = surfaces->GetPolys();
-      vtkIdType c = surfaces->GetNumberOfVerts() + surfaces->GetNumberOfLines();
-      for (polys->InitTraversal(); polys->GetNextCell(npts, pts); ++c)
-      {
-        if (npts != 3)
-        {
-          continue;
-        }
-        const vtkIdType id = static_cast<vtkIdType>(fragmentId->GetComponent(c, 0));
-        fracture_vtk::Fragment& f = fragmentOf[id];
-        f.Id = id;
-        for (int k = 0; k < 3; ++k)
-        {
-          f.Triangles.push_back(pts[k]);
-          for (int i = 0; i < 3; ++i)
-          {
-            f.Bounds[2 * i] = std::min(f.Bounds[2 * i], points[3 * pts[k] + i]);
-            f.Bounds[2 * i + 1] = std::max(f.Bounds[2 * i + 1], points[3 * pts[k] + i]);
-          }
-        }
-      }
-      for (auto& entry : fragmentOf)
-      {
-        fracture_vtk::Fragment& f = entry.second;
-        for (int i = 0; i < 3; ++i)
-        {
-          f.Centroid[i] = 0.5 * (f.Bounds[2 * i] + f.Bounds[2 * i + 1]);
-        }
-        tiny += addLevelSet(f, points.data()) ? 0 : 1;
+        tiny += addLevelSet(entry.second, points.data()) ? 0 : 1;
       }
     }
     else if (vtkImageData* image = vtkImageData::SafeDownCast(input))
@@ -144,35 +193,7 @@ void vtkOpenVDBWriter::WriteData()
         vtkErrorMacro("The image has no point scalars to write as a fog volume.");
         return;
       }
-      int dims[3];
-      image->GetDimensions(dims);
-      double spacing[3], origin[3];
-      image->GetSpacing(spacing);
-      image->GetOrigin(origin);
-      openvdb::FloatGrid::Ptr fog = openvdb::FloatGrid::create(0.0f);
-      openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
-      m.preScale(openvdb::Vec3d(spacing[0], spacing[1], spacing[2]));
-      m.postTranslate(openvdb::Vec3d(origin[0], origin[1], origin[2]));
-      fog->setTransform(openvdb::math::Transform::createLinearTransform(m));
-      auto accessor = fog->getAccessor();
-      for (int k = 0; k < dims[2]; ++k)
-      {
-        for (int j = 0; j < dims[1]; ++j)
-        {
-          for (int i = 0; i < dims[0]; ++i)
-          {
-            const float v = static_cast<float>(
-              scalars->GetComponent(i + dims[0] * (j + static_cast<vtkIdType>(dims[1]) * k), 0));
-            if (v != 0.0f)
-            {
-              accessor.setValue(openvdb::Coord(i, j, k), v);
-            }
-          }
-        }
-      }
-      fog->setGridClass(openvdb::GRID_FOG_VOLUME);
-      fog->setName(scalars->GetName() ? scalars->GetName() : "density");
-      grids.push_back(fog);
+      grids.push_back(FogVolume(image, scalars));
     }
     if (tiny > 0)
     {
