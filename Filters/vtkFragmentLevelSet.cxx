@@ -44,6 +44,83 @@ int vtkFragmentLevelSet::FillOutputPortInformation(int port, vtkInformation* inf
   return 1;
 }
 
+namespace
+{
+// About how many narrow-band voxels the fragments' level sets need.
+double NarrowBandVoxels(const std::vector<fracture_vtk::Fragment>& fragments, double voxelSize,
+  double relativeVoxelSize, double halfBandWidth)
+{
+  double voxels = 0.0;
+  for (const auto& f : fragments)
+  {
+    const double h = fracture_vtk::FragmentVoxelSize(f, voxelSize, relativeVoxelSize);
+    if (!fracture_vtk::TooSmall(f, h))
+    {
+      voxels += fracture::EstimateNarrowBandVoxels(f.Area, h, halfBandWidth);
+    }
+  }
+  return voxels;
+}
+
+// Output 1: one row per fragment.
+struct FragmentTable
+{
+  vtkNew<vtkIdTypeArray> Ids;
+  vtkNew<vtkDoubleArray> Volume, LevelSetVolume, Mass, Centroid, Bounds, VoxelSize;
+
+  FragmentTable()
+  {
+    this->Ids->SetName("FragmentId");
+    this->Volume->SetName("Volume");
+    this->LevelSetVolume->SetName("LevelSetVolume");
+    this->Mass->SetName("Mass");
+    this->Centroid->SetName("Centroid");
+    this->Centroid->SetNumberOfComponents(3);
+    this->Bounds->SetName("Bounds");
+    this->Bounds->SetNumberOfComponents(6);
+    this->VoxelSize->SetName("VoxelSize");
+  }
+  void Add(const fracture_vtk::Fragment& f, double levelSetVolume, double voxelSize)
+  {
+    this->Ids->InsertNextValue(f.Id);
+    this->Volume->InsertNextValue(f.Volume);
+    this->LevelSetVolume->InsertNextValue(levelSetVolume);
+    this->Mass->InsertNextValue(f.Mass);
+    this->Centroid->InsertNextTuple(f.Centroid);
+    this->Bounds->InsertNextTuple(f.Bounds);
+    this->VoxelSize->InsertNextValue(voxelSize);
+  }
+  void AddTo(vtkTable* table)
+  {
+    table->AddColumn(this->Ids);
+    for (vtkDoubleArray* column : { this->Volume.Get(), this->LevelSetVolume.Get(),
+           this->Mass.Get(), this->Centroid.Get(), this->Bounds.Get(), this->VoxelSize.Get() })
+    {
+      table->AddColumn(column);
+    }
+  }
+};
+
+// Output 0: the level set's zero surface appended, its triangles tagged with the fragment.
+void AppendSurface(const openvdb::FloatGrid& grid, double adaptivity, vtkIdType fragment,
+  vtkPoints* points, vtkCellArray* triangles, vtkIdTypeArray* fragmentOfTriangle)
+{
+  std::vector<double> sp;
+  std::vector<std::int64_t> st;
+  fracture::LevelSetSurface(grid, adaptivity, sp, st);
+  const vtkIdType offset = points->GetNumberOfPoints();
+  for (std::size_t p = 0; p < sp.size(); p += 3)
+  {
+    points->InsertNextPoint(&sp[p]);
+  }
+  for (std::size_t t = 0; t < st.size(); t += 3)
+  {
+    triangles->InsertNextCell({ offset + st[t], offset + st[t + 1], offset + st[t + 2] });
+    fragmentOfTriangle->InsertNextValue(fragment);
+  }
+}
+}
+
 //------------------------------------------------------------------------------
 int vtkFragmentLevelSet::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -76,15 +153,8 @@ int vtkFragmentLevelSet::RequestData(
     return 0;
   }
   // Refuse a voxel size that needs too much memory before any grid exists.
-  double voxels = 0.0;
-  for (const auto& f : fragments)
-  {
-    const double h = fracture_vtk::FragmentVoxelSize(f, this->VoxelSize, this->RelativeVoxelSize);
-    if (!fracture_vtk::TooSmall(f, h))
-    {
-      voxels += fracture::EstimateNarrowBandVoxels(f.Area, h, this->HalfBandWidth);
-    }
-  }
+  const double voxels =
+    NarrowBandVoxels(fragments, this->VoxelSize, this->RelativeVoxelSize, this->HalfBandWidth);
   if (voxels > this->MaxVoxels)
   {
     vtkErrorMacro("The voxel size needs about " << voxels << " narrow-band voxels, more than "
@@ -97,17 +167,7 @@ int vtkFragmentLevelSet::RequestData(
   vtkNew<vtkCellArray> triangles;
   vtkNew<vtkIdTypeArray> surfaceFragment;
   surfaceFragment->SetName("FragmentId");
-  vtkNew<vtkIdTypeArray> ids;
-  ids->SetName("FragmentId");
-  vtkNew<vtkDoubleArray> volume, levelSetVolume, mass, centroid, bounds, voxelSize;
-  volume->SetName("Volume");
-  levelSetVolume->SetName("LevelSetVolume");
-  mass->SetName("Mass");
-  centroid->SetName("Centroid");
-  centroid->SetNumberOfComponents(3);
-  bounds->SetName("Bounds");
-  bounds->SetNumberOfComponents(6);
-  voxelSize->SetName("VoxelSize");
+  FragmentTable rows;
   vtkIdType tiny = 0;
   for (std::size_t i = 0; i < fragments.size(); ++i)
   {
@@ -131,27 +191,9 @@ int vtkFragmentLevelSet::RequestData(
         return 0;
       }
       lsVolume = fracture::InteriorVolume(*grid);
-      std::vector<double> sp;
-      std::vector<std::int64_t> st;
-      fracture::LevelSetSurface(*grid, this->Adaptivity, sp, st);
-      const vtkIdType offset = outPoints->GetNumberOfPoints();
-      for (std::size_t p = 0; p < sp.size(); p += 3)
-      {
-        outPoints->InsertNextPoint(&sp[p]);
-      }
-      for (std::size_t t = 0; t < st.size(); t += 3)
-      {
-        triangles->InsertNextCell({ offset + st[t], offset + st[t + 1], offset + st[t + 2] });
-        surfaceFragment->InsertNextValue(f.Id);
-      }
+      AppendSurface(*grid, this->Adaptivity, f.Id, outPoints, triangles, surfaceFragment);
     }
-    ids->InsertNextValue(f.Id);
-    volume->InsertNextValue(f.Volume);
-    levelSetVolume->InsertNextValue(lsVolume);
-    mass->InsertNextValue(f.Mass);
-    centroid->InsertNextTuple(f.Centroid);
-    bounds->InsertNextTuple(f.Bounds);
-    voxelSize->InsertNextValue(h);
+    rows.Add(f, lsVolume, h);
     this->UpdateProgress(static_cast<double>(i + 1) / fragments.size());
     if (this->GetAbortExecute())
     {
@@ -161,12 +203,7 @@ int vtkFragmentLevelSet::RequestData(
   surfaces->SetPoints(outPoints);
   surfaces->SetPolys(triangles);
   surfaces->GetCellData()->AddArray(surfaceFragment);
-  table->AddColumn(ids);
-  for (vtkDoubleArray* column : { volume.Get(), levelSetVolume.Get(), mass.Get(), centroid.Get(),
-         bounds.Get(), voxelSize.Get() })
-  {
-    table->AddColumn(column);
-  }
+  rows.AddTo(table);
   if (tiny > 0)
   {
     vtkWarningMacro(<< tiny << " fragments are smaller than a voxel and got no level set "
