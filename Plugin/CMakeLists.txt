@@ -8,4 +8,5 @@ paraview_add_plugin(BrittleFracture
     FractureCriterion.xml
     FractureSplit.xml
     FragmentLevelSet.xml
+    OpenVDBWriter.xml
     TetGenTetrahedralize.xml)

@@ -41,6 +41,16 @@ split = FractureSplit(Input=criterion)  # noqa: F821
 check(split, "Fracture Split")
 levels = FragmentLevelSet(Input=split)  # noqa: F821
 check(levels, "Fragment Level Set")
+# The writer proxy (Plugin/OpenVDBWriter.xml) is what File > Save Data picks for .vdb.
+import tempfile  # noqa: E402
+from paraview.simple import SaveData  # noqa: E402
+vdb = os.path.join(tempfile.mkdtemp(), "fragments.vdb")
+SaveData(vdb, proxy=split)
+with open(vdb, "rb") as f:
+    magic = f.read(8)
+print("OpenVDB writer:", os.path.getsize(vdb), "bytes")
+if magic[:4] != b" BDV":  # OpenVDB's magic number 0x56444220, little-endian
+    failures.append(f"Save Data to .vdb did not write an OpenVDB file (starts {magic!r})")
 simulation = BrittleFractureSimulation(Input=tets)  # noqa: F821
 simulation.EndTime = 2e-4  # the default end is the paper's; a few steps are enough here
 check(simulation, "Brittle Fracture Simulation")
