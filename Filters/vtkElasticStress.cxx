@@ -384,10 +384,9 @@ vtkSmartPointer<vtkDoubleArray> TakePrevious(
 
 // An output array: a recycled one, else new. Large new ones get memory that the kernel may
 // back with transparent huge pages (Linux, THP in `madvise` mode): fresh output memory then
-// faults in 2 MB at a time instead of 4 kB, which halved the cost of its first write here
-// (605 MB: 0.11 s, not 0.22 s). `zeroed` arrays start at zero; new ones come from calloc
-// (fresh pages are zero already, and they fault in where the threads first add to them
-// instead of in a serial fill).
+// faults in 2 MB at a time instead of 4 kB, which halves the cost of its first write.
+// `zeroed` arrays start at zero; new ones come from calloc (fresh pages are zero already,
+// and they fault in where the threads first add to them instead of in a serial fill).
 vtkSmartPointer<vtkDoubleArray> NewArray(bool wanted, const char* name, int components,
   vtkIdType tuples, vtkFieldData* previous, bool zeroed = false)
 {

@@ -290,9 +290,9 @@ void FractureSimulation::InitializeStep()
 void FractureSimulation::SetParallelFor(ParallelForFunction parallelFor)
 {
   // A threaded loop costs about 0.1 ms to start (VTK 9.2's STDThread backend starts its
-  // threads every time), more than a loop over a few thousand tets or nodes takes (bowl-4,
-  // 7,483 tets, 5 ms: 12.1 s so, 17.3 s with loops of 2,000 items threaded). A surface point's
-  // contact pair search costs about as much as 50 tets' forces.
+  // threads every time), more than a loop over a few thousand tets or nodes takes (the
+  // measurements are in Documentation/Performance.md). A surface point's contact pair search
+  // costs about as much as 50 tets' forces.
   auto from = [parallelFor](Id fewest) {
     return [parallelFor, fewest](Id count, const std::function<void(Id, Id)>& body) {
       if (count < fewest)
