@@ -1,6 +1,7 @@
 #include "vtkTetGenTetrahedralize.h"
 
 #include "FractureDistributed.h"
+#include "FractureTetGenRunner.h"
 #include "SurfaceTopology.h"
 
 #include "vtkAppendPolyData.h"
@@ -33,211 +34,18 @@
 
 #include <tetgen.h>
 
-#include <pthread.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cerrno>
-#include <exception>
-#include <new>
 #include <vector>
 
 vtkStandardNewMacro(vtkTetGenTetrahedralize);
 
 namespace
 {
-// TetGen ends with `throw code` when built as a library; say what each code means.
-const char* TetGenErrorText(int code)
-{
-  switch (code)
-  {
-    case 1:
-      return "TetGen ran out of memory; use a coarser mesh (larger MaxVolume)";
-    case 2:
-      return "TetGen hit an internal error; try other switches or clean the surface";
-    case 3:
-      return "the surface intersects itself; repair it (e.g. remove overlapping shells "
-             "or fix crossing triangles) so that every shell is a simple closed surface";
-    case 4:
-      return "the surface has a feature smaller than TetGen's tolerance (nearly "
-             "coincident points or sliver triangles); clean or remesh the surface";
-    case 5:
-      return "two facets of the surface are too close to each other; remesh the surface "
-             "or enable PreserveSurface";
-    case 10:
-      return "TetGen rejected the input (check the switches and the surface)";
-    default:
-      return "TetGen failed";
-  }
-}
-
-// What TetGen made, copied out of its tetgenio.
-struct TetGenResult
-{
-  int Code = 0;   // TetGen's error code (its `throw`), 0 on success
-  int Signal = 0; // the signal that ended TetGen's process, if any
-  int Corners = 4;
-  std::vector<double> Points;
-  std::vector<int> Tets;
-  std::vector<int> Regions; // first tet attribute, when TetGen wrote one
-};
-
-// TetGen 1.5.0 cannot report an error safely: terminatetetgen() frees the mesh and throws,
-// and the unwinding destructor of the same mesh frees it again, so catching the error
-// crashes the process. TetGen therefore runs in a forked child, on a thread of its own so
-// that no handler exists anywhere on its stack: an error then calls std::terminate without
-// unwinding, and the terminate handler reports the code. The parent waits (polling the
-// abort flag, killing the child on abort) and reads the mesh back from a temporary file.
-FILE* ChildResultFile = nullptr;
-
-void WriteAll(FILE* f, const void* data, std::size_t bytes)
-{
-  if (bytes && std::fwrite(data, 1, bytes, f) != bytes)
-  {
-    _exit(3);
-  }
-}
-
-[[noreturn]] void ReportTetGenError()
-{
-  int header[5] = { 2 /* unknown */, 0, 0, 0, 0 };
-  try
-  {
-    throw;
-  }
-  catch (int code)
-  {
-    header[0] = code;
-  }
-  catch (const std::bad_alloc&)
-  {
-    header[0] = 1;
-  }
-  catch (...)
-  {
-  }
-  WriteAll(ChildResultFile, header, sizeof(header));
-  std::fflush(ChildResultFile);
-  _exit(0);
-}
-
-struct ChildJob
-{
-  char* Switches;
-  tetgenio* In;
-};
-
-extern "C" void* RunTetGenInChild(void* arg)
-{
-  ChildJob* job = static_cast<ChildJob*>(arg);
-  tetgenio out;
-  tetrahedralize(job->Switches, job->In, &out);
-  const int attributes = out.numberoftetrahedronattributes;
-  int header[5] = { 0, out.numberofpoints, out.numberoftetrahedra, out.numberofcorners,
-    attributes > 0 ? 1 : 0 };
-  WriteAll(ChildResultFile, header, sizeof(header));
-  WriteAll(ChildResultFile, out.pointlist, sizeof(double) * 3 * out.numberofpoints);
-  WriteAll(ChildResultFile, out.tetrahedronlist,
-    sizeof(int) * out.numberofcorners * out.numberoftetrahedra);
-  std::vector<int> regions(attributes > 0 ? out.numberoftetrahedra : 0);
-  for (std::size_t c = 0; c < regions.size(); ++c)
-  {
-    regions[c] = static_cast<int>(out.tetrahedronattributelist[c * attributes]);
-  }
-  WriteAll(ChildResultFile, regions.data(), sizeof(int) * regions.size());
-  std::fflush(ChildResultFile);
-  _exit(0);
-}
-
-template <typename T>
-bool ReadAll(FILE* f, std::vector<T>& v, std::size_t count)
-{
-  v.resize(count);
-  return std::fread(v.data(), sizeof(T), count, f) == count;
-}
-
-bool RunTetGen(const std::string& switches, tetgenio& in, TetGenResult& result, vtkAlgorithm* self)
-{
-  std::vector<char> buffer(switches.begin(), switches.end());
-  buffer.push_back('\0');
-  FILE* file = std::tmpfile();
-  if (!file)
-  {
-    result.Code = 10;
-    return false;
-  }
-  std::fflush(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0)
-  {
-    ChildResultFile = file;
-    std::set_terminate(ReportTetGenError);
-    ChildJob job{ buffer.data(), &in };
-    pthread_t thread;
-    if (pthread_create(&thread, nullptr, RunTetGenInChild, &job) != 0)
-    {
-      _exit(4);
-    }
-    pthread_join(thread, nullptr);
-    _exit(5);
-  }
-  int status = 0;
-  bool finished = pid < 0;
-  while (!finished)
-  {
-    const pid_t done = waitpid(pid, &status, WNOHANG);
-    if (done == pid || (done < 0 && errno != EINTR))
-    {
-      finished = true;
-    }
-    else if (self->GetAbortExecute())
-    {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      std::fclose(file);
-      return false;
-    }
-    else
-    {
-      usleep(2000);
-    }
-  }
-  bool ok = false;
-  if (pid < 0)
-  {
-    result.Code = 1;
-  }
-  else if (WIFSIGNALED(status))
-  {
-    result.Signal = WTERMSIG(status);
-  }
-  else
-  {
-    int header[5] = { 2, 0, 0, 0, 0 };
-    std::rewind(file);
-    if (WEXITSTATUS(status) == 0 && std::fread(header, sizeof(int), 5, file) == 5)
-    {
-      result.Code = header[0];
-      result.Corners = header[3];
-      ok = header[0] == 0 && ReadAll(file, result.Points, 3 * std::size_t(header[1])) &&
-        ReadAll(file, result.Tets, std::size_t(header[3]) * header[2]) &&
-        ReadAll(file, result.Regions, header[4] ? std::size_t(header[2]) : 0);
-    }
-    else
-    {
-      result.Code = 2;
-    }
-  }
-  std::fclose(file);
-  return ok;
-}
-
 // A point just inside the shell, next to the centre of its largest triangle.
 bool PointInsideShell(const std::vector<double>& points, const std::vector<std::int64_t>& tris,
   const std::vector<int>& shellOfTriangle, int shell, vtkSelectEnclosedPoints* inside,
@@ -530,6 +338,27 @@ std::string vtkTetGenTetrahedralize::GetEffectiveSwitches(
 }
 
 //------------------------------------------------------------------------------
+// What the steps of RequestData hand on to each other: the surface TetGen meshes, what the
+// checks learned about it, and TetGen's mesh.
+struct vtkTetGenTetrahedralize::MeshingState
+{
+  vtkSmartPointer<vtkPolyData> Polygons;  // the input's polygons, repaired when asked for
+  RepairCounts Repairs;                   // what Repair changed
+  vtkSmartPointer<vtkPolyData> Triangles; // merged and triangulated; its point data is passed on
+  vtkIdType NumberOfPoints = 0;
+  std::size_t NumberOfTriangles = 0;
+  std::vector<double> Points;       // the triangles' points, 3 coordinates each
+  std::vector<std::int64_t> Tris;   // 3 point ids per triangle
+  vtkDataArray* MeshSize = nullptr; // the wanted edge length per point, when given
+  fracture::SurfaceTopology Topology;
+  std::vector<double> ShellVolume;
+  double EnclosedVolume = 0.0;
+  std::vector<double> Holes;   // a point inside each hole
+  std::vector<double> Regions; // TetGen's region list: a point inside, the region, no bound
+  fracture_vtk::TetGenResult Result;
+};
+
+//------------------------------------------------------------------------------
 int vtkTetGenTetrahedralize::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -550,7 +379,67 @@ int vtkTetGenTetrahedralize::RequestData(
     return 0;
   }
 
-  // 1. The surface as polygons only (lines and vertices are not part of a boundary).
+  // The surface TetGen meshes: its polygons (repaired when asked for) as checked triangles.
+  MeshingState state;
+  if (!this->ExtractPolygons(input, state))
+  {
+    return 0;
+  }
+  if (this->Repair)
+  {
+    state.Polygons = ::Repair(state.Polygons, this->RepairTolerance, state.Repairs);
+  }
+  this->Triangulate(state);
+  if (!this->CheckMeshSize(state) || !this->CheckTopology(state) ||
+    !this->FindHolesAndRegions(state))
+  {
+    return 0;
+  }
+  const bool severalRegions = state.Regions.size() > 5;
+  const std::string switches =
+    this->GetEffectiveSwitches(state.EnclosedVolume, severalRegions, state.MeshSize != nullptr);
+  vtkDebugMacro("TetGen switches: " << switches);
+
+  this->UpdateProgress(0.1);
+  if (this->GetAbortExecute())
+  {
+    return 0;
+  }
+
+  // TetGen runs in a child process (FractureTetGenRunner.h); the filter needs linear tets.
+  if (!this->Tetrahedralize(state, switches, severalRegions))
+  {
+    return 0;
+  }
+  this->UpdateProgress(0.9);
+  if (this->GetAbortExecute())
+  {
+    return 0;
+  }
+  const fracture_vtk::TetGenResult& result = state.Result;
+  const vtkIdType numberOfTets = static_cast<vtkIdType>(result.Tets.size() / 4);
+  if (numberOfTets == 0 || result.Corners != 4)
+  {
+    vtkErrorMacro("TetGen produced " << numberOfTets << " tetrahedra with " << result.Corners
+                                     << " corners (switches \"" << switches
+                                     << "\"); the filter needs linear tetrahedra, so drop "
+                                        "`o2` and keep `p`.");
+    return 0;
+  }
+
+  this->BuildOutput(state, output);
+  if (this->Repair)
+  {
+    this->AddRepairReport(state, output);
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+// 1. The surface as polygons only (lines and vertices are not part of a boundary).
+bool vtkTetGenTetrahedralize::ExtractPolygons(vtkDataSet* input, MeshingState& state)
+{
   vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(input);
   if (!surface)
   {
@@ -566,7 +455,7 @@ int vtkTetGenTetrahedralize::RequestData(
                                                 << surface->GetNumberOfVerts()
                                                 << " vertices): a volume can only be meshed "
                                                    "inside a closed surface of polygons.");
-    return 0;
+    return false;
   }
   for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
   {
@@ -576,7 +465,7 @@ int vtkTetGenTetrahedralize::RequestData(
     {
       vtkErrorMacro("Point " << i << " of the surface has a NaN or infinite coordinate; "
                              << "fix or remove it before tetrahedralizing.");
-      return 0;
+      return false;
     }
   }
   vtkSmartPointer<vtkPolyData> polygons = vtkSmartPointer<vtkPolyData>::New();
@@ -584,16 +473,17 @@ int vtkTetGenTetrahedralize::RequestData(
   polygons->SetPolys(surface->GetPolys());
   polygons->SetStrips(surface->GetStrips());
   polygons->GetPointData()->PassData(surface->GetPointData());
-  RepairCounts repairs;
-  if (this->Repair)
-  {
-    polygons = ::Repair(polygons, this->RepairTolerance, repairs);
-  }
+  state.Polygons = polygons;
+  return true;
+}
 
-  // 2. Merge exactly coincident points (faces written separately, e.g. by vtkCubeSource)
-  // and split polygons into triangles.
+//------------------------------------------------------------------------------
+// 2. Merge exactly coincident points (faces written separately, e.g. by vtkCubeSource)
+// and split polygons into triangles; TetGen gets their points and ids as flat arrays.
+void vtkTetGenTetrahedralize::Triangulate(MeshingState& state)
+{
   vtkNew<vtkStaticCleanPolyData> clean;
-  clean->SetInputData(polygons);
+  clean->SetInputData(state.Polygons);
   clean->SetTolerance(0.0);
   clean->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
   vtkNew<vtkTriangleFilter> triangulate;
@@ -602,15 +492,17 @@ int vtkTetGenTetrahedralize::RequestData(
   triangulate->PassVertsOff();
   triangulate->Update();
   vtkPolyData* triangles = triangulate->GetOutput();
+  state.Triangles = triangles;
   this->UpdateProgress(0.05);
 
   const vtkIdType numberOfPoints = triangles->GetNumberOfPoints();
-  std::vector<double> points(3 * numberOfPoints);
+  std::vector<double>& points = state.Points;
+  points.resize(3 * numberOfPoints);
   for (vtkIdType i = 0; i < numberOfPoints; ++i)
   {
     triangles->GetPoint(i, &points[3 * i]);
   }
-  std::vector<std::int64_t> tris;
+  std::vector<std::int64_t>& tris = state.Tris;
   tris.reserve(3 * triangles->GetNumberOfPolys());
   {
     vtkIdType npts;
@@ -621,10 +513,16 @@ int vtkTetGenTetrahedralize::RequestData(
       tris.insert(tris.end(), pts, pts + 3);
     }
   }
-  const std::size_t numberOfTriangles = tris.size() / 3;
+  state.NumberOfPoints = numberOfPoints;
+  state.NumberOfTriangles = tris.size() / 3;
+}
 
-  // The wanted edge length per surface point, when the surface has the array.
-  vtkDataArray* meshSize = this->GetInputArrayToProcess(0, triangles);
+//------------------------------------------------------------------------------
+// The wanted edge length per surface point, when the surface has the array.
+bool vtkTetGenTetrahedralize::CheckMeshSize(MeshingState& state)
+{
+  vtkDataArray* meshSize = this->GetInputArrayToProcess(0, state.Triangles);
+  state.MeshSize = meshSize;
   if (meshSize)
   {
     if (meshSize->GetNumberOfComponents() != 1)
@@ -632,9 +530,9 @@ int vtkTetGenTetrahedralize::RequestData(
       vtkErrorMacro("The mesh size array " << meshSize->GetName() << " has "
                                            << meshSize->GetNumberOfComponents()
                                            << " components; give one edge length per point.");
-      return 0;
+      return false;
     }
-    for (vtkIdType i = 0; i < numberOfPoints; ++i)
+    for (vtkIdType i = 0; i < state.NumberOfPoints; ++i)
     {
       const double h = meshSize->GetComponent(i, 0);
       if (!(h > 0.0) || !std::isfinite(h))
@@ -643,13 +541,20 @@ int vtkTetGenTetrahedralize::RequestData(
                                              << " at point " << i
                                              << "; every edge length must be positive and "
                                                 "finite.");
-        return 0;
+        return false;
       }
     }
   }
+  return true;
+}
 
-  // 3. Topology: closed, manifold shells.
-  const fracture::SurfaceTopology topology = fracture::AnalyzeSurface(tris.data(), numberOfTriangles);
+//------------------------------------------------------------------------------
+// 3. Topology: closed, manifold shells.
+bool vtkTetGenTetrahedralize::CheckTopology(MeshingState& state)
+{
+  const std::size_t numberOfTriangles = state.NumberOfTriangles;
+  state.Topology = fracture::AnalyzeSurface(state.Tris.data(), numberOfTriangles);
+  const fracture::SurfaceTopology& topology = state.Topology;
   if (numberOfTriangles == 0 || topology.BoundaryEdges > 0)
   {
     vtkErrorMacro("The surface is open: " << topology.BoundaryEdges
@@ -657,7 +562,7 @@ int vtkTetGenTetrahedralize::RequestData(
                                              "Repair (it merges near points and fills holes), "
                                              "or close the holes (e.g. vtkFillHolesFilter) "
                                              "first.");
-    return 0;
+    return false;
   }
   if (topology.NonManifoldEdges > 0)
   {
@@ -665,18 +570,28 @@ int vtkTetGenTetrahedralize::RequestData(
                                                   << " edges are shared by three or more "
                                                      "triangles. Separate the shells that "
                                                      "touch along those edges.");
-    return 0;
+    return false;
   }
-  const std::vector<double> shellVolume =
-    fracture::ShellVolumes(points.data(), tris.data(), numberOfTriangles, topology);
+  state.ShellVolume =
+    fracture::ShellVolumes(state.Points.data(), state.Tris.data(), numberOfTriangles, topology);
   double enclosedVolume = 0.0;
-  for (double v : shellVolume)
+  for (double v : state.ShellVolume)
   {
     enclosedVolume += std::abs(v);
   }
+  state.EnclosedVolume = enclosedVolume;
+  return true;
+}
 
-  // 4. Several shells: nesting depth decides between hole (odd) and region (even).
-  std::vector<double> holes, regions;
+//------------------------------------------------------------------------------
+// 4. Several shells: nesting depth decides between hole (odd) and region (even).
+bool vtkTetGenTetrahedralize::FindHolesAndRegions(MeshingState& state)
+{
+  const fracture::SurfaceTopology& topology = state.Topology;
+  const std::vector<double>& points = state.Points;
+  const std::vector<std::int64_t>& tris = state.Tris;
+  std::vector<double>& holes = state.Holes;
+  std::vector<double>& regions = state.Regions;
   if (topology.NumberOfShells > 1)
   {
     const int n = topology.NumberOfShells;
@@ -685,7 +600,7 @@ int vtkTetGenTetrahedralize::RequestData(
     for (int s = 0; s < n; ++s)
     {
       vtkNew<vtkCellArray> shellPolys;
-      for (std::size_t t = 0; t < numberOfTriangles; ++t)
+      for (std::size_t t = 0; t < state.NumberOfTriangles; ++t)
       {
         if (topology.ShellOfTriangle[t] == s)
         {
@@ -693,7 +608,7 @@ int vtkTetGenTetrahedralize::RequestData(
         }
       }
       vtkNew<vtkPolyData> shell;
-      shell->SetPoints(triangles->GetPoints());
+      shell->SetPoints(state.Triangles->GetPoints());
       shell->SetPolys(shellPolys);
       inside[s] = vtkSmartPointer<vtkSelectEnclosedPoints>::New();
       inside[s]->SetTolerance(1e-9);
@@ -701,7 +616,7 @@ int vtkTetGenTetrahedralize::RequestData(
       if (!PointInsideShell(points, tris, topology.ShellOfTriangle, s, inside[s], &seeds[3 * s]))
       {
         vtkErrorMacro("Shell " << s << " of the surface encloses no volume; remove it.");
-        return 0;
+        return false;
       }
     }
     int region = 0;
@@ -715,7 +630,7 @@ int vtkTetGenTetrahedralize::RequestData(
       if (depth % 2 == 1)
       {
         holes.insert(holes.end(), &seeds[3 * s], &seeds[3 * s] + 3);
-        enclosedVolume -= 2.0 * std::abs(shellVolume[s]);
+        state.EnclosedVolume -= 2.0 * std::abs(state.ShellVolume[s]);
       }
       else
       {
@@ -729,17 +644,20 @@ int vtkTetGenTetrahedralize::RequestData(
       i->Complete();
     }
   }
-  const bool severalRegions = regions.size() > 5;
-  const std::string switches = this->GetEffectiveSwitches(enclosedVolume, severalRegions, meshSize != nullptr);
-  vtkDebugMacro("TetGen switches: " << switches);
+  return true;
+}
 
-  this->UpdateProgress(0.1);
-  if (this->GetAbortExecute())
-  {
-    return 0;
-  }
-
-  // 5. TetGen. tetgenio frees its lists with delete[], so they are allocated with new[].
+//------------------------------------------------------------------------------
+// 5. TetGen. tetgenio frees its lists with delete[], so they are allocated with new[].
+bool vtkTetGenTetrahedralize::Tetrahedralize(
+  MeshingState& state, const std::string& switches, bool severalRegions)
+{
+  const vtkIdType numberOfPoints = state.NumberOfPoints;
+  const std::size_t numberOfTriangles = state.NumberOfTriangles;
+  const std::vector<double>& points = state.Points;
+  const std::vector<double>& holes = state.Holes;
+  const std::vector<double>& regions = state.Regions;
+  vtkDataArray* meshSize = state.MeshSize;
   tetgenio in;
   in.firstnumber = 0;
   in.numberofpoints = static_cast<int>(numberOfPoints);
@@ -758,7 +676,7 @@ int vtkTetGenTetrahedralize::RequestData(
     f.polygonlist->vertexlist = new int[3];
     for (int k = 0; k < 3; ++k)
     {
-      f.polygonlist->vertexlist[k] = static_cast<int>(tris[3 * t + k]);
+      f.polygonlist->vertexlist[k] = static_cast<int>(state.Tris[3 * t + k]);
     }
   }
   if (meshSize)
@@ -783,12 +701,13 @@ int vtkTetGenTetrahedralize::RequestData(
     std::copy(regions.begin(), regions.end(), in.regionlist);
   }
 
-  TetGenResult result;
-  if (!RunTetGen(switches, in, result, this))
+  fracture_vtk::TetGenResult& result = state.Result;
+  if (!fracture_vtk::RunTetGen(
+        switches, in, result, [this]() { return this->GetAbortExecute() != 0; }))
   {
     if (this->GetAbortExecute())
     {
-      return 0;
+      return false;
     }
     if (result.Signal != 0)
     {
@@ -800,26 +719,20 @@ int vtkTetGenTetrahedralize::RequestData(
     else
     {
       vtkErrorMacro("TetGen failed (code " << result.Code << ") with switches \"" << switches
-                                           << "\": " << TetGenErrorText(result.Code) << ".");
+                                           << "\": " << fracture_vtk::TetGenErrorText(result.Code)
+                                           << ".");
     }
-    return 0;
+    return false;
   }
-  this->UpdateProgress(0.9);
-  if (this->GetAbortExecute())
-  {
-    return 0;
-  }
-  const vtkIdType numberOfTets = static_cast<vtkIdType>(result.Tets.size() / 4);
-  if (numberOfTets == 0 || result.Corners != 4)
-  {
-    vtkErrorMacro("TetGen produced " << numberOfTets << " tetrahedra with " << result.Corners
-                                     << " corners (switches \"" << switches
-                                     << "\"); the filter needs linear tetrahedra, so drop "
-                                        "`o2` and keep `p`.");
-    return 0;
-  }
+  return true;
+}
 
-  // 6. The output grid, every tet positive in VTK's order.
+//------------------------------------------------------------------------------
+// 6. The output grid, every tet positive in VTK's order.
+void vtkTetGenTetrahedralize::BuildOutput(const MeshingState& state, vtkUnstructuredGrid* output)
+{
+  const fracture_vtk::TetGenResult& result = state.Result;
+  const vtkIdType numberOfTets = static_cast<vtkIdType>(result.Tets.size() / 4);
   const vtkIdType numberOfOutputPoints = static_cast<vtkIdType>(result.Points.size() / 3);
   const double* outXYZ = result.Points.data();
   vtkNew<vtkPoints> outPoints;
@@ -859,12 +772,12 @@ int vtkTetGenTetrahedralize::RequestData(
   output->GetCellData()->AddArray(regionId);
 
   // TetGen keeps the input points first and in order; added points get null values.
-  vtkPointData* inPD = triangles->GetPointData();
+  vtkPointData* inPD = state.Triangles->GetPointData();
   vtkPointData* outPD = output->GetPointData();
   outPD->CopyAllocate(inPD, numberOfOutputPoints);
   for (vtkIdType i = 0; i < numberOfOutputPoints; ++i)
   {
-    if (i < numberOfPoints)
+    if (i < state.NumberOfPoints)
     {
       outPD->CopyData(inPD, i, i);
     }
@@ -873,36 +786,37 @@ int vtkTetGenTetrahedralize::RequestData(
       outPD->NullData(i);
     }
   }
-  if (this->Repair)
+}
+
+//------------------------------------------------------------------------------
+// What the repair changed: a one-row table in field data, and one warning line.
+void vtkTetGenTetrahedralize::AddRepairReport(const MeshingState& state, vtkUnstructuredGrid* output)
+{
+  const RepairCounts& repairs = state.Repairs;
+  const vtkIdType changed[6] = { repairs.MergedPoints, repairs.Degenerate, repairs.Duplicates,
+    repairs.FilledTriangles, repairs.Flipped, repairs.UnitedShells };
+  const char* names[6] = { "MergedPoints", "DegenerateTriangles", "DuplicateTriangles",
+    "HoleTriangles", "FlippedTriangles", "UnitedShells" };
+  vtkNew<vtkIdTypeArray> report;
+  report->SetName("RepairReport");
+  report->SetNumberOfComponents(6);
+  for (int k = 0; k < 6; ++k)
   {
-    // What the repair changed: a one-row table in field data, and one warning line.
-    const vtkIdType changed[6] = { repairs.MergedPoints, repairs.Degenerate, repairs.Duplicates,
-      repairs.FilledTriangles, repairs.Flipped, repairs.UnitedShells };
-    const char* names[6] = { "MergedPoints", "DegenerateTriangles", "DuplicateTriangles",
-      "HoleTriangles", "FlippedTriangles", "UnitedShells" };
-    vtkNew<vtkIdTypeArray> report;
-    report->SetName("RepairReport");
-    report->SetNumberOfComponents(6);
-    for (int k = 0; k < 6; ++k)
-    {
-      report->SetComponentName(k, names[k]);
-    }
-    report->InsertNextTypedTuple(changed);
-    output->GetFieldData()->AddArray(report);
-    if (std::any_of(changed, changed + 6, [](vtkIdType n) { return n > 0; }))
-    {
-      vtkWarningMacro("Repair merged " << repairs.MergedPoints << " points, dropped "
-                                       << repairs.Degenerate << " degenerate and "
-                                       << repairs.Duplicates << " duplicate triangles, filled "
-                                          "holes with "
-                                       << repairs.FilledTriangles << " triangles, flipped "
-                                       << repairs.Flipped << " and united "
-                                       << repairs.UnitedShells
-                                       << " pairs of crossing shells (field data RepairReport).");
-    }
+    report->SetComponentName(k, names[k]);
   }
-  this->UpdateProgress(1.0);
-  return 1;
+  report->InsertNextTypedTuple(changed);
+  output->GetFieldData()->AddArray(report);
+  if (std::any_of(changed, changed + 6, [](vtkIdType n) { return n > 0; }))
+  {
+    vtkWarningMacro("Repair merged " << repairs.MergedPoints << " points, dropped "
+                                     << repairs.Degenerate << " degenerate and "
+                                     << repairs.Duplicates << " duplicate triangles, filled "
+                                        "holes with "
+                                     << repairs.FilledTriangles << " triangles, flipped "
+                                     << repairs.Flipped << " and united "
+                                     << repairs.UnitedShells
+                                     << " pairs of crossing shells (field data RepairReport).");
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -166,6 +166,22 @@ protected:
 private:
   vtkTetGenTetrahedralize(const vtkTetGenTetrahedralize&) = delete;
   void operator=(const vtkTetGenTetrahedralize&) = delete;
+
+  ///@{
+  /**
+   * The steps of RequestData, in order. MeshingState carries what one step hands the next;
+   * a step that returns false has reported its error.
+   */
+  struct MeshingState;
+  bool ExtractPolygons(vtkDataSet* input, MeshingState& state);
+  void Triangulate(MeshingState& state);
+  bool CheckMeshSize(MeshingState& state);
+  bool CheckTopology(MeshingState& state);
+  bool FindHolesAndRegions(MeshingState& state);
+  bool Tetrahedralize(MeshingState& state, const std::string& switches, bool severalRegions);
+  void BuildOutput(const MeshingState& state, vtkUnstructuredGrid* output);
+  void AddRepairReport(const MeshingState& state, vtkUnstructuredGrid* output);
+  ///@}
 };
 
 #endif
