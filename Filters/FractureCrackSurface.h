@@ -42,7 +42,8 @@ inline void BuildCrackSurface(const fracture::CrackRemesher& mesh, vtkPoints* po
   }
   std::vector<Id> parent(crackFaces.size());
   std::iota(parent.begin(), parent.end(), 0);
-  auto root = [&parent](Id i) {
+  auto root = [&parent](Id i)
+  {
     while (parent[i] != i)
     {
       parent[i] = parent[parent[i]];
@@ -61,7 +62,8 @@ inline void BuildCrackSurface(const fracture::CrackRemesher& mesh, vtkPoints* po
       {
         std::swap(a, b);
       }
-      const std::uint64_t key = (static_cast<std::uint64_t>(a) << 32) ^ static_cast<std::uint64_t>(b);
+      const std::uint64_t key =
+        (static_cast<std::uint64_t>(a) << 32) ^ static_cast<std::uint64_t>(b);
       auto [it, first] = edgeOwner.emplace(key, static_cast<Id>(c));
       if (!first)
       {
@@ -79,7 +81,8 @@ inline void BuildCrackSurface(const fracture::CrackRemesher& mesh, vtkPoints* po
   std::unordered_map<Id, Id> sheet;
   for (std::size_t c = 0; c < crackFaces.size(); ++c)
   {
-    crackId->SetValue(c, sheet.emplace(root(static_cast<Id>(c)), static_cast<Id>(sheet.size())).first->second);
+    crackId->SetValue(
+      c, sheet.emplace(root(static_cast<Id>(c)), static_cast<Id>(sheet.size())).first->second);
     opening->SetValue(c, openingTime(&faces[3 * crackFaces[c]]));
   }
   cracks->SetPoints(points);

@@ -27,9 +27,9 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
-#include <array>
 #include <cstring>
 #include <string>
 #include <unordered_map>
@@ -47,7 +47,8 @@ inline int NumberOfPieces(vtkInformationVector* outputVector)
 }
 
 // For RequestUpdateExtent: the downstream request plus one ghost level when there are pieces.
-inline void RequestOneMoreGhostLevel(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+inline void RequestOneMoreGhostLevel(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInformation* in = inputVector[0]->GetInformationObject(0);
   vtkInformation* out = outputVector->GetInformationObject(0);
@@ -65,8 +66,9 @@ inline bool HasGhostCells(vtkDataSet* data)
 {
   vtkUnsignedCharArray* ghosts = data ? data->GetCellGhostArray() : nullptr;
   const unsigned char* g = ghosts ? ghosts->GetPointer(0) : nullptr;
-  return g && std::any_of(g, g + ghosts->GetNumberOfValues(),
-                [](unsigned char v) { return (v & vtkDataSetAttributes::DUPLICATECELL) != 0; });
+  return g &&
+    std::any_of(g, g + ghosts->GetNumberOfValues(),
+      [](unsigned char v) { return (v & vtkDataSetAttributes::DUPLICATECELL) != 0; });
 }
 
 // For the filters that need the whole mesh in one piece (splitting, the simulation): where the
@@ -87,20 +89,24 @@ inline WholeMesh WhereIsTheMesh(vtkDataSet* piece, vtkInformationVector* outputV
     return WholeMesh::Here;
   }
   controller->AllReduce(&mine, &holders, 1, vtkCommunicator::SUM_OP);
-  return holders > 1 ? WholeMesh::Spread : holders == 1 && !mine ? WholeMesh::Elsewhere : WholeMesh::Here;
+  return holders > 1        ? WholeMesh::Spread
+    : holders == 1 && !mine ? WholeMesh::Elsewhere
+                            : WholeMesh::Here;
 }
 inline std::string SpreadMessage(int holders, const char* what)
 {
   return "The mesh is spread over " + std::to_string(holders) + " pieces of a distributed run; " +
-    what + " needs it whole on one process. Run it without MPI (pvpython, or a builtin ParaView "
-           "session), or on data that one process reads alone.";
+    what +
+    " needs it whole on one process. Run it without MPI (pvpython, or a builtin ParaView "
+    "session), or on data that one process reads alone.";
 }
 
 // For the filters that need all of the data on one process (meshing a surface, a fragment's
 // level set): on a distributed run, every piece gathered on the first process, appended with
 // the shared points merged; null on the other processes (they output nothing), the input
 // itself without MPI or with one piece. Collective.
-inline vtkSmartPointer<vtkDataSet> GatherOnFirstProcess(vtkDataSet* piece, vtkInformationVector* outputVector)
+inline vtkSmartPointer<vtkDataSet> GatherOnFirstProcess(
+  vtkDataSet* piece, vtkInformationVector* outputVector)
 {
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   if (NumberOfPieces(outputVector) <= 1 || !controller || controller->GetNumberOfProcesses() <= 1)
@@ -306,7 +312,9 @@ public:
         for (vtkIdType c : copies)
         {
           const double* entry = &all[width * c];
-          best = !best || entry[0] > best[0] || (std::isnan(best[0]) && !std::isnan(entry[0])) ? entry : best;
+          best = !best || entry[0] > best[0] || (std::isnan(best[0]) && !std::isnan(entry[0]))
+            ? entry
+            : best;
         }
         std::copy(best, best + width, v);
       }
@@ -360,7 +368,8 @@ private:
   {
     std::size_t operator()(const Key& k) const
     {
-      return static_cast<std::size_t>(k[0] * 0x9E3779B97F4A7C15ull ^ (k[1] + 0x632BE59BD9B4E019ull) * 31 ^ k[2]);
+      return static_cast<std::size_t>(
+        k[0] * 0x9E3779B97F4A7C15ull ^ (k[1] + 0x632BE59BD9B4E019ull) * 31 ^ k[2]);
     }
   };
   static Key KeyOf(const double* x)
@@ -392,14 +401,13 @@ private:
       total += this->Counts[r];
     }
     std::vector<double> all(width * total);
-    this->Controller->AllGatherV(local, all.data(), width * count,
-      lengths.data(), offsets.data());
+    this->Controller->AllGatherV(local, all.data(), width * count, lengths.data(), offsets.data());
     return all;
   }
 
   vtkMultiProcessController* Controller = nullptr;
   bool Agreed = false;
-  std::vector<vtkIdType> Boundary; // this piece's points that another piece may hold
+  std::vector<vtkIdType> Boundary;            // this piece's points that another piece may hold
   std::vector<std::vector<vtkIdType>> Copies; // per boundary point: its copies' indices in all
   std::vector<char> Owned;                    // no lower-ranked piece holds it
   std::vector<vtkIdType> Counts, Offsets;     // boundary points per process

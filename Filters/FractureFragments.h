@@ -23,11 +23,11 @@ namespace fracture_vtk
 {
 struct Fragment
 {
-  vtkIdType Id = 0;                 // the FragmentId value
+  vtkIdType Id = 0;                    // the FragmentId value
   std::vector<std::int64_t> Triangles; // boundary, ids into Points
-  double Volume = 0.0;              // deformed
-  double Mass = 0.0;                // density x material volume
-  double Centroid[3] = { 0, 0, 0 }; // deformed, mass weighted
+  double Volume = 0.0;                 // deformed
+  double Mass = 0.0;                   // density x material volume
+  double Centroid[3] = { 0, 0, 0 };    // deformed, mass weighted
   double Bounds[6] = { 1e300, -1e300, 1e300, -1e300, 1e300, -1e300 };
   double Area = 0.0;
 };
@@ -115,7 +115,8 @@ inline std::string ExtractFragments(vtkUnstructuredGrid* grid, double density,
     fragments[i].Id = id;
   }
   const std::vector<std::int64_t> tets = TetConnectivity(grid);
-  auto sixVolume = [](const std::vector<double>& x, const std::int64_t* v) {
+  auto sixVolume = [](const std::vector<double>& x, const std::int64_t* v)
+  {
     double e[3][3];
     for (int k = 0; k < 3; ++k)
     {
@@ -125,15 +126,16 @@ inline std::string ExtractFragments(vtkUnstructuredGrid* grid, double density,
       }
     }
     return e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-      e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) + e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+      e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+      e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
   };
   for (vtkIdType c = 0; c < nt; ++c)
   {
     Fragment& f = fragments[fragmentOfTet[c]];
     const std::int64_t* v = &tets[4 * c];
     const double volume = sixVolume(points, v) / 6.0;
-    const double mass = (cellDensity ? cellDensity->GetComponent(c, 0) : density) *
-      sixVolume(material, v) / 6.0;
+    const double mass =
+      (cellDensity ? cellDensity->GetComponent(c, 0) : density) * sixVolume(material, v) / 6.0;
     f.Volume += volume;
     f.Mass += mass;
     for (int k = 0; k < 4; ++k)
@@ -164,8 +166,9 @@ inline std::string ExtractFragments(vtkUnstructuredGrid* grid, double density,
       const double* c = &points[3 * f.Triangles[t + 2]];
       const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
       const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-      f.Area += 0.5 * std::sqrt(std::pow(u[1] * w[2] - u[2] * w[1], 2) +
-                  std::pow(u[2] * w[0] - u[0] * w[2], 2) + std::pow(u[0] * w[1] - u[1] * w[0], 2));
+      f.Area += 0.5 *
+        std::sqrt(std::pow(u[1] * w[2] - u[2] * w[1], 2) + std::pow(u[2] * w[0] - u[0] * w[2], 2) +
+          std::pow(u[0] * w[1] - u[1] * w[0], 2));
     }
   }
   return std::string();
@@ -186,8 +189,8 @@ inline double FragmentVoxelSize(const Fragment& f, double absolute, double relat
 // Whether a fragment is too small for a level set at voxel size h (or has no surface).
 inline bool TooSmall(const Fragment& f, double h)
 {
-  const double extent = std::max({ f.Bounds[1] - f.Bounds[0], f.Bounds[3] - f.Bounds[2],
-    f.Bounds[5] - f.Bounds[4] });
+  const double extent =
+    std::max({ f.Bounds[1] - f.Bounds[0], f.Bounds[3] - f.Bounds[2], f.Bounds[5] - f.Bounds[4] });
   return f.Triangles.empty() || !(h > 0.0) || extent < h;
 }
 }

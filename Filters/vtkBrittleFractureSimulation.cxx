@@ -6,8 +6,8 @@
 #include "FractureSimulation.h"
 #include "vtkElasticStress.h"
 
-#include "vtkCellArray.h"
 #include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -272,8 +272,8 @@ int vtkBrittleFractureSimulation::RequestInformation(
   for (int port = 0; port < 3; ++port)
   {
     vtkInformation* outInfo = outputVector->GetInformationObject(port);
-    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(),
-      static_cast<int>(times.size()));
+    outInfo->Set(
+      vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
     outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
   }
   return 1;
@@ -300,8 +300,9 @@ bool ReadCellMaterials(vtkBrittleFractureSimulation* self, vtkUnstructuredGrid* 
 {
   // A 1-component cell array by name into `values` (empty when absent), every value tested.
   const vtkIdType cells = input->GetNumberOfCells();
-  auto read = [&](const char* name, bool (*valid)(double), const char* rule,
-                std::vector<double>& values) {
+  auto read =
+    [&](const char* name, bool (*valid)(double), const char* rule, std::vector<double>& values)
+  {
     values.clear();
     vtkDataArray* array = input->GetCellData()->GetArray(name);
     if (!array)
@@ -310,8 +311,9 @@ bool ReadCellMaterials(vtkBrittleFractureSimulation* self, vtkUnstructuredGrid* 
     }
     if (array->GetNumberOfComponents() != 1)
     {
-      vtkErrorWithObjectMacro(self, "The cell array " << name << " has " << array->GetNumberOfComponents()
-                                      << " components; it needs 1 (one value per tet).");
+      vtkErrorWithObjectMacro(self,
+        "The cell array " << name << " has " << array->GetNumberOfComponents()
+                          << " components; it needs 1 (one value per tet).");
       return false;
     }
     values.resize(cells);
@@ -320,21 +322,26 @@ bool ReadCellMaterials(vtkBrittleFractureSimulation* self, vtkUnstructuredGrid* 
       values[c] = array->GetComponent(c, 0);
       if (!valid(values[c]))
       {
-        vtkErrorWithObjectMacro(self, "The cell array " << name << " holds " << values[c] << " at cell " << c
-                                        << "; every value " << rule << ".");
+        vtkErrorWithObjectMacro(self,
+          "The cell array " << name << " holds " << values[c] << " at cell " << c
+                            << "; every value " << rule << ".");
         return false;
       }
     }
     return true;
   };
   std::vector<double> young, poisson;
-  if (!read("YoungsModulus", [](double v) { return v > 0.0 && std::isfinite(v); },
+  if (!read(
+        "YoungsModulus", [](double v) { return v > 0.0 && std::isfinite(v); },
         "must be positive and finite", young) ||
-    !read("PoissonRatio", [](double v) { return v > -1.0 && v < 0.5; }, "must lie in (-1, 0.5)",
+    !read(
+      "PoissonRatio", [](double v) { return v > -1.0 && v < 0.5; }, "must lie in (-1, 0.5)",
       poisson) ||
-    !read("Density", [](double v) { return v > 0.0 && std::isfinite(v); },
+    !read(
+      "Density", [](double v) { return v > 0.0 && std::isfinite(v); },
       "must be positive and finite", settings.TetDensities) ||
-    !read("Toughness", [](double v) { return v > 0.0; },
+    !read(
+      "Toughness", [](double v) { return v > 0.0; },
       "must be positive (infinity: the tet never breaks)", settings.TetToughnesses))
   {
     return false;
@@ -376,8 +383,9 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
   fracture::SimulationSettings settings;
   if (!(this->YoungsModulus > 0.0) || !(this->PoissonRatio > -1.0 && this->PoissonRatio < 0.5))
   {
-    vtkErrorMacro("Impossible material: Young's modulus " << this->YoungsModulus
-      << " must be > 0 and Poisson's ratio " << this->PoissonRatio << " in (-1, 0.5).");
+    vtkErrorMacro("Impossible material: Young's modulus "
+      << this->YoungsModulus << " must be > 0 and Poisson's ratio " << this->PoissonRatio
+      << " in (-1, 0.5).");
     return false;
   }
   settings.Material = fracture::MaterialFromYoungPoisson(this->YoungsModulus, this->PoissonRatio);
@@ -429,9 +437,8 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
     return false;
   }
   fracture::FractureSimulation& sim = *in.Simulation;
-  sim.SetParallelFor([](Id count, const std::function<void(Id, Id)>& body) {
-    vtkSMPTools::For(0, count, [&body](vtkIdType begin, vtkIdType end) { body(begin, end); });
-  });
+  sim.SetParallelFor([](Id count, const std::function<void(Id, Id)>& body)
+    { vtkSMPTools::For(0, count, [&body](vtkIdType begin, vtkIdType end) { body(begin, end); }); });
 
   vtkPointData* pd = input->GetPointData();
   vtkDataArray* velocity = pd->GetArray("Velocity");
@@ -547,8 +554,10 @@ void vtkBrittleFractureSimulation::StoreFrame()
   // A crack face opened when the last of its points was first duplicated.
   frame.Cracks = vtkSmartPointer<vtkPolyData>::New();
   const double now = sim.GetTime();
-  fracture_vtk::BuildCrackSurface(mesh, worldPoints,
-    [&](const Id* face) {
+  fracture_vtk::BuildCrackSurface(
+    mesh, worldPoints,
+    [&](const Id* face)
+    {
       double opened = -std::numeric_limits<double>::infinity();
       for (int k = 0; k < 3; ++k)
       {
@@ -591,12 +600,10 @@ bool vtkBrittleFractureSimulation::WriteFrame(std::size_t index)
   }
   const Internals::Frame& frame = this->Internal->Frames[index];
   const std::string number = std::to_string(index);
-  auto relative = [&](const std::string& part, const char* extension) {
-    return stem + "/" + stem + part + number + extension;
-  };
-  auto path = [&](const std::string& file) {
-    return directory.empty() ? file : directory + "/" + file;
-  };
+  auto relative = [&](const std::string& part, const char* extension)
+  { return stem + "/" + stem + part + number + extension; };
+  auto path = [&](const std::string& file)
+  { return directory.empty() ? file : directory + "/" + file; };
   vtkNew<vtkXMLUnstructuredGridWriter> meshWriter;
   meshWriter->SetInputData(frame.Mesh);
   meshWriter->SetFileName(path(relative("_", ".vtu")).c_str());
@@ -631,7 +638,8 @@ bool vtkBrittleFractureSimulation::WriteFrame(std::size_t index)
       dataset->SetName("DataSet");
       dataset->SetDoubleAttribute("timestep", this->Internal->Frames[k].Time);
       dataset->SetIntAttribute("part", part);
-      dataset->SetAttribute("file", (stem + "/" + stem + parts[part][0] + n + parts[part][1]).c_str());
+      dataset->SetAttribute(
+        "file", (stem + "/" + stem + parts[part][0] + n + parts[part][1]).c_str());
       collection->AddNestedElement(dataset);
     }
   }
@@ -735,8 +743,9 @@ int vtkBrittleFractureSimulation::RequestData(
         this->UpdateProgress(std::min(1.0, sim.GetTime() / goal));
         if (this->GetAbortExecute())
         {
-          vtkWarningMacro("Aborted at t = " << sim.GetTime() << " s; the frames so far are kept, "
-                                                "and the next request goes on from here.");
+          vtkWarningMacro("Aborted at t = " << sim.GetTime()
+                                            << " s; the frames so far are kept, "
+                                               "and the next request goes on from here.");
           // Setting the flag marked the filter modified, and so would VTK's clearing it at
           // the next request: cleared here and the run keyed again, so that the next request
           // goes on instead of starting over.
@@ -755,8 +764,10 @@ int vtkBrittleFractureSimulation::RequestData(
   vtkPolyData::GetData(outputVector, 2)->ShallowCopy(frame.Obstacle);
   for (int port = 0; port < 3; ++port)
   {
-    outputVector->GetInformationObject(port)->Get(vtkDataObject::DATA_OBJECT())->GetInformation()->Set(
-      vtkDataObject::DATA_TIME_STEP(), frame.Time);
+    outputVector->GetInformationObject(port)
+      ->Get(vtkDataObject::DATA_OBJECT())
+      ->GetInformation()
+      ->Set(vtkDataObject::DATA_TIME_STEP(), frame.Time);
   }
   this->NumberOfFragments =
     static_cast<vtkIdType>(frame.Mesh->GetCellData()->GetArray("FragmentId")->GetRange()[1]) + 1;
@@ -765,7 +776,8 @@ int vtkBrittleFractureSimulation::RequestData(
     in.Warned = true;
     vtkWarningMacro(<< in.FramesWithInvertedTets << " of " << in.Frames.size()
                     << " frames have inverted tets (VolumeRatio <= 0), at most "
-                    << in.MaxInvertedTets << " in one frame; their stresses are finite but describe "
+                    << in.MaxInvertedTets
+                    << " in one frame; their stresses are finite but describe "
                        "a non-physical state (field data InvertedTets per frame).");
   }
   this->UpdateProgress(1.0);
@@ -795,11 +807,11 @@ void vtkBrittleFractureSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FragmentContact: " << this->FragmentContact << "\n";
   os << indent << "MaximumStretch: " << this->MaximumStretch << "\n";
   os << indent << "DampingTolerance: " << this->DampingTolerance << "\n";
-  os << indent << "Ground: " << this->Ground << " at " << this->GroundHeight
-     << ", friction " << this->Friction << "\n";
+  os << indent << "Ground: " << this->Ground << " at " << this->GroundHeight << ", friction "
+     << this->Friction << "\n";
   os << indent << "FixNodesBelow: " << this->FixNodesBelow << " " << this->FixedHeight << "\n";
-  os << indent << "Obstacle: " << this->Obstacle << " radius " << this->ObstacleRadius
-     << " mass " << this->ObstacleMass << "\n";
+  os << indent << "Obstacle: " << this->Obstacle << " radius " << this->ObstacleRadius << " mass "
+     << this->ObstacleMass << "\n";
   os << indent << "SnapDistance: " << this->SnapDistance << "\n";
   os << indent << "SnapAngle: " << this->SnapAngle << "\n";
   os << indent << "MinimumQuality: " << this->MinimumQuality << "\n";

@@ -34,11 +34,11 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
-#include <atomic>
-#include <cmath>
 #include <vector>
 
 namespace
@@ -56,9 +56,9 @@ struct CellStressTargets
 // test). Returns the degenerate and the inside-out reference cells, the impossible materials
 // and the inverted deformed cells.
 std::array<vtkIdType, 4> CellCentreStresses(vtkUnstructuredGrid* grid, const double* U,
-  const double* V, const double* cellYoung, const double* cellPoisson, double young,
-  double poisson, double phi, double psi, fracture::MaterialLaw law,
-  double strainScale, const CellStressTargets& out)
+  const double* V, const double* cellYoung, const double* cellPoisson, double young, double poisson,
+  double phi, double psi, fracture::MaterialLaw law, double strainScale,
+  const CellStressTargets& out)
 {
   using fracture::Matrix3;
   using fracture::Vector3;
@@ -66,108 +66,113 @@ std::array<vtkIdType, 4> CellCentreStresses(vtkUnstructuredGrid* grid, const dou
   grid->GetCell(0, first); // builds what GetCell needs before the threads share the grid
   vtkSMPThreadLocalObject<vtkGenericCell> cells;
   vtkSMPThreadLocal<std::array<vtkIdType, 4>> counts(std::array<vtkIdType, 4>{ 0, 0, 0, 0 });
-  vtkSMPTools::For(0, grid->GetNumberOfCells(), [&](vtkIdType begin, vtkIdType end) {
-    vtkGenericCell* cell = cells.Local();
-    std::array<vtkIdType, 4>& count = counts.Local();
-    std::vector<double> derivs;
-    for (vtkIdType c = begin; c < end; ++c)
+  vtkSMPTools::For(0, grid->GetNumberOfCells(),
+    [&](vtkIdType begin, vtkIdType end)
     {
-      grid->GetCell(c, cell);
-      const int n = cell->GetNumberOfPoints();
-      double pcoords[3];
-      cell->GetParametricCenter(pcoords);
-      derivs.resize(3 * n);
-      cell->InterpolateDerivs(pcoords, derivs.data());
-      Matrix3 J = Matrix3::Zero();
-      for (int i = 0; i < n; ++i)
+      vtkGenericCell* cell = cells.Local();
+      std::array<vtkIdType, 4>& count = counts.Local();
+      std::vector<double> derivs;
+      for (vtkIdType c = begin; c < end; ++c)
       {
-        double X[3];
-        cell->GetPoints()->GetPoint(i, X);
-        for (int a = 0; a < 3; ++a)
+        grid->GetCell(c, cell);
+        const int n = cell->GetNumberOfPoints();
+        double pcoords[3];
+        cell->GetParametricCenter(pcoords);
+        derivs.resize(3 * n);
+        cell->InterpolateDerivs(pcoords, derivs.data());
+        Matrix3 J = Matrix3::Zero();
+        for (int i = 0; i < n; ++i)
         {
-          for (int b = 0; b < 3; ++b)
+          double X[3];
+          cell->GetPoints()->GetPoint(i, X);
+          for (int a = 0; a < 3; ++a)
           {
-            J(a, b) += X[a] * derivs[b * n + i];
+            for (int b = 0; b < 3; ++b)
+            {
+              J(a, b) += X[a] * derivs[b * n + i];
+            }
           }
         }
-      }
-      // det J > 0 in VTK's node order, but for wedges, whose parametric base triangle turns
-      // the other way (vtkCellTypeSource's wedges have det J < 0): the other sign is a cell
-      // turned inside out.
-      const double detJ = J.determinant();
-      if (!(std::abs(detJ) > 1e-14 * std::pow(J.norm(), 3)))
-      {
-        ++count[0];
-        continue;
-      }
-      const int type = cell->GetCellType();
-      const bool wedge = type == VTK_WEDGE || type == VTK_QUADRATIC_WEDGE ||
-        type == VTK_QUADRATIC_LINEAR_WEDGE || type == VTK_BIQUADRATIC_QUADRATIC_WEDGE;
-      if ((detJ < 0.0) != wedge)
-      {
-        ++count[1];
-        continue;
-      }
-      const Matrix3 JinvT = J.inverse().transpose();
-      Matrix3 H = Matrix3::Zero(), Hdot = Matrix3::Zero();
-      for (int i = 0; i < n; ++i)
-      {
-        const Vector3 grad = JinvT * Vector3(derivs[i], derivs[n + i], derivs[2 * n + i]);
-        const vtkIdType p = cell->GetPointId(i);
-        H += Vector3(U[3 * p], U[3 * p + 1], U[3 * p + 2]) * grad.transpose();
-        if (V)
+        // det J > 0 in VTK's node order, but for wedges, whose parametric base triangle turns
+        // the other way (vtkCellTypeSource's wedges have det J < 0): the other sign is a cell
+        // turned inside out.
+        const double detJ = J.determinant();
+        if (!(std::abs(detJ) > 1e-14 * std::pow(J.norm(), 3)))
         {
-          Hdot += Vector3(V[3 * p], V[3 * p + 1], V[3 * p + 2]) * grad.transpose();
+          ++count[0];
+          continue;
+        }
+        const int type = cell->GetCellType();
+        const bool wedge = type == VTK_WEDGE || type == VTK_QUADRATIC_WEDGE ||
+          type == VTK_QUADRATIC_LINEAR_WEDGE || type == VTK_BIQUADRATIC_QUADRATIC_WEDGE;
+        if ((detJ < 0.0) != wedge)
+        {
+          ++count[1];
+          continue;
+        }
+        const Matrix3 JinvT = J.inverse().transpose();
+        Matrix3 H = Matrix3::Zero(), Hdot = Matrix3::Zero();
+        for (int i = 0; i < n; ++i)
+        {
+          const Vector3 grad = JinvT * Vector3(derivs[i], derivs[n + i], derivs[2 * n + i]);
+          const vtkIdType p = cell->GetPointId(i);
+          H += Vector3(U[3 * p], U[3 * p + 1], U[3 * p + 2]) * grad.transpose();
+          if (V)
+          {
+            Hdot += Vector3(V[3 * p], V[3 * p + 1], V[3 * p + 2]) * grad.transpose();
+          }
+        }
+        const double E = cellYoung ? cellYoung[c] : young,
+                     nu = cellPoisson ? cellPoisson[c] : poisson;
+        if (!(E > 0.0) || !(nu > -1.0 && nu < 0.5))
+        {
+          ++count[2];
+          continue;
+        }
+        fracture::ElasticMaterial m = fracture::MaterialFromYoungPoisson(E, nu);
+        m.Phi = phi;
+        m.Psi = psi;
+        fracture::TetStress s;
+        Matrix3 G;
+        const Matrix3 F = Matrix3::Identity() + H;
+        fracture::EvaluateStress(F, V ? &Hdot : nullptr, m, law, s, G);
+        count[3] += s.J <= 0.0 ? 1 : 0;
+        if (out.F)
+        {
+          Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(out.F + 9 * c) = F;
+        }
+        if (out.GreenStrain)
+        {
+          fracture::StoreSymmetric(strainScale * s.GreenStrain, out.GreenStrain + 6 * c);
+        }
+        if (out.PK2)
+        {
+          fracture::StoreSymmetric(s.PK2, out.PK2 + 6 * c);
+        }
+        if (out.Cauchy)
+        {
+          fracture::StoreSymmetric(s.Cauchy, out.Cauchy + 6 * c);
+        }
+        const Vector3& l = s.Principal;
+        if (out.Principal)
+        {
+          std::copy(l.data(), l.data() + 3, out.Principal + 3 * c);
+          out.MaxPrincipal[c] = l(0);
+          std::copy(
+            s.Directions.col(0).data(), s.Directions.col(0).data() + 3, out.MaxDirection + 3 * c);
+        }
+        if (out.VonMises)
+        {
+          out.VonMises[c] = std::sqrt(0.5 *
+            ((l(0) - l(1)) * (l(0) - l(1)) + (l(1) - l(2)) * (l(1) - l(2)) +
+              (l(2) - l(0)) * (l(2) - l(0))));
+        }
+        if (out.VolumeRatio)
+        {
+          out.VolumeRatio[c] = s.J;
         }
       }
-      const double E = cellYoung ? cellYoung[c] : young, nu = cellPoisson ? cellPoisson[c] : poisson;
-      if (!(E > 0.0) || !(nu > -1.0 && nu < 0.5))
-      {
-        ++count[2];
-        continue;
-      }
-      fracture::ElasticMaterial m = fracture::MaterialFromYoungPoisson(E, nu);
-      m.Phi = phi;
-      m.Psi = psi;
-      fracture::TetStress s;
-      Matrix3 G;
-      const Matrix3 F = Matrix3::Identity() + H;
-      fracture::EvaluateStress(F, V ? &Hdot : nullptr, m, law, s, G);
-      count[3] += s.J <= 0.0 ? 1 : 0;
-      if (out.F)
-      {
-        Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(out.F + 9 * c) = F;
-      }
-      if (out.GreenStrain)
-      {
-        fracture::StoreSymmetric(strainScale * s.GreenStrain, out.GreenStrain + 6 * c);
-      }
-      if (out.PK2)
-      {
-        fracture::StoreSymmetric(s.PK2, out.PK2 + 6 * c);
-      }
-      if (out.Cauchy)
-      {
-        fracture::StoreSymmetric(s.Cauchy, out.Cauchy + 6 * c);
-      }
-      const Vector3& l = s.Principal;
-      if (out.Principal)
-      {
-        std::copy(l.data(), l.data() + 3, out.Principal + 3 * c);
-        out.MaxPrincipal[c] = l(0);
-        std::copy(s.Directions.col(0).data(), s.Directions.col(0).data() + 3, out.MaxDirection + 3 * c);
-      }
-      if (out.VonMises)
-      {
-        out.VonMises[c] = std::sqrt(0.5 * ((l(0) - l(1)) * (l(0) - l(1)) +
-                                            (l(1) - l(2)) * (l(1) - l(2)) + (l(2) - l(0)) * (l(2) - l(0))));
-      }
-      if (out.VolumeRatio)
-      {
-        out.VolumeRatio[c] = s.J;
-      }
-    }
-  });
+    });
   std::array<vtkIdType, 4> total{ 0, 0, 0, 0 };
   for (const auto& c : counts)
   {
@@ -189,13 +194,16 @@ namespace
 // for the others (pyramids: their rational shape functions need a rule of their own).
 const std::vector<std::array<double, 4>>* IntegrationRule(int type)
 {
-  auto line = [](int n) {
+  auto line = [](int n)
+  {
     const double a = std::sqrt(3.0 / 5.0), b = 1.0 / std::sqrt(3.0);
-    return n == 2 ? std::vector<std::array<double, 2>>{ { 0.5 - 0.5 * b, 0.5 }, { 0.5 + 0.5 * b, 0.5 } }
-                  : std::vector<std::array<double, 2>>{ { 0.5 - 0.5 * a, 5.0 / 18 }, { 0.5, 8.0 / 18 },
-                      { 0.5 + 0.5 * a, 5.0 / 18 } };
+    return n == 2
+      ? std::vector<std::array<double, 2>>{ { 0.5 - 0.5 * b, 0.5 }, { 0.5 + 0.5 * b, 0.5 } }
+      : std::vector<std::array<double, 2>>{ { 0.5 - 0.5 * a, 5.0 / 18 }, { 0.5, 8.0 / 18 },
+          { 0.5 + 0.5 * a, 5.0 / 18 } };
   };
-  auto box = [&](int n) {
+  auto box = [&](int n)
+  {
     std::vector<std::array<double, 4>> rule;
     for (const auto& x : line(n))
       for (const auto& y : line(n))
@@ -203,18 +211,21 @@ const std::vector<std::array<double, 4>>* IntegrationRule(int type)
           rule.push_back({ x[0], y[0], z[0], x[1] * y[1] * z[1] });
     return rule;
   };
-  auto wedge = [&](int n) {
+  auto wedge = [&](int n)
+  {
     std::vector<std::array<double, 4>> rule;
-    const double triangle[3][2] = { { 1.0 / 6, 1.0 / 6 }, { 2.0 / 3, 1.0 / 6 }, { 1.0 / 6, 2.0 / 3 } };
+    const double triangle[3][2] = { { 1.0 / 6, 1.0 / 6 }, { 2.0 / 3, 1.0 / 6 },
+      { 1.0 / 6, 2.0 / 3 } };
     for (const auto& p : triangle)
       for (const auto& z : line(n))
         rule.push_back({ p[0], p[1], z[0], z[1] / 6.0 });
     return rule;
   };
-  static const std::vector<std::array<double, 4>> hex2 = box(2), hex3 = box(3),
-                                                  wedge2 = wedge(2), wedge3 = wedge(3);
+  static const std::vector<std::array<double, 4>> hex2 = box(2), hex3 = box(3), wedge2 = wedge(2),
+                                                  wedge3 = wedge(3);
   static const std::vector<std::array<double, 4>> tet1 = { { 0.25, 0.25, 0.25, 1.0 / 6 } };
-  static const std::vector<std::array<double, 4>> tet4 = [] {
+  static const std::vector<std::array<double, 4>> tet4 = []
+  {
     const double a = 0.5854101966249685, b = 0.1381966011250105;
     return std::vector<std::array<double, 4>>{ { b, b, b, 1.0 / 24 }, { a, b, b, 1.0 / 24 },
       { b, a, b, 1.0 / 24 }, { b, b, a, 1.0 / 24 } };
@@ -372,7 +383,8 @@ struct DoubleView
 vtkSmartPointer<vtkDoubleArray> TakePrevious(
   vtkFieldData* previous, const char* name, int components, vtkIdType tuples)
 {
-  vtkSmartPointer<vtkDoubleArray> a = vtkDoubleArray::SafeDownCast(previous->GetAbstractArray(name));
+  vtkSmartPointer<vtkDoubleArray> a =
+    vtkDoubleArray::SafeDownCast(previous->GetAbstractArray(name));
   if (!a || a->GetReferenceCount() != 2 || a->GetNumberOfComponents() != components ||
     a->GetNumberOfTuples() != tuples)
   {
@@ -502,7 +514,8 @@ struct StressWorker
   NodalTargets Targets;
   std::atomic<bool> TargetsTaken{ false };
   vtkSMPThreadLocal<NodalSums> Sums;
-  vtkSMPThreadLocal<vtkIdType> Inverted{ 0 }, Degenerate{ 0 }, InvertedReference{ 0 }, BadMaterial{ 0 };
+  vtkSMPThreadLocal<vtkIdType> Inverted{ 0 }, Degenerate{ 0 }, InvertedReference{ 0 },
+    BadMaterial{ 0 };
 
   // Lazily, per thread; the worker lives across the batches of one execution, so a
   // thread keeps its buffer from batch to batch and ReduceSums() runs once at the end.
@@ -537,7 +550,8 @@ struct StressWorker
     constexpr int W = fracture::TetBatchWidth;
     fracture::TetBatch b;
     const bool damped = this->V && (this->Phi != 0.0 || this->Psi != 0.0);
-    fracture::ElasticMaterial uniform = fracture::MaterialFromYoungPoisson(this->Young, this->Poisson);
+    fracture::ElasticMaterial uniform =
+      fracture::MaterialFromYoungPoisson(this->Young, this->Poisson);
     // Batches start at multiples of W, so whole batches cover whole cache lines of the outputs.
     for (vtkIdType c0 = begin, c1; c0 < end; c0 = c1)
     {
@@ -589,7 +603,8 @@ struct StressWorker
       {
         keep[l] = l < count && goodMaterial[l] && b.Status[l] == fracture::TetEvaluated;
       }
-      this->StoreBatch(c0, b, keep, count == W && std::all_of(keep, keep + W, [](bool k) { return k; }));
+      this->StoreBatch(
+        c0, b, keep, count == W && std::all_of(keep, keep + W, [](bool k) { return k; }));
       for (int l = 0; l < count; ++l)
       {
         if (!goodMaterial[l])
@@ -639,7 +654,8 @@ struct StressWorker
   {
     constexpr int W = fracture::TetBatchWidth;
     alignas(64) double block[9 * W];
-    const auto put = [&](double* out, const double(*lanes)[W], int n, double scale = 1.0) {
+    const auto put = [&](double* out, const double(*lanes)[W], int n, double scale = 1.0)
+    {
       if (!out)
       {
         return;
@@ -705,20 +721,22 @@ struct StressWorker
       return;
     }
     const NodalTargets& t = this->Targets;
-    vtkSMPTools::For(0, t.NumberOfPoints, [&](vtkIdType begin, vtkIdType end) {
-      for (const NodalSums* sums : buffers)
+    vtkSMPTools::For(0, t.NumberOfPoints,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        for (vtkIdType i = 3 * begin; i < 3 * end; ++i)
+        for (const NodalSums* sums : buffers)
         {
-          t.Tensile[i] += sums->Tensile[i];
-          t.Compressive[i] += sums->Compressive[i];
+          for (vtkIdType i = 3 * begin; i < 3 * end; ++i)
+          {
+            t.Tensile[i] += sums->Tensile[i];
+            t.Compressive[i] += sums->Compressive[i];
+          }
+          for (vtkIdType i = 6 * begin; t.MDifference && i < 6 * end; ++i)
+          {
+            t.MDifference[i] += sums->MDifference[i];
+          }
         }
-        for (vtkIdType i = 6 * begin; t.MDifference && i < 6 * end; ++i)
-        {
-          t.MDifference[i] += sums->MDifference[i];
-        }
-      }
-    });
+      });
     for (NodalSums& sums : this->Sums)
     {
       std::vector<double>().swap(sums.Own);
@@ -754,8 +772,7 @@ const vtkTypeInt32* Connectivity<vtkTypeInt32>(vtkCellArray* cells)
 //------------------------------------------------------------------------------
 vtkElasticStress::vtkElasticStress()
 {
-  this->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Displacement");
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Displacement");
   this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Velocity");
 }
 
@@ -884,8 +901,8 @@ void AverageToPoints(const bool wanted[4], fracture_vtk::SharedPoints& shared,
 
 // The nodal sums of every piece at the points they share (collective: every piece calls it,
 // with null sums where it has none).
-void CombineSums(fracture_vtk::SharedPoints& shared, bool scatter, bool separation,
-  double* tensile, double* compressive, double* mDifference)
+void CombineSums(fracture_vtk::SharedPoints& shared, bool scatter, bool separation, double* tensile,
+  double* compressive, double* mDifference)
 {
   if (scatter)
   {
@@ -902,24 +919,26 @@ void CombineSums(fracture_vtk::SharedPoints& shared, bool scatter, bool separati
 void FinishNodalSums(
   double* tensile, double* compressive, double* force, double* separation, vtkIdType points)
 {
-  vtkSMPTools::For(0, points, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType p = begin; p < end; ++p)
+  vtkSMPTools::For(0, points,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      if (force)
+      for (vtkIdType p = begin; p < end; ++p)
       {
-        for (int i = 0; i < 3; ++i)
+        if (force)
         {
-          force[3 * p + i] = tensile[3 * p + i] + compressive[3 * p + i];
+          for (int i = 0; i < 3; ++i)
+          {
+            force[3 * p + i] = tensile[3 * p + i] + compressive[3 * p + i];
+          }
+        }
+        if (separation)
+        {
+          double sum[6];
+          std::copy(separation + 6 * p, separation + 6 * p + 6, sum);
+          fracture::SeparationTensor(tensile + 3 * p, compressive + 3 * p, sum, separation + 6 * p);
         }
       }
-      if (separation)
-      {
-        double sum[6];
-        std::copy(separation + 6 * p, separation + 6 * p + 6, sum);
-        fracture::SeparationTensor(tensile + 3 * p, compressive + 3 * p, sum, separation + 6 * p);
-      }
-    }
-  });
+    });
 }
 
 bool AllFinite(const double* values, vtkIdType count)
@@ -1063,24 +1082,24 @@ bool vtkElasticStress::CheckInput(Execution& e)
   }
   if (displacement->GetNumberOfComponents() != 3)
   {
-    vtkErrorMacro("The displacement array `" << (displacement->GetName() ? displacement->GetName() : "")
-                                             << "` has " << displacement->GetNumberOfComponents()
-                                             << " components; it needs 3 (u = x - X).");
+    vtkErrorMacro("The displacement array `"
+      << (displacement->GetName() ? displacement->GetName() : "") << "` has "
+      << displacement->GetNumberOfComponents() << " components; it needs 3 (u = x - X).");
     return false;
   }
   vtkDataArray* velocity = this->GetInputArrayToProcess(1, input, association);
-  if (velocity && (velocity->GetNumberOfComponents() != 3 ||
-                    association != vtkDataObject::FIELD_ASSOCIATION_POINTS))
+  if (velocity &&
+    (velocity->GetNumberOfComponents() != 3 ||
+      association != vtkDataObject::FIELD_ASSOCIATION_POINTS))
   {
     vtkWarningMacro("The velocity array is not a 3-component point array: damping is off.");
     velocity = nullptr;
   }
   if (!(this->YoungsModulus > 0.0) || !(this->PoissonRatio > -1.0 && this->PoissonRatio < 0.5))
   {
-    vtkErrorMacro("Impossible material: Young's modulus " << this->YoungsModulus
-                                                          << " must be > 0 and Poisson's ratio "
-                                                          << this->PoissonRatio
-                                                          << " must lie in (-1, 0.5).");
+    vtkErrorMacro("Impossible material: Young's modulus "
+      << this->YoungsModulus << " must be > 0 and Poisson's ratio " << this->PoissonRatio
+      << " must lie in (-1, 0.5).");
     return false;
   }
 
@@ -1126,7 +1145,8 @@ void vtkElasticStress::MakeOutputArrays(Execution& e)
 //------------------------------------------------------------------------------
 void vtkElasticStress::EvaluateTets(Execution& e)
 {
-  auto run = [&](auto* tets) {
+  auto run = [&](auto* tets)
+  {
     using TId = std::remove_const_t<std::remove_pointer_t<decltype(tets)>>;
     StressWorker<TId> w;
     w.Tets = tets;
@@ -1191,8 +1211,8 @@ void vtkElasticStress::EvaluateOtherCells(Execution& e)
     Pointer(e.VonMises), Pointer(e.VolumeRatio) };
   const auto law = static_cast<fracture::MaterialLaw>(this->MaterialLaw);
   const std::array<vtkIdType, 4> counts = CellCentreStresses(e.Input, e.U.Data, e.V.Data,
-    e.CellYoung.Data, e.CellPoisson.Data, this->YoungsModulus, this->PoissonRatio,
-    this->DampingPhi, this->DampingPsi, law, this->PaperStrainConvention ? 2.0 : 1.0, targets);
+    e.CellYoung.Data, e.CellPoisson.Data, this->YoungsModulus, this->PoissonRatio, this->DampingPhi,
+    this->DampingPsi, law, this->PaperStrainConvention ? 2.0 : 1.0, targets);
   this->NumberOfInvertedTets = counts[3];
   e.Bad = { counts[0], counts[1], counts[2] };
   if (e.Scatter && !counts[0] && !counts[1] && !counts[2])
@@ -1209,9 +1229,10 @@ void vtkElasticStress::ReportBadCells(const Execution& e)
 {
   if (e.Bad[0])
   {
-    vtkErrorMacro(<< e.Bad[0] << (e.TetsOnly ? " reference tets have (nearly) zero volume"
-                                             : " reference cells are degenerate at their centre "
-                                               "(Jacobian determinant 0)")
+    vtkErrorMacro(<< e.Bad[0]
+                  << (e.TetsOnly ? " reference tets have (nearly) zero volume"
+                                 : " reference cells are degenerate at their centre "
+                                   "(Jacobian determinant 0)")
                   << "; remove them or "
                      "remesh (vtkTetGenTetrahedralize with a quality bound).");
   }
@@ -1225,9 +1246,10 @@ void vtkElasticStress::ReportBadCells(const Execution& e)
   }
   if (e.Bad[2])
   {
-    vtkErrorMacro(<< e.Bad[2] << " cells have an impossible material in the `YoungsModulus` "
-                                 "(must be > 0) or `PoissonRatio` (must lie in (-1, 0.5)) "
-                                 "cell arrays.");
+    vtkErrorMacro(<< e.Bad[2]
+                  << " cells have an impossible material in the `YoungsModulus` "
+                     "(must be > 0) or `PoissonRatio` (must lie in (-1, 0.5)) "
+                     "cell arrays.");
   }
 }
 
@@ -1236,9 +1258,9 @@ void vtkElasticStress::AddOutputArrays(const Execution& e, vtkUnstructuredGrid* 
 {
   vtkCellData* outCD = output->GetCellData();
   vtkPointData* outPD = output->GetPointData();
-  for (vtkDoubleArray* a : { e.F.Get(), e.GreenStrain.Get(), e.PK2.Get(), e.Cauchy.Get(),
-         e.Principal.Get(), e.MaxPrincipal.Get(), e.MaxDirection.Get(), e.VonMises.Get(),
-         e.VolumeRatio.Get() })
+  for (vtkDoubleArray* a :
+    { e.F.Get(), e.GreenStrain.Get(), e.PK2.Get(), e.Cauchy.Get(), e.Principal.Get(),
+      e.MaxPrincipal.Get(), e.MaxDirection.Get(), e.VonMises.Get(), e.VolumeRatio.Get() })
   {
     if (a)
     {

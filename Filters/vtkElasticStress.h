@@ -13,8 +13,8 @@
  * compressive parts, the separation tensor) integrate each cell's forces at its Gauss points
  * (2 x 2 x 2 on hexahedra and voxels, 3 x 3 x 3 on quadratic hexahedra, 4 points on quadratic
  * tets, 3 x 2 or 3 x 3 on wedges); on a mesh with pyramids they are skipped, with a warning
- * that says so. 1D and 2D cells and polyhedra are refused with an error. An optional point array `Velocity`
- * (input array 1) adds the strain-rate damping stress of O'Brien & Hodgins.
+ * that says so. 1D and 2D cells and polyhedra are refused with an error. An optional point array
+ * `Velocity` (input array 1) adds the strain-rate damping stress of O'Brien & Hodgins.
  *
  * Per tet (cell data), with Dm and Ds the edge matrices [X1-X0, X2-X0, X3-X0] in material and
  * world space:
@@ -68,8 +68,8 @@
 #define vtkElasticStress_h
 
 #include "FractureFiltersModule.h" // for export macro
-#include "vtkFieldData.h" // for PreviousOutputArrays
-#include "vtkNew.h"       // for PreviousOutputArrays
+#include "vtkFieldData.h"          // for PreviousOutputArrays
+#include "vtkNew.h"                // for PreviousOutputArrays
 #include "vtkUnstructuredGridAlgorithm.h"
 
 class FRACTUREFILTERS_EXPORT vtkElasticStress : public vtkUnstructuredGridAlgorithm

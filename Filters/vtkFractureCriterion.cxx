@@ -3,6 +3,7 @@
 #include "FractureCriteria.h"
 #include "FractureDistributed.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
@@ -20,7 +21,6 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
-#include "vtkCellArray.h"
 
 #include <algorithm>
 #include <cmath>
@@ -92,32 +92,34 @@ std::vector<double> SymmetricTensors(vtkDataArray* a, const int order[6], const 
   }
   const vtkIdType n = a->GetNumberOfTuples();
   copy.resize(6 * n);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    double t[9];
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      a->GetTuple(i, t);
-      if (full)
+      double t[9];
+      for (vtkIdType i = begin; i < end; ++i)
       {
-        fracture::SymmetricPart(t, &copy[6 * i]);
-      }
-      else
-      {
-        for (int k = 0; k < 6; ++k)
+        a->GetTuple(i, t);
+        if (full)
         {
-          copy[6 * i + k] = t[order[k]];
+          fracture::SymmetricPart(t, &copy[6 * i]);
+        }
+        else
+        {
+          for (int k = 0; k < 6; ++k)
+          {
+            copy[6 * i + k] = t[order[k]];
+          }
         }
       }
-    }
-  });
+    });
   data = copy.data();
   return copy;
 }
 
 const char* LayoutText(int layout)
 {
-  static const char* const text[3] = { "VTK (XX YY ZZ XY YZ XZ)", "Abaqus (S11 S22 S33 S12 S13 S23)",
-    "Voigt (XX YY ZZ YZ XZ XY)" };
+  static const char* const text[3] = { "VTK (XX YY ZZ XY YZ XZ)",
+    "Abaqus (S11 S22 S33 S12 S13 S23)", "Voigt (XX YY ZZ YZ XZ XY)" };
   return text[layout];
 }
 }
@@ -181,14 +183,16 @@ vtkIdType ToughnessThresholds(
   const vtkIdType points = input->GetNumberOfPoints();
   threshold.assign(points, fixed);
   std::vector<bool> seen(points, false);
-  ForEachCell(input, [&](vtkIdType c, vtkIdType npts, const vtkIdType* pts) {
-    const double t = toughness->GetComponent(c, 0);
-    for (vtkIdType k = 0; k < npts; ++k)
+  ForEachCell(input,
+    [&](vtkIdType c, vtkIdType npts, const vtkIdType* pts)
     {
-      threshold[pts[k]] = seen[pts[k]] ? std::min(threshold[pts[k]], t) : t;
-      seen[pts[k]] = true;
-    }
-  });
+      const double t = toughness->GetComponent(c, 0);
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        threshold[pts[k]] = seen[pts[k]] ? std::min(threshold[pts[k]], t) : t;
+        seen[pts[k]] = true;
+      }
+    });
   return 0;
 }
 
@@ -205,16 +209,19 @@ Tags Evaluate(const double* tensors, vtkIdType n, const fracture::CriterionParam
   double* nrm = tags.Normal->GetPointer(0);
   unsigned char* f = tags.Fails->GetPointer(0);
   vtkSMPThreadLocal<vtkIdType> nanCount(0);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    vtkIdType& nans = nanCount.Local();
-    fracture::EvaluateCriteria(tensors + 6 * begin, end - begin, parameters, m + begin, nrm + 3 * begin);
-    for (vtkIdType i = begin; i < end; ++i)
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      nans += std::isnan(m[i]) ? 1 : 0;
-      m[i] -= threshold.empty() ? fixedThreshold : threshold[i]; // the value, then the margin
-      f[i] = m[i] > 0.0 ? 1 : 0; // false for NaN
-    }
-  });
+      vtkIdType& nans = nanCount.Local();
+      fracture::EvaluateCriteria(
+        tensors + 6 * begin, end - begin, parameters, m + begin, nrm + 3 * begin);
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        nans += std::isnan(m[i]) ? 1 : 0;
+        m[i] -= threshold.empty() ? fixedThreshold : threshold[i]; // the value, then the margin
+        f[i] = m[i] > 0.0 ? 1 : 0;                                 // false for NaN
+      }
+    });
   for (vtkIdType c : nanCount)
   {
     tags.NaNs += c;
@@ -237,21 +244,23 @@ bool WorstCellsToPoints(
   pointNormal->FillValue(0.0);
   double* pm = pointMargin->GetPointer(0);
   double* pn = pointNormal->GetPointer(0);
-  ForEachCell(input, [&](vtkIdType c, vtkIdType npts, const vtkIdType* pts) {
-    if (std::isnan(m[c]))
+  ForEachCell(input,
+    [&](vtkIdType c, vtkIdType npts, const vtkIdType* pts)
     {
-      return;
-    }
-    for (vtkIdType k = 0; k < npts; ++k)
-    {
-      const vtkIdType p = pts[k];
-      if (!(pm[p] >= m[c]))
+      if (std::isnan(m[c]))
       {
-        pm[p] = m[c];
-        std::copy(nrm + 3 * c, nrm + 3 * c + 3, pn + 3 * p);
+        return;
       }
-    }
-  });
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        const vtkIdType p = pts[k];
+        if (!(pm[p] >= m[c]))
+        {
+          pm[p] = m[c];
+          std::copy(nrm + 3 * c, nrm + 3 * c + 3, pn + 3 * p);
+        }
+      }
+    });
   if (shared.IsActive())
   {
     if (!shared.AllSucceeded(true))
@@ -375,8 +384,8 @@ int vtkFractureCriterion::RequestData(
   this->Summarize(output);
   if (tags.NaNs > 0)
   {
-    vtkWarningMacro(<< tags.NaNs << (onCells ? " cells" : " points")
-                    << " have NaN in the tensor `" << (tensor->GetName() ? tensor->GetName() : "")
+    vtkWarningMacro(<< tags.NaNs << (onCells ? " cells" : " points") << " have NaN in the tensor `"
+                    << (tensor->GetName() ? tensor->GetName() : "")
                     << "`; they are not tagged (FractureMargin NaN).");
   }
   return 1;
@@ -390,7 +399,8 @@ vtkDataArray* vtkFractureCriterion::SelectTensor(vtkDataSet* input, int& associa
   vtkInformation* selection = this->GetInputArrayInformation(0);
   const bool byDefault = !selection || !selection->Has(vtkDataObject::FIELD_NAME()) ||
     (std::strcmp(selection->Get(vtkDataObject::FIELD_NAME()), "SeparationTensor") == 0 &&
-      selection->Get(vtkDataObject::FIELD_ASSOCIATION()) == vtkDataObject::FIELD_ASSOCIATION_POINTS);
+      selection->Get(vtkDataObject::FIELD_ASSOCIATION()) ==
+        vtkDataObject::FIELD_ASSOCIATION_POINTS);
   if (!byDefault)
   {
     tensor = this->GetInputArrayToProcess(0, input, association);
@@ -423,8 +433,8 @@ vtkDataArray* vtkFractureCriterion::SelectTensor(vtkDataSet* input, int& associa
   const int components = tensor->GetNumberOfComponents();
   if (components != 6 && components != 9)
   {
-    vtkErrorMacro("The tensor array `" << (tensor->GetName() ? tensor->GetName() : "")
-                                       << "` has " << components
+    vtkErrorMacro("The tensor array `" << (tensor->GetName() ? tensor->GetName() : "") << "` has "
+                                       << components
                                        << " components; a symmetric tensor needs 6 (XX YY ZZ "
                                           "XY YZ XZ) or 9 (row-major).");
     return nullptr;

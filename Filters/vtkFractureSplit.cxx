@@ -106,8 +106,8 @@ void Positions(vtkUnstructuredGrid* input, vtkDataArray* reference, vtkDataArray
 
 // The candidates, largest margin first; those with a zero or NaN normal or a NaN margin are
 // left out and counted in `unusable`.
-std::vector<Id> OrderCandidates(vtkDataArray* candidate, vtkDataArray* normal,
-  vtkDataArray* margin, vtkIdType numberOfPoints, vtkIdType& unusable)
+std::vector<Id> OrderCandidates(vtkDataArray* candidate, vtkDataArray* normal, vtkDataArray* margin,
+  vtkIdType numberOfPoints, vtkIdType& unusable)
 {
   struct Candidate
   {
@@ -135,15 +135,16 @@ std::vector<Id> OrderCandidates(vtkDataArray* candidate, vtkDataArray* normal,
   std::stable_sort(order.begin(), order.end(),
     [](const Candidate& a, const Candidate& b) { return a.Margin > b.Margin; });
   std::vector<Id> nodes(order.size());
-  std::transform(order.begin(), order.end(), nodes.begin(), [](const Candidate& c) { return c.Node; });
+  std::transform(
+    order.begin(), order.end(), nodes.begin(), [](const Candidate& c) { return c.Node; });
   return nodes;
 }
 
 // Splits the first `count` candidates in order, each on the mesh as the splits before it left
 // it, with progress; false when aborted. isolated: candidates that belong to no tet.
 bool SplitInOrder(vtkAlgorithm* self, Remesher& mesh, const std::vector<Id>& order,
-  std::size_t count, vtkDataArray* normal, const fracture::SplitOptions& options,
-  vtkIdType& splits, vtkIdType& isolated)
+  std::size_t count, vtkDataArray* normal, const fracture::SplitOptions& options, vtkIdType& splits,
+  vtkIdType& isolated)
 {
   for (std::size_t i = 0; i < count; ++i)
   {
@@ -171,11 +172,12 @@ bool SplitInOrder(vtkAlgorithm* self, Remesher& mesh, const std::vector<Id>& ord
 
 // Output 0 from the split mesh: points and point data extended, tets with their parents'
 // cell data, ReferencePosition when the input had none, FragmentId. Returns the fragments.
-Id WriteMesh(const Remesher& mesh, vtkUnstructuredGrid* input, bool hadReference,
-  vtkPoints* points, vtkUnstructuredGrid* output)
+Id WriteMesh(const Remesher& mesh, vtkUnstructuredGrid* input, bool hadReference, vtkPoints* points,
+  vtkUnstructuredGrid* output)
 {
   const Id outPoints = mesh.GetNumberOfPoints(), outTets = mesh.GetNumberOfTets();
-  points->SetData(vtkDataArray::SafeDownCast(ExtendPointArray(input->GetPoints()->GetData(), mesh)));
+  points->SetData(
+    vtkDataArray::SafeDownCast(ExtendPointArray(input->GetPoints()->GetData(), mesh)));
   output->SetPoints(points);
   vtkNew<vtkIdTypeArray> connectivity;
   connectivity->SetNumberOfValues(4 * outTets);
@@ -297,8 +299,8 @@ int vtkFractureSplit::RequestData(
   if (!candidate || !normal || !margin)
   {
     vtkErrorMacro("The input lacks the point array"
-      << (!candidate ? " FractureCandidate" : "") << (!normal ? " FractureNormal (3 components)" : "")
-      << (!margin ? " FractureMargin" : "")
+      << (!candidate ? " FractureCandidate" : "")
+      << (!normal ? " FractureNormal (3 components)" : "") << (!margin ? " FractureMargin" : "")
       << "; run vtkFractureCriterion first, or add them (candidate flag, unit plane normal, "
          "margin that orders the splits).");
     return 0;
@@ -325,7 +327,8 @@ int vtkFractureSplit::RequestData(
   options.MaximumSnapDistance = std::max(this->MaximumSnapDistance, this->SnapDistance);
   options.RefuseScore = this->RefuseScore;
   vtkIdType isolated = 0;
-  const std::size_t count = std::min<std::size_t>(order.size(), static_cast<std::size_t>(this->MaxSplits));
+  const std::size_t count =
+    std::min<std::size_t>(order.size(), static_cast<std::size_t>(this->MaxSplits));
   if (!SplitInOrder(this, mesh, order, count, normal, options, this->NumberOfSplits, isolated))
   {
     return 0;
@@ -344,7 +347,8 @@ int vtkFractureSplit::RequestData(
   const double time = dataInfo->Has(vtkDataObject::DATA_TIME_STEP())
     ? dataInfo->Get(vtkDataObject::DATA_TIME_STEP())
     : 0.0;
-  fracture_vtk::BuildCrackSurface(mesh, points, [time](const Id*) { return time; }, cracks);
+  fracture_vtk::BuildCrackSurface(
+    mesh, points, [time](const Id*) { return time; }, cracks);
   this->UpdateProgress(1.0);
   return 1;
 }

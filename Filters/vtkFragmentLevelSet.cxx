@@ -131,7 +131,8 @@ int vtkFragmentLevelSet::RequestData(
   // Distributed data: a fragment's level set needs all of its tets, so the pieces are gathered
   // on the first process (shared points merged), which makes every level set and the table;
   // the others output nothing. (Collective: every piece takes this path.)
-  const vtkSmartPointer<vtkDataSet> gathered = fracture_vtk::GatherOnFirstProcess(input, outputVector);
+  const vtkSmartPointer<vtkDataSet> gathered =
+    fracture_vtk::GatherOnFirstProcess(input, outputVector);
   if (input && !gathered)
   {
     return 1; // another process makes the level sets
@@ -146,7 +147,8 @@ int vtkFragmentLevelSet::RequestData(
   }
   std::vector<double> points;
   std::vector<fracture_vtk::Fragment> fragments;
-  const std::string problem = fracture_vtk::ExtractFragments(input, this->Density, points, fragments);
+  const std::string problem =
+    fracture_vtk::ExtractFragments(input, this->Density, points, fragments);
   if (!problem.empty())
   {
     vtkErrorMacro(<< problem);
@@ -158,7 +160,8 @@ int vtkFragmentLevelSet::RequestData(
   if (voxels > this->MaxVoxels)
   {
     vtkErrorMacro("The voxel size needs about " << voxels << " narrow-band voxels, more than "
-                  << "MaxVoxels (" << this->MaxVoxels << "); use a larger voxel size.");
+                                                << "MaxVoxels (" << this->MaxVoxels
+                                                << "); use a larger voxel size.");
     return 0;
   }
 

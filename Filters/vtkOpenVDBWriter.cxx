@@ -134,13 +134,15 @@ void vtkOpenVDBWriter::WriteData()
   vtkDataObject* input = this->GetInput();
 
   // One level-set grid per fragment; false when it is too small for a voxel.
-  auto addLevelSet = [&](const fracture_vtk::Fragment& f, const double* points) {
+  auto addLevelSet = [&](const fracture_vtk::Fragment& f, const double* points)
+  {
     const double h = fracture_vtk::FragmentVoxelSize(f, this->VoxelSize, this->RelativeVoxelSize);
     if (fracture_vtk::TooSmall(f, h))
     {
       return false;
     }
-    openvdb::FloatGrid::Ptr grid = fracture::TrianglesToLevelSet(points, f.Triangles, h, this->HalfBandWidth);
+    openvdb::FloatGrid::Ptr grid =
+      fracture::TrianglesToLevelSet(points, f.Triangles, h, this->HalfBandWidth);
     grid->setName("fragment_" + std::to_string(f.Id));
     const double lsVolume = fracture::InteriorVolume(*grid);
     grid->insertMeta("volume", openvdb::DoubleMetadata(f.Volume > 0.0 ? f.Volume : lsVolume));
@@ -159,7 +161,8 @@ void vtkOpenVDBWriter::WriteData()
     {
       std::vector<double> points;
       std::vector<fracture_vtk::Fragment> fragments;
-      const std::string problem = fracture_vtk::ExtractFragments(grid, this->Density, points, fragments);
+      const std::string problem =
+        fracture_vtk::ExtractFragments(grid, this->Density, points, fragments);
       if (!problem.empty())
       {
         vtkErrorMacro(<< problem);
@@ -176,7 +179,8 @@ void vtkOpenVDBWriter::WriteData()
       vtkDataArray* fragmentId = surfaces->GetCellData()->GetArray("FragmentId");
       if (!fragmentId)
       {
-        vtkErrorMacro("The surfaces have no cell array FragmentId (vtkFragmentLevelSet writes one).");
+        vtkErrorMacro(
+          "The surfaces have no cell array FragmentId (vtkFragmentLevelSet writes one).");
         return;
       }
       std::vector<double> points;

@@ -124,11 +124,13 @@ vtkSmartPointer<vtkPolyData> UniteCrossingShells(vtkPolyData* surface, vtkIdType
     compact->Update();
     shells.push_back(compact->GetOutput());
   }
-  auto overlap = [](vtkPolyData* a, vtkPolyData* b) {
+  auto overlap = [](vtkPolyData* a, vtkPolyData* b)
+  {
     double p[6], q[6];
     a->GetBounds(p);
     b->GetBounds(q);
-    return p[0] <= q[1] && q[0] <= p[1] && p[2] <= q[3] && q[2] <= p[3] && p[4] <= q[5] && q[4] <= p[5];
+    return p[0] <= q[1] && q[0] <= p[1] && p[2] <= q[3] && q[2] <= p[3] && p[4] <= q[5] &&
+      q[4] <= p[5];
   };
   for (bool changed = true; changed;)
   {
@@ -214,19 +216,22 @@ vtkSmartPointer<vtkPolyData> Repair(vtkPolyData* polygons, double tolerance, Rep
   vtkNew<vtkRemoveDuplicatePolys> unique;
   unique->SetInputConnection(dropCollapsed->GetOutputPort());
   unique->Update();
-  counts.Duplicates = CountTriangles(dropCollapsed->GetOutput()) - CountTriangles(unique->GetOutput());
+  counts.Duplicates =
+    CountTriangles(dropCollapsed->GetOutput()) - CountTriangles(unique->GetOutput());
 
   vtkNew<vtkFillHolesFilter> fill;
   fill->SetInputConnection(unique->GetOutputPort());
   double bounds[6];
   unique->GetOutput()->GetBounds(bounds);
   const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   fill->SetHoleSize(10.0 * diagonal); // any hole
   vtkNew<vtkTriangleFilter> fillTriangles;
   fillTriangles->SetInputConnection(fill->GetOutputPort());
   fillTriangles->Update();
-  counts.FilledTriangles = CountTriangles(fillTriangles->GetOutput()) - CountTriangles(unique->GetOutput());
+  counts.FilledTriangles =
+    CountTriangles(fillTriangles->GetOutput()) - CountTriangles(unique->GetOutput());
 
   vtkNew<vtkPolyDataNormals> orient;
   orient->SetInputConnection(fillTriangles->GetOutputPort());
@@ -245,7 +250,8 @@ vtkSmartPointer<vtkPolyData> Repair(vtkPolyData* polygons, double tolerance, Rep
     before->GetCellPoints(c, n0, a);
     after->GetCellPoints(c, n1, b);
     counts.Flipped += n0 == 3 && n1 == 3 && !(a[0] == b[0] && a[1] == b[1] && a[2] == b[2]) &&
-        !(a[0] == b[1] && a[1] == b[2] && a[2] == b[0]) && !(a[0] == b[2] && a[1] == b[0] && a[2] == b[1])
+        !(a[0] == b[1] && a[1] == b[2] && a[2] == b[0]) &&
+        !(a[0] == b[2] && a[1] == b[0] && a[2] == b[1])
       ? 1
       : 0;
   }
@@ -537,8 +543,8 @@ bool vtkTetGenTetrahedralize::CheckMeshSize(MeshingState& state)
       const double h = meshSize->GetComponent(i, 0);
       if (!(h > 0.0) || !std::isfinite(h))
       {
-        vtkErrorMacro("The mesh size array " << meshSize->GetName() << " is " << h
-                                             << " at point " << i
+        vtkErrorMacro("The mesh size array " << meshSize->GetName() << " is " << h << " at point "
+                                             << i
                                              << "; every edge length must be positive and "
                                                 "finite.");
         return false;
@@ -711,10 +717,9 @@ bool vtkTetGenTetrahedralize::Tetrahedralize(
     }
     if (result.Signal != 0)
     {
-      vtkErrorMacro("TetGen crashed (signal " << result.Signal << ") with switches \""
-                                               << switches
-                                               << "\"; clean or remesh the surface, or try "
-                                                  "other switches.");
+      vtkErrorMacro("TetGen crashed (signal " << result.Signal << ") with switches \"" << switches
+                                              << "\"; clean or remesh the surface, or try "
+                                                 "other switches.");
     }
     else
     {
@@ -738,8 +743,8 @@ void vtkTetGenTetrahedralize::BuildOutput(const MeshingState& state, vtkUnstruct
   vtkNew<vtkPoints> outPoints;
   outPoints->SetDataTypeToDouble();
   outPoints->SetNumberOfPoints(numberOfOutputPoints);
-  std::copy(outXYZ, outXYZ + 3 * numberOfOutputPoints,
-    static_cast<double*>(outPoints->GetVoidPointer(0)));
+  std::copy(
+    outXYZ, outXYZ + 3 * numberOfOutputPoints, static_cast<double*>(outPoints->GetVoidPointer(0)));
   vtkNew<vtkIdTypeArray> connectivity;
   connectivity->SetNumberOfValues(4 * numberOfTets);
   vtkIdType* conn = connectivity->GetPointer(0);
@@ -790,7 +795,8 @@ void vtkTetGenTetrahedralize::BuildOutput(const MeshingState& state, vtkUnstruct
 
 //------------------------------------------------------------------------------
 // What the repair changed: a one-row table in field data, and one warning line.
-void vtkTetGenTetrahedralize::AddRepairReport(const MeshingState& state, vtkUnstructuredGrid* output)
+void vtkTetGenTetrahedralize::AddRepairReport(
+  const MeshingState& state, vtkUnstructuredGrid* output)
 {
   const RepairCounts& repairs = state.Repairs;
   const vtkIdType changed[6] = { repairs.MergedPoints, repairs.Degenerate, repairs.Duplicates,
@@ -808,14 +814,13 @@ void vtkTetGenTetrahedralize::AddRepairReport(const MeshingState& state, vtkUnst
   output->GetFieldData()->AddArray(report);
   if (std::any_of(changed, changed + 6, [](vtkIdType n) { return n > 0; }))
   {
-    vtkWarningMacro("Repair merged " << repairs.MergedPoints << " points, dropped "
-                                     << repairs.Degenerate << " degenerate and "
-                                     << repairs.Duplicates << " duplicate triangles, filled "
-                                        "holes with "
-                                     << repairs.FilledTriangles << " triangles, flipped "
-                                     << repairs.Flipped << " and united "
-                                     << repairs.UnitedShells
-                                     << " pairs of crossing shells (field data RepairReport).");
+    vtkWarningMacro("Repair merged "
+      << repairs.MergedPoints << " points, dropped " << repairs.Degenerate << " degenerate and "
+      << repairs.Duplicates
+      << " duplicate triangles, filled "
+         "holes with "
+      << repairs.FilledTriangles << " triangles, flipped " << repairs.Flipped << " and united "
+      << repairs.UnitedShells << " pairs of crossing shells (field data RepairReport).");
   }
 }
 

@@ -27,7 +27,7 @@ int main()
   for (int i = 0; i < 12 * n; ++i)
   {
     X[i] = unit[(i % 12) / 3][i % 3] + 10.0 * noise(random); // shapes vary by 1 %
-    x[i] = X[i] * (1.0 + noise(random)) + noise(random);      // strains of 1e-3
+    x[i] = X[i] * (1.0 + noise(random)) + noise(random);     // strains of 1e-3
   }
   std::vector<Matrix3> DmInverse(n);
   std::vector<double> volume(n);
@@ -38,12 +38,12 @@ int main()
   }
   const ElasticMaterial material = MaterialFromYoungPoisson(70e9, 0.22);
   using Clock = std::chrono::steady_clock;
-  auto nanoseconds = [n](Clock::time_point a, Clock::time_point b) {
-    return std::chrono::duration<double, std::nano>(b - a).count() / n;
-  };
+  auto nanoseconds = [n](Clock::time_point a, Clock::time_point b)
+  { return std::chrono::duration<double, std::nano>(b - a).count() / n; };
   double evaluate = 1e300, eigen = 1e300, batched = 1e300, twoThreads = 1e300, sink = 0.0;
   // EvaluateBatch over tets [from, to), gathered 8 at a time as vtkElasticStress does.
-  auto evaluateBatches = [&](int from, int to) {
+  auto evaluateBatches = [&](int from, int to)
+  {
     TetBatch batch;
     double checksum = 0.0;
     for (int t0 = from; t0 < to; t0 += TetBatchWidth)
@@ -75,8 +75,8 @@ int main()
     {
       const double* xt = &x[12 * t];
       const double* corners[4] = { xt, xt + 3, xt + 6, xt + 9 };
-      EvaluateTet(DmInverse[t], volume[t], corners, nullptr, material,
-        MaterialLaw::StVenantKirchhoff, s);
+      EvaluateTet(
+        DmInverse[t], volume[t], corners, nullptr, material, MaterialLaw::StVenantKirchhoff, s);
       sink += s.Tensile(0, 0) + s.Principal(0);
     }
     const Clock::time_point t1 = Clock::now();
@@ -112,6 +112,7 @@ int main()
   std::printf("EvaluateBatch on 2 threads, each on its own half: %.0f ns per tet of wall time "
               "(%.2fx one thread)\n",
     twoThreads, batched / twoThreads);
-  std::printf("for comparison, the 12 M tets/s target of vtkElasticStress is 83 ns per tet in all\n");
+  std::printf(
+    "for comparison, the 12 M tets/s target of vtkElasticStress is 83 ns per tet in all\n");
   return 0;
 }

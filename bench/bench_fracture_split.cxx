@@ -49,8 +49,8 @@ int main()
   const int splits = 1000;
   double first = 0.0, last = 0.0, lastSplit = 0.0;
   vtkSmartPointer<vtkUnstructuredGrid> biggest;
-  std::printf("%10s %12s %14s %14s %12s\n", "tets", "adjacency s", "us per split", "tets after",
-    "fragments");
+  std::printf(
+    "%10s %12s %14s %14s %12s\n", "tets", "adjacency s", "us per split", "tets after", "fragments");
   for (int n : { 12, 26, 56 })
   {
     vtkSmartPointer<vtkUnstructuredGrid> grid = Block(n);

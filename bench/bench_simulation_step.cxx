@@ -17,8 +17,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
-#include <string>
 #include <malloc.h>
+#include <string>
 #include <thread>
 #include <unistd.h>
 #include <vector>
@@ -52,7 +52,8 @@ double ResidentBytes()
 // Contiguous chunks, one per hardware thread; the calling thread runs the first.
 FractureSimulation::ParallelForFunction ThreadedFor(unsigned threads)
 {
-  return [threads](Id count, const std::function<void(Id, Id)>& body) {
+  return [threads](Id count, const std::function<void(Id, Id)>& body)
+  {
     const Id n = std::max<Id>(1, std::min<Id>(threads, count));
     const Id chunk = (count + n - 1) / n;
     std::vector<std::thread> workers;
@@ -200,8 +201,8 @@ int main()
 
   // The simulation gets copies: what it keeps of them is its state, the rest it frees.
   const double before = ResidentBytes();
-  FractureSimulation simulation(box.Points,
-    std::vector<Id>(box.Tets.begin(), box.Tets.end()), settings);
+  FractureSimulation simulation(
+    box.Points, std::vector<Id>(box.Tets.begin(), box.Tets.end()), settings);
   const double bytesPerTet = (ResidentBytes() - before) / static_cast<double>(tets);
   simulation.SetWorldPoints(world);
 
@@ -240,8 +241,8 @@ int main()
   // The same step with the damping implicit (one thread): the CG solve on top.
   fracture::SimulationSettings implicitSettings = settings;
   implicitSettings.ImplicitDamping = true;
-  FractureSimulation implicitSimulation(box.Points,
-    std::vector<Id>(box.Tets.begin(), box.Tets.end()), implicitSettings);
+  FractureSimulation implicitSimulation(
+    box.Points, std::vector<Id>(box.Tets.begin(), box.Tets.end()), implicitSettings);
   implicitSimulation.SetWorldPoints(world);
   for (int s = 0; s < warmUp; ++s)
   {

@@ -17,8 +17,10 @@ int main(int argc, char* argv[])
   for (const char* surface : { "sphere.vtp", "bowl.vtp" })
   {
     const auto start = std::chrono::steady_clock::now();
-    ok &= fracture_test::PropertyTest(surface, fracture_test::Mesh(surface, 2e-3), splits, 7, 1e-12);
-    std::cout << "  " << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+    ok &=
+      fracture_test::PropertyTest(surface, fracture_test::Mesh(surface, 2e-3), splits, 7, 1e-12);
+    std::cout << "  "
+              << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
               << " s\n";
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;

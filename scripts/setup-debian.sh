@@ -10,6 +10,7 @@ packages=(
   libtiff-dev mpi-default-dev libtet1.5-dev tetgen libeigen3-dev libopenvdb-dev
   libboost-iostreams-dev libtbb-dev xvfb xauth mesa-utils python3-pytest python3-numpy
   cmake ninja-build g++ libopenvdb-tools python3-openvdb openmpi-bin calculix-ccx
+  clang-format
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -53,7 +53,8 @@ void SizeAndLongestEdge(const double* const p[4], double& size, double& longest)
       e[c][i] = p[c + 1][i] - p[0][i];
     }
   }
-  auto cross = [](const double* a, const double* b, double* out) {
+  auto cross = [](const double* a, const double* b, double* out)
+  {
     out[0] = a[1] * b[2] - a[2] * b[1];
     out[1] = a[2] * b[0] - a[0] * b[2];
     out[2] = a[0] * b[1] - a[1] * b[0];
@@ -260,7 +261,8 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
   const double sinSnap = std::sin(options.SnapAngle);
   // Calls f(a, b) for every edge of the star's tets that does not touch the node and that
   // the plane crosses (its ends on opposite sides).
-  auto forEachCrossingEdge = [&](auto&& f) {
+  auto forEachCrossingEdge = [&](auto&& f)
+  {
     for (Id t : star)
     {
       const Id* v = &this->Connectivity[4 * t];
@@ -277,7 +279,8 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
     }
   };
   double plane[3] = { normal[0], normal[1], normal[2] }; // the plane being tried
-  auto snap = [&](double snapDistance) {
+  auto snap = [&](double snapDistance)
+  {
     for (auto& [v, d] : distance)
     {
       const double* xv = &this->World[3 * v];
@@ -293,16 +296,18 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
     for (bool changed = true; changed;)
     {
       changed = false;
-      forEachCrossingEdge([&](Id a, Id b) {
-        double& da = distance[a];
-        double& db = distance[b];
-        const double s = da / (da - db); // where the edge is cut, from a
-        if (s < snapDistance || s > 1.0 - snapDistance)
+      forEachCrossingEdge(
+        [&](Id a, Id b)
         {
-          (s < 0.5 ? da : db) = 0.0;
-          changed = true;
-        }
-      });
+          double& da = distance[a];
+          double& db = distance[b];
+          const double s = da / (da - db); // where the edge is cut, from a
+          if (s < snapDistance || s > 1.0 - snapDistance)
+          {
+            (s < 0.5 ? da : db) = 0.0;
+            changed = true;
+          }
+        });
     }
     bool plus = false, minus = false;
     for (const auto& vd : distance)
@@ -317,7 +322,8 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
   // failing that, the same with the plane turned by the snap angle towards each of four
   // directions; else the cut whose worst tet is best.
   double bestScore = -1.0;
-  auto sweep = [&]() {
+  auto sweep = [&]()
+  {
     for (double snapDistance = options.SnapDistance;; snapDistance += 0.1)
     {
       snapDistance = std::min(snapDistance, options.MaximumSnapDistance);
@@ -399,7 +405,8 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
     }
     auto known = std::find_if(canonicalOfEdge.begin(), canonicalOfEdge.end(),
       [&](const auto& e) { return e.first == std::make_pair(ca, cb); });
-    cut.Point = this->AddPoint({ cut.A, cut.B, cut.T }, known == canonicalOfEdge.end() ? -1 : known->second);
+    cut.Point =
+      this->AddPoint({ cut.A, cut.B, cut.T }, known == canonicalOfEdge.end() ? -1 : known->second);
     if (known == canonicalOfEdge.end())
     {
       canonicalOfEdge.push_back({ { ca, cb }, cut.Point });
@@ -425,21 +432,24 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
 
   // Bisect every tet holding cut edges, edge after edge in one global order: by canonical
   // point, so that the two sides of an old crack triangulate their faces alike.
-  std::sort(tetCuts.begin(), tetCuts.end(), [&](const auto& x, const auto& y) {
-    if (x.first != y.first)
+  std::sort(tetCuts.begin(), tetCuts.end(),
+    [&](const auto& x, const auto& y)
     {
-      return x.first < y.first;
-    }
-    const Id px = cuts[x.second].Point, py = cuts[y.second].Point;
-    const Id cx = this->Canonical[px], cy = this->Canonical[py];
-    return cx != cy ? cx < cy : px < py;
-  });
+      if (x.first != y.first)
+      {
+        return x.first < y.first;
+      }
+      const Id px = cuts[x.second].Point, py = cuts[y.second].Point;
+      const Id cx = this->Canonical[px], cy = this->Canonical[py];
+      return cx != cy ? cx < cy : px < py;
+    });
   std::vector<Tet> pieces;
   for (std::size_t i = 0; i < tetCuts.size();)
   {
     const Id t = tetCuts[i].first;
-    pieces.assign(1, { this->Connectivity[4 * t], this->Connectivity[4 * t + 1],
-                       this->Connectivity[4 * t + 2], this->Connectivity[4 * t + 3] });
+    pieces.assign(1,
+      { this->Connectivity[4 * t], this->Connectivity[4 * t + 1], this->Connectivity[4 * t + 2],
+        this->Connectivity[4 * t + 3] });
     for (; i < tetCuts.size() && tetCuts[i].first == t; ++i)
     {
       Bisect(pieces, cuts[tetCuts[i].second]);
@@ -484,9 +494,10 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
     this->ReplaceVertex(t, node, copy);
     for (const CutEdge& cut : cuts)
     {
-      if (cut.Twin >= 0 && Holds({ this->Connectivity[4 * t], this->Connectivity[4 * t + 1],
-                                   this->Connectivity[4 * t + 2], this->Connectivity[4 * t + 3] },
-                             cut.Point))
+      if (cut.Twin >= 0 &&
+        Holds({ this->Connectivity[4 * t], this->Connectivity[4 * t + 1],
+                this->Connectivity[4 * t + 2], this->Connectivity[4 * t + 3] },
+          cut.Point))
       {
         this->ReplaceVertex(t, cut.Point, cut.Twin);
       }
@@ -515,7 +526,8 @@ std::vector<detail::CutEdge> CrackRemesher::PlanCuts(
       }
     }
   }
-  auto sortUnique = [&cuts]() {
+  auto sortUnique = [&cuts]()
+  {
     std::sort(cuts.begin(), cuts.end(),
       [](const CutEdge& x, const CutEdge& y) { return x.A != y.A ? x.A < y.A : x.B < y.B; });
     cuts.erase(std::unique(cuts.begin(), cuts.end(),
@@ -561,14 +573,17 @@ std::vector<detail::CutEdge> CrackRemesher::PlanCuts(
           continue;
         }
         const std::vector<Id>& around = this->PointTets[a];
-        const bool edge = std::any_of(around.begin(), around.end(), [&](Id t) {
-          return Holds({ this->Connectivity[4 * t], this->Connectivity[4 * t + 1],
-                         this->Connectivity[4 * t + 2], this->Connectivity[4 * t + 3] },
-            b);
-        });
+        const bool edge = std::any_of(around.begin(), around.end(),
+          [&](Id t)
+          {
+            return Holds({ this->Connectivity[4 * t], this->Connectivity[4 * t + 1],
+                           this->Connectivity[4 * t + 2], this->Connectivity[4 * t + 3] },
+              b);
+          });
         if (edge)
         {
-          cuts.push_back(a < b ? CutEdge{ a, b, cut.T, -1, -1 } : CutEdge{ b, a, 1.0 - cut.T, -1, -1 });
+          cuts.push_back(
+            a < b ? CutEdge{ a, b, cut.T, -1, -1 } : CutEdge{ b, a, 1.0 - cut.T, -1, -1 });
         }
       }
     }
@@ -617,11 +632,13 @@ double CrackRemesher::WorstCutScore(Id node, const std::vector<Id>& star,
       }
     }
   }
-  std::sort(tetCuts.begin(), tetCuts.end(), [&](const auto& x, const auto& y) {
-    return x.first != y.first ? x.first < y.first
-                              : std::make_pair(canonical[x.second], x.second) <
-        std::make_pair(canonical[y.second], y.second);
-  });
+  std::sort(tetCuts.begin(), tetCuts.end(),
+    [&](const auto& x, const auto& y)
+    {
+      return x.first != y.first ? x.first < y.first
+                                : std::make_pair(canonical[x.second], x.second) <
+          std::make_pair(canonical[y.second], y.second);
+    });
   auto position = [&](Id p) { return p >= 0 ? &this->Material[3 * p] : added[-1 - p].data(); };
   double worst = std::numeric_limits<double>::infinity();
   std::vector<Tet> pieces;
@@ -728,12 +745,14 @@ std::vector<CrackRemesher::TetFace> CrackRemesher::SortedFaces() const
   }
   // Equal faces side by side (a sort, not a hash: about 3x faster here, and no allocation
   // per face); slots break ties so that the order is deterministic.
-  std::sort(faces.begin(), faces.end(), [](const TetFace& a, const TetFace& b) {
-    return a.V[0] != b.V[0] ? a.V[0] < b.V[0]
-      : a.V[1] != b.V[1]    ? a.V[1] < b.V[1]
-      : a.V[2] != b.V[2]    ? a.V[2] < b.V[2]
-                            : a.Slot < b.Slot;
-  });
+  std::sort(faces.begin(), faces.end(),
+    [](const TetFace& a, const TetFace& b)
+    {
+      return a.V[0] != b.V[0] ? a.V[0] < b.V[0]
+        : a.V[1] != b.V[1]    ? a.V[1] < b.V[1]
+        : a.V[2] != b.V[2]    ? a.V[2] < b.V[2]
+                              : a.Slot < b.Slot;
+    });
   return faces;
 }
 

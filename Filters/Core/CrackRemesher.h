@@ -39,8 +39,8 @@ namespace detail
 {
 struct CutEdge // a planned cut
 {
-  std::int64_t A, B; // A < B
-  double T;          // parameter from A to B
+  std::int64_t A, B;  // A < B
+  double T;           // parameter from A to B
   std::int64_t Point; // the new point
   std::int64_t Twin;  // its copy for the other side, when the crack reaches the surface; else -1
 };

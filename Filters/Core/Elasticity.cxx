@@ -80,8 +80,8 @@ bool ClosedFormEigenvalues(const Matrix3& A, Vector3& values)
   const double r = std::min(1.0, std::max(-1.0, det / (2.0 * p * p * p)));
   const double phi = std::acos(r) / 3.0;
   const double c = std::cos(phi), s = std::sin(phi);
-  const double e0 = q + 2.0 * p * c;                                        // largest
-  const double e2 = q + 2.0 * p * (-0.5 * c - 0.8660254037844386 * s);      // smallest
+  const double e0 = q + 2.0 * p * c;                                   // largest
+  const double e2 = q + 2.0 * p * (-0.5 * c - 0.8660254037844386 * s); // smallest
   const double e1 = 3.0 * q - e0 - e2;
   values << e0, e1, e2;
   return std::min(e0 - e1, e1 - e2) > 1e-6 * std::max(std::abs(e0), std::abs(e2));
@@ -107,7 +107,8 @@ void SymmetricEigen(const Matrix3& A, Vector3& values, Matrix3& vectors)
   vectors.col(0) = EigenvectorOf(A, values(0));
   vectors.col(2) = EigenvectorOf(A, values(2));
   // Re-orthogonalise the smallest against the largest, then complete right-handed.
-  vectors.col(2) = (vectors.col(2) - vectors.col(2).dot(vectors.col(0)) * vectors.col(0)).normalized();
+  vectors.col(2) =
+    (vectors.col(2) - vectors.col(2).dot(vectors.col(0)) * vectors.col(0)).normalized();
   vectors.col(1) = vectors.col(2).cross(vectors.col(0));
 }
 
@@ -199,8 +200,8 @@ double SafeJ(double J)
 }
 }
 
-Matrix3 FirstPiolaKirchhoff(const Matrix3& F, const Matrix3* Fdot, const ElasticMaterial& m,
-  MaterialLaw law, Matrix3* pk2)
+Matrix3 FirstPiolaKirchhoff(
+  const Matrix3& F, const Matrix3* Fdot, const ElasticMaterial& m, MaterialLaw law, Matrix3* pk2)
 {
   const Matrix3 I = Matrix3::Identity();
   Matrix3 P;
@@ -342,7 +343,8 @@ void CauchyStress(const Matrix3& P, const Matrix3& F, MaterialLaw law, Matrix3& 
 Matrix3 PositivePart(const Matrix3& A)
 {
   // Gershgorin: every eigenvalue lies within A_ii +- sum_j!=i |A_ij| for some i.
-  const Eigen::Array3d radius = A.cwiseAbs().rowwise().sum().array() - A.diagonal().cwiseAbs().array();
+  const Eigen::Array3d radius =
+    A.cwiseAbs().rowwise().sum().array() - A.diagonal().cwiseAbs().array();
   const Eigen::Array3d diagonal = A.diagonal().array();
   if ((diagonal + radius).maxCoeff() <= 0.0)
   {

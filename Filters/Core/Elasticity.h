@@ -112,7 +112,8 @@ inline Matrix3 StVenantKirchhoffPK2(const Matrix3& F, const Matrix3* Fdot, const
 // diagonal stress continued linearly below it with its slope there: the same P as StVK
 // wherever all stretches are at least `floor`, continuous everywhere, and pushing an inverted
 // tet back. Without damping.
-Matrix3 InvertibleStVenantKirchhoffP(const Matrix3& F, const ElasticMaterial& m, double floor = 0.7);
+Matrix3 InvertibleStVenantKirchhoffP(
+  const Matrix3& F, const ElasticMaterial& m, double floor = 0.7);
 
 // Whether every principal stretch of F (C = F^T F) is at least `floor`, so that the
 // invertible form equals plain StVK: Gershgorin's bound first, the eigenvalues of C only when
@@ -144,10 +145,10 @@ void SplitNodalForces(const Matrix3& sigma, const Matrix3& positivePart, const M
 // Everything evaluated for one tet.
 struct TetStress
 {
-  Matrix3 F;          // deformation gradient
+  Matrix3 F; // deformation gradient
   Matrix3 GreenStrain;
-  Matrix3 PK2;        // S, damping included
-  Matrix3 P;          // first Piola-Kirchhoff, damping included
+  Matrix3 PK2; // S, damping included
+  Matrix3 P;   // first Piola-Kirchhoff, damping included
   Matrix3 Cauchy;
   double J = 1.0;     // det F
   Vector3 Principal;  // Cauchy eigenvalues, descending

@@ -9,7 +9,7 @@
 // must not use (it would drop NaN checks and reorder sums). Declaring the SIMD clones here is
 // what -ffast-math would do, without its other effects; this file is built with
 // -fno-math-errno (libmvec does not set errno, and nothing here reads it).
-#if defined(__GLIBC__) && defined(__x86_64__) && defined(__GNUC__) &&                     \
+#if defined(__GLIBC__) && defined(__x86_64__) && defined(__GNUC__) &&                              \
   (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 35))
 extern "C"
 {
@@ -33,7 +33,8 @@ namespace
 constexpr int W = TetBatchWidth;
 
 // What the lane loop found, kept as doubles so the loop stays in one vector type.
-constexpr double LaneEvaluated = 0.0, LaneDegenerate = 1.0, LaneInverted = 2.0, LaneNeedsScalar = 3.0;
+constexpr double LaneEvaluated = 0.0, LaneDegenerate = 1.0, LaneInverted = 2.0,
+                 LaneNeedsScalar = 3.0;
 
 #if defined(__GNUC__)
 #define FRACTURE_INLINE __attribute__((always_inline)) inline
@@ -100,9 +101,12 @@ FRACTURE_INLINE void LaneEigenvector(double a00, double a11, double a22, double 
 {
   const double r00 = a00 - e, r11 = a11 - e, r22 = a22 - e;
   // rows r0 = (r00, a01, a02), r1 = (a01, r11, a12), r2 = (a02, a12, r22)
-  const double c00 = a01 * a12 - a02 * r11, c01 = a02 * a01 - r00 * a12, c02 = r00 * r11 - a01 * a01;
-  const double c10 = a01 * r22 - a02 * a12, c11 = a02 * a02 - r00 * r22, c12 = r00 * a12 - a01 * a02;
-  const double c20 = r11 * r22 - a12 * a12, c21 = a12 * a02 - a01 * r22, c22 = a01 * a12 - r11 * a02;
+  const double c00 = a01 * a12 - a02 * r11, c01 = a02 * a01 - r00 * a12,
+               c02 = r00 * r11 - a01 * a01;
+  const double c10 = a01 * r22 - a02 * a12, c11 = a02 * a02 - r00 * r22,
+               c12 = r00 * a12 - a01 * a02;
+  const double c20 = r11 * r22 - a12 * a12, c21 = a12 * a02 - a01 * r22,
+               c22 = a01 * a12 - r11 * a02;
   const double n0 = c00 * c00 + c01 * c01 + c02 * c02;
   const double n1 = c10 * c10 + c11 * c11 + c12 * c12;
   const double n2 = c20 * c20 + c21 * c21 + c22 * c22;
@@ -122,16 +126,16 @@ FRACTURE_INLINE void LaneEigenvector(double a00, double a11, double a22, double 
 // largest (v0) and of the smallest (v2, orthogonalised against v0). Returns false when two
 // eigenvalues lie within 1e-6 of the largest magnitude: the eigenvectors are then
 // ill-conditioned in closed form.
-FRACTURE_INLINE bool LaneEigen(double s00, double s11, double s22, double s01, double s12, double s02,
-  double& e0, double& e1, double& e2, double& x0, double& y0, double& z0, double& x2, double& y2,
-  double& z2)
+FRACTURE_INLINE bool LaneEigen(double s00, double s11, double s22, double s01, double s12,
+  double s02, double& e0, double& e1, double& e2, double& x0, double& y0, double& z0, double& x2,
+  double& y2, double& z2)
 {
   const double q = (s00 + s11 + s22) * (1.0 / 3.0);
   const double b00 = s00 - q, b11 = s11 - q, b22 = s22 - q;
   const double p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (s01 * s01 + s02 * s02 + s12 * s12);
   const double p = std::sqrt((p2 > 0.0 ? p2 : 6.0) * (1.0 / 6.0));
-  const double detB = b00 * (b11 * b22 - s12 * s12) - s01 * (s01 * b22 - s12 * s02) +
-    s02 * (s01 * s12 - b11 * s02);
+  const double detB =
+    b00 * (b11 * b22 - s12 * s12) - s01 * (s01 * b22 - s12 * s02) + s02 * (s01 * s12 - b11 * s02);
   double r = detB / (2.0 * p * p * p);
   r = r > 1.0 ? 1.0 : r;
   r = r < -1.0 ? -1.0 : r;
@@ -269,7 +273,8 @@ FRACTURE_TARGET_CLONES void EvaluateLanes(TetBatch& b, double* flag)
       }
     }
     Multiply(sigma, B, H);
-    const double positive = (e0 > 0.0 ? 1.0 : 0.0) + (e1 > 0.0 ? 1.0 : 0.0) + (e2 > 0.0 ? 1.0 : 0.0);
+    const double positive =
+      (e0 > 0.0 ? 1.0 : 0.0) + (e1 > 0.0 ? 1.0 : 0.0) + (e2 > 0.0 ? 1.0 : 0.0);
     const bool loneLargest = positive == 1.0;
     const double lambdaK = loneLargest ? e0 : e2;
     double d[3];
@@ -289,9 +294,9 @@ FRACTURE_TARGET_CLONES void EvaluateLanes(TetBatch& b, double* flag)
       {
         const double lone = lambdaK * d[i] * dB[j];
         const double hp = positive == 3.0 ? H[i][j]
-          : positive == 0.0                ? 0.0
-          : loneLargest                    ? lone
-                                           : H[i][j] - lone;
+          : positive == 0.0               ? 0.0
+          : loneLargest                   ? lone
+                                          : H[i][j] - lone;
         b.Tensile[j + 1][i][l] = hp;
         b.Compressive[j + 1][i][l] = H[i][j] - hp;
         tensile0 -= hp;
@@ -382,7 +387,8 @@ int EvaluateLaneScalar(TetBatch& b, int l, MaterialLaw law, bool damped)
   double scale = 0.0;
   for (int k = 1; k < 4; ++k)
   {
-    scale = std::max(scale, (Vector3(X[k][0], X[k][1], X[k][2]) - Vector3(X[0][0], X[0][1], X[0][2])).squaredNorm());
+    scale = std::max(scale,
+      (Vector3(X[k][0], X[k][1], X[k][2]) - Vector3(X[0][0], X[0][1], X[0][2])).squaredNorm());
   }
   if (DegenerateReference(6.0 * volume, scale))
   {
@@ -406,8 +412,9 @@ int EvaluateLaneScalar(TetBatch& b, int l, MaterialLaw law, bool damped)
       b.F[3 * i + j][l] = s.F(i, j);
     }
   }
-  for (auto [tensor, out] : { std::pair<const Matrix3*, double(*)[W]>{ &s.GreenStrain, b.GreenStrain },
-         { &s.PK2, b.PK2 }, { &s.Cauchy, b.Cauchy } })
+  for (auto [tensor, out] :
+    { std::pair<const Matrix3*, double(*)[W]>{ &s.GreenStrain, b.GreenStrain }, { &s.PK2, b.PK2 },
+      { &s.Cauchy, b.Cauchy } })
   {
     double sym[6];
     StoreSymmetric(*tensor, sym);
@@ -441,9 +448,9 @@ void EigenLanes(EigenBatch& b, double* separated)
   for (int l = 0; l < W; ++l)
   {
     double e0, e1, e2, v0[3], v2[3];
-    separated[l] = LaneEigen(b.Tensor[0][l], b.Tensor[1][l], b.Tensor[2][l], b.Tensor[3][l],
-                     b.Tensor[4][l], b.Tensor[5][l], e0, e1, e2, v0[0], v0[1], v0[2], v2[0], v2[1],
-                     v2[2])
+    separated[l] =
+      LaneEigen(b.Tensor[0][l], b.Tensor[1][l], b.Tensor[2][l], b.Tensor[3][l], b.Tensor[4][l],
+        b.Tensor[5][l], e0, e1, e2, v0[0], v0[1], v0[2], v2[0], v2[1], v2[2])
       ? 1.0
       : 0.0;
     b.Values[0][l] = e0;
@@ -521,8 +528,9 @@ void EvaluateBatch(TetBatch& b, int count, MaterialLaw law, bool damped, bool mD
     {
       b.Status[l] = flag[l] == LaneDegenerate ? TetDegenerateReference
         : flag[l] == LaneInverted             ? TetInvertedReference
-        : flag[l] == LaneNeedsScalar ? EvaluateLaneScalar(b, l, MaterialLaw::StVenantKirchhoff, damped)
-                                     : TetEvaluated;
+        : flag[l] == LaneNeedsScalar
+        ? EvaluateLaneScalar(b, l, MaterialLaw::StVenantKirchhoff, damped)
+        : TetEvaluated;
     }
   }
   if (mDifference)

@@ -16,16 +16,17 @@ namespace
 {
 // The criterion's value and plane normal from the eigenvalues s (descending) and the unit
 // eigenvectors v1 of the largest and v3 of the smallest.
-double FromEigen(const Vector3& s, const Vector3& v1, const Vector3& v3, const CriterionParameters& p,
-  double normal[3])
+double FromEigen(const Vector3& s, const Vector3& v1, const Vector3& v3,
+  const CriterionParameters& p, double normal[3])
 {
   Vector3 n = v1;
   double value = s(0);
   switch (p.Kind)
   {
     case Criterion::VonMises:
-      value = std::sqrt(
-        0.5 * ((s(0) - s(1)) * (s(0) - s(1)) + (s(1) - s(2)) * (s(1) - s(2)) + (s(2) - s(0)) * (s(2) - s(0))));
+      value = std::sqrt(0.5 *
+        ((s(0) - s(1)) * (s(0) - s(1)) + (s(1) - s(2)) * (s(1) - s(2)) +
+          (s(2) - s(0)) * (s(2) - s(0))));
       n = (v1 + v3) / std::sqrt(2.0);
       break;
     case Criterion::Tresca:
@@ -113,7 +114,6 @@ void EvaluateCriteria(const double* tensors, std::ptrdiff_t count, const Criteri
     }
   }
 }
-
 
 void SymmetricTensorOrder(TensorLayout layout, int order[6])
 {

@@ -50,8 +50,8 @@ bool LargestEigenvalueBelow(const double* a, double threshold)
   const double m00 = threshold - a[0], m11 = threshold - a[1], m22 = threshold - a[2];
   const double m01 = -a[3], m12 = -a[4], m02 = -a[5];
   const double minor2 = m00 * m11 - m01 * m01;
-  const double det = m00 * (m11 * m22 - m12 * m12) - m01 * (m01 * m22 - m12 * m02) +
-    m02 * (m01 * m12 - m11 * m02);
+  const double det =
+    m00 * (m11 * m22 - m12 * m12) - m01 * (m01 * m22 - m12 * m02) + m02 * (m01 * m12 - m11 * m02);
   return m00 > 0.0 && minor2 > 0.0 && det > 0.0;
 }
 
@@ -95,8 +95,10 @@ FractureSimulation::FractureSimulation(
   : Settings(settings)
   , Mesh(material, material, std::move(tets))
 {
-  auto requireMaterial = [](const ElasticMaterial& m, double density, const std::string& where) {
-    Require(density > 0.0 && std::isfinite(density), "the density" + where + " must be positive and finite");
+  auto requireMaterial = [](const ElasticMaterial& m, double density, const std::string& where)
+  {
+    Require(density > 0.0 && std::isfinite(density),
+      "the density" + where + " must be positive and finite");
     Require(m.Mu > 0.0 && std::isfinite(m.Mu) && std::isfinite(m.Lambda) &&
         3.0 * m.Lambda + 2.0 * m.Mu > 0.0,
       "the Lame constants" + where +
@@ -110,8 +112,8 @@ FractureSimulation::FractureSimulation(
     "the Courant number must lie in (0, 1]");
   Require(settings.TimeStep >= 0.0 && std::isfinite(settings.TimeStep),
     "the time step must be non-negative (0 chooses it)");
-  Require(settings.ContactStiffness >= 0.0 && settings.ContactDamping >= 0.0 &&
-      settings.Friction >= 0.0,
+  Require(
+    settings.ContactStiffness >= 0.0 && settings.ContactDamping >= 0.0 && settings.Friction >= 0.0,
     "contact stiffness, contact damping and friction must be non-negative");
   Require(settings.MinimumStepFraction >= 0.0 && settings.MinimumStepFraction <= 1.0,
     "the minimum step fraction must lie in [0, 1]");
@@ -126,26 +128,28 @@ FractureSimulation::FractureSimulation(
     "the sliver quality must lie in [0, 1) (0 keeps every sliver)");
   Require(settings.MaxSplitsPerStep >= 0, "the number of splits per step must be non-negative");
   Require(settings.MaximumCrackSpeed >= 0.0,
-    "the maximum crack speed must be non-negative (0: the Rayleigh wave speed; infinity: no limit)");
+    "the maximum crack speed must be non-negative (0: the Rayleigh wave speed; infinity: no "
+    "limit)");
   for (const RigidSphere& s : settings.Spheres)
   {
     Require(s.Radius > 0.0 && s.Mass > 0.0, "every sphere needs a positive radius and mass");
   }
   const Id numberOfTets = this->Mesh.GetNumberOfTets();
   Require(numberOfTets > 0, "the mesh has no tets");
-  for (const std::size_t size : { settings.TetMaterials.size(), settings.TetDensities.size(),
-         settings.TetToughnesses.size() })
+  for (const std::size_t size :
+    { settings.TetMaterials.size(), settings.TetDensities.size(), settings.TetToughnesses.size() })
   {
     Require(size == 0 || size == static_cast<std::size_t>(numberOfTets),
       "per-tet materials, densities and toughnesses need one value per tet (or none)");
   }
   // The fastest and the slowest waves, and whether anything is damped or can break.
   double fastest = 0.0, slowestRayleigh = std::numeric_limits<double>::infinity();
-  this->LeastToughness = settings.TetToughnesses.empty() ? settings.Toughness
-                                                         : std::numeric_limits<double>::infinity();
+  this->LeastToughness =
+    settings.TetToughnesses.empty() ? settings.Toughness : std::numeric_limits<double>::infinity();
   for (Id t = 0; t < numberOfTets; ++t)
   {
-    const ElasticMaterial& m = settings.TetMaterials.empty() ? settings.Material : settings.TetMaterials[t];
+    const ElasticMaterial& m =
+      settings.TetMaterials.empty() ? settings.Material : settings.TetMaterials[t];
     const double rho = settings.TetDensities.empty() ? settings.Density : settings.TetDensities[t];
     if (!settings.TetMaterials.empty() || !settings.TetDensities.empty())
     {
@@ -153,7 +157,8 @@ FractureSimulation::FractureSimulation(
     }
     if (!settings.TetToughnesses.empty())
     {
-      Require(settings.TetToughnesses[t] > 0.0, "the toughness of tet " + std::to_string(t) +
+      Require(settings.TetToughnesses[t] > 0.0,
+        "the toughness of tet " + std::to_string(t) +
           " must be positive (infinity: it never breaks)");
       this->LeastToughness = std::min(this->LeastToughness, settings.TetToughnesses[t]);
     }
@@ -165,8 +170,8 @@ FractureSimulation::FractureSimulation(
     fastest = std::max(fastest, (m.Lambda + 2.0 * m.Mu) / rho);
     // Viktorov's approximation of the Rayleigh wave speed: c_s (0.862 + 1.14 nu) / (1 + nu).
     const double poisson = m.Lambda / (2.0 * (m.Lambda + m.Mu));
-    slowestRayleigh = std::min(slowestRayleigh,
-      std::sqrt(m.Mu / rho) * (0.862 + 1.14 * poisson) / (1.0 + poisson));
+    slowestRayleigh =
+      std::min(slowestRayleigh, std::sqrt(m.Mu / rho) * (0.862 + 1.14 * poisson) / (1.0 + poisson));
     if (settings.TetMaterials.empty() && settings.TetDensities.empty() &&
       settings.TetToughnesses.empty())
     {
@@ -174,7 +179,8 @@ FractureSimulation::FractureSimulation(
     }
   }
   this->WaveSpeed = std::sqrt(fastest);
-  this->CrackSpeed = settings.MaximumCrackSpeed > 0.0 ? settings.MaximumCrackSpeed : slowestRayleigh;
+  this->CrackSpeed =
+    settings.MaximumCrackSpeed > 0.0 ? settings.MaximumCrackSpeed : slowestRayleigh;
   const Id numberOfPoints = this->Mesh.GetNumberOfPoints();
   for (Id id : this->Mesh.GetTets())
   {
@@ -265,8 +271,9 @@ void FractureSimulation::InitializeStep()
   const SimulationSettings& s = this->Settings;
   // The penalty spring, fixed from the start (a stiffer spring after a split shrank the step
   // would kick the nodes already in contact): k dt^2 = 1/4 at the smallest tet's step.
-  const double reference =
-    s.TimeStep > 0.0 ? s.TimeStep : s.CourantNumber * std::max(this->MinimumTetStep, this->StepFloor);
+  const double reference = s.TimeStep > 0.0
+    ? s.TimeStep
+    : s.CourantNumber * std::max(this->MinimumTetStep, this->StepFloor);
   this->ContactStiffness =
     s.ContactStiffness > 0.0 ? s.ContactStiffness : 0.25 / (reference * reference);
   this->ContactStepLimit = 0.5 / (s.CourantNumber * std::sqrt(this->ContactStiffness));
@@ -293,8 +300,10 @@ void FractureSimulation::SetParallelFor(ParallelForFunction parallelFor)
   // threads every time), more than a loop over a few thousand tets or nodes takes (the
   // measurements are in Documentation/Performance.md). A surface point's contact pair search
   // costs about as much as 50 tets' forces.
-  auto from = [parallelFor](Id fewest) {
-    return [parallelFor, fewest](Id count, const std::function<void(Id, Id)>& body) {
+  auto from = [parallelFor](Id fewest)
+  {
+    return [parallelFor, fewest](Id count, const std::function<void(Id, Id)>& body)
+    {
       if (count < fewest)
       {
         body(0, count);
@@ -484,82 +493,85 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
   const bool breakable = this->LeastToughness > 0.0 && this->Settings.MaximumStretch > 0.0;
   const bool invertible = floor > 0.0;
   const Id count = tets ? static_cast<Id>(tets->size()) : this->Mesh.GetNumberOfTets();
-  this->ParallelFor(count, [&](Id begin, Id end) {
-    for (Id i = begin; i < end; ++i)
+  this->ParallelFor(count,
+    [&](Id begin, Id end)
     {
-      const Id t = tets ? (*tets)[i] : i;
-      const Id* ids = connectivity + 4 * t;
-      const Matrix3 DmInv = LoadRowMajor(&this->DmInverse[9 * t]);
-      const Matrix3 F = EdgeMatrix(x, ids) * DmInv;
-      Matrix3 Fdot;
-      if (damping)
+      for (Id i = begin; i < end; ++i)
       {
-        Fdot = EdgeMatrix(v, ids) * DmInv;
-      }
-      const Matrix3 C = F.transpose() * F;
-      const double softening =
-        adaptive ? this->CurrentSoftening(t, C, this->StepLimit[t]) : this->Softening[t];
-      this->StepSoftening[t] = softening; // the damping solve uses the same
-      if (breakable)
-      {
-        this->Broken[t] = LargestEigenvalueBound(C) > stretchLimit;
-      }
-      if (adaptive && fixed[ids[0]] && fixed[ids[1]] && fixed[ids[2]] && fixed[ids[3]])
-      {
-        this->StepLimit[t] = 0.0; // never deforms: no part in the step
-      }
-      const Matrix3* rate = damping ? &Fdot : nullptr;
-      const ElasticMaterial& material = perTet ? perTet[parents[t]] : uniform;
-      Matrix3 P = law == MaterialLaw::StVenantKirchhoff
-        ? Matrix3(F * StVenantKirchhoffPK2(F, C, rate, material))
-        : FirstPiolaKirchhoff(F, rate, material, law);
-      if (law == MaterialLaw::StVenantKirchhoff && invertible && !StretchesAtLeast(C, floor))
-      {
-        // Crushed: StVK's resistance is fading; its invertible extension (the same P above
-        // the floor) pushes back, plus the damping as before.
-        P = InvertibleStVenantKirchhoffP(F, material, floor);
-        if (rate)
+        const Id t = tets ? (*tets)[i] : i;
+        const Id* ids = connectivity + 4 * t;
+        const Matrix3 DmInv = LoadRowMajor(&this->DmInverse[9 * t]);
+        const Matrix3 F = EdgeMatrix(x, ids) * DmInv;
+        Matrix3 Fdot;
+        if (damping)
         {
-          P += F * StrainRateStress(F.transpose() * *rate, material);
+          Fdot = EdgeMatrix(v, ids) * DmInv;
         }
+        const Matrix3 C = F.transpose() * F;
+        const double softening =
+          adaptive ? this->CurrentSoftening(t, C, this->StepLimit[t]) : this->Softening[t];
+        this->StepSoftening[t] = softening; // the damping solve uses the same
+        if (breakable)
+        {
+          this->Broken[t] = LargestEigenvalueBound(C) > stretchLimit;
+        }
+        if (adaptive && fixed[ids[0]] && fixed[ids[1]] && fixed[ids[2]] && fixed[ids[3]])
+        {
+          this->StepLimit[t] = 0.0; // never deforms: no part in the step
+        }
+        const Matrix3* rate = damping ? &Fdot : nullptr;
+        const ElasticMaterial& material = perTet ? perTet[parents[t]] : uniform;
+        Matrix3 P = law == MaterialLaw::StVenantKirchhoff
+          ? Matrix3(F * StVenantKirchhoffPK2(F, C, rate, material))
+          : FirstPiolaKirchhoff(F, rate, material, law);
+        if (law == MaterialLaw::StVenantKirchhoff && invertible && !StretchesAtLeast(C, floor))
+        {
+          // Crushed: StVK's resistance is fading; its invertible extension (the same P above
+          // the floor) pushes back, plus the damping as before.
+          P = InvertibleStVenantKirchhoffP(F, material, floor);
+          if (rate)
+          {
+            P += F * StrainRateStress(F.transpose() * *rate, material);
+          }
+        }
+        const double V0 = this->Volume[t];
+        const Matrix3 H = -(V0 * softening) * P * DmInv.transpose();
+        double* out = &this->TetForces[16 * t];
+        StoreNodalColumns(H, out);
+        if (!bounds)
+        {
+          continue;
+        }
+        // |f+_k| <= V0 max(0, lambda_max(sigma)) |cof(F) grad N_k|, lambda_max(sigma) <= the
+        // largest Gershgorin row bound; grad N_k is row k of Dm^-1 (k = 1..3) and minus their
+        // sum (k = 0). Compressed tets add nothing: they cannot open a crack.
+        const double J = F.determinant();
+        if (!(J > 1e-6))
+        {
+          std::fill(out + 12, out + 16, std::numeric_limits<double>::infinity()); // always test
+          continue;
+        }
+        const Matrix3 sigma = (P * F.transpose()) / J;
+        const Matrix3 symmetric = 0.5 * (sigma + sigma.transpose());
+        const double tension = std::max(0.0,
+          (symmetric.cwiseAbs().rowwise().sum() - symmetric.diagonal().cwiseAbs() +
+            symmetric.diagonal())
+            .maxCoeff());
+        const Matrix3 g = Cofactor(F) * DmInv.transpose(); // columns: cof(F) grad N_k, k = 1..3
+        const double scale = V0 * softening * tension;
+        out[12] = scale * g.rowwise().sum().norm();
+        out[13] = scale * g.col(0).norm();
+        out[14] = scale * g.col(1).norm();
+        out[15] = scale * g.col(2).norm();
       }
-      const double V0 = this->Volume[t];
-      const Matrix3 H = -(V0 * softening) * P * DmInv.transpose();
-      double* out = &this->TetForces[16 * t];
-      StoreNodalColumns(H, out);
-      if (!bounds)
-      {
-        continue;
-      }
-      // |f+_k| <= V0 max(0, lambda_max(sigma)) |cof(F) grad N_k|, lambda_max(sigma) <= the
-      // largest Gershgorin row bound; grad N_k is row k of Dm^-1 (k = 1..3) and minus their
-      // sum (k = 0). Compressed tets add nothing: they cannot open a crack.
-      const double J = F.determinant();
-      if (!(J > 1e-6))
-      {
-        std::fill(out + 12, out + 16, std::numeric_limits<double>::infinity()); // always test
-        continue;
-      }
-      const Matrix3 sigma = (P * F.transpose()) / J;
-      const Matrix3 symmetric = 0.5 * (sigma + sigma.transpose());
-      const double tension = std::max(0.0,
-        (symmetric.cwiseAbs().rowwise().sum() - symmetric.diagonal().cwiseAbs() + symmetric.diagonal())
-          .maxCoeff());
-      const Matrix3 g = Cofactor(F) * DmInv.transpose(); // columns: cof(F) grad N_k, k = 1..3
-      const double scale = V0 * softening * tension;
-      out[12] = scale * g.rowwise().sum().norm();
-      out[13] = scale * g.col(0).norm();
-      out[14] = scale * g.col(1).norm();
-      out[15] = scale * g.col(2).norm();
-    }
-  });
+    });
   if (this->IncidenceStale)
   {
     this->UpdateIncidence();
     this->IncidenceStale = false;
   }
-  this->ParallelFor(this->Mesh.GetNumberOfPoints(),
-    [this](Id begin, Id end) { this->GatherForces(begin, end); });
+  this->ParallelFor(
+    this->Mesh.GetNumberOfPoints(), [this](Id begin, Id end) { this->GatherForces(begin, end); });
 }
 
 void FractureSimulation::UpdateIncidence()
@@ -1141,21 +1153,23 @@ void FractureSimulation::GatherColumns(std::vector<double>& out)
 {
   out.resize(3 * static_cast<std::size_t>(this->Mesh.GetNumberOfPoints()));
   const double* columns = this->TetForces.data();
-  this->ParallelFor(this->Mesh.GetNumberOfPoints(), [&](Id begin, Id end) {
-    for (Id p = begin; p < end; ++p)
+  this->ParallelFor(this->Mesh.GetNumberOfPoints(),
+    [&](Id begin, Id end)
     {
-      double f[3] = { 0.0, 0.0, 0.0 };
-      for (Id i = this->IncidenceStart[p]; i < this->IncidenceStart[p + 1]; ++i)
+      for (Id p = begin; p < end; ++p)
       {
-        const Id offset = this->Incidence[i]; // 16 t + k
-        const double* in = columns + (offset - (offset & 15)) + 3 * (offset & 15);
-        f[0] += in[0];
-        f[1] += in[1];
-        f[2] += in[2];
+        double f[3] = { 0.0, 0.0, 0.0 };
+        for (Id i = this->IncidenceStart[p]; i < this->IncidenceStart[p + 1]; ++i)
+        {
+          const Id offset = this->Incidence[i]; // 16 t + k
+          const double* in = columns + (offset - (offset & 15)) + 3 * (offset & 15);
+          f[0] += in[0];
+          f[1] += in[1];
+          f[2] += in[2];
+        }
+        std::copy(f, f + 3, &out[3 * p]);
       }
-      std::copy(f, f + 3, &out[3 * p]);
-    }
-  });
+    });
 }
 
 void FractureSimulation::ApplyDamping(const std::vector<double>& w, std::vector<double>& out)
@@ -1166,18 +1180,20 @@ void FractureSimulation::ApplyDamping(const std::vector<double>& w, std::vector<
   const Id* connectivity = this->Mesh.GetTets().data();
   const double* x = this->Mesh.GetWorldPoints().data();
   const bool linear = this->Settings.Law == MaterialLaw::Linear;
-  this->ParallelFor(this->Mesh.GetNumberOfTets(), [&](Id begin, Id end) {
-    for (Id t = begin; t < end; ++t)
+  this->ParallelFor(this->Mesh.GetNumberOfTets(),
+    [&](Id begin, Id end)
     {
-      const Id* ids = connectivity + 4 * t;
-      const Matrix3 DmInv = LoadRowMajor(&this->DmInverse[9 * t]);
-      const Matrix3 F = linear ? Matrix3::Identity() : Matrix3(EdgeMatrix(x, ids) * DmInv);
-      const Matrix3 R = F.transpose() * (EdgeMatrix(w.data(), ids) * DmInv);
-      const Matrix3 S = StrainRateStress(R, this->MaterialOf(t));
-      const Matrix3 H = (this->Volume[t] * this->StepSoftening[t]) * F * S * DmInv.transpose();
-      StoreNodalColumns(H, &this->TetForces[16 * t]);
-    }
-  });
+      for (Id t = begin; t < end; ++t)
+      {
+        const Id* ids = connectivity + 4 * t;
+        const Matrix3 DmInv = LoadRowMajor(&this->DmInverse[9 * t]);
+        const Matrix3 F = linear ? Matrix3::Identity() : Matrix3(EdgeMatrix(x, ids) * DmInv);
+        const Matrix3 R = F.transpose() * (EdgeMatrix(w.data(), ids) * DmInv);
+        const Matrix3 S = StrainRateStress(R, this->MaterialOf(t));
+        const Matrix3 H = (this->Volume[t] * this->StepSoftening[t]) * F * S * DmInv.transpose();
+        StoreNodalColumns(H, &this->TetForces[16 * t]);
+      }
+    });
   this->GatherColumns(out);
 }
 
@@ -1190,57 +1206,61 @@ void FractureSimulation::UpdateDampingPreconditioner()
   const double* x = this->Mesh.GetWorldPoints().data();
   const bool linear = this->Settings.Law == MaterialLaw::Linear;
   const double dt = this->Dt;
-  this->ParallelFor(this->Mesh.GetNumberOfTets(), [&](Id begin, Id end) {
-    for (Id t = begin; t < end; ++t)
+  this->ParallelFor(this->Mesh.GetNumberOfTets(),
+    [&](Id begin, Id end)
     {
-      const Id* ids = connectivity + 4 * t;
-      const Matrix3 DmInv = LoadRowMajor(&this->DmInverse[9 * t]);
-      const Matrix3 F = linear ? Matrix3::Identity() : Matrix3(EdgeMatrix(x, ids) * DmInv);
-      const ElasticMaterial& m = this->MaterialOf(t);
-      const double scale = dt * this->Volume[t] * this->StepSoftening[t];
-      const double rank = std::sqrt(scale * (m.Phi + m.Psi));
-      const double isotropic = scale * m.Psi * F.squaredNorm() / 3.0;
-      double* slots = &this->TetForces[16 * t];
-      Vector3 g0 = Vector3::Zero();
-      for (int k = 0; k < 4; ++k)
+      for (Id t = begin; t < end; ++t)
       {
-        Vector3 g;
-        if (k < 3)
+        const Id* ids = connectivity + 4 * t;
+        const Matrix3 DmInv = LoadRowMajor(&this->DmInverse[9 * t]);
+        const Matrix3 F = linear ? Matrix3::Identity() : Matrix3(EdgeMatrix(x, ids) * DmInv);
+        const ElasticMaterial& m = this->MaterialOf(t);
+        const double scale = dt * this->Volume[t] * this->StepSoftening[t];
+        const double rank = std::sqrt(scale * (m.Phi + m.Psi));
+        const double isotropic = scale * m.Psi * F.squaredNorm() / 3.0;
+        double* slots = &this->TetForces[16 * t];
+        Vector3 g0 = Vector3::Zero();
+        for (int k = 0; k < 4; ++k)
         {
-          g = DmInv.row(k).transpose();
-          g0 -= g;
+          Vector3 g;
+          if (k < 3)
+          {
+            g = DmInv.row(k).transpose();
+            g0 -= g;
+          }
+          else
+          {
+            g = g0;
+          }
+          const int vertex = k < 3 ? k + 1 : 0;
+          const Vector3 a = rank * (F * g);
+          std::copy(a.data(), a.data() + 3, slots + 3 * vertex);
+          slots[12 + vertex] = isotropic * g.squaredNorm();
         }
-        else
-        {
-          g = g0;
-        }
-        const int vertex = k < 3 ? k + 1 : 0;
-        const Vector3 a = rank * (F * g);
-        std::copy(a.data(), a.data() + 3, slots + 3 * vertex);
-        slots[12 + vertex] = isotropic * g.squaredNorm();
       }
-    }
-  });
+    });
   const Id n = this->Mesh.GetNumberOfPoints();
   this->BlockInverse.resize(6 * n);
   const double* slots = this->TetForces.data();
-  this->ParallelFor(n, [&](Id begin, Id end) {
-    for (Id p = begin; p < end; ++p)
+  this->ParallelFor(n,
+    [&](Id begin, Id end)
     {
-      Matrix3 B = this->Mass[p] * Matrix3::Identity();
-      for (Id i = this->IncidenceStart[p]; i < this->IncidenceStart[p + 1]; ++i)
+      for (Id p = begin; p < end; ++p)
       {
-        const Id offset = this->Incidence[i]; // 16 t + k
-        const int k = static_cast<int>(offset & 15);
-        const double* tet = slots + (offset - k);
-        const Eigen::Map<const Vector3> a(tet + 3 * k);
-        B += a * a.transpose();
-        B.diagonal().array() += tet[12 + k];
+        Matrix3 B = this->Mass[p] * Matrix3::Identity();
+        for (Id i = this->IncidenceStart[p]; i < this->IncidenceStart[p + 1]; ++i)
+        {
+          const Id offset = this->Incidence[i]; // 16 t + k
+          const int k = static_cast<int>(offset & 15);
+          const double* tet = slots + (offset - k);
+          const Eigen::Map<const Vector3> a(tet + 3 * k);
+          B += a * a.transpose();
+          B.diagonal().array() += tet[12 + k];
+        }
+        const Matrix3 inverse = B(0, 0) > 0.0 ? Matrix3(B.inverse()) : Matrix3::Identity();
+        StoreSymmetric(inverse, &this->BlockInverse[6 * p]);
       }
-      const Matrix3 inverse = B(0, 0) > 0.0 ? Matrix3(B.inverse()) : Matrix3::Identity();
-      StoreSymmetric(inverse, &this->BlockInverse[6 * p]);
-    }
-  });
+    });
 }
 
 void FractureSimulation::SolveDamping(const std::vector<double>& rhs, std::vector<double>& dv)
@@ -1272,7 +1292,8 @@ void FractureSimulation::SolveDamping(const std::vector<double>& rhs, std::vecto
     this->PreconditionerStep = this->Steps;
     this->PreconditionerDt = dt;
   }
-  auto precondition = [&](const std::vector<double>& in, std::vector<double>& out) {
+  auto precondition = [&](const std::vector<double>& in, std::vector<double>& out)
+  {
     double dot = 0.0;
     for (Id p = 0; p < n; ++p)
     {
@@ -1287,7 +1308,8 @@ void FractureSimulation::SolveDamping(const std::vector<double>& rhs, std::vecto
     return dot;
   };
   // q = A u over the free nodes.
-  auto apply = [&](std::vector<double>& u) {
+  auto apply = [&](std::vector<double>& u)
+  {
     this->ApplyDamping(u, q);
     for (Id i = 0; i < 3 * n; ++i)
     {
@@ -1299,8 +1321,8 @@ void FractureSimulation::SolveDamping(const std::vector<double>& rhs, std::vecto
     dv[i] = free[i / 3] ? dv[i] : 0.0;
     r[i] = free[i / 3] ? rhs[i] : 0.0;
   }
-  const double target = this->Settings.DampingTolerance *
-    this->Settings.DampingTolerance * precondition(r, z);
+  const double target =
+    this->Settings.DampingTolerance * this->Settings.DampingTolerance * precondition(r, z);
   apply(dv);
   for (Id i = 0; i < 3 * n; ++i)
   {
@@ -1367,7 +1389,8 @@ void FractureSimulation::RemoveBrokenTets()
   std::vector<Id> doomed;
   for (Id t : this->Slivers) // later splits of the step may have reshaped them
   {
-    if (t < this->Mesh.GetNumberOfTets() && this->Mesh.GetTetQuality(t) < this->Settings.SliverQuality)
+    if (t < this->Mesh.GetNumberOfTets() &&
+      this->Mesh.GetTetQuality(t) < this->Settings.SliverQuality)
     {
       doomed.push_back(t);
     }
@@ -1417,8 +1440,8 @@ void FractureSimulation::RemoveBrokenTets()
     this->DmInverse.resize(9 * n);
     this->TetForces.resize(16 * n);
     this->CornerWeight.resize(4 * n);
-    for (std::vector<double>* a : { &this->Volume, &this->Softening, &this->StepSoftening,
-           &this->Frequency, &this->StepLimit })
+    for (std::vector<double>* a :
+      { &this->Volume, &this->Softening, &this->StepSoftening, &this->Frequency, &this->StepLimit })
     {
       a->resize(n);
     }
@@ -1434,8 +1457,8 @@ void FractureSimulation::RemoveBrokenTets()
 
 const char* FractureSimulation::GetPhaseName(int phase)
 {
-  static const char* const names[NumberOfPhases] = { "forces", "fracture test", "splits",
-    "surface", "contact", "damping solve", "update" };
+  static const char* const names[NumberOfPhases] = { "forces", "fracture test", "splits", "surface",
+    "contact", "damping solve", "update" };
   return phase >= 0 && phase < NumberOfPhases ? names[phase] : "";
 }
 
@@ -1458,9 +1481,11 @@ double FractureSimulation::AutomaticStep()
   const SimulationSettings& s = this->Settings;
   // A node in contact also has the penalty spring, k per unit mass: w^2 = omega^2 + k. The
   // damping r omega^2 (zeta = r omega alone) is then zeta = r omega^2 / w.
-  const double k = s.Ground || !s.Spheres.empty() || s.FragmentContact ? this->ContactStiffness : 0.0;
+  const double k =
+    s.Ground || !s.Spheres.empty() || s.FragmentContact ? this->ContactStiffness : 0.0;
   const double inf = std::numeric_limits<double>::infinity();
-  auto limits = [k, inf](double omega2, double ratio, double& elastic, double& damped) {
+  auto limits = [k, inf](double omega2, double ratio, double& elastic, double& damped)
+  {
     if (!(omega2 > 0.0))
     {
       elastic = damped = inf; // never deforms
@@ -1474,7 +1499,9 @@ double FractureSimulation::AutomaticStep()
   if (s.TetMaterials.empty())
   {
     // One material's ratio: the stiffest tet decides.
-    limits(this->StepLimit.empty() ? 0.0 : *std::max_element(this->StepLimit.begin(), this->StepLimit.end()),
+    limits(this->StepLimit.empty()
+        ? 0.0
+        : *std::max_element(this->StepLimit.begin(), this->StepLimit.end()),
       DampingRatio(s.Material), elastic, damped);
   }
   else
@@ -1518,32 +1545,36 @@ double FractureSimulation::LargestNodalFrequency()
   }
   const Id points = this->Mesh.GetNumberOfPoints();
   this->NodeFrequency.resize(points);
-  this->ParallelFor(points, [this](Id begin, Id end) {
-    for (Id p = begin; p < end; ++p)
+  this->ParallelFor(points,
+    [this](Id begin, Id end)
     {
-      double sum = 0.0;
-      for (Id i = this->IncidenceStart[p]; i < this->IncidenceStart[p + 1]; ++i)
+      for (Id p = begin; p < end; ++p)
       {
-        const Id offset = this->Incidence[i]; // 16 t + k
-        const Id t = offset >> 4;
-        const double limit = this->StepLimit[t];
-        if (!(limit > 0.0))
+        double sum = 0.0;
+        for (Id i = this->IncidenceStart[p]; i < this->IncidenceStart[p + 1]; ++i)
         {
-          continue;
+          const Id offset = this->Incidence[i]; // 16 t + k
+          const Id t = offset >> 4;
+          const double limit = this->StepLimit[t];
+          if (!(limit > 0.0))
+          {
+            continue;
+          }
+          // StepLimit carries the element bound's stiffening 1.5 s - 0.5 (s = |F|^2). The blocks
+          // of a stretched tet grow by s (material) plus |S| <= (3 lambda + 2 mu)(s - 1) / 2
+          // (geometric), in units of lambda + 2 mu: s + r (s - 1) / 2.
+          const double stiffening =
+            std::max(1.0, limit / this->Frequency[t]); // >= 1 unless softened
+          const double stretch = (stiffening + 0.5) / 1.5;
+          const double blocks = stretch + 0.5 * this->NodalStretchRatio * (stretch - 1.0);
+          sum += this->Frequency[t] * blocks * this->CornerWeight[4 * t + (offset & 15)];
         }
-        // StepLimit carries the element bound's stiffening 1.5 s - 0.5 (s = |F|^2). The blocks
-        // of a stretched tet grow by s (material) plus |S| <= (3 lambda + 2 mu)(s - 1) / 2
-        // (geometric), in units of lambda + 2 mu: s + r (s - 1) / 2.
-        const double stiffening = std::max(1.0, limit / this->Frequency[t]); // >= 1 unless softened
-        const double stretch = (stiffening + 0.5) / 1.5;
-        const double blocks = stretch + 0.5 * this->NodalStretchRatio * (stretch - 1.0);
-        sum += this->Frequency[t] * blocks * this->CornerWeight[4 * t + (offset & 15)];
+        const double m = this->Mass[p];
+        this->NodeFrequency[p] = this->Fixed[p] || !(m > 0.0) ? 0.0 : sum / m;
       }
-      const double m = this->Mass[p];
-      this->NodeFrequency[p] = this->Fixed[p] || !(m > 0.0) ? 0.0 : sum / m;
-    }
-  });
-  return points > 0 ? *std::max_element(this->NodeFrequency.begin(), this->NodeFrequency.end()) : 0.0;
+    });
+  return points > 0 ? *std::max_element(this->NodeFrequency.begin(), this->NodeFrequency.end())
+                    : 0.0;
 }
 
 std::string FractureSimulation::Step()
@@ -1556,7 +1587,8 @@ std::string FractureSimulation::Step()
   {
     // Only the tets the splits made or reshaped have new forces (nothing moved meanwhile).
     std::sort(this->Reshaped.begin(), this->Reshaped.end());
-    this->Reshaped.erase(std::unique(this->Reshaped.begin(), this->Reshaped.end()), this->Reshaped.end());
+    this->Reshaped.erase(
+      std::unique(this->Reshaped.begin(), this->Reshaped.end()), this->Reshaped.end());
     this->ComputeForces(&this->Reshaped);
     this->EndPhase(SplitPhase);
   }
@@ -1600,7 +1632,8 @@ FractureSimulation::Energies FractureSimulation::ComputeEnergies() const
       }
     }
     const Matrix3 F = Ds * LoadRowMajor(&this->DmInverse[9 * t]);
-    e.Elastic += this->Volume[t] * this->Softening[t] * StrainEnergyDensity(F, this->MaterialOf(t), this->Settings.Law);
+    e.Elastic += this->Volume[t] * this->Softening[t] *
+      StrainEnergyDensity(F, this->MaterialOf(t), this->Settings.Law);
   }
   for (const RigidSphere& s : this->Settings.Spheres)
   {
@@ -1625,7 +1658,8 @@ FractureSimulation::MeshStatistics FractureSimulation::ComputeMeshStatistics(
   const double* x = this->Mesh.GetWorldPoints().data();
   for (Id t = 0; t < this->Mesh.GetNumberOfTets(); ++t)
   {
-    statistics.MinDihedralAngle = std::min(statistics.MinDihedralAngle, this->Mesh.GetTetMinDihedralAngle(t));
+    statistics.MinDihedralAngle =
+      std::min(statistics.MinDihedralAngle, this->Mesh.GetTetMinDihedralAngle(t));
     const Matrix3 F = EdgeMatrix(x, connectivity + 4 * t) * LoadRowMajor(&this->DmInverse[9 * t]);
     statistics.InvertedTets += F.determinant() <= 0.0 ? 1 : 0;
     volume[fragmentOfTet[t]] += this->Volume[t];

@@ -76,7 +76,7 @@ struct SimulationSettings
   // GetDampingIterations).
   double DampingTolerance = 1e-4;
   int MaxDampingIterations = 200;
-  bool Ground = false;        // a ground plane z = GroundHeight
+  bool Ground = false; // a ground plane z = GroundHeight
   double GroundHeight = 0.0;
   double Friction = 0.5; // Coulomb friction coefficient with the ground
   // Penalty contact stiffness per unit nodal mass (1/s^2). 0: (0.5 / dt)^2 with dt the
@@ -126,7 +126,8 @@ public:
   // material: xyz per point; tets: 4 ids per tet with positive volume. Throws
   // std::invalid_argument with a message naming the problem for degenerate or inverted tets
   // or impossible settings.
-  FractureSimulation(std::vector<double> material, std::vector<Id> tets, const SimulationSettings& settings);
+  FractureSimulation(
+    std::vector<double> material, std::vector<Id> tets, const SimulationSettings& settings);
 
   // Loops too short to pay for threads stay in the calling thread (see the definition).
   void SetParallelFor(ParallelForFunction parallelFor);
@@ -190,8 +191,8 @@ public:
   // fraction of the body's volume they hold. O(tets).
   long GetNumberOfSoftenedTets() const
   {
-    return static_cast<long>(
-      std::count_if(this->Softening.begin(), this->Softening.end(), [](double s) { return s < 1.0; }));
+    return static_cast<long>(std::count_if(
+      this->Softening.begin(), this->Softening.end(), [](double s) { return s < 1.0; }));
   }
   double GetSoftenedVolumeFraction() const;
 
@@ -248,7 +249,7 @@ private:
   std::vector<Id> Reshaped; // tets made or reshaped by this step's splits
   void GatherForces(Id begin, Id end);
   void UpdateIncidence();
-  int Fracture();       // step 3; returns the number of splits
+  int Fracture(); // step 3; returns the number of splits
   // Exact separation tensor of a node: its largest eigenvalue and unit eigenvector, or -inf
   // when that eigenvalue is below `threshold` (decided without the eigen-decomposition).
   double SeparationEigen(Id node, double threshold, double direction[3]);
@@ -290,9 +291,9 @@ private:
   // Per tet: Dm^-1 (9, row-major), reference volume, and the step's 3x4 nodal forces
   // followed by the 4 separation bounds (16).
   std::vector<double> DmInverse, Volume, TetForces;
-  double StableStep = 0.0; // the stable step of the initial mesh (AutomaticStep)
-  double StepFloor = 0.0;  // MinimumStepFraction of the median tet's stable step
-  std::vector<double> Softening; // per tet: 1, or the scale of a softened sliver
+  double StableStep = 0.0;           // the stable step of the initial mesh (AutomaticStep)
+  double StepFloor = 0.0;            // MinimumStepFraction of the median tet's stable step
+  std::vector<double> Softening;     // per tet: 1, or the scale of a softened sliver
   std::vector<double> StepSoftening; // per tet: the softening of this step's force pass
   double ElementStableStep(Id tet, const Matrix3& DmInverse, double& omega) const;
   // The automatic step before the Courant number, from this step's StepLimit; decides whether
@@ -321,12 +322,13 @@ private:
   }
   double DensityOf(Id tet) const
   {
-    return this->Settings.TetDensities.empty() ? this->Settings.Density
-                                               : this->Settings.TetDensities[this->Mesh.GetParents()[tet]];
+    return this->Settings.TetDensities.empty()
+      ? this->Settings.Density
+      : this->Settings.TetDensities[this->Mesh.GetParents()[tet]];
   }
   double NodeToughness(Id node) const;
-  bool Damped = false;               // some tet has damping
-  double LeastToughness = 0.0;       // the smallest toughness; <= 0: fracture off
+  bool Damped = false;         // some tet has damping
+  double LeastToughness = 0.0; // the smallest toughness; <= 0: fracture off
   // Per tet: the square of the highest frequency at the reference shape (softening
   // included), and this step's, with the deformation's stiffening.
   std::vector<double> Frequency, StepLimit;
@@ -335,7 +337,8 @@ private:
   // Step 4's trial velocities, and the damping solve's unknown, right-hand side, work vectors
   // and block-Jacobi preconditioner.
   std::vector<double> LastDeltaV, PreviousDeltaV; // the solve's start: dv of the last two steps
-  std::vector<double> Trial, DeltaV, DampingRhs, Residual, Search, Product, Preconditioned, BlockInverse;
+  std::vector<double> Trial, DeltaV, DampingRhs, Residual, Search, Product, Preconditioned,
+    BlockInverse;
   long DampingIterations = 0;
   std::array<double, NumberOfPhases> PhaseSeconds{};
   // Adds the wall time from the last call (or construction) to the phase's total.
@@ -344,8 +347,8 @@ private:
   long PreconditionerStep = 0; // when BlockInverse was computed, and for which step size
   double PreconditionerDt = 0.0;
   double MedianTetStep = 0.0, MinimumTetStep = 0.0;
-  std::vector<char> Broken;    // per tet: stretched past MaximumStretch in the last force pass
-  std::vector<Id> Slivers;     // made by the last step's splits, below SliverQuality
+  std::vector<char> Broken;     // per tet: stretched past MaximumStretch in the last force pass
+  std::vector<Id> Slivers;      // made by the last step's splits, below SliverQuality
   std::vector<double> KeptMass; // per point: the mass of removed tets it carries on
   long RemovedTets = 0;
   double RemovedVolume = 0.0, InitialVolume = 1.0;

@@ -16,7 +16,8 @@ std::vector<std::vector<LevelSetId>> FragmentBoundaries(const LevelSetId* tets,
 {
   // Faces of positive tets, each outward: a face shared within a fragment is interior.
   static const int faces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
-  std::vector<std::map<std::array<LevelSetId, 3>, std::array<LevelSetId, 4>>> open(numberOfFragments);
+  std::vector<std::map<std::array<LevelSetId, 3>, std::array<LevelSetId, 4>>> open(
+    numberOfFragments);
   for (LevelSetId t = 0; t < numberOfTets; ++t)
   {
     const LevelSetId* v = tets + 4 * t;
@@ -25,7 +26,8 @@ std::vector<std::vector<LevelSetId>> FragmentBoundaries(const LevelSetId* tets,
     {
       std::array<LevelSetId, 3> key = { v[f[0]], v[f[1]], v[f[2]] };
       std::sort(key.begin(), key.end());
-      auto [it, inserted] = fragment.emplace(key, std::array<LevelSetId, 4>{ v[f[0]], v[f[1]], v[f[2]], 1 });
+      auto [it, inserted] =
+        fragment.emplace(key, std::array<LevelSetId, 4>{ v[f[0]], v[f[1]], v[f[2]], 1 });
       if (!inserted)
       {
         ++it->second[3];
@@ -123,8 +125,9 @@ void LevelSetSurface(const openvdb::FloatGrid& grid, double adaptivity, std::vec
   }
   for (const auto& q : quads)
   {
-    triangles.insert(triangles.end(), { LevelSetId(q[0]), LevelSetId(q[2]), LevelSetId(q[1]),
-                                        LevelSetId(q[0]), LevelSetId(q[3]), LevelSetId(q[2]) });
+    triangles.insert(triangles.end(),
+      { LevelSetId(q[0]), LevelSetId(q[2]), LevelSetId(q[1]), LevelSetId(q[0]), LevelSetId(q[3]),
+        LevelSetId(q[2]) });
   }
 }
 

@@ -182,9 +182,9 @@ std::size_t SurfaceContact::BoxTree::Split(std::size_t begin, std::size_t end)
     }
     const std::size_t middle = begin + (end - begin) / 2;
     std::nth_element(this->Leaves.begin() + begin, this->Leaves.begin() + middle,
-      this->Leaves.begin() + end, [axis](const BoxedFace& a, const BoxedFace& b) {
-        return a.Lo[axis] + a.Hi[axis] < b.Lo[axis] + b.Hi[axis];
-      });
+      this->Leaves.begin() + end,
+      [axis](const BoxedFace& a, const BoxedFace& b)
+      { return a.Lo[axis] + a.Hi[axis] < b.Lo[axis] + b.Hi[axis]; });
     node.Left = this->Split(begin, middle);
     node.Right = this->Split(middle, end);
   }
@@ -206,7 +206,8 @@ void SurfaceContact::BoxTree::Visit(const double q[3], Id skipFragment, F&& f) c
   {
     const Node& node = this->Nodes[stack[--top]];
     if (q[0] < node.Lo[0] || q[1] < node.Lo[1] || q[2] < node.Lo[2] || q[0] > node.Hi[0] ||
-      q[1] > node.Hi[1] || q[2] > node.Hi[2] || (skipFragment >= 0 && node.Fragment == skipFragment))
+      q[1] > node.Hi[1] || q[2] > node.Hi[2] ||
+      (skipFragment >= 0 && node.Fragment == skipFragment))
     {
       continue; // not here, or only the point's own piece's outer surface
     }
@@ -296,35 +297,40 @@ void SurfaceContact::BuildPairs(const std::vector<double>& x)
   };
   std::vector<Range> ranges;
   std::mutex joining;
-  this->ParallelFor(static_cast<Id>(this->Points.size()), [&](Id begin, Id end) {
-    Range range{ begin, {}, {} };
-    range.Ends.reserve(end - begin);
-    for (Id i = begin; i < end; ++i)
+  this->ParallelFor(static_cast<Id>(this->Points.size()),
+    [&](Id begin, Id end)
     {
-      const Id p = this->Points[i];
-      const V3 xp = Load(x, p);
-      const Id own = this->PointFragment[p], c = this->Canonical[p];
-      const double q[3] = { xp.X, xp.Y, xp.Z };
-      this->Tree.Visit(q, own, [&](Id face) {
-        const double* plane = &this->Normals[5 * face];
-        const double d = Dot(xp, V3{ plane[0], plane[1], plane[2] }) - plane[3];
-        if (!(d < 2.0 * slack && -d < plane[4] + 2.0 * slack))
-        {
-          return;
-        }
-        const Id* v = &this->Faces[3 * face];
-        if (this->Canonical[v[0]] != c && this->Canonical[v[1]] != c &&
-          this->Canonical[v[2]] != c && this->Canonical[this->Opposite[face]] != c)
-        {
-          range.Faces.push_back(face);
-        }
-      });
-      range.Ends.push_back(static_cast<Id>(range.Faces.size()));
-    }
-    const std::lock_guard<std::mutex> guard(joining);
-    ranges.push_back(std::move(range));
-  });
-  std::sort(ranges.begin(), ranges.end(), [](const Range& a, const Range& b) { return a.Begin < b.Begin; });
+      Range range{ begin, {}, {} };
+      range.Ends.reserve(end - begin);
+      for (Id i = begin; i < end; ++i)
+      {
+        const Id p = this->Points[i];
+        const V3 xp = Load(x, p);
+        const Id own = this->PointFragment[p], c = this->Canonical[p];
+        const double q[3] = { xp.X, xp.Y, xp.Z };
+        this->Tree.Visit(q, own,
+          [&](Id face)
+          {
+            const double* plane = &this->Normals[5 * face];
+            const double d = Dot(xp, V3{ plane[0], plane[1], plane[2] }) - plane[3];
+            if (!(d < 2.0 * slack && -d < plane[4] + 2.0 * slack))
+            {
+              return;
+            }
+            const Id* v = &this->Faces[3 * face];
+            if (this->Canonical[v[0]] != c && this->Canonical[v[1]] != c &&
+              this->Canonical[v[2]] != c && this->Canonical[this->Opposite[face]] != c)
+            {
+              range.Faces.push_back(face);
+            }
+          });
+        range.Ends.push_back(static_cast<Id>(range.Faces.size()));
+      }
+      const std::lock_guard<std::mutex> guard(joining);
+      ranges.push_back(std::move(range));
+    });
+  std::sort(
+    ranges.begin(), ranges.end(), [](const Range& a, const Range& b) { return a.Begin < b.Begin; });
   this->PairStart.assign(1, 0);
   this->PairFaces.clear();
   for (const Range& range : ranges)
@@ -383,103 +389,107 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
   };
   std::vector<Range> ranges;
   std::mutex joining;
-  this->ParallelFor(static_cast<Id>(this->Points.size()), [&](Id first, Id last) {
-    Range range{ first, {} };
-    std::vector<Candidate> candidates;
-    for (Id i = first; i < last; ++i)
+  this->ParallelFor(static_cast<Id>(this->Points.size()),
+    [&](Id first, Id last)
     {
-      const Id p = this->Points[i];
-      const V3 xp = Load(x, p);
-      const Id c = this->Canonical[p];
-      candidates.clear();
-      // Candidates: the pairs the last build found, p behind (not too deep) and over the
-      // triangle; the gate: one whose tet holds p.
-      for (Id k = this->PairStart[i]; k < this->PairStart[i + 1]; ++k)
+      Range range{ first, {} };
+      std::vector<Candidate> candidates;
+      for (Id i = first; i < last; ++i)
       {
-        const Id face = this->PairFaces[k];
-        const double* plane = &this->Normals[5 * face];
-        const V3 n{ plane[0], plane[1], plane[2] };
-        const double d = Dot(xp, n) - plane[3];
-        if (!(d < -touching && -d < plane[4])) // coincident (a fresh crack) is not inside
+        const Id p = this->Points[i];
+        const V3 xp = Load(x, p);
+        const Id c = this->Canonical[p];
+        candidates.clear();
+        // Candidates: the pairs the last build found, p behind (not too deep) and over the
+        // triangle; the gate: one whose tet holds p.
+        for (Id k = this->PairStart[i]; k < this->PairStart[i + 1]; ++k)
         {
-          continue;
-        }
-        const Id* v = &this->Faces[3 * face];
-        const Id o = this->Opposite[face];
-        if (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c || this->Canonical[v[2]] == c ||
-          this->Canonical[o] == c)
-        {
-          continue; // one of its own tets, or the tet of its other side across a crack
-        }
-        const V3 a = Load(x, v[0]), b = Load(x, v[1]), cc = Load(x, v[2]);
-        Candidate candidate;
-        // Over the triangle, its edges included (a vertex may meet one exactly).
-        // In barycentric units: a vertex at a (bent) edge meets both sides.
-        const double edge = -1e-3;
-        if (!Barycentric(xp, a, b, cc, candidate.W) || candidate.W[0] < edge ||
-          candidate.W[1] < edge || candidate.W[2] < edge)
-        {
-          continue;
-        }
-        double sum = 0.0;
-        for (double& w : candidate.W)
-        {
-          sum += (w = std::max(w, 0.0));
-        }
-        for (double& w : candidate.W)
-        {
-          w /= sum; // weights of one, so that the two sides' forces cancel exactly
-        }
-        // Inside the tet behind the face: on the inner side of its three other faces too.
-        const V3 to = Load(x, o);
-        const V3 corners[3] = { a, b, cc };
-        bool inside = true;
-        for (int k = 0; k < 3 && inside; ++k)
-        {
-          const V3& e0 = corners[k];
-          const V3& e1 = corners[(k + 1) % 3];
-          const V3 side = Cross(e1 - e0, to - e0); // a face (e0, e1, o)
-          const V3& other = corners[(k + 2) % 3];
-          const double scale = std::sqrt(Dot(side, side));
-          inside = Dot(side, other - e0) >= 0.0 ? Dot(side, xp - e0) >= -1e-9 * this->SmallEdge * scale
-                                                : Dot(side, xp - e0) <= 1e-9 * this->SmallEdge * scale;
-        }
-        candidate.Face = face;
-        candidate.Depth = -d;
-        candidate.Normal = n;
-        candidate.Holds = inside;
-        candidates.push_back(candidate);
-      }
-      const Candidate* gate = nullptr;
-      for (const Candidate& k : candidates)
-      {
-        if (k.Holds && (!gate || k.Depth < gate->Depth))
-        {
-          gate = &k;
-        }
-      }
-      if (!gate)
-      {
-        continue;
-      }
-      const Id piece = this->FaceFragment[gate->Face];
-      const Candidate* best = gate;
-      if (piece != this->PointFragment[p])
-      {
-        for (const Candidate& k : candidates) // out through that piece's nearest triangle
-        {
-          if (this->FaceFragment[k.Face] == piece && k.Depth < best->Depth)
+          const Id face = this->PairFaces[k];
+          const double* plane = &this->Normals[5 * face];
+          const V3 n{ plane[0], plane[1], plane[2] };
+          const double d = Dot(xp, n) - plane[3];
+          if (!(d < -touching && -d < plane[4])) // coincident (a fresh crack) is not inside
           {
-            best = &k;
+            continue;
+          }
+          const Id* v = &this->Faces[3 * face];
+          const Id o = this->Opposite[face];
+          if (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c ||
+            this->Canonical[v[2]] == c || this->Canonical[o] == c)
+          {
+            continue; // one of its own tets, or the tet of its other side across a crack
+          }
+          const V3 a = Load(x, v[0]), b = Load(x, v[1]), cc = Load(x, v[2]);
+          Candidate candidate;
+          // Over the triangle, its edges included (a vertex may meet one exactly).
+          // In barycentric units: a vertex at a (bent) edge meets both sides.
+          const double edge = -1e-3;
+          if (!Barycentric(xp, a, b, cc, candidate.W) || candidate.W[0] < edge ||
+            candidate.W[1] < edge || candidate.W[2] < edge)
+          {
+            continue;
+          }
+          double sum = 0.0;
+          for (double& w : candidate.W)
+          {
+            sum += (w = std::max(w, 0.0));
+          }
+          for (double& w : candidate.W)
+          {
+            w /= sum; // weights of one, so that the two sides' forces cancel exactly
+          }
+          // Inside the tet behind the face: on the inner side of its three other faces too.
+          const V3 to = Load(x, o);
+          const V3 corners[3] = { a, b, cc };
+          bool inside = true;
+          for (int k = 0; k < 3 && inside; ++k)
+          {
+            const V3& e0 = corners[k];
+            const V3& e1 = corners[(k + 1) % 3];
+            const V3 side = Cross(e1 - e0, to - e0); // a face (e0, e1, o)
+            const V3& other = corners[(k + 2) % 3];
+            const double scale = std::sqrt(Dot(side, side));
+            inside = Dot(side, other - e0) >= 0.0
+              ? Dot(side, xp - e0) >= -1e-9 * this->SmallEdge * scale
+              : Dot(side, xp - e0) <= 1e-9 * this->SmallEdge * scale;
+          }
+          candidate.Face = face;
+          candidate.Depth = -d;
+          candidate.Normal = n;
+          candidate.Holds = inside;
+          candidates.push_back(candidate);
+        }
+        const Candidate* gate = nullptr;
+        for (const Candidate& k : candidates)
+        {
+          if (k.Holds && (!gate || k.Depth < gate->Depth))
+          {
+            gate = &k;
           }
         }
+        if (!gate)
+        {
+          continue;
+        }
+        const Id piece = this->FaceFragment[gate->Face];
+        const Candidate* best = gate;
+        if (piece != this->PointFragment[p])
+        {
+          for (const Candidate& k : candidates) // out through that piece's nearest triangle
+          {
+            if (this->FaceFragment[k.Face] == piece && k.Depth < best->Depth)
+            {
+              best = &k;
+            }
+          }
+        }
+        range.Hits.emplace_back(p, *best);
       }
-      range.Hits.emplace_back(p, *best);
-    }
-    const std::lock_guard<std::mutex> guard(joining);
-    ranges.push_back(std::move(range));
-  });
-  std::sort(ranges.begin(), ranges.end(), [](const Range& a, const Range& b) { return a.Begin < b.Begin; });
+      const std::lock_guard<std::mutex> guard(joining);
+      ranges.push_back(std::move(range));
+    });
+  std::sort(
+    ranges.begin(), ranges.end(), [](const Range& a, const Range& b) { return a.Begin < b.Begin; });
   for (const Range& range : ranges)
   {
     for (const auto& hit : range.Hits)
@@ -492,9 +502,8 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
 double SurfaceContact::DeepestPenetration(const std::vector<double>& x)
 {
   double deepest = 0.0;
-  this->ForEachPenetration(x, [&](Id, Id, double depth, const V3&, const double*) {
-    deepest = std::max(deepest, depth);
-  });
+  this->ForEachPenetration(
+    x, [&](Id, Id, double depth, const V3&, const double*) { deepest = std::max(deepest, depth); });
   return deepest;
 }
 
@@ -508,7 +517,8 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
   // f sum w_k^2 / m_k: the inverse of the mass the contact sees there (fixed nodes: none).
   // The spring per unit of the reduced mass of the two sides then keeps the explicit step's
   // limit whatever the nodes' masses.
-  auto InverseMass = [&](const Id* ids, const double* w, int count) {
+  auto InverseMass = [&](const Id* ids, const double* w, int count)
+  {
     double inverse = 0.0;
     for (int k = 0; k < count; ++k)
     {
@@ -516,12 +526,12 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
     }
     return inverse;
   };
-  auto ReducedMass = [](double inverseA, double inverseB) {
-    return inverseA + inverseB > 0.0 ? 1.0 / (inverseA + inverseB) : 0.0;
-  };
+  auto ReducedMass = [](double inverseA, double inverseB)
+  { return inverseA + inverseB > 0.0 ? 1.0 / (inverseA + inverseB) : 0.0; };
   // A force f at the point with weights w over `ids` (count of them), f's opposite on the
   // other body: the shares of fixed or massless points are dropped.
-  auto spread = [&](const Id* ids, const double* w, int count, const V3& f) {
+  auto spread = [&](const Id* ids, const double* w, int count, const V3& f)
+  {
     for (int k = 0; k < count; ++k)
     {
       if (movable(ids[k]))
@@ -533,7 +543,8 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
   // Penalty spring, damper and Coulomb friction between two bodies at one contact: mass is
   // the reduced mass there, depth > 0, n from the second body to the first, relative the
   // first's velocity minus the second's. Returns the force on the first.
-  auto penalty = [&](double m, double depth, const V3& n, const V3& relative, bool damped) {
+  auto penalty = [&](double m, double depth, const V3& n, const V3& relative, bool damped)
+  {
     const double normalSpeed = Dot(relative, n);
     const double push =
       m * std::max(0.0, prm.Stiffness * depth - (damped ? prm.Damping * normalSpeed : 0.0));
@@ -549,7 +560,8 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
   };
 
   // Between pieces and across cracks.
-  auto betweenPieces = [&](Id p, Id face, double depth, const V3& n, const double* w) {
+  auto betweenPieces = [&](Id p, Id face, double depth, const V3& n, const double* w)
+  {
     const Id* ids = &this->Faces[3 * face];
     V3 faceVelocity{ 0, 0, 0 };
     for (int k = 0; k < 3; ++k)
@@ -582,7 +594,8 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
     const V3 centre{ ball.Center[0], ball.Center[1], ball.Center[2] };
     const V3 ballVelocity{ ball.Velocity[0], ball.Velocity[1], ball.Velocity[2] };
     V3 onBall{ 0, 0, 0 };
-    auto depthAt = [&](const V3& q, V3& n) {
+    auto depthAt = [&](const V3& q, V3& n)
+    {
       const V3 r = q - centre;
       const double distance = std::sqrt(Dot(r, r));
       n = distance > 0.0 ? (1.0 / distance) * r : V3{ 0, 0, 1 };
@@ -591,7 +604,8 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
     // One contact at q with weights w over ids, `beyond` the depth already taken by corners.
     // Only the vertices' springs are damped: a node takes part in several edges and
     // triangles, and their dampers together would break the explicit step's limit.
-    auto contact = [&](const Id* ids, const double* w, int count, const V3& q, double beyond) {
+    auto contact = [&](const Id* ids, const double* w, int count, const V3& q, double beyond)
+    {
       V3 n;
       const double depth = depthAt(q, n) - beyond;
       V3 velocity{ 0, 0, 0 };
@@ -607,7 +621,7 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
       const V3 f = penalty(m, depth, n, velocity - ballVelocity, count == 1);
       spread(ids, w, count, f);
       onBall = onBall - f;
-      };
+    };
     std::unordered_map<Id, double> vertexDepth;
     for (Id p : this->Points)
     {
@@ -620,13 +634,15 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
         contact(&p, &one, 1, Load(x, p), 0.0);
       }
     }
-    auto cornerDepth = [&](Id p) {
+    auto cornerDepth = [&](Id p)
+    {
       auto it = vertexDepth.find(p);
       return it == vertexDepth.end() ? 0.0 : it->second;
     };
     // An edge or a triangle reaches into the ball only if a corner is within the radius
     // plus its longest side (from that corner) of the centre.
-    auto far = [&](const Id* ids, int count) {
+    auto far = [&](const Id* ids, int count)
+    {
       const V3 a = Load(x, ids[0]);
       const V3 r = a - centre;
       double side = 0.0;
@@ -693,7 +709,8 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
         const Id p = ids[k], r = ids[(k + 1) % 3];
         const V3 pr = Load(x, r) - Load(x, p);
         const double length2 = Dot(pr, pr);
-        const double t = length2 > 0.0 ? std::clamp(Dot(centre - Load(x, p), pr) / length2, 0.0, 1.0) : 0.0;
+        const double t =
+          length2 > 0.0 ? std::clamp(Dot(centre - Load(x, p), pr) / length2, 0.0, 1.0) : 0.0;
         V3 m;
         beyond = std::max(beyond, depthAt(Load(x, p) + t * pr, m));
       }

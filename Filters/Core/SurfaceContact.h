@@ -1,6 +1,7 @@
 // Penalty contact on the surface of a fractured tet mesh: between fragments, between the two
-// faces of a crack, and with rigid spheres, which act on the surface's vertices, edges and triangles so that no
-// face sinks into a ball between its vertices. Plain C++ on flat arrays; no VTK.
+// faces of a crack, and with rigid spheres, which act on the surface's vertices, edges and
+// triangles so that no face sinks into a ball between its vertices. Plain C++ on flat arrays; no
+// VTK.
 //
 // A vertex penetrates another piece when it lies inside the tet behind one of that piece's
 // surface triangles (an exact inside test, so concave corners give no false contacts). It is
@@ -38,14 +39,17 @@ public:
     std::function<void(Id count, const std::function<void(Id begin, Id end)>& body)>;
   // The pair search of every build runs through it (each point's own list: the same pairs,
   // in the same order, whatever the threads).
-  void SetParallelFor(ParallelForFunction parallelFor) { this->ParallelFor = std::move(parallelFor); }
+  void SetParallelFor(ParallelForFunction parallelFor)
+  {
+    this->ParallelFor = std::move(parallelFor);
+  }
 
   struct Parameters
   {
-    double Stiffness = 0.0; // penalty spring per unit mass (1/s^2)
-    double Damping = 0.0;   // damper per unit mass (1/s)
-    double Friction = 0.5;  // Coulomb coefficient
-    double TimeStep = 0.0;  // friction takes at most the relative tangential speed
+    double Stiffness = 0.0;    // penalty spring per unit mass (1/s^2)
+    double Damping = 0.0;      // damper per unit mass (1/s)
+    double Friction = 0.5;     // Coulomb coefficient
+    double TimeStep = 0.0;     // friction takes at most the relative tangential speed
     bool BetweenPieces = true; // off: the spheres only
   };
 
@@ -109,13 +113,11 @@ private:
     std::vector<BoxedFace> Leaves;
   };
   BoxTree Tree;
-  std::vector<double> PairPositions; // of the surface points when the pairs were built
+  std::vector<double> PairPositions;    // of the surface points when the pairs were built
   std::vector<Id> PairStart, PairFaces; // per surface point (CSR): the triangles to test
   bool PairsStale = true;
-  ParallelForFunction ParallelFor = [](Id count, const std::function<void(Id, Id)>& body) {
-    body(0, count);
-  };
-
+  ParallelForFunction ParallelFor = [](Id count, const std::function<void(Id, Id)>& body)
+  { body(0, count); };
 };
 
 }

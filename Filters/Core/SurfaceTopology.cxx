@@ -106,9 +106,10 @@ std::vector<double> ShellVolumes(const double* points, const std::int64_t* trian
     const double* b = points + 3 * triangles[3 * t + 1];
     const double* c = points + 3 * triangles[3 * t + 2];
     // a . (b x c) / 6 is the signed volume of the tet (origin, a, b, c).
-    volume[topology.ShellOfTriangle[t]] += (a[0] * (b[1] * c[2] - b[2] * c[1]) -
-                                             a[1] * (b[0] * c[2] - b[2] * c[0]) +
-                                             a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
+    volume[topology.ShellOfTriangle[t]] +=
+      (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+        a[2] * (b[0] * c[1] - b[1] * c[0])) /
+      6.0;
   }
   return volume;
 }

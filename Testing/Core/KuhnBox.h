@@ -51,8 +51,8 @@ struct KuhnBox
               v[s + 1] = this->Node(c[0], c[1], c[2]);
             }
             // Odd permutations give negative volume: swap two vertices.
-            const bool odd = (p[0] == 0 && p[1] == 2) || (p[0] == 1 && p[1] == 0) ||
-              (p[0] == 2 && p[1] == 1);
+            const bool odd =
+              (p[0] == 0 && p[1] == 2) || (p[0] == 1 && p[1] == 0) || (p[0] == 2 && p[1] == 1);
             if (odd)
             {
               std::swap(v[2], v[3]);

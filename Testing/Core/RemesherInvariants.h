@@ -137,10 +137,12 @@ inline std::string Measure(const fracture::CrackRemesher& mesh, MeshMeasures& m)
         std::abs(it->second[2] + n[2]);
       if (s > tolerance)
       {
-        return "two crack faces coincide but are not of opposite orientation: " + [&] {
+        return "two crack faces coincide but are not of opposite orientation: " +
+          [&]
+        {
           char numbers[128];
-          std::snprintf(numbers, sizeof numbers, "|n1 + n2| = %g, tolerance %g, area %g", s,
-            tolerance, area);
+          std::snprintf(
+            numbers, sizeof numbers, "|n1 + n2| = %g, tolerance %g, area %g", s, tolerance, area);
           return std::string(numbers);
         }();
       }
@@ -192,7 +194,8 @@ struct SplitPlane
   double Origin[3] = { 0.0, 0.0, 0.0 }, Normal[3] = { 0.0, 0.0, 0.0 };
   double MeanEdge = 0.0, SnapDistance = 0.0, MaximumSnapDistance = 0.0, SinSnapAngle = 0.0;
   double MaximumTurn = 0.0;
-  std::unordered_map<Id, std::vector<Id>> Neighbours; // star vertices: their star edges off the node
+  std::unordered_map<Id, std::vector<Id>>
+    Neighbours; // star vertices: their star edges off the node
   double FromNode(const fracture::CrackRemesher& mesh, Id v) const
   {
     const double* x = &mesh.GetWorldPoints()[3 * v];
@@ -260,7 +263,8 @@ inline std::string CheckSplitSides(const fracture::CrackRemesher& mesh, const Sp
   bool split, SideStatistics* statistics = nullptr)
 {
   using Id = fracture::CrackRemesher::Id;
-  auto text = [](const char* format, auto... values) {
+  auto text = [](const char* format, auto... values)
+  {
     char buffer[400];
     std::snprintf(buffer, sizeof buffer, format, values...);
     return std::string(buffer);
@@ -268,7 +272,8 @@ inline std::string CheckSplitSides(const fracture::CrackRemesher& mesh, const Sp
   const long long node = plane.Node;
   if (!split)
   {
-    return mesh.GetNumberOfPoints() == plane.PointsBefore && mesh.GetNumberOfTets() == plane.TetsBefore
+    return mesh.GetNumberOfPoints() == plane.PointsBefore &&
+        mesh.GetNumberOfTets() == plane.TetsBefore
       ? ""
       : text("split of node %lld returned false but changed the mesh", node);
   }
@@ -284,8 +289,8 @@ inline std::string CheckSplitSides(const fracture::CrackRemesher& mesh, const Sp
     mesh.GetCanonical(copy) != mesh.GetCanonical(plane.Node) || x[3 * copy] != plane.Origin[0] ||
     x[3 * copy + 1] != plane.Origin[1] || x[3 * copy + 2] != plane.Origin[2])
   {
-    return text("split of node %lld: the last point %lld is not a copy of the node at its position", node,
-      static_cast<long long>(copy));
+    return text("split of node %lld: the last point %lld is not a copy of the node at its position",
+      node, static_cast<long long>(copy));
   }
   if (mesh.GetPointTets(copy).empty() || mesh.GetPointTets(plane.Node).empty())
   {
@@ -310,8 +315,8 @@ inline std::string CheckSplitSides(const fracture::CrackRemesher& mesh, const Sp
       if (o.A < plane.PointsBefore || o.A >= p || mesh.GetOrigins()[o.A].B < 0 ||
         x[3 * p] != x[3 * o.A] || x[3 * p + 1] != x[3 * o.A + 1] || x[3 * p + 2] != x[3 * o.A + 2])
       {
-        return text("split of node %lld: new point %lld is neither on a cut edge nor a copy of one", node,
-          static_cast<long long>(p));
+        return text("split of node %lld: new point %lld is neither on a cut edge nor a copy of one",
+          node, static_cast<long long>(p));
       }
       continue;
     }
@@ -332,7 +337,8 @@ inline std::string CheckSplitSides(const fracture::CrackRemesher& mesh, const Sp
       if (area > largest)
       {
         largest = area;
-        const double along = c[0] * plane.Normal[0] + c[1] * plane.Normal[1] + c[2] * plane.Normal[2];
+        const double along =
+          c[0] * plane.Normal[0] + c[1] * plane.Normal[1] + c[2] * plane.Normal[2];
         const double sign = along < 0.0 ? -1.0 : 1.0;
         for (int k = 0; k < 3; ++k)
         {
@@ -346,28 +352,30 @@ inline std::string CheckSplitSides(const fracture::CrackRemesher& mesh, const Sp
   {
     std::copy(plane.Normal, plane.Normal + 3, n);
   }
-  const double turn =
-    std::acos(std::min(1.0, n[0] * plane.Normal[0] + n[1] * plane.Normal[1] + n[2] * plane.Normal[2]));
+  const double turn = std::acos(
+    std::min(1.0, n[0] * plane.Normal[0] + n[1] * plane.Normal[1] + n[2] * plane.Normal[2]));
   if (turn > plane.MaximumTurn + 1e-9)
   {
-    return text("split of node %lld: the edge points lie on a plane %g rad from the normal (at most %g)",
+    return text(
+      "split of node %lld: the edge points lie on a plane %g rad from the normal (at most %g)",
       node, turn, plane.MaximumTurn);
   }
   stats.PlaneFound += found;
   stats.LargestTurn = std::max(stats.LargestTurn, turn);
-  auto distance = [&](Id p) {
+  auto distance = [&](Id p)
+  {
     double w[3];
     offset(p, w);
     return n[0] * w[0] + n[1] * w[1] + n[2] * w[2];
   };
   // The unknown turn's effect on a distance.
-  auto widening = [&](Id p) {
-    return found ? 0.0 : 2.0 * std::sin(0.5 * plane.MaximumTurn) * plane.FromNode(mesh, p);
-  };
+  auto widening = [&](Id p)
+  { return found ? 0.0 : 2.0 * std::sin(0.5 * plane.MaximumTurn) * plane.FromNode(mesh, p); };
   for (const auto& group : byCanonical)
   {
     // The parameter from the lower canonical end.
-    auto parameter = [&](Id p) {
+    auto parameter = [&](Id p)
+    {
       const fracture::CrackRemesher::PointOrigin& o = mesh.GetOrigins()[p];
       return mesh.GetCanonical(o.A) < mesh.GetCanonical(o.B) ? o.T : 1.0 - o.T;
     };
@@ -384,8 +392,9 @@ inline std::string CheckSplitSides(const fracture::CrackRemesher& mesh, const Sp
       }
       if (std::abs(parameter(p) - parameter(group.second[0])) > 1e-15)
       {
-        return text("split of node %lld: the cuts %lld and %lld of one canonical edge at parameters "
-                    "%.17g and %.17g",
+        return text(
+          "split of node %lld: the cuts %lld and %lld of one canonical edge at parameters "
+          "%.17g and %.17g",
           node, static_cast<long long>(group.second[0]), static_cast<long long>(p),
           parameter(group.second[0]), parameter(p));
       }
@@ -397,7 +406,8 @@ inline std::string CheckSplitSides(const fracture::CrackRemesher& mesh, const Sp
     }
   }
   // Whether Split may have counted star vertex v as on the plane: (a), (b) or (c).
-  auto mayBeOnPlane = [&](Id v) {
+  auto mayBeOnPlane = [&](Id v)
+  {
     const double d = std::abs(distance(v)) - widening(v) - roundOff, e = plane.FromNode(mesh, v);
     if (d <= plane.MaximumSnapDistance * plane.MeanEdge || d <= plane.SinSnapAngle * e)
     {
@@ -436,8 +446,10 @@ inline std::string CheckSplitSides(const fracture::CrackRemesher& mesh, const Sp
         }
         if (plane.Neighbours.count(v[k]) == 0)
         {
-          return text("split of node %lld: tet %lld around the %s holds point %lld, not of the node's star",
-            node, static_cast<long long>(t), side == 0 ? "copy" : "node", static_cast<long long>(v[k]));
+          return text(
+            "split of node %lld: tet %lld around the %s holds point %lld, not of the node's star",
+            node, static_cast<long long>(t), side == 0 ? "copy" : "node",
+            static_cast<long long>(v[k]));
         }
         const double d = distance(v[k]);
         if (side == 0 ? d > 0.0 : d < 0.0)
@@ -446,21 +458,23 @@ inline std::string CheckSplitSides(const fracture::CrackRemesher& mesh, const Sp
           stats.WorstWrongSide = std::max(stats.WorstWrongSide, std::abs(d) / plane.MeanEdge);
           if (!mayBeOnPlane(v[k]))
           {
-            return text("split of node %lld: tet %lld around the %s has vertex %lld at d = %.6g (mean edge "
-                        "%.6g), which no snap puts on the plane",
-              node, static_cast<long long>(t), side == 0 ? "copy" : "node", static_cast<long long>(v[k]), d,
-              plane.MeanEdge);
+            return text(
+              "split of node %lld: tet %lld around the %s has vertex %lld at d = %.6g (mean edge "
+              "%.6g), which no snap puts on the plane",
+              node, static_cast<long long>(t), side == 0 ? "copy" : "node",
+              static_cast<long long>(v[k]), d, plane.MeanEdge);
           }
         }
-        const double unsnapped =
-          std::max(plane.SnapDistance * plane.MeanEdge, plane.SinSnapAngle * plane.FromNode(mesh, v[k])) -
+        const double unsnapped = std::max(plane.SnapDistance * plane.MeanEdge,
+                                   plane.SinSnapAngle * plane.FromNode(mesh, v[k])) -
           widening(v[k]) - roundOff;
         separated |= d < -unsnapped;
       }
       if (!separated)
       {
-        return text("split of node %lld: tet %lld took the copy without a vertex beyond the snap distance on "
-                    "the minus side",
+        return text(
+          "split of node %lld: tet %lld took the copy without a vertex beyond the snap distance on "
+          "the minus side",
           node, static_cast<long long>(t));
       }
       stats.CentroidsOnPlusSide += side == 0 && centroid > 0.0;
@@ -504,7 +518,8 @@ inline std::string CheckSplitSides(const fracture::CrackRemesher& mesh, const Sp
         if (j != k)
         {
           face[m] = v[j];
-          const bool second = v[j] >= plane.PointsBefore && v[j] < copy && mesh.GetOrigins()[v[j]].B < 0;
+          const bool second =
+            v[j] >= plane.PointsBefore && v[j] < copy && mesh.GetOrigins()[v[j]].B < 0;
           key[m++] = v[j] == copy ? plane.Node : second ? mesh.GetOrigins()[v[j]].A : v[j];
         }
       }
@@ -518,8 +533,9 @@ inline std::string CheckSplitSides(const fracture::CrackRemesher& mesh, const Sp
       {
         if (p != copy && p < plane.PointsBefore && !mayBeOnPlane(p))
         {
-          return text("split of node %lld: crack face vertex %lld at d = %.6g (mean edge %.6g), which no "
-                      "snap puts on the plane",
+          return text(
+            "split of node %lld: crack face vertex %lld at d = %.6g (mean edge %.6g), which no "
+            "snap puts on the plane",
             node, static_cast<long long>(p), distance(p), plane.MeanEdge);
         }
       }

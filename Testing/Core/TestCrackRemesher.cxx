@@ -64,8 +64,8 @@ bool Valid(const CrackRemesher& mesh, double volume, double area, double floor)
   }
   if (std::abs(m.Volume - volume) > 1e-12 * volume || std::abs(m.SurfaceArea - area) > 1e-12 * area)
   {
-    std::cerr << "volume " << m.Volume << " (expected " << volume << "), surface "
-              << m.SurfaceArea << " (expected " << area << ")\n";
+    std::cerr << "volume " << m.Volume << " (expected " << volume << "), surface " << m.SurfaceArea
+              << " (expected " << area << ")\n";
     ok = false;
   }
   return ok;
@@ -130,8 +130,8 @@ int main()
   // A single tet cut from a vertex: its cut edge belongs to it alone, so the crack reaches
   // the surface there, the edge gets two points, and the tet falls into two pieces.
   {
-    CrackRemesher one({ 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1 }, { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1 },
-      { 0, 1, 2, 3 });
+    CrackRemesher one({ 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1 },
+      { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1 }, { 0, 1, 2, 3 });
     const double normal[3] = { std::sqrt(0.5), -std::sqrt(0.5), 0.0 };
     FRACTURE_CHECK(one.Split(0, normal));
     FRACTURE_CHECK(one.GetNumberOfTets() == 2);
@@ -261,13 +261,15 @@ int main()
     std::vector<Id> fragment;
     std::cout << splits << " random splits: " << mesh.GetNumberOfTets() << " tets, "
               << mesh.GetNumberOfPoints() << " points, " << mesh.ComputeFragments(fragment)
-              << " fragments; sides of the plane after each: " << sides.CopyTets << " tets took the copy, "
-              << sides.NodeTets << " kept the node, " << sides.WrongSideVertices
-              << " of their vertices on the other side, each one a snap could put on the plane (the farthest "
-              << sides.WorstWrongSide << " mean edges off), " << sides.CrackFaces << " new crack faces, "
-              << sides.EdgePoints << " edge points on the plane to " << sides.WorstOnPlane
-              << " mean edges (plane found in " << sides.PlaneFound << " splits, turned at most "
-              << sides.LargestTurn << " rad), "
+              << " fragments; sides of the plane after each: " << sides.CopyTets
+              << " tets took the copy, " << sides.NodeTets << " kept the node, "
+              << sides.WrongSideVertices
+              << " of their vertices on the other side, each one a snap could put on the plane "
+                 "(the farthest "
+              << sides.WorstWrongSide << " mean edges off), " << sides.CrackFaces
+              << " new crack faces, " << sides.EdgePoints << " edge points on the plane to "
+              << sides.WorstOnPlane << " mean edges (plane found in " << sides.PlaneFound
+              << " splits, turned at most " << sides.LargestTurn << " rad), "
               << sides.CentroidsOnPlusSide << " copy tets with the centroid at d > 0\n";
     FRACTURE_CHECK(splits > 100);
     FRACTURE_CHECK(sides.Splits == splits && sides.CrackFaces > 0);

@@ -5,8 +5,8 @@
 
 #include <Eigen/Geometry>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <random>
 
@@ -15,10 +15,11 @@ using namespace fracture;
 namespace
 {
 // A reference tet (not axis aligned) and its shape.
-const double X[4][3] = { { 0.1, 0.0, 0.2 }, { 1.1, 0.1, 0.0 }, { 0.0, 0.9, 0.1 }, { 0.2, 0.1, 1.3 } };
+const double X[4][3] = { { 0.1, 0.0, 0.2 }, { 1.1, 0.1, 0.0 }, { 0.0, 0.9, 0.1 },
+  { 0.2, 0.1, 1.3 } };
 
-TetStress Evaluate(const Matrix3& F, const ElasticMaterial& m, MaterialLaw law,
-  const Matrix3* Fdot = nullptr)
+TetStress Evaluate(
+  const Matrix3& F, const ElasticMaterial& m, MaterialLaw law, const Matrix3* Fdot = nullptr)
 {
   Matrix3 DmInv;
   double V0;
@@ -85,7 +86,8 @@ void CheckPrincipal(const TetStress& s)
   // Descending, unit, orthogonal, and they rebuild the Cauchy stress.
   FRACTURE_CHECK(s.Principal(0) >= s.Principal(1) && s.Principal(1) >= s.Principal(2));
   FRACTURE_CHECK_NEAR(
-    (s.Directions.transpose() * s.Directions - Matrix3::Identity()).cwiseAbs().maxCoeff(), 0.0, 1e-12);
+    (s.Directions.transpose() * s.Directions - Matrix3::Identity()).cwiseAbs().maxCoeff(), 0.0,
+    1e-12);
   const Matrix3 rebuilt = s.Directions * s.Principal.asDiagonal() * s.Directions.transpose();
   FRACTURE_CHECK_NEAR(RelativeError(rebuilt, s.Cauchy), 0.0, 1e-12);
 }
@@ -109,7 +111,8 @@ int main()
     FRACTURE_CHECK(fracture::StretchesAtLeast(F.transpose() * F, 0.7));
     FRACTURE_CHECK(!fracture::StretchesAtLeast(F.transpose() * F, 0.8));
     const Matrix3 plain = F * fracture::StVenantKirchhoffPK2(F, nullptr, m);
-    FRACTURE_CHECK_NEAR(RelativeError(fracture::InvertibleStVenantKirchhoffP(F, m, 0.7), plain), 0.0, 1e-12);
+    FRACTURE_CHECK_NEAR(
+      RelativeError(fracture::InvertibleStVenantKirchhoffP(F, m, 0.7), plain), 0.0, 1e-12);
     const double eps = 1e-7;
     const Matrix3 below = fracture::InvertibleStVenantKirchhoffP(
       R * Vector3(1.1, 0.9, 0.7 - eps).asDiagonal() * Q, m, 0.7);
@@ -155,7 +158,8 @@ int main()
     FRACTURE_CHECK_NEAR(s.Principal(2) / sigma(2, 2), 1.0, 1e-10);
     CheckPrincipal(s);
     // Tension only: no compressive force, tensile forces are the whole force.
-    FRACTURE_CHECK_NEAR(s.Compressive.cwiseAbs().maxCoeff(), 0.0, 1e-6 * s.Tensile.cwiseAbs().maxCoeff());
+    FRACTURE_CHECK_NEAR(
+      s.Compressive.cwiseAbs().maxCoeff(), 0.0, 1e-6 * s.Tensile.cwiseAbs().maxCoeff());
   }
 
   // Simple shear F = I + g e1 e2^T: E = [[0, g/2, 0], [g/2, g^2/2, 0], 0], tr E = g^2 / 2.
@@ -199,7 +203,8 @@ int main()
       sigma(0, 1) = sigma(1, 0) = sxy;
       const Eigen::Matrix<double, 3, 4> f = FaceForces(F, sigma);
       FRACTURE_CHECK_NEAR(
-        (s.Tensile + s.Compressive - f).cwiseAbs().maxCoeff() / f.cwiseAbs().maxCoeff(), 0.0, 1e-12);
+        (s.Tensile + s.Compressive - f).cwiseAbs().maxCoeff() / f.cwiseAbs().maxCoeff(), 0.0,
+        1e-12);
     }
     // Linear law: sigma = 2 mu eps exactly, eps = [[0, g/2], [g/2, 0]].
     const TetStress l = Evaluate(F, m, MaterialLaw::Linear);
@@ -270,14 +275,14 @@ int main()
         {
           e[i] = 0.5 * (u[i] * u[i] - 1.0);
           pk2[i] = lambda * trE + 2 * mu * e[i];
-          d[i] = stvk ? u[i] * u[i] * pk2[i] / J : 2 * mu * (u[i] - 1) * u[i] / J + lambda * (J - 1);
+          d[i] =
+            stvk ? u[i] * u[i] * pk2[i] / J : 2 * mu * (u[i] - 1) * u[i] / J + lambda * (J - 1);
         }
         FRACTURE_CHECK(d[0] > d[1] && d[1] > d[2] && d[0] > 0 && d[2] < 0); // as assumed below
         FRACTURE_CHECK((d[1] > 0) == twoTensile);
         // sigma_ij = sum_k R_ik R_jk d_k, VTK's order.
-        auto component = [&](int i, int j) {
-          return R(i, 0) * R(j, 0) * d[0] + R(i, 1) * R(j, 1) * d[1] + R(i, 2) * R(j, 2) * d[2];
-        };
+        auto component = [&](int i, int j)
+        { return R(i, 0) * R(j, 0) * d[0] + R(i, 1) * R(j, 1) * d[1] + R(i, 2) * R(j, 2) * d[2]; };
         const double expected[6] = { component(0, 0), component(1, 1), component(2, 2),
           component(0, 1), component(1, 2), component(0, 2) };
         const TetStress s = Evaluate(F, m, law);
@@ -319,7 +324,8 @@ int main()
           R * Vector3(d[0], twoTensile ? d[1] : 0.0, 0.0).asDiagonal() * R.transpose();
         const Eigen::Matrix<double, 3, 4> f = FaceForces(F, sigma), fp = FaceForces(F, positive);
         const double fscale = f.cwiseAbs().maxCoeff();
-        FRACTURE_CHECK_NEAR((s.Tensile + s.Compressive - f).cwiseAbs().maxCoeff() / fscale, 0.0, 1e-12);
+        FRACTURE_CHECK_NEAR(
+          (s.Tensile + s.Compressive - f).cwiseAbs().maxCoeff() / fscale, 0.0, 1e-12);
         FRACTURE_CHECK_NEAR((s.Tensile - fp).cwiseAbs().maxCoeff() / fscale, 0.0, 1e-12);
         FRACTURE_CHECK_NEAR((s.Compressive - (f - fp)).cwiseAbs().maxCoeff() / fscale, 0.0, 1e-12);
       }
@@ -334,7 +340,8 @@ int main()
     FRACTURE_CHECK_NEAR(RelativeError(s.PK2, S * I), 0.0, 1e-10);
     FRACTURE_CHECK_NEAR(RelativeError(s.Cauchy, (S / c) * I), 0.0, 1e-10);
     CheckPrincipal(s); // a triple eigenvalue
-    FRACTURE_CHECK_NEAR(s.Tensile.cwiseAbs().maxCoeff(), 0.0, 1e-6 * s.Compressive.cwiseAbs().maxCoeff());
+    FRACTURE_CHECK_NEAR(
+      s.Tensile.cwiseAbs().maxCoeff(), 0.0, 1e-6 * s.Compressive.cwiseAbs().maxCoeff());
   }
 
   // Rigid rotation by 30 degrees: no StVK or corotated stress; the linear law's spurious one.
@@ -362,7 +369,8 @@ int main()
     Matrix3 DmInv;
     double V0;
     ReferenceShape(X[0], X[1], X[2], X[3], DmInv, V0);
-    for (MaterialLaw law : { MaterialLaw::StVenantKirchhoff, MaterialLaw::Linear, MaterialLaw::Corotated })
+    for (MaterialLaw law :
+      { MaterialLaw::StVenantKirchhoff, MaterialLaw::Linear, MaterialLaw::Corotated })
     {
       for (double size : { 0.05, 0.3, 1.5 })
       {
@@ -379,7 +387,8 @@ int main()
         TetStress s;
         EvaluateTet(DmInv, V0, xp, nullptr, m, law, s);
         const Eigen::Matrix<double, 3, 4> f = s.Tensile + s.Compressive;
-        auto energy = [&]() {
+        auto energy = [&]()
+        {
           Matrix3 Ds;
           for (int i = 0; i < 3; ++i)
           {
@@ -405,7 +414,8 @@ int main()
           }
         }
         FRACTURE_CHECK_NEAR(worst / f.cwiseAbs().maxCoeff(), 0.0, 1e-6);
-        FRACTURE_CHECK_NEAR(f.rowwise().sum().cwiseAbs().maxCoeff() / f.cwiseAbs().maxCoeff(), 0.0, 1e-12);
+        FRACTURE_CHECK_NEAR(
+          f.rowwise().sum().cwiseAbs().maxCoeff() / f.cwiseAbs().maxCoeff(), 0.0, 1e-12);
         FRACTURE_CHECK(std::isfinite(s.Cauchy.sum()) && std::isfinite(s.PK2.sum()));
       }
     }
@@ -446,10 +456,12 @@ int main()
         SymmetricEigen(A, values, vectors);
         Vector3 sorted = d;
         std::sort(sorted.data(), sorted.data() + 3, std::greater<double>());
-        FRACTURE_CHECK_NEAR((values - sorted).cwiseAbs().maxCoeff() / d.cwiseAbs().maxCoeff(), 0.0, 1e-13);
+        FRACTURE_CHECK_NEAR(
+          (values - sorted).cwiseAbs().maxCoeff() / d.cwiseAbs().maxCoeff(), 0.0, 1e-13);
         FRACTURE_CHECK_NEAR((vectors.transpose() * vectors - I).cwiseAbs().maxCoeff(), 0.0, 1e-12);
         FRACTURE_CHECK_NEAR((A * vectors - vectors * values.asDiagonal()).cwiseAbs().maxCoeff() /
-            d.cwiseAbs().maxCoeff(), 0.0, 1e-12);
+            d.cwiseAbs().maxCoeff(),
+          0.0, 1e-12);
         FRACTURE_CHECK_NEAR(vectors.determinant(), 1.0, 1e-12);
       }
     }
@@ -463,7 +475,8 @@ int main()
            Vector3(4, 1, -2), Vector3(2, 0, -3), Vector3(0, 0, 0) })
     {
       const Matrix3 expected = Q * d.cwiseMax(0.0).asDiagonal() * Q.transpose();
-      FRACTURE_CHECK_NEAR(RelativeError(PositivePart(Q * d.asDiagonal() * Q.transpose()), expected), 0.0, 1e-12);
+      FRACTURE_CHECK_NEAR(
+        RelativeError(PositivePart(Q * d.asDiagonal() * Q.transpose()), expected), 0.0, 1e-12);
     }
     // Diagonally dominant: decided by the discs alone, exactly.
     Matrix3 A;
@@ -508,7 +521,8 @@ int main()
     // (0, 1, 1). sum m(f+) = 2 xx, m(sum f+) = 0; m(sum f-) = [0 0 0; 0 9 3; 0 3 1] / sqrt 10,
     // sum m(f-) = diag(0, 2, 0) + [0 0 0; 0 1 1; 0 1 1] / sqrt 2; varsigma is half of
     // sum m(f+) - m(sum f+) + m(sum f-) - sum m(f-).
-    const double t1[3] = { 1, 0, 0 }, t2[3] = { -1, 0, 0 }, c1[3] = { 0, 2, 0 }, c2[3] = { 0, 1, 1 };
+    const double t1[3] = { 1, 0, 0 }, t2[3] = { -1, 0, 0 }, c1[3] = { 0, 2, 0 },
+                 c2[3] = { 0, 1, 1 };
     double mixed[6] = { 0, 0, 0, 0, 0, 0 };
     AddOuterOverNorm(t1, 1.0, mixed);
     AddOuterOverNorm(t2, 1.0, mixed);
@@ -517,8 +531,8 @@ int main()
     const double tensileSum[3] = { 0, 0, 0 }, compressiveSum[3] = { 0, 3, 1 };
     SeparationTensor(tensileSum, compressiveSum, mixed, out);
     const double r10 = std::sqrt(10.0), r2 = std::sqrt(2.0);
-    const double expected[6] = { 1.0, 0.5 * (9.0 / r10 - 2.0 - 1.0 / r2), 0.5 * (1.0 / r10 - 1.0 / r2), 0.0,
-      0.5 * (3.0 / r10 - 1.0 / r2), 0.0 }; // XX YY ZZ XY YZ XZ
+    const double expected[6] = { 1.0, 0.5 * (9.0 / r10 - 2.0 - 1.0 / r2),
+      0.5 * (1.0 / r10 - 1.0 / r2), 0.0, 0.5 * (3.0 / r10 - 1.0 / r2), 0.0 }; // XX YY ZZ XY YZ XZ
     for (int k = 0; k < 6; ++k)
     {
       FRACTURE_CHECK_NEAR(out[k], expected[k], 1e-14);

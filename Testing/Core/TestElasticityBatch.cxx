@@ -190,7 +190,8 @@ int main()
   // Repeated principal stresses (rest, hydrostatic, uniaxial, a rotation) next to general
   // states in one batch: the scalar fallback lanes and the vector lanes both match.
   {
-    const double X[4][3] = { { 0.1, 0.0, 0.2 }, { 1.1, 0.1, 0.0 }, { 0.0, 0.9, 0.1 }, { 0.2, 0.1, 1.3 } };
+    const double X[4][3] = { { 0.1, 0.0, 0.2 }, { 1.1, 0.1, 0.0 }, { 0.0, 0.9, 0.1 },
+      { 0.2, 0.1, 1.3 } };
     const Matrix3 zero = Matrix3::Zero();
     std::vector<Matrix3> states = { Matrix3::Identity(), 1.01 * Matrix3::Identity(),
       0.98 * Matrix3::Identity(), Eigen::Vector3d(1.02, 1.0, 1.0).asDiagonal(),

@@ -107,7 +107,8 @@ int main()
         }
       }
     }
-    const double general[6] = { full[0][0], full[1][1], full[2][2], full[0][1], full[1][2], full[0][2] };
+    const double general[6] = { full[0][0], full[1][1], full[2][2], full[0][1], full[1][2],
+      full[0][2] };
     const double* q1 = q[0];
     const double* q3 = q[2];
     FRACTURE_CHECK_NEAR(Evaluate(Criterion::MaxPrincipalStress, general, n), 6.0, 1e-13);
@@ -130,7 +131,8 @@ int main()
   const double full[9] = { 1, 2, 3, 2, 5, 6, 3, 6, 9 };
   double sym[6];
   SymmetricPart(full, sym);
-  FRACTURE_CHECK(sym[0] == 1 && sym[1] == 5 && sym[2] == 9 && sym[3] == 2 && sym[4] == 6 && sym[5] == 3);
+  FRACTURE_CHECK(
+    sym[0] == 1 && sym[1] == 5 && sym[2] == 9 && sym[3] == 2 && sym[4] == 6 && sym[5] == 3);
 
   // NaN: NaN value, zero normal.
   const double bad[6] = { std::numeric_limits<double>::quiet_NaN(), 0, 0, 0, 0, 0 };
@@ -181,8 +183,8 @@ int main()
           normals[3 * i + 2] * normal[2]);
         if (i >= 9 && i < 14)
         {
-          FRACTURE_CHECK_NEAR(normals[3 * i] * normals[3 * i] + normals[3 * i + 1] * normals[3 * i + 1] +
-              normals[3 * i + 2] * normals[3 * i + 2],
+          FRACTURE_CHECK_NEAR(normals[3 * i] * normals[3 * i] +
+              normals[3 * i + 1] * normals[3 * i + 1] + normals[3 * i + 2] * normals[3 * i + 2],
             1.0, 1e-12);
           continue;
         }
@@ -203,9 +205,11 @@ int main()
     SymmetricTensorOrder(TensorLayout::Voigt, order);
     FRACTURE_CHECK(std::equal(order, order + 6, voigt));
     const char* const s11[6] = { "S11", "S22", "S33", "S12", "S13", "S23" };
-    FRACTURE_CHECK(SymmetricTensorOrderFromNames(s11, order) && std::equal(order, order + 6, abaqus));
+    FRACTURE_CHECK(
+      SymmetricTensorOrderFromNames(s11, order) && std::equal(order, order + 6, abaqus));
     const char* const sxx[6] = { "Stress_XX", "stress_yy", "Szz", "s-yz", "sxz", "SXY" };
-    FRACTURE_CHECK(SymmetricTensorOrderFromNames(sxx, order) && std::equal(order, order + 6, voigt));
+    FRACTURE_CHECK(
+      SymmetricTensorOrderFromNames(sxx, order) && std::equal(order, order + 6, voigt));
     const char* const zx[6] = { "XX", "YY", "ZZ", "XY", "YZ", "ZX" }; // CalculiX
     FRACTURE_CHECK(SymmetricTensorOrderFromNames(zx, order) && std::equal(order, order + 6, vtk));
     // Not six distinct pairs: a repeat, a word, a missing name, a single axis.

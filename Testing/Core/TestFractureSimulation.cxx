@@ -210,7 +210,8 @@ struct BarPeriod
   long Steps = 0;
 };
 
-BarPeriod MeasureBarPeriod(int nx, int n, double h, double lambda, double mu, double density, int periods)
+BarPeriod MeasureBarPeriod(
+  int nx, int n, double h, double lambda, double mu, double density, int periods)
 {
   const fracture_test::KuhnBox box(nx, n, n, h);
   SimulationSettings s;
@@ -232,7 +233,8 @@ BarPeriod MeasureBarPeriod(int nx, int n, double h, double lambda, double mu, do
     x[3 * p + 2] -= nu * strain * (box.Points[3 * p + 2] - centre);
   }
   sim.SetWorldPoints(x);
-  auto modal = [&]() {
+  auto modal = [&]()
+  {
     double q = 0.0;
     const std::vector<double>& w = sim.GetWorldPoints();
     for (std::size_t p = 0; p < w.size() / 3; ++p)
@@ -242,7 +244,8 @@ BarPeriod MeasureBarPeriod(int nx, int n, double h, double lambda, double mu, do
     }
     return q;
   };
-  const double guess = 2.0 * length / std::sqrt(mu * (3.0 * lambda + 2.0 * mu) / (lambda + mu) / density);
+  const double guess =
+    2.0 * length / std::sqrt(mu * (3.0 * lambda + 2.0 * mu) / (lambda + mu) / density);
   std::vector<double> ups;
   double before = modal(), then = 0.0;
   while (static_cast<int>(ups.size()) <= periods && sim.GetTime() < (periods + 2) * guess)
@@ -282,7 +285,8 @@ void TestVibratingBarPeriod()
   // 0.4 % and 0.1 %, and falling like h^2 (order within [1.6, 2.6]). The coarse mesh beats
   // a little with a nearby mode (its period wanders by 1e-3 over the window), hence 25 %.
   const double E = 1e8, rho = 2500.0, pi = std::acos(-1.0), length = 0.24;
-  auto youngs = [](double lambda, double mu) { return mu * (3.0 * lambda + 2.0 * mu) / (lambda + mu); };
+  auto youngs = [](double lambda, double mu)
+  { return mu * (3.0 * lambda + 2.0 * mu) / (lambda + mu); };
   double error[2] = { 0.0, 0.0 };
   for (int refine : { 1, 2 })
   {
@@ -291,9 +295,10 @@ void TestVibratingBarPeriod()
     const double expected = 2.0 * length / std::sqrt(youngs(0.0, 0.5 * E) / rho);
     const double estimate = k * h * k * h * (1.0 - bar.Courant * bar.Courant) / 24.0;
     error[refine - 1] = bar.Period / expected - 1.0;
-    std::cout << "vibrating bar, nu = 0, h = " << h << " m: period " << bar.Period << " s, 2 L / c0 = "
-              << expected << " s, error " << error[refine - 1] << " (discretisation estimate "
-              << estimate << ", C = " << bar.Courant << ", " << bar.Steps << " steps)" << std::endl;
+    std::cout << "vibrating bar, nu = 0, h = " << h << " m: period " << bar.Period
+              << " s, 2 L / c0 = " << expected << " s, error " << error[refine - 1]
+              << " (discretisation estimate " << estimate << ", C = " << bar.Courant << ", "
+              << bar.Steps << " steps)" << std::endl;
     FRACTURE_CHECK_NEAR(error[refine - 1] / estimate, 1.0, 0.25);
     FRACTURE_CHECK(std::abs(error[refine - 1]) < (refine == 1 ? 4e-3 : 1e-3));
   }
@@ -313,9 +318,10 @@ void TestVibratingBarPeriod()
     const double thin = 2.0 * length / std::sqrt(youngs(lambda, mu) / rho);
     const double love = thin * std::sqrt(1.0 + nu * nu * a * a / 6.0 * k * k);
     const double estimate = k * h * k * h * (1.0 - bar.Courant * bar.Courant) / 24.0;
-    std::cout << "vibrating bar, nu = 0.25, h = 0.01 m: period " << bar.Period << " s, 2 L / c0 = " << thin
-              << " s (E = " << youngs(lambda, mu) << " Pa), with Love's lateral inertia " << love
-              << " s: error " << bar.Period / love - 1.0 << " (" << bar.Period / thin - 1.0
+    std::cout << "vibrating bar, nu = 0.25, h = 0.01 m: period " << bar.Period
+              << " s, 2 L / c0 = " << thin << " s (E = " << youngs(lambda, mu)
+              << " Pa), with Love's lateral inertia " << love << " s: error "
+              << bar.Period / love - 1.0 << " (" << bar.Period / thin - 1.0
               << " of 2 L / c0; discretisation estimate " << estimate << ")" << std::endl;
     FRACTURE_CHECK_NEAR(bar.Period / love, 1.0, estimate);
   }
@@ -325,7 +331,8 @@ void TestVibratingBarPeriod()
   const BarPeriod base = MeasureBarPeriod(12, 2, 0.02, 4e7, 4e7, rho, 6);
   const BarPeriod dense = MeasureBarPeriod(12, 2, 0.02, 4e7, 4e7, 4.0 * rho, 6);
   std::cout << "vibrating bar: four times the density, " << std::setprecision(12)
-            << dense.Period / base.Period << std::setprecision(6) << " times the period (2)" << std::endl;
+            << dense.Period / base.Period << std::setprecision(6) << " times the period (2)"
+            << std::endl;
   FRACTURE_CHECK_NEAR(dense.Period / base.Period, 2.0, 1e-9);
 }
 
@@ -338,7 +345,8 @@ struct WaveArrival
   double Third = -1.0, Half = -1.0, TimeStep = 0.0;
 };
 
-WaveArrival MeasureWaveArrival(int nx, int n, double h, double d, double youngModulus, double density)
+WaveArrival MeasureWaveArrival(
+  int nx, int n, double h, double d, double youngModulus, double density)
 {
   const fracture_test::KuhnBox box(nx, n, n, h);
   SimulationSettings s;
@@ -383,7 +391,8 @@ WaveArrival MeasureWaveArrival(int nx, int n, double h, double d, double youngMo
     {
       if (*level.second < 0.0 && now >= level.first * v0)
       {
-        *level.second = then + (sim.GetTime() - then) * (level.first * v0 - before) / (now - before);
+        *level.second =
+          then + (sim.GetTime() - then) * (level.first * v0 - before) / (now - before);
       }
     }
     before = now;
@@ -426,8 +435,8 @@ void TestWaveArrival()
     std::cout << "wave arrival, h = " << h << " m: 1/3 of the step at t = " << arrival.Third
               << " s, d / sqrt(E / rho) = " << expected << " s (ratio " << arrival.Third / expected
               << "; d / sqrt((lambda + 2 mu) / rho) would be ratio "
-              << std::sqrt((1 + nu) * (1 - 2 * nu) / (1 - nu))
-              << "); 1/2 of it " << lag << " s later, the Airy lag " << airyLag << " s" << std::endl;
+              << std::sqrt((1 + nu) * (1 - 2 * nu) / (1 - nu)) << "); 1/2 of it " << lag
+              << " s later, the Airy lag " << airyLag << " s" << std::endl;
     FRACTURE_CHECK_NEAR(arrival.Third / expected, 1.0, 0.01);
     FRACTURE_CHECK_NEAR(lag / airyLag, 1.0, 0.3);
     FRACTURE_CHECK(lag < lastLag);
@@ -493,7 +502,8 @@ Slide SlideBlock(double friction, double density, double v0, const double direct
   s.Ground = true;
   s.Friction = friction;
   FractureSimulation sim(box.Points, box.Tets, s);
-  auto centre = [&](double c[2]) {
+  auto centre = [&](double c[2])
+  {
     c[0] = c[1] = 0.0;
     const std::vector<double>& x = sim.GetWorldPoints();
     for (std::size_t p = 0; p < x.size() / 3; ++p)
@@ -502,7 +512,8 @@ Slide SlideBlock(double friction, double density, double v0, const double direct
       c[1] += sim.GetMasses()[p] * x[3 * p + 1] / sim.GetTotalMass();
     }
   };
-  auto speed = [&]() {
+  auto speed = [&]()
+  {
     double momentum[3];
     sim.ComputeMomentum(momentum);
     return (momentum[0] * direction[0] + momentum[1] * direction[1]) / sim.GetTotalMass();
@@ -561,16 +572,16 @@ void TestSlidingBlockStops()
     const double* Direction;
   };
   double distanceAtGlassDensity = 0.0;
-  for (const Case& c : { Case{ 0.5, 2500.0, alongX }, Case{ 0.5, 10000.0, alongX },
-         Case{ 0.25, 2500.0, diagonal } })
+  for (const Case& c :
+    { Case{ 0.5, 2500.0, alongX }, Case{ 0.5, 10000.0, alongX }, Case{ 0.25, 2500.0, diagonal } })
   {
     const Slide slide = SlideBlock(c.Friction, c.Density, v0, c.Direction);
     const double distance = v0 * v0 / (2.0 * c.Friction * g), time = v0 / (c.Friction * g);
     std::cout << "sliding block (mu = " << c.Friction << ", rho = " << c.Density << ", direction "
               << c.Direction[0] << " " << c.Direction[1] << "): stops after " << slide.Distance
-              << " m (v0^2 / (2 mu g) = " << distance << "), " << slide.Across << " m sideways, at t = "
-              << slide.StopTime << " s (v0 / (mu g) = " << time << "), then at most " << slide.After
-              << " m/s" << std::endl;
+              << " m (v0^2 / (2 mu g) = " << distance << "), " << slide.Across
+              << " m sideways, at t = " << slide.StopTime << " s (v0 / (mu g) = " << time
+              << "), then at most " << slide.After << " m/s" << std::endl;
     FRACTURE_CHECK_NEAR(slide.Distance / distance, 1.0, 3e-3);
     FRACTURE_CHECK_NEAR(slide.StopTime / time, 1.0, 3e-3);
     FRACTURE_CHECK(std::abs(slide.Across) < 3e-3 * distance);
@@ -676,7 +687,8 @@ void TestCrackSpeedIsLimited()
   probe.SetWorldPoints(x);
   s.Toughness = 0.2 * LargestSeparation(probe);
   const Id original = static_cast<Id>(box.Points.size() / 3);
-  auto neighboursBothCracked = [&](const FractureSimulation& sim) {
+  auto neighboursBothCracked = [&](const FractureSimulation& sim)
+  {
     int pairs = 0;
     for (std::size_t t = 0; t < box.Tets.size() / 4; ++t)
     {
@@ -818,14 +830,14 @@ void TestCrackRunsBelowRayleighSpeed()
           (X[3 * a + 2] - X[3 * b + 2]) * (X[3 * a + 2] - X[3 * b + 2]));
         if (a < b && distance > 0.0)
         {
-          fastest = std::max(
-            fastest, dt > 0.0 ? distance / dt : std::numeric_limits<double>::infinity());
+          fastest =
+            std::max(fastest, dt > 0.0 ? distance / dt : std::numeric_limits<double>::infinity());
           violations += distance > rayleigh * (dt + step) * (1.0 + 1e-12);
         }
       }
     }
-    std::cout << "crack from a notch, crack speed limit " << (limit > 0.0 ? "none" : "default") << " ("
-              << sim.GetCrackSpeed() << " m/s): " << cracked.size() << " nodes cracked at "
+    std::cout << "crack from a notch, crack speed limit " << (limit > 0.0 ? "none" : "default")
+              << " (" << sim.GetCrackSpeed() << " m/s): " << cracked.size() << " nodes cracked at "
               << distinct << " times, " << depth << " m below the root; the fastest pair "
               << fastest << " m/s, Rayleigh speed " << rayleigh << " m/s, " << violations
               << " pairs faster (with one step's travel)" << std::endl;
@@ -876,9 +888,8 @@ void TestHeterogeneousBar()
   const std::vector<double> x = StretchedAlongX(box.Points, 1.0 + eps);
   sim.SetWorldPoints(x);
   FRACTURE_CHECK(sim.Step().empty());
-  auto stress = [&](const fracture::ElasticMaterial& m) {
-    return (1.0 + eps) * (m.Lambda + 2.0 * m.Mu) * 0.5 * ((1.0 + eps) * (1.0 + eps) - 1.0);
-  };
+  auto stress = [&](const fracture::ElasticMaterial& m)
+  { return (1.0 + eps) * (m.Lambda + 2.0 * m.Mu) * 0.5 * ((1.0 + eps) * (1.0 + eps) - 1.0); };
   double interface = 0.0, leftEnd = 0.0;
   for (std::size_t p = 0; p < x.size() / 3; ++p)
   {
@@ -922,8 +933,8 @@ void TestHeterogeneousBar()
       crackedOnlyRight += box.Points[3 * p] > 0.5 * length + 1e-9;
     }
     std::cout << "two toughnesses (right half " << (rightUnbreakable ? "unbreakable" : "as weak")
-              << "): " << cracked << " nodes cracked, " << crackedOnlyRight << " right of the interface"
-              << std::endl;
+              << "): " << cracked << " nodes cracked, " << crackedOnlyRight
+              << " right of the interface" << std::endl;
     FRACTURE_CHECK(cracked > 0);
     FRACTURE_CHECK(rightUnbreakable ? crackedOnlyRight == 0 : crackedOnlyRight > 0);
   }
@@ -1107,9 +1118,9 @@ void TestNotchedBarBreaksInTwo()
 {
   // One crack from the notch, two fragments.
   const NotchedBarRun run = PullNotchedBar(0.0);
-  std::cout << "notched bar: first crack at t = " << run.FirstCrackTime << " s, x = "
-            << run.FirstCrackX << ", apart at t = " << run.BreakTime << " s, " << run.Events
-            << " fracture events, " << run.Fragments << " fragments" << std::endl;
+  std::cout << "notched bar: first crack at t = " << run.FirstCrackTime
+            << " s, x = " << run.FirstCrackX << ", apart at t = " << run.BreakTime << " s, "
+            << run.Events << " fracture events, " << run.Fragments << " fragments" << std::endl;
   FRACTURE_CHECK(run.Fragments == 2);
   FRACTURE_CHECK(std::abs(run.FirstCrackX - 0.1) <= 0.011);
 }
@@ -1139,7 +1150,8 @@ void TestBadSettings()
 {
   const fracture_test::KuhnBox box(1, 1, 1);
   // Whether constructing throws std::invalid_argument with `text` in its message.
-  auto throwsWith = [&](const SimulationSettings& s, const std::vector<Id>& tets, const char* text) {
+  auto throwsWith = [&](const SimulationSettings& s, const std::vector<Id>& tets, const char* text)
+  {
     try
     {
       FractureSimulation sim(box.Points, tets, s);

@@ -20,7 +20,8 @@ double Area(const std::vector<double>& p, const std::vector<LevelSetId>& t)
     const double* c = &p[3 * t[i + 2]];
     const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
     const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
     area += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   }
   return area;
@@ -57,7 +58,8 @@ int main()
         }
       }
       const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-        e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) + e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+        e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+        e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
       if (det < 0)
       {
         std::swap(v[2], v[3]);

@@ -88,12 +88,12 @@ void TestDampedBarDecaysAtTheAnalyticRate()
 {
   const DampedBar bar;
   // The explicit scheme's viscous limit and the elastic limit of the implicit one.
-  const double viscous = FractureSimulation(bar.Box.Points, bar.Box.Tets, bar.Settings(false, 0.0))
-                           .GetStableTimeStep();
-  const double elastic = FractureSimulation(bar.Box.Points, bar.Box.Tets, bar.Settings(true, 0.0))
-                           .GetStableTimeStep();
-  std::cout << "damped bar: viscous limit " << viscous << " s, elastic limit " << elastic
-            << " s (" << elastic / viscous << "x)" << std::endl;
+  const double viscous =
+    FractureSimulation(bar.Box.Points, bar.Box.Tets, bar.Settings(false, 0.0)).GetStableTimeStep();
+  const double elastic =
+    FractureSimulation(bar.Box.Points, bar.Box.Tets, bar.Settings(true, 0.0)).GetStableTimeStep();
+  std::cout << "damped bar: viscous limit " << viscous << " s, elastic limit " << elastic << " s ("
+            << elastic / viscous << "x)" << std::endl;
   FRACTURE_CHECK(50.0 * viscous < 0.9 * elastic); // both steps below are stable elastically
 
   const double k = Pi / bar.Length();
@@ -129,7 +129,8 @@ void TestDampedBarDecaysAtTheAnalyticRate()
       {
         if ((q[i] - q[i - 1]) * (q[i + 1] - q[i]) < 0.0)
         {
-          const double a = 0.5 * (q[i + 1] - 2.0 * q[i] + q[i - 1]), b = 0.5 * (q[i + 1] - q[i - 1]);
+          const double a = 0.5 * (q[i + 1] - 2.0 * q[i] + q[i - 1]),
+                       b = 0.5 * (q[i + 1] - q[i - 1]);
           const double shift = -b / (2.0 * a); // in steps, within (-1, 1)
           const double dt = t[i + 1] - t[i];
           const double te = t[i] + shift * dt, qe = q[i] + b * shift + a * shift * shift;

@@ -109,7 +109,8 @@ void TestBallBetweenVertices()
 {
   // One flat tet with a 1 m wide top face at z = 0.1, clamped; a 5 cm ball falls onto the
   // middle of that face, far from its vertices.
-  const std::vector<double> points = { -0.5, -0.5, 0.1, 0.7, -0.4, 0.1, -0.4, 0.7, 0.1, 0.0, 0.0, -0.2 };
+  const std::vector<double> points = { -0.5, -0.5, 0.1, 0.7, -0.4, 0.1, -0.4, 0.7, 0.1, 0.0, 0.0,
+    -0.2 };
   const std::vector<Id> tets = { 0, 2, 1, 3 };
   SimulationSettings s = Stiff();
   fracture::RigidSphere ball;
@@ -151,12 +152,14 @@ void TestContactInRangesIsTheSame()
     FractureSimulation sim(blocks.Points, blocks.Tets, Stiff());
     if (ranges)
     {
-      sim.SetParallelFor([](Id count, const std::function<void(Id, Id)>& body) {
-        for (Id begin = (count - 1) / 37 * 37; begin >= 0; begin -= 37)
+      sim.SetParallelFor(
+        [](Id count, const std::function<void(Id, Id)>& body)
         {
-          body(begin, std::min(count, begin + 37));
-        }
-      });
+          for (Id begin = (count - 1) / 37 * 37; begin >= 0; begin -= 37)
+          {
+            body(begin, std::min(count, begin + 37));
+          }
+        });
     }
     sim.SetVelocities(blocks.Velocity);
     double deepest = 0.0;

@@ -40,7 +40,8 @@ int main()
     std::swap(inward[3 * t], inward[3 * t + 1]);
   }
   auto in = AnalyzeSurface(inward.data(), 4);
-  FRACTURE_CHECK_NEAR(fracture::ShellVolumes(points.data(), inward.data(), 4, in)[0], -1.0 / 6.0, 1e-15);
+  FRACTURE_CHECK_NEAR(
+    fracture::ShellVolumes(points.data(), inward.data(), 4, in)[0], -1.0 / 6.0, 1e-15);
 
   // Two tets: two shells, each with its own volume.
   std::vector<std::int64_t> two = tet;

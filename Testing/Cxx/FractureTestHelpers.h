@@ -4,8 +4,8 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
-#include "vtkDataArray.h"
 #include "vtkCleanPolyData.h"
+#include "vtkDataArray.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkMassProperties.h"
 #include "vtkNew.h"
@@ -162,8 +162,9 @@ inline double TriangleArea(vtkPolyData* surface)
       surface->GetPoint(pts[k + 1], c);
       const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
       const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-      area += 0.5 * std::sqrt(std::pow(u[1] * v[2] - u[2] * v[1], 2) +
-                    std::pow(u[2] * v[0] - u[0] * v[2], 2) + std::pow(u[0] * v[1] - u[1] * v[0], 2));
+      area += 0.5 *
+        std::sqrt(std::pow(u[1] * v[2] - u[2] * v[1], 2) + std::pow(u[2] * v[0] - u[0] * v[2], 2) +
+          std::pow(u[0] * v[1] - u[1] * v[0], 2));
     }
   }
   return area;

@@ -130,9 +130,10 @@ inline bool CheckRadialFragments(vtkUnstructuredGrid* pieces, vtkPolyData* crack
     const double* c = parts.Centroid[k].data();
     double angle = std::atan2(c[1], c[0]) - (PaneRayAngle(k) - vtkMath::Pi() / PaneRays);
     angle = std::remainder(angle, 2 * vtkMath::Pi());
-    std::cout << "fragment " << k << ": volume " << parts.Volume[k] << " (pane / 5 = "
-              << volume / PaneRays << "), centroid " << vtkMath::DegreesFromRadians(angle)
-              << " deg off the bisector of rays " << (k + PaneRays - 1) % PaneRays << " and " << k << "\n";
+    std::cout << "fragment " << k << ": volume " << parts.Volume[k]
+              << " (pane / 5 = " << volume / PaneRays << "), centroid "
+              << vtkMath::DegreesFromRadians(angle) << " deg off the bisector of rays "
+              << (k + PaneRays - 1) % PaneRays << " and " << k << "\n";
     ok &= Near("fragment volume", parts.Volume[k], volume / PaneRays, 1e-9);
     ok &= Check(std::abs(angle) < 1e-6, "the fragment's centroid on its rays' bisector");
   }

@@ -88,9 +88,9 @@ inline bool PropertyTest(const char* name, vtkUnstructuredGrid* grid, int splits
       std::abs(m.Volume - initial.Volume) > 1e-12 * initial.Volume ||
       std::abs(m.SurfaceArea - initial.SurfaceArea) > 1e-11 * initial.SurfaceArea)
     {
-      std::cerr << "ERROR: " << name << ", split " << i << ": " << problem << " volume "
-                << m.Volume << "/" << initial.Volume << ", area " << m.SurfaceArea << "/"
-                << initial.SurfaceArea << ", min volume " << m.MinVolume << "\n";
+      std::cerr << "ERROR: " << name << ", split " << i << ": " << problem << " volume " << m.Volume
+                << "/" << initial.Volume << ", area " << m.SurfaceArea << "/" << initial.SurfaceArea
+                << ", min volume " << m.MinVolume << "\n";
       return false;
     }
   }
@@ -99,15 +99,17 @@ inline bool PropertyTest(const char* name, vtkUnstructuredGrid* grid, int splits
             << grid->GetNumberOfCells() << " -> " << mesh.GetNumberOfTets() << " tets, "
             << mesh.ComputeFragments(fragment) << " fragments; invariants held after each; "
             << "smallest tet " << smallest / initial.MinVolume << " of the initial smallest\n";
-  std::cout << name << ": sides of the plane after each split: " << sides.CopyTets << " tets took the copy, "
-            << sides.NodeTets << " kept the node; " << sides.WrongSideVertices
-            << " of their vertices on the other side, each one a snap could put on the plane (the farthest "
-            << sides.WorstWrongSide << " mean edges off); " << sides.CrackFaces << " new crack faces, their "
-            << "vertices on the plane by the snap rules; " << sides.EdgePoints << " new edge points, "
-            << sides.SharedEdgePoints << " on shared edges; the plane found from them in " << sides.PlaneFound
-            << " splits, turned at most " << sides.LargestTurn << " rad (snap angle "
-            << fracture::SplitOptions().SnapAngle << "), its points on it to " << sides.WorstOnPlane
-            << " mean edges; " << sides.CentroidsOnPlusSide << " copy tets with the centroid at d > 0\n";
+  std::cout
+    << name << ": sides of the plane after each split: " << sides.CopyTets
+    << " tets took the copy, " << sides.NodeTets << " kept the node; " << sides.WrongSideVertices
+    << " of their vertices on the other side, each one a snap could put on the plane (the farthest "
+    << sides.WorstWrongSide << " mean edges off); " << sides.CrackFaces
+    << " new crack faces, their "
+    << "vertices on the plane by the snap rules; " << sides.EdgePoints << " new edge points, "
+    << sides.SharedEdgePoints << " on shared edges; the plane found from them in "
+    << sides.PlaneFound << " splits, turned at most " << sides.LargestTurn << " rad (snap angle "
+    << fracture::SplitOptions().SnapAngle << "), its points on it to " << sides.WorstOnPlane
+    << " mean edges; " << sides.CentroidsOnPlusSide << " copy tets with the centroid at d > 0\n";
   return done > splits / 4 && sides.Splits == done && sides.CrackFaces > 0;
 }
 }

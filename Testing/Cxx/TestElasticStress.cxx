@@ -100,11 +100,13 @@ int TestElasticStress(int, char*[])
   {
     const double e = 0.002, l1 = std::sqrt(1 + 2 * e), l2 = std::sqrt(1 - 2 * Nu * e);
     auto grid = Block(n);
-    Displace(grid, [&](const double* X, double* x) {
-      x[0] = l1 * X[0];
-      x[1] = l2 * X[1];
-      x[2] = l2 * X[2];
-    });
+    Displace(grid,
+      [&](const double* X, double* x)
+      {
+        x[0] = l1 * X[0];
+        x[1] = l2 * X[1];
+        x[2] = l2 * X[2];
+      });
     stress->SetInputData(grid);
     ok &= Check(stress->GetExecutive()->Update() == 1, "uniaxial: succeeds");
     vtkUnstructuredGrid* out = stress->GetOutput();
@@ -121,10 +123,10 @@ int TestElasticStress(int, char*[])
     ok &= Check(MaxRelative(cd->GetArray("GreenStrain"), strain, e) < 1e-9, "GreenStrain");
     ok &= Check(MaxRelative(cd->GetArray("PK2Stress"), pk2, S11) < 1e-10, "PK2Stress");
     ok &= Check(MaxRelative(cd->GetArray("CauchyStress"), cauchy, s11) < 1e-10, "CauchyStress");
-    ok &= Check(MaxRelative(cd->GetArray("PrincipalStresses"), principal, s11) < 1e-10,
-      "PrincipalStresses");
-    ok &= Check(MaxRelative(cd->GetArray("MaxPrincipalStress"), &s11, s11) < 1e-10,
-      "MaxPrincipalStress");
+    ok &= Check(
+      MaxRelative(cd->GetArray("PrincipalStresses"), principal, s11) < 1e-10, "PrincipalStresses");
+    ok &= Check(
+      MaxRelative(cd->GetArray("MaxPrincipalStress"), &s11, s11) < 1e-10, "MaxPrincipalStress");
     ok &= Check(MaxRelative(cd->GetArray("VonMisesStress"), &vonMises, s11) < 1e-10, "VonMises");
     ok &= Check(MaxRelative(cd->GetArray("VolumeRatio"), &volumeRatio, 1.0) < 1e-12, "J");
     vtkDataArray* dir = cd->GetArray("MaxPrincipalDirection");
@@ -147,8 +149,8 @@ int TestElasticStress(int, char*[])
       {
         fmax = std::max(fmax, std::abs(f->GetComponent(p, k)));
         sum[k] += f->GetComponent(p, k);
-        split = std::max(split,
-          std::abs(ft->GetComponent(p, k) + fc->GetComponent(p, k) - f->GetComponent(p, k)));
+        split = std::max(
+          split, std::abs(ft->GetComponent(p, k) + fc->GetComponent(p, k) - f->GetComponent(p, k)));
         if (Interior(out->GetPoint(p), n))
         {
           interiorMax = std::max(interiorMax, std::abs(f->GetComponent(p, k)));
@@ -177,21 +179,23 @@ int TestElasticStress(int, char*[])
   for (int motion = 0; motion < 2; ++motion)
   {
     auto grid = Block(n);
-    Displace(grid, [&](const double* X, double* x) {
-      if (motion == 0)
+    Displace(grid,
+      [&](const double* X, double* x)
       {
-        for (int k = 0; k < 3; ++k)
+        if (motion == 0)
         {
-          x[k] = 0.995 * X[k];
+          for (int k = 0; k < 3; ++k)
+          {
+            x[k] = 0.995 * X[k];
+          }
         }
-      }
-      else
-      {
-        x[0] = std::cos(t) * X[0] - std::sin(t) * X[1] + 3.0;
-        x[1] = std::sin(t) * X[0] + std::cos(t) * X[1] - 1.0;
-        x[2] = X[2] + 0.5;
-      }
-    });
+        else
+        {
+          x[0] = std::cos(t) * X[0] - std::sin(t) * X[1] + 3.0;
+          x[1] = std::sin(t) * X[0] + std::cos(t) * X[1] - 1.0;
+          x[2] = X[2] + 0.5;
+        }
+      });
     stress->SetInputData(grid);
     stress->Update();
     vtkUnstructuredGrid* out = stress->GetOutput();
@@ -209,8 +213,8 @@ int TestElasticStress(int, char*[])
       }
     }
     std::cout << (motion ? "rigid motion" : "uniform compression")
-              << ": largest separation eigenvalue " << worst << " (compressive force scale "
-              << fmax << ")\n";
+              << ": largest separation eigenvalue " << worst << " (compressive force scale " << fmax
+              << ")\n";
     ok &= Check(worst <= 1e-9 * Mu, "no positive separation eigenvalue");
     ok &= Check(motion == 1 || fmax > 1e-4 * Mu, "compression makes forces");
     if (motion == 1)
@@ -234,7 +238,8 @@ int TestElasticStress(int, char*[])
     ua->SetNumberOfComponents(3);
     ua->SetNumberOfTuples(grid->GetNumberOfPoints());
     grid->GetPointData()->AddArray(ua);
-    auto energy = [&]() {
+    auto energy = [&]()
+    {
       for (std::size_t i = 0; i < u.size(); ++i)
       {
         ua->SetValue(i, u[i]);
@@ -248,8 +253,8 @@ int TestElasticStress(int, char*[])
       {
         const double* s = strain->GetTuple6(c);
         const double tr = s[0] + s[1] + s[2];
-        const double EE = s[0] * s[0] + s[1] * s[1] + s[2] * s[2] +
-          2 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
+        const double EE =
+          s[0] * s[0] + s[1] * s[1] + s[2] * s[2] + 2 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
         double x[4][3];
         total += fracture_test::TetCorners(grid, c, x) * (Mu * EE + 0.5 * Lambda * tr * tr);
       }
@@ -289,7 +294,8 @@ int TestElasticStress(int, char*[])
         !out->GetPointData()->GetArray("SeparationTensor") &&
         !out->GetPointData()->GetArray("NodalForce") &&
         !out->GetPointData()->GetArray("TensileForce") &&
-        out->GetCellData()->GetArray("CauchyStress") && out->GetPointData()->GetArray("Displacement"),
+        out->GetCellData()->GetArray("CauchyStress") &&
+        out->GetPointData()->GetArray("Displacement"),
       "output switches");
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;

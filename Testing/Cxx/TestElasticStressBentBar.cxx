@@ -15,10 +15,10 @@
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkDoubleArray.h"
 #include "vtkLookupTable.h"
-#include "vtkPoints.h"
-#include "vtkPolyData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -143,7 +143,8 @@ int TestElasticStressBentBar(int argc, char* argv[])
     }
     if (!layersOk)
     {
-      std::cerr << "ERROR: the layers' stresses (the picture's colours) are not the bending field's\n";
+      std::cerr
+        << "ERROR: the layers' stresses (the picture's colours) are not the bending field's\n";
       return EXIT_FAILURE;
     }
   }

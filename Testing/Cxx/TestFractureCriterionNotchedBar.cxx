@@ -56,8 +56,8 @@ std::vector<double> Equilibrium(vtkUnstructuredGrid* grid)
     const vtkIdType* pts;
     grid->GetCellPoints(c, npts, pts);
     std::copy(pts, pts + 4, &tets[4 * c]);
-    fracture::ReferenceShape(&X[3 * pts[0]], &X[3 * pts[1]], &X[3 * pts[2]], &X[3 * pts[3]],
-      DmInv[c], V0[c]);
+    fracture::ReferenceShape(
+      &X[3 * pts[0]], &X[3 * pts[1]], &X[3 * pts[2]], &X[3 * pts[3]], DmInv[c], V0[c]);
   }
   std::vector<char> fixed(3 * np, 0);
   std::vector<double> prescribed(3 * np, 0.0);
@@ -65,10 +65,11 @@ std::vector<double> Equilibrium(vtkUnstructuredGrid* grid)
   for (vtkIdType p = 0; p < np; ++p)
   {
     const double* x = &X[3 * p];
-    const bool left = x[0] < 1e-9, right = x[0] > L - 1e-9;
+    const bool left = x[0]<1e-9, right = x[0]> L - 1e-9;
     fixed[3 * p] = left || right;
     prescribed[3 * p] = right ? Stretch * L : 0.0;
-    auto distance = [&](vtkIdType q, double y, double z) {
+    auto distance = [&](vtkIdType q, double y, double z)
+    {
       const double* w = &X[3 * q];
       return w[0] + std::abs(w[1] - y) + std::abs(w[2] - z);
     };
@@ -85,7 +86,8 @@ std::vector<double> Equilibrium(vtkUnstructuredGrid* grid)
   fixed[3 * bottom + 1] = 1;
   const fracture::ElasticMaterial m = fracture::MaterialFromYoungPoisson(E, Nu);
   // Internal forces f(u) = -K u of the linear law.
-  auto forces = [&](const std::vector<double>& u, std::vector<double>& f) {
+  auto forces = [&](const std::vector<double>& u, std::vector<double>& f)
+  {
     std::fill(f.begin(), f.end(), 0.0);
     fracture::TetStress s;
     for (vtkIdType c = 0; c < nt; ++c)
@@ -149,8 +151,8 @@ std::vector<double> Equilibrium(vtkUnstructuredGrid* grid)
   {
     u[i] += prescribed[i];
   }
-  std::cout << "equilibrium: relative residual " << std::sqrt(rr / bb) << " after "
-            << iterations << " iterations\n";
+  std::cout << "equilibrium: relative residual " << std::sqrt(rr / bb) << " after " << iterations
+            << " iterations\n";
   return u;
 }
 
@@ -283,9 +285,9 @@ int TestFractureCriterionNotchedBar(int argc, char* argv[])
     }
     std::cout << (kind ? "max principal stress" : "separation tensor") << ": "
               << criterion->GetNumberOfCandidates() << " candidates, farthest " << farthest
-              << " m from the notch root, smallest |normal . x| " << worstAxis
-              << "; worst node " << bestDistance << " m from the root, |normal . x| "
-              << bestAxis << ", worst margin " << criterion->GetWorstMargin() << "\n";
+              << " m from the notch root, smallest |normal . x| " << worstAxis << "; worst node "
+              << bestDistance << " m from the root, |normal . x| " << bestAxis << ", worst margin "
+              << criterion->GetWorstMargin() << "\n";
     ok &= criterion->GetNumberOfCandidates() > 0 && farthest < 0.006 && worstAxis > 0.8 &&
       bestDistance < 0.006 && bestAxis > 0.95;
   }
@@ -328,12 +330,12 @@ int TestFractureCriterionNotchedBar(int argc, char* argv[])
     const double net = nominal * H / (H - 0.005);
     std::cout << "colour range [" << -criterion->GetThreshold() << ", "
               << criterion->GetWorstMargin() << "] Pa, data [" << dataMin << ", " << dataMax
-              << "]; far field (" << n << " nodes): margin " << sum / n / nominal << " x nominal, from "
-              << lo / nominal << " to " << hi / nominal << "; notch root peak " << peak / net
-              << " x the net section's stress\n";
+              << "]; far field (" << n << " nodes): margin " << sum / n / nominal
+              << " x nominal, from " << lo / nominal << " to " << hi / nominal
+              << "; notch root peak " << peak / net << " x the net section's stress\n";
     if (!fracture_test::Near("threshold", criterion->GetThreshold(), 2.0 * nominal, 1e-12) ||
-      !fracture_test::Near("worst margin = largest FractureMargin", dataMax,
-        criterion->GetWorstMargin(), 1e-12) ||
+      !fracture_test::Near(
+        "worst margin = largest FractureMargin", dataMax, criterion->GetWorstMargin(), 1e-12) ||
       !fracture_test::Check(n > 50 && std::abs(sum / n + nominal) < 0.01 * nominal &&
           lo > -1.08 * nominal && hi < -0.92 * nominal,
         "the far field's margin is -nominal (uniaxial tension at the nominal stress)") ||

@@ -60,7 +60,8 @@ std::vector<Id> FaceComponents(vtkUnstructuredGrid* grid, Id& count)
   const Id n = grid->GetNumberOfCells();
   std::vector<Id> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
-  std::function<Id(Id)> root = [&](Id i) { return parent[i] == i ? i : parent[i] = root(parent[i]); };
+  std::function<Id(Id)> root = [&](Id i)
+  { return parent[i] == i ? i : parent[i] = root(parent[i]); };
   std::map<std::array<Id, 3>, Id> owner;
   for (Id c = 0; c < n; ++c)
   {
@@ -127,7 +128,8 @@ int TestFractureSplit(int, char*[])
     split->SetInputData(block);
     ok &= Check(split->GetExecutive()->Update() == 1, "block split succeeds");
     vtkUnstructuredGrid* out = split->GetOutput();
-    ok &= Check(split->GetNumberOfSplits() == static_cast<vtkIdType>(nodes.size()), "every node split");
+    ok &=
+      Check(split->GetNumberOfSplits() == static_cast<vtkIdType>(nodes.size()), "every node split");
     ok &= Check(split->GetNumberOfFragments() == 2, "two fragments");
     vtkDataArray* fragment = out->GetCellData()->GetArray("FragmentId");
     double volume[2] = { 0, 0 };
@@ -185,8 +187,8 @@ int TestFractureSplit(int, char*[])
       const double expected[3] = { 0.01 * x[1], -0.02 * x[2], 0.005 * x[0] + 0.001 };
       for (int k = 0; k < 3; ++k)
       {
-        worst = std::max({ worst, std::abs(uo->GetComponent(p, k) - expected[k]),
-          std::abs(y[k] - x[k]) });
+        worst = std::max(
+          { worst, std::abs(uo->GetComponent(p, k) - expected[k]), std::abs(y[k] - x[k]) });
       }
     }
     ok &= Check(worst < 1e-15, "point data interpolation is exact for linear fields");
@@ -203,7 +205,8 @@ int TestFractureSplit(int, char*[])
     std::cout << "sphere through the filter: " << split->GetNumberOfSplits() << " splits, "
               << out->GetNumberOfCells() << " tets, " << components << " fragments\n";
     ok &= Check(same, "FragmentId equals the face-connected components");
-    ok &= Near("sphere volume", MeasureTets(out).TotalVolume, MeasureTets(sphere).TotalVolume, 1e-12);
+    ok &=
+      Near("sphere volume", MeasureTets(out).TotalVolume, MeasureTets(sphere).TotalVolume, 1e-12);
   }
 
   // Thousands of random splits: TestFractureSplitPropertySphere and ...Bowl.
@@ -221,7 +224,8 @@ int TestFractureSplit(int, char*[])
     split->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
     split->SetInputData(source->GetOutput());
     ok &= Check(split->GetExecutive()->Update() == 0, "no candidate arrays fails");
-    ok &= Check(errors->CheckErrorMessage("lacks the point array FractureCandidate") == 0, "message");
+    ok &=
+      Check(errors->CheckErrorMessage("lacks the point array FractureCandidate") == 0, "message");
     vtkNew<vtkUnstructuredGrid> withZero;
     withZero->DeepCopy(source->GetOutput());
     AddCandidates(withZero, { 0 }, { { 0.0, 0.0, 0.0 } });

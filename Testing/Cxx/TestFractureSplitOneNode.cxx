@@ -1,6 +1,6 @@
 // Baseline image for the README: one split, before (left) and after (right). The tets near an
-// interior node of a TetGen cube (orange) and the neighbours the split bisects (grey wireframe); after
-// the split the tets holding n+ (red) and n- (blue) are pulled apart along the plane normal,
+// interior node of a TetGen cube (orange) and the neighbours the split bisects (grey wireframe);
+// after the split the tets holding n+ (red) and n- (blue) are pulled apart along the plane normal,
 // the bisected neighbours stay grey and in place.
 // Paired with numbers: volume conserved, n's tets all went to one side or the other, the red
 // (n+) and blue (n-) tets' centroids on their sides of the plane and their volume n's tets',
@@ -36,8 +36,9 @@
 namespace
 {
 // The cells of `grid` whose input cell is in `keep`, each point moved by `offset(cell)`.
-vtkSmartPointer<vtkUnstructuredGrid> Piece(vtkUnstructuredGrid* grid, const std::set<vtkIdType>& keep,
-  const std::function<int(vtkIdType)>& side, const double* normal, double shift, int which)
+vtkSmartPointer<vtkUnstructuredGrid> Piece(vtkUnstructuredGrid* grid,
+  const std::set<vtkIdType>& keep, const std::function<int(vtkIdType)>& side, const double* normal,
+  double shift, int which)
 {
   vtkDataArray* origin = grid->GetCellData()->GetArray("InputCellId");
   auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
@@ -158,7 +159,8 @@ int TestFractureSplitOneNode(int argc, char* argv[])
       }
     }
   }
-  auto holds = [](vtkUnstructuredGrid* g, vtkIdType c, vtkIdType p) {
+  auto holds = [](vtkUnstructuredGrid* g, vtkIdType c, vtkIdType p)
+  {
     vtkIdType npts;
     const vtkIdType* pts;
     g->GetCellPoints(c, npts, pts);
@@ -278,7 +280,8 @@ int TestFractureSplitOneNode(int argc, char* argv[])
               << " faces), faces shared by n+ and n- tets " << between << "\n";
     // The remesher snaps the plane to nearby vertices (no neighbour is bisected), which may
     // leave a centroid a little across the exact plane: 0.01, 3 % of an edge, is allowed.
-    if (!fracture_test::Check(worst[0] > -0.01 && worst[1] > -0.01, "red on the + side, blue on the -") ||
+    if (!fracture_test::Check(
+          worst[0] > -0.01 && worst[1] > -0.01, "red on the + side, blue on the -") ||
       !fracture_test::Near("n+ and n- tets' volume", volume[0] + volume[1], star, 1e-9) ||
       !fracture_test::Check(between > 0, "n+ and n- tets meet along the crack") ||
       !fracture_test::Near("crack area (both sides)", crack, 2 * between, 1e-9))

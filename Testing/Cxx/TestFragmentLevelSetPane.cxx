@@ -13,6 +13,7 @@
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkLookupTable.h"
 #include "vtkMath.h"
 #include "vtkPolyData.h"
@@ -21,7 +22,6 @@
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkTable.h"
-#include "vtkDoubleArray.h"
 
 #include <set>
 #include <vector>
@@ -35,7 +35,8 @@ int TestFragmentLevelSetPane(int argc, char* argv[])
   // Pull the fragments apart through a point Displacement (the level sets follow x = X + u):
   // every point moves out by 15 % of its fragment's centre direction.
   const double paneVolume = fracture_test::MeasureTets(pane).TotalVolume;
-  if (!fracture_test::CheckRadialFragments(split->GetOutput(), split->GetCrackSurface(), paneVolume))
+  if (!fracture_test::CheckRadialFragments(
+        split->GetOutput(), split->GetCrackSurface(), paneVolume))
   {
     return EXIT_FAILURE;
   }
@@ -90,8 +91,8 @@ int TestFragmentLevelSetPane(int argc, char* argv[])
       const double n = std::hypot(w[0], w[1]);
       const double expected[3] = { w[0] + 0.03 * w[0] / n, w[1] + 0.03 * w[1] / n, w[2] };
       const double off = std::sqrt(vtkMath::Distance2BetweenPoints(centroid, expected));
-      std::cout << "fragment " << id << ": volume " << v << ", level set " << lv
-                << ", centroid " << off << " from the moved wedge's\n";
+      std::cout << "fragment " << id << ": volume " << v << ", level set " << lv << ", centroid "
+                << off << " from the moved wedge's\n";
       ok &= fracture_test::Near("table volume", v, paneVolume / fracture_test::PaneRays, 1e-9);
       ok &= fracture_test::Check(off < 1e-9, "the table's centroid is the moved wedge's");
     }

@@ -63,11 +63,12 @@ int TestTetGenBowl(int argc, char* argv[])
         cut += fracture_test::TetCorners(half, c, x);
       }
     }
-    std::cout << "shown half: " << half->GetNumberOfCells() << " tets, volume " << v / stats.TotalVolume
-              << " of the bowl's, the cut tets " << cut / stats.TotalVolume << "\n";
+    std::cout << "shown half: " << half->GetNumberOfCells() << " tets, volume "
+              << v / stats.TotalVolume << " of the bowl's, the cut tets " << cut / stats.TotalVolume
+              << "\n";
     if (!fracture_test::Check(touches, "every shown tet touches y <= 0") ||
-      !fracture_test::Check(v >= 0.5 * stats.TotalVolume * (1 - 1e-9) &&
-          v <= 0.5 * stats.TotalVolume + cut + 1e-12,
+      !fracture_test::Check(
+        v >= 0.5 * stats.TotalVolume * (1 - 1e-9) && v <= 0.5 * stats.TotalVolume + cut + 1e-12,
         "the shown half holds half the bowl and the cut tets"))
     {
       return EXIT_FAILURE;

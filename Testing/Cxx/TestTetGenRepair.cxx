@@ -68,7 +68,8 @@ void Cube(std::vector<std::array<double, 3>>& points, Triangles& triangles, doub
   }
 }
 
-vtkSmartPointer<vtkPolyData> Surface(const std::vector<std::array<double, 3>>& points, const Triangles& triangles)
+vtkSmartPointer<vtkPolyData> Surface(
+  const std::vector<std::array<double, 3>>& points, const Triangles& triangles)
 {
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
@@ -106,7 +107,8 @@ bool Mesh(vtkPolyData* surface, bool repair, std::array<vtkIdType, 6>& report, s
   {
     const TetStatistics s = MeasureTets(tetgen->GetOutput());
     volume = s.MinVolume > 0.0 ? s.TotalVolume : -1.0;
-    if (auto* r = vtkIdTypeArray::SafeDownCast(tetgen->GetOutput()->GetFieldData()->GetArray("RepairReport")))
+    if (auto* r = vtkIdTypeArray::SafeDownCast(
+          tetgen->GetOutput()->GetFieldData()->GetArray("RepairReport")))
     {
       for (int k = 0; k < 6; ++k)
       {
@@ -241,8 +243,8 @@ int TestTetGenRepair(int, char*[])
     std::string errors;
     double volume;
     ok &= Check(!Mesh(crossing, false, report, errors, volume), "crossing shells are refused");
-    ok &= Check(errors.find("intersects itself") != std::string::npos,
-      "the error names the intersection");
+    ok &= Check(
+      errors.find("intersects itself") != std::string::npos, "the error names the intersection");
     ok &= Check(Mesh(crossing, true, report, errors, volume), "Repair meshes their union");
     std::cout << "crossing cubes: volume " << volume << ", united " << report[5] << "\n";
     ok &= Check(std::abs(volume - 1.875) < 1e-9, "the union's tets fill 1.875");

@@ -109,8 +109,8 @@ bool CheckMeshOfSurface(const char* name, vtkPolyData* surface, vtkTetGenTetrahe
   }
   vtkUnstructuredGrid* grid = tetgen->GetOutput();
   const TetStatistics s = MeasureTets(grid);
-  std::cout << name << ": " << grid->GetNumberOfPoints() << " points, "
-            << grid->GetNumberOfCells() << " tets, min volume " << s.MinVolume << "\n";
+  std::cout << name << ": " << grid->GetNumberOfPoints() << " points, " << grid->GetNumberOfCells()
+            << " tets, min volume " << s.MinVolume << "\n";
   bool ok = Check(grid->GetNumberOfCells() > 0, "tets were made");
   ok &= Check(s.NonTets == 0, "only tets");
   ok &= Check(s.MinVolume > 0.0, "every tet has positive volume in VTK order");
@@ -198,8 +198,8 @@ int TestTetGenTetrahedralize(int, char*[])
     }
     ok &= Check(worst == 0.0, "input points and their data come first, in order");
     ok &= Check(grid->GetNumberOfPoints() > sphere->GetNumberOfPoints(), "Steiner points added");
-    ok &= Check(outHeight->GetTuple1(grid->GetNumberOfPoints() - 1) == 0.0,
-      "added points get zero");
+    ok &=
+      Check(outHeight->GetTuple1(grid->GetNumberOfPoints() - 1) == 0.0, "added points get zero");
   }
   tetgen->SetRelativeMaxVolume(0.0);
 
@@ -236,7 +236,8 @@ int TestTetGenTetrahedralize(int, char*[])
     tetgen->SetInputData(append->GetOutput());
     ok &= Check(tetgen->GetExecutive()->Update() == 1, "hollow sphere succeeds");
     const double expected = EnclosedVolume(Sphere(1.0, 24)) - EnclosedVolume(Sphere(0.5, 16));
-    ok &= Near("hollow sphere volume", MeasureTets(tetgen->GetOutput()).TotalVolume, expected, 1e-9);
+    ok &=
+      Near("hollow sphere volume", MeasureTets(tetgen->GetOutput()).TotalVolume, expected, 1e-9);
     ok &= Check(tetgen->GetOutput()->GetCellData()->GetArray("RegionId")->GetRange()[1] == 0,
       "a hollow sphere is one region");
   }
@@ -278,7 +279,8 @@ int TestTetGenTetrahedralize(int, char*[])
     block->SetSpacing(0.5, 0.5, 0.5);
     tetgen->SetInputData(block);
     ok &= Check(tetgen->GetExecutive()->Update() == 1, "image data input succeeds");
-    ok &= Near("block volume", MeasureTets(tetgen->GetOutput()).TotalVolume, 1.0 * 1.5 * 2.0, 1e-12);
+    ok &=
+      Near("block volume", MeasureTets(tetgen->GetOutput()).TotalVolume, 1.0 * 1.5 * 2.0, 1e-12);
   }
 
   // A graded mesh: MeshSize asks for edges of 0.1 in the upper half of a unit sphere and 0.4

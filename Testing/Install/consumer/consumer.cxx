@@ -68,7 +68,8 @@ int main()
       d[i] = x[3][i] - x[0][i];
     }
     volume += (a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0]) +
-                a[2] * (b[0] * d[1] - b[1] * d[0])) / 6.0;
+                a[2] * (b[0] * d[1] - b[1] * d[0])) /
+      6.0;
   }
   const bool stressed = stress->GetOutput()->GetCellData() != nullptr &&
     stress->GetOutput()->GetNumberOfCells() == mesh->GetNumberOfCells();

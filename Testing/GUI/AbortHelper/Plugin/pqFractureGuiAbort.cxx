@@ -37,8 +37,8 @@ pqFractureGuiAbort::~pqFractureGuiAbort() = default;
 void pqFractureGuiAbort::onStartup()
 {
   pqProgressManager* manager = pqApplicationCore::instance()->getProgressManager();
-  QObject::connect(manager, &pqProgressManager::progressStartEvent, this,
-    &pqFractureGuiAbort::onProgressStart);
+  QObject::connect(
+    manager, &pqProgressManager::progressStartEvent, this, &pqFractureGuiAbort::onProgressStart);
   QObject::connect(
     manager, &pqProgressManager::progressEndEvent, this, &pqFractureGuiAbort::onProgressEnd);
   QObject::connect(manager, &pqProgressManager::progress, this, &pqFractureGuiAbort::onProgress);
