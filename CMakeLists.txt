@@ -14,6 +14,9 @@ include(GNUInstallDirs)
 include(CTest)
 
 option(FRACTURE_BUILD_PLUGIN "Build the ParaView plugin BrittleFracture" ON)
+# As TTK's base builds without VTK: the numerical kernels and their unit tests alone need
+# only Eigen and OpenVDB.
+option(FRACTURE_KERNELS_ONLY "Build and test only the kernels (Filters/Core), without ParaView" OFF)
 option(FRACTURE_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 add_compile_options(-Wall -Wextra)
@@ -22,12 +25,20 @@ if (FRACTURE_ENABLE_SANITIZERS)
   add_link_options(-fsanitize=address,undefined)
 endif ()
 
-# ParaView brings its VTK, Python and the wrapping tools (see shared TOOLCHAIN notes).
-find_package(ParaView 5.11 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # OpenVDB 10 (Debian) installs its find module here; it prints a harmless PyImath notice.
 list(APPEND CMAKE_MODULE_PATH "/usr/lib/x86_64-linux-gnu/cmake/OpenVDB")
 find_package(OpenVDB REQUIRED)
+if (FRACTURE_KERNELS_ONLY)
+  add_subdirectory(Filters/Core)
+  if (BUILD_TESTING)
+    add_subdirectory(Testing/Core)
+  endif ()
+  return ()
+endif ()
+
+# ParaView brings its VTK, Python and the wrapping tools (see shared TOOLCHAIN notes).
+find_package(ParaView 5.11 REQUIRED)
 
 # TetGen 1.5 ships neither a CMake nor a pkg-config file.
 find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)

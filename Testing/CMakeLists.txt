@@ -13,3 +13,12 @@ if (FRACTURE_CLANG_FORMAT AND FRACTURE_GIT AND EXISTS "${PROJECT_SOURCE_DIR}/.gi
   add_test(NAME FractureFormat
     COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/format.sh" --check "${FRACTURE_CLANG_FORMAT}")
 endif ()
+
+# The kernels build and pass their tests without ParaView (FRACTURE_KERNELS_ONLY), in a tree
+# of their own. Not under the sanitizers (the same kernel tests run there in this build).
+if (NOT FRACTURE_ENABLE_SANITIZERS)
+  add_test(NAME FractureKernelsAlone
+    COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/Core/kernels_alone.sh" "${CMAKE_COMMAND}"
+      "${CMAKE_CTEST_COMMAND}" "${PROJECT_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/Testing/Temporary/kernels-only")
+  set_tests_properties(FractureKernelsAlone PROPERTIES TIMEOUT 1200)
+endif ()
