@@ -4,7 +4,7 @@ Subcommands read and write files VTK can read:
     tetrahedralize SURFACE --out MESH.vtu [--png PICTURE.png] [quality options]
     stress MESH --out RESULT.vtu [--youngs-modulus E] [--poisson-ratio NU] [--law LAW]
     criterion DATA --out TAGGED.vtu [--tensor NAME --cells] [--tensor-layout L] [--criterion C] [--threshold T]
-    split TAGGED.vtu --out PIECES.vtu [--cracks CRACKS.vtp] [--snap-distance D] [--snap-angle A]
+    split TAGGED.vtu --out PIECES.vtu [--cracks CRACKS.vtp] [--snap-distance D] [--snap-angle A] [quality bounds]
     levelset PIECES.vtu --out FRAGMENTS.vdb [--surfaces SMOOTH.vtp] [--voxel-size H]
     simulate SCENE --out DIR [--end-time SECONDS] [material and run options]
 SCENE is a scene of the paper (glass, wall, wall-heavy, bowl-1 .. bowl-4) or a surface or
