@@ -103,8 +103,10 @@ vtkBrittleFractureSimulation::~vtkBrittleFractureSimulation()
 //------------------------------------------------------------------------------
 void vtkBrittleFractureSimulation::SetLameParameters(double lambda, double mu)
 {
-  this->SetYoungsModulus(mu * (3.0 * lambda + 2.0 * mu) / (lambda + mu));
-  this->SetPoissonRatio(lambda / (2.0 * (lambda + mu)));
+  double young, poisson;
+  fracture::YoungPoissonFromLame(lambda, mu, young, poisson);
+  this->SetYoungsModulus(young);
+  this->SetPoissonRatio(poisson);
 }
 
 vtkPolyData* vtkBrittleFractureSimulation::GetCrackSurface()
@@ -381,11 +383,10 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
     input->GetPoint(p, &material[3 * p]);
   }
   fracture::SimulationSettings settings;
-  if (!(this->YoungsModulus > 0.0) || !(this->PoissonRatio > -1.0 && this->PoissonRatio < 0.5))
+  const std::string problem = fracture::MaterialProblem(this->YoungsModulus, this->PoissonRatio);
+  if (!problem.empty())
   {
-    vtkErrorMacro("Impossible material: Young's modulus "
-      << this->YoungsModulus << " must be > 0 and Poisson's ratio " << this->PoissonRatio
-      << " in (-1, 0.5).");
+    vtkErrorMacro(<< problem);
     return false;
   }
   settings.Material = fracture::MaterialFromYoungPoisson(this->YoungsModulus, this->PoissonRatio);

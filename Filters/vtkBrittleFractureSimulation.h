@@ -52,6 +52,7 @@
 #define vtkBrittleFractureSimulation_h
 
 #include "FractureFiltersModule.h" // for export macro
+#include "vtkElasticStress.h"      // for the material laws
 #include "vtkUnstructuredGridAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
@@ -70,16 +71,23 @@ public:
   /**
    * Elastic material: Young's modulus (Pa) and Poisson's ratio, defaults 1e9 and 0.3; or
    * from Lame parameters, E = mu (3 lambda + 2 mu) / (lambda + mu),
-   * nu = lambda / (2 (lambda + mu)). The law is St. Venant-Kirchhoff unless set
-   * (vtkElasticStress::MaterialLaws).
+   * nu = lambda / (2 (lambda + mu)). The law is St. Venant-Kirchhoff unless set, one of
+   * vtkElasticStress::MaterialLaws as there.
    */
   vtkSetMacro(YoungsModulus, double);
   vtkGetMacro(YoungsModulus, double);
   vtkSetMacro(PoissonRatio, double);
   vtkGetMacro(PoissonRatio, double);
   void SetLameParameters(double lambda, double mu);
-  vtkSetClampMacro(MaterialLaw, int, 0, 2);
+  vtkSetClampMacro(
+    MaterialLaw, int, vtkElasticStress::ST_VENANT_KIRCHHOFF, vtkElasticStress::COROTATED);
   vtkGetMacro(MaterialLaw, int);
+  void SetMaterialLawToStVenantKirchhoff()
+  {
+    this->SetMaterialLaw(vtkElasticStress::ST_VENANT_KIRCHHOFF);
+  }
+  void SetMaterialLawToLinear() { this->SetMaterialLaw(vtkElasticStress::LINEAR); }
+  void SetMaterialLawToCorotated() { this->SetMaterialLaw(vtkElasticStress::COROTATED); }
   ///@}
 
   ///@{
@@ -349,7 +357,7 @@ protected:
 
   double YoungsModulus = 1e9;
   double PoissonRatio = 0.3;
-  int MaterialLaw = 0;
+  int MaterialLaw = vtkElasticStress::ST_VENANT_KIRCHHOFF;
   double DampingPhi = 0.0;
   double DampingPsi = 0.0;
   double Density = 1000.0;

@@ -345,6 +345,13 @@ void CellNodalForces(vtkUnstructuredGrid* grid, const double* U, const double* V
 
 vtkStandardNewMacro(vtkElasticStress);
 
+// The filters' material laws are the kernel's, value for value (the simulation casts them).
+static_assert(vtkElasticStress::ST_VENANT_KIRCHHOFF ==
+      static_cast<int>(fracture::MaterialLaw::StVenantKirchhoff) &&
+    vtkElasticStress::LINEAR == static_cast<int>(fracture::MaterialLaw::Linear) &&
+    vtkElasticStress::COROTATED == static_cast<int>(fracture::MaterialLaw::Corotated),
+  "vtkElasticStress::MaterialLaws and fracture::MaterialLaw differ");
+
 namespace
 {
 // A flat double view of an array: its own memory when it is a vtkDoubleArray, a copy
@@ -779,8 +786,10 @@ vtkElasticStress::vtkElasticStress()
 //------------------------------------------------------------------------------
 void vtkElasticStress::SetLameParameters(double lambda, double mu)
 {
-  this->SetYoungsModulus(mu * (3.0 * lambda + 2.0 * mu) / (lambda + mu));
-  this->SetPoissonRatio(lambda / (2.0 * (lambda + mu)));
+  double young, poisson;
+  fracture::YoungPoissonFromLame(lambda, mu, young, poisson);
+  this->SetYoungsModulus(young);
+  this->SetPoissonRatio(poisson);
 }
 
 //------------------------------------------------------------------------------
@@ -1095,11 +1104,10 @@ bool vtkElasticStress::CheckInput(Execution& e)
     vtkWarningMacro("The velocity array is not a 3-component point array: damping is off.");
     velocity = nullptr;
   }
-  if (!(this->YoungsModulus > 0.0) || !(this->PoissonRatio > -1.0 && this->PoissonRatio < 0.5))
+  const std::string material = fracture::MaterialProblem(this->YoungsModulus, this->PoissonRatio);
+  if (!material.empty())
   {
-    vtkErrorMacro("Impossible material: Young's modulus "
-      << this->YoungsModulus << " must be > 0 and Poisson's ratio " << this->PoissonRatio
-      << " must lie in (-1, 0.5).");
+    vtkErrorMacro(<< material);
     return false;
   }
 

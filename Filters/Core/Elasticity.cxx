@@ -5,6 +5,8 @@
 #include <Eigen/SVD>
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 
 namespace fracture
 {
@@ -15,6 +17,24 @@ ElasticMaterial MaterialFromYoungPoisson(double youngsModulus, double poissonRat
   m.Lambda = youngsModulus * poissonRatio / ((1.0 + poissonRatio) * (1.0 - 2.0 * poissonRatio));
   m.Mu = youngsModulus / (2.0 * (1.0 + poissonRatio));
   return m;
+}
+
+void YoungPoissonFromLame(double lambda, double mu, double& youngsModulus, double& poissonRatio)
+{
+  youngsModulus = mu * (3.0 * lambda + 2.0 * mu) / (lambda + mu);
+  poissonRatio = lambda / (2.0 * (lambda + mu));
+}
+
+std::string MaterialProblem(double youngsModulus, double poissonRatio)
+{
+  if (youngsModulus > 0.0 && poissonRatio > -1.0 && poissonRatio < 0.5)
+  {
+    return std::string();
+  }
+  std::ostringstream text;
+  text << "Impossible material: Young's modulus " << youngsModulus
+       << " must be > 0 and Poisson's ratio " << poissonRatio << " must lie in (-1, 0.5).";
+  return text.str();
 }
 
 bool ReferenceShape(const double* X0, const double* X1, const double* X2, const double* X3,

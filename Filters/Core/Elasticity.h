@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 namespace fracture
 {
@@ -40,6 +41,13 @@ struct ElasticMaterial
 // Lame parameters from Young's modulus E and Poisson's ratio nu (nu in (-1, 1/2)):
 // lambda = E nu / ((1 + nu)(1 - 2 nu)), mu = E / (2 (1 + nu)).
 ElasticMaterial MaterialFromYoungPoisson(double youngsModulus, double poissonRatio);
+
+// The inverse: E = mu (3 lambda + 2 mu) / (lambda + mu), nu = lambda / (2 (lambda + mu)).
+void YoungPoissonFromLame(double lambda, double mu, double& youngsModulus, double& poissonRatio);
+
+// Why E and nu make no material (E <= 0 or nu outside (-1, 1/2), NaN included), in words for
+// an error message; empty when they do. The filters that take a material share it.
+std::string MaterialProblem(double youngsModulus, double poissonRatio);
 
 using Matrix3 = Eigen::Matrix3d;
 using Vector3 = Eigen::Vector3d;

@@ -126,7 +126,13 @@ def cmd_tetrahedralize(args):
     return 0
 
 
-LAWS = {"stvk": 0, "linear": 1, "corotated": 2}
+def _laws():
+    from . import vtkElasticStress
+    return {"stvk": vtkElasticStress.ST_VENANT_KIRCHHOFF, "linear": vtkElasticStress.LINEAR,
+            "corotated": vtkElasticStress.COROTATED}
+
+
+LAWS = ("stvk", "linear", "corotated")
 
 
 def run_filter(algorithm, label):
@@ -148,7 +154,7 @@ def cmd_stress(args):
     stress = vtkElasticStress()
     stress.SetYoungsModulus(args.youngs_modulus)
     stress.SetPoissonRatio(args.poisson_ratio)
-    stress.SetMaterialLaw(LAWS[args.law])
+    stress.SetMaterialLaw(_laws()[args.law])
     stress.SetPaperStrainConvention(args.paper_strain)
     stress.SetInputArrayToProcess(0, 0, 0, 0, args.displacement)  # 0: point data
     stress.SetInputData(mesh)

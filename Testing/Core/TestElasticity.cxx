@@ -8,7 +8,10 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <random>
+#include <string>
+#include <utility>
 
 using namespace fracture;
 
@@ -100,6 +103,28 @@ int main()
   FRACTURE_CHECK_NEAR(m.Lambda, 70e9 * 0.22 / (1.22 * 0.56), 1e-3);
   const double lambda = m.Lambda, mu = m.Mu;
   const Matrix3 I = Matrix3::Identity();
+
+  // The filters' shared material block: Lame parameters back to E and nu, and which E and nu
+  // make no material.
+  {
+    double young = 0.0, poisson = 0.0;
+    fracture::YoungPoissonFromLame(lambda, mu, young, poisson);
+    FRACTURE_CHECK_NEAR(young, 70e9, 1e-6);
+    FRACTURE_CHECK_NEAR(poisson, 0.22, 1e-15);
+    fracture::YoungPoissonFromLame(1.04e8, 1.04e8, young, poisson); // Table 1's glass
+    FRACTURE_CHECK_NEAR(young, 1.04e8 * 5.0 / 2.0, 1e-6);
+    FRACTURE_CHECK_NEAR(poisson, 0.25, 1e-15);
+    FRACTURE_CHECK(fracture::MaterialProblem(70e9, 0.22).empty());
+    FRACTURE_CHECK(fracture::MaterialProblem(70e9, -0.99).empty());
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const std::pair<double, double> bad[] = { { 0.0, 0.3 }, { -1.0, 0.3 }, { 1e9, 0.5 },
+      { 1e9, -1.0 }, { nan, 0.3 }, { 1e9, nan } };
+    for (const auto& material : bad)
+    {
+      const std::string problem = fracture::MaterialProblem(material.first, material.second);
+      FRACTURE_CHECK(problem.find("Impossible material") == 0);
+    }
+  }
 
   // The invertible St. Venant-Kirchhoff extension: plain StVK wherever every stretch is at
   // least the floor (rotated and sheared states included); continuous across the floor; a
