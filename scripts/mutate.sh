@@ -43,10 +43,12 @@ EOF
     stale=$((stale + 1))
     continue
   fi
-  if ! cmake --build "$work/build" >"$work/build.log" 2>&1; then
+  if ! cmake --build "$work/build" >"$work/build.log" 2>&1 </dev/null; then
     echo "CAUGHT    $file: $text -> $replacement (does not build)"
     caught=$((caught + 1))
-  elif (cd "$work/build" && xvfb-run -a -s "-screen 0 1280x1024x24" ctest -j 2 >"$work/test.log" 2>&1); then
+  # </dev/null: the suite's mpiexec reads standard input, which is the mutation list here.
+  elif (cd "$work/build" && xvfb-run -a -s "-screen 0 1280x1024x24" ctest -j 2 \
+    >"$work/test.log" 2>&1 </dev/null); then
     echo "SURVIVED  $file: $text -> $replacement"
     survived=$((survived + 1))
   else
