@@ -10,6 +10,8 @@
 #ifndef FractureDistributed_h
 #define FractureDistributed_h
 
+#include "FractureMeshAccess.h"
+
 #include "vtkAppendFilter.h"
 #include "vtkAppendPolyData.h"
 #include "vtkCommunicator.h"
@@ -99,6 +101,43 @@ inline std::string SpreadMessage(int holders, const char* what)
     what +
     " needs it whole on one process. Run it without MPI (pvpython, or a builtin ParaView "
     "session), or on data that one process reads alone.";
+}
+
+// The checks splitting and the simulation start with, each refusal reported on `self`: the
+// mesh in one piece (Elsewhere: an empty piece while another process holds it: an empty
+// output), with cells (noCells says what to give), every cell a linear tet. Collective.
+enum class WholeTetMesh
+{
+  Here,
+  Elsewhere,
+  Refused
+};
+inline WholeTetMesh CheckWholeTetMesh(vtkObject* self, vtkUnstructuredGrid* input,
+  vtkInformationVector* outputVector, const char* what, const char* noCells)
+{
+  int holders = 0;
+  switch (WhereIsTheMesh(input, outputVector, holders))
+  {
+    case WholeMesh::Spread:
+      vtkErrorWithObjectMacro(self, << SpreadMessage(holders, what));
+      return WholeTetMesh::Refused;
+    case WholeMesh::Elsewhere:
+      return WholeTetMesh::Elsewhere;
+    case WholeMesh::Here:
+      break;
+  }
+  if (!input || input->GetNumberOfCells() == 0)
+  {
+    vtkErrorWithObjectMacro(self, << noCells);
+    return WholeTetMesh::Refused;
+  }
+  const std::string nonTets = NonTetMessage(input);
+  if (!nonTets.empty())
+  {
+    vtkErrorWithObjectMacro(self, << nonTets);
+    return WholeTetMesh::Refused;
+  }
+  return WholeTetMesh::Here;
 }
 
 // For the filters that need all of the data on one process (meshing a surface, a fragment's

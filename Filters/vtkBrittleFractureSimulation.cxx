@@ -669,30 +669,18 @@ int vtkBrittleFractureSimulation::RequestData(
 {
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
   Internals& in = *this->Internal;
-  // The remesher and the simulation work on the whole mesh: distributed data must be in one
-  // piece (an empty piece of such a run gives an empty output).
-  int holders = 0;
-  switch (fracture_vtk::WhereIsTheMesh(input, outputVector, holders))
+  // The simulation works on the whole mesh: distributed data must be in one piece (an empty
+  // piece of such a run gives an empty output).
+  switch (fracture_vtk::CheckWholeTetMesh(this, input, outputVector, "the simulation",
+    "The input has no cells: give a tetrahedral mesh of the body (e.g. "
+    "vtkTetGenTetrahedralize's output)."))
   {
-    case fracture_vtk::WholeMesh::Spread:
-      vtkErrorMacro(<< fracture_vtk::SpreadMessage(holders, "the simulation"));
+    case fracture_vtk::WholeTetMesh::Refused:
       return 0;
-    case fracture_vtk::WholeMesh::Elsewhere:
+    case fracture_vtk::WholeTetMesh::Elsewhere:
       return 1;
-    case fracture_vtk::WholeMesh::Here:
+    case fracture_vtk::WholeTetMesh::Here:
       break;
-  }
-  if (!input || input->GetNumberOfCells() == 0)
-  {
-    vtkErrorMacro("The input has no cells: give a tetrahedral mesh of the body (e.g. "
-                  "vtkTetGenTetrahedralize's output).");
-    return 0;
-  }
-  const std::string nonTets = fracture_vtk::NonTetMessage(input);
-  if (!nonTets.empty())
-  {
-    vtkErrorMacro(<< nonTets);
-    return 0;
   }
   const vtkMTimeType key = std::max(this->GetMTime(), input->GetMTime());
   if (!in.Simulation || in.StartedFor != key)

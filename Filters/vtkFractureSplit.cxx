@@ -267,30 +267,18 @@ int vtkFractureSplit::RequestData(
   vtkPolyData* cracks = vtkPolyData::GetData(outputVector, 1);
   this->NumberOfSplits = 0;
   this->NumberOfFragments = 0;
-  // The remesher and the simulation work on the whole mesh: distributed data must be in one
-  // piece (an empty piece of such a run gives an empty output).
-  int holders = 0;
-  switch (fracture_vtk::WhereIsTheMesh(input, outputVector, holders))
+  // The remesher works on the whole mesh: distributed data must be in one piece (an empty
+  // piece of such a run gives an empty output).
+  switch (fracture_vtk::CheckWholeTetMesh(this, input, outputVector, "splitting",
+    "The input has no cells: give a tetrahedral mesh with fracture candidates (e.g. "
+    "vtkFractureCriterion's output)."))
   {
-    case fracture_vtk::WholeMesh::Spread:
-      vtkErrorMacro(<< fracture_vtk::SpreadMessage(holders, "splitting"));
+    case fracture_vtk::WholeTetMesh::Refused:
       return 0;
-    case fracture_vtk::WholeMesh::Elsewhere:
+    case fracture_vtk::WholeTetMesh::Elsewhere:
       return 1;
-    case fracture_vtk::WholeMesh::Here:
+    case fracture_vtk::WholeTetMesh::Here:
       break;
-  }
-  if (!input || input->GetNumberOfCells() == 0)
-  {
-    vtkErrorMacro("The input has no cells: give a tetrahedral mesh with fracture candidates "
-                  "(e.g. vtkFractureCriterion's output).");
-    return 0;
-  }
-  const std::string nonTets = fracture_vtk::NonTetMessage(input);
-  if (!nonTets.empty())
-  {
-    vtkErrorMacro(<< nonTets);
-    return 0;
   }
   vtkPointData* inPD = input->GetPointData();
   vtkDataArray* candidate = inPD->GetArray("FractureCandidate");
