@@ -21,21 +21,13 @@ from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
 import fracture
 from fracture import surfaces
+from distributed_mesh import deformed_sphere  # beside this script
 
 LoadPlugin(os.environ["FRACTURE_PLUGIN"], remote=False, ns=globals())
 ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
 
 # The whole mesh and its serial results, in this process.
-tetgen = fracture.vtkTetGenTetrahedralize()
-tetgen.SetInputData(surfaces.sphere(radius=0.1, resolution=16))
-tetgen.SetRelativeMaxVolume(2e-3)
-tetgen.Update()
-mesh = tetgen.GetOutput()
-X = vtk_to_numpy(mesh.GetPoints().GetData())
-u = np.stack([0.02 * X[:, 0] ** 2 / 0.1, 0.01 * X[:, 1] * X[:, 2] / 0.1, 0.005 * X[:, 2]], axis=1)
-displacement = numpy_to_vtk(np.ascontiguousarray(u), deep=1)
-displacement.SetName("Displacement")
-mesh.GetPointData().AddArray(displacement)
+mesh, X = deformed_sphere()
 path = os.path.join(tempfile.mkdtemp(), "sphere.vtu")
 writer = vtkXMLUnstructuredGridWriter()
 writer.SetInputData(mesh)

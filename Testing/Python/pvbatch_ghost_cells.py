@@ -19,21 +19,12 @@ from vtkmodules.vtkFiltersCore import vtkExtractCells
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
 
 import fracture
-from fracture import surfaces
+from distributed_mesh import deformed_sphere  # beside this script
 
 controller = vtkMultiProcessController.GetGlobalController()
 rank, ranks = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
 
-tetgen = fracture.vtkTetGenTetrahedralize()
-tetgen.SetInputData(surfaces.sphere(radius=0.1, resolution=16))
-tetgen.SetRelativeMaxVolume(2e-3)
-tetgen.Update()
-mesh = tetgen.GetOutput()
-X = vtk_to_numpy(mesh.GetPoints().GetData())
-u = np.stack([0.02 * X[:, 0] ** 2 / 0.1, 0.01 * X[:, 1] * X[:, 2] / 0.1, 0.005 * X[:, 2]], axis=1)
-displacement = numpy_to_vtk(np.ascontiguousarray(u), deep=1)
-displacement.SetName("Displacement")
-mesh.GetPointData().AddArray(displacement)
+mesh, X = deformed_sphere()
 point_ids = numpy_to_vtk(np.arange(len(X), dtype=np.int64), deep=1)
 point_ids.SetName("MeshPointId")  # to find a piece's points in the whole mesh
 mesh.GetPointData().AddArray(point_ids)

@@ -5,6 +5,7 @@ import pytest
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
 from fracture import surfaces, vtkElasticStress, vtkTetGenTetrahedralize
+from fracture.cli import write_data
 
 E, NU = 3.0e9, 0.3
 LAM, MU = E * NU / ((1 + NU) * (1 - 2 * NU)), E / (2 * (1 + NU))
@@ -410,17 +411,14 @@ def test_command_line(tmp_path, mesh):
     import json
     import subprocess
     import sys
-    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
     X = vtk_to_numpy(mesh.GetPoints().GetData())
     grid = mesh.NewInstance()
     grid.ShallowCopy(mesh)
     arr = numpy_to_vtk(np.column_stack([1e-3 * X[:, 0], 0 * X[:, 0], 0 * X[:, 0]]), deep=1)
     arr.SetName("U")
     grid.GetPointData().AddArray(arr)
-    w = vtkXMLUnstructuredGridWriter()
-    w.SetFileName(str(tmp_path / "in.vtu"))
-    w.SetInputData(grid)
-    w.Write()
+    write_data(grid, str(tmp_path / "in.vtu"))
     proc = subprocess.run([sys.executable, "-m", "fracture", "stress", str(tmp_path / "in.vtu"),
                            "--out", str(tmp_path / "out.vtu"), "--displacement", "U",
                            "--youngs-modulus", str(E), "--poisson-ratio", str(NU)],

@@ -6,10 +6,10 @@ import sys
 
 import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkIOXML import (vtkXMLPolyDataReader, vtkXMLUnstructuredGridReader,
-                                 vtkXMLUnstructuredGridWriter)
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLUnstructuredGridReader
 
 from fracture import vtkElasticStress, vtkFractureCriterion, vtkFractureSplit, vtkTetGenTetrahedralize
+from fracture.cli import write_data
 
 
 def volume(grid):
@@ -56,10 +56,7 @@ def test_pipeline_splits_a_stretched_slab(tmp_path):
     assert np.ptp(cauchy[:, 0]) < 1e-6 * np.abs(cauchy[:, 0]).max()
 
     # The same through the command line, from the criterion's file.
-    w = vtkXMLUnstructuredGridWriter()
-    w.SetFileName(str(tmp_path / "tagged.vtu"))
-    w.SetInputData(criterion.GetOutput())
-    w.Write()
+    write_data(criterion.GetOutput(), str(tmp_path / "tagged.vtu"))
     proc = subprocess.run([sys.executable, "-m", "fracture", "split", str(tmp_path / "tagged.vtu"),
                            "--out", str(tmp_path / "pieces.vtu"), "--cracks",
                            str(tmp_path / "cracks.vtp"), "--max-splits", "40"],
@@ -127,10 +124,7 @@ def test_quality_bounds_reach_the_remesher(tmp_path):
     assert strict < always
 
     # The command line passes the same bounds.
-    w = vtkXMLUnstructuredGridWriter()
-    w.SetFileName(str(tmp_path / "tagged.vtu"))
-    w.SetInputData(slab)
-    w.Write()
+    write_data(slab, str(tmp_path / "tagged.vtu"))
     proc = subprocess.run([sys.executable, "-m", "fracture", "split", str(tmp_path / "tagged.vtu"),
                            "--out", str(tmp_path / "pieces.vtu"), "--max-splits", "60",
                            "--min-quality", "0", "--min-size", "0"],

@@ -7,6 +7,7 @@ from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkFiltersSources import vtkCellTypeSource
 
 from fracture import vtkFractureSplit, vtkFragmentLevelSet, vtkOpenVDBWriter
+from fracture.cli import write_data
 
 
 @pytest.fixture(scope="module")
@@ -100,11 +101,7 @@ def test_command_line(halves, tmp_path):
     import json
     import subprocess
     import sys
-    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
-    w = vtkXMLUnstructuredGridWriter()
-    w.SetFileName(str(tmp_path / "pieces.vtu"))
-    w.SetInputData(halves)
-    w.Write()
+    write_data(halves, str(tmp_path / "pieces.vtu"))
     proc = subprocess.run([sys.executable, "-m", "fracture", "levelset", str(tmp_path / "pieces.vtu"),
                            "--out", str(tmp_path / "f.vdb"), "--surfaces", str(tmp_path / "s.vtp"),
                            "--voxel-size", "0.1"], capture_output=True, text=True, check=True)

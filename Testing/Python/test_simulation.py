@@ -19,6 +19,7 @@ import xml.etree.ElementTree as ET
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 
 from fracture import vtkBrittleFractureSimulation
+from fracture.cli import write_data
 
 
 def tet_blocks(nx, ny, nz, edge, lift=0.0):
@@ -254,12 +255,8 @@ def test_same_input_same_bits():
 
 
 def test_command_line_simulates_a_user_mesh(tmp_path):
-    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
     mesh = tmp_path / "cube.vtu"
-    writer = vtkXMLUnstructuredGridWriter()
-    writer.SetInputData(block(lift=0.01))
-    writer.SetFileName(str(mesh))
-    writer.Write()
+    write_data(block(lift=0.01), str(mesh))
     out = tmp_path / "run"
     # As on a cluster node: no X server. The frames, summary.json and the level sets are
     # written all the same, the pictures skipped with one line.
