@@ -9,4 +9,6 @@ if [ "${FRACTURE_SANITIZE:-0}" = 1 ]; then
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 fi
 cd "$build"
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j 2 "$@"
+# -noreset: Xvfb otherwise resets whenever its last client leaves, and a test that connects
+# in that moment fails ("bad X server connection"); parallel tests open and close many.
+xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --output-on-failure -j 2 "$@"
