@@ -62,6 +62,32 @@ double DampingRatio(const ElasticMaterial& m)
   return (3.0 * m.Phi + 2.0 * m.Psi) / (2.0 * (3.0 * m.Lambda + 2.0 * m.Mu));
 }
 
+// The smallest ratio of the strain-rate stress to the elastic one over the strain modes,
+// min(psi / mu, (3 phi + 2 psi) / (3 lambda + 2 mu)) (seconds): the damping matrix is at
+// least this times the material part of the elastic stiffness (same form, other constants),
+// which lets an implicit damping solve stabilise the explicit elasticity (AutomaticStep).
+double DampingCredit(const ElasticMaterial& m)
+{
+  return std::min(m.Psi / m.Mu, (3.0 * m.Phi + 2.0 * m.Psi) / (3.0 * m.Lambda + 2.0 * m.Mu));
+}
+
+// The largest step at which symplectic Euler with the damping implicit is stable for one tet
+// (or one node's Gershgorin row), from 4 M + 2 dt C - dt^2 K >= 0 (necessary and sufficient
+// for this scheme): with C >= credit K_material, K_material <= material M and the rest of K
+// (geometric stiffness, penalty springs, uncredited tets) <= other M, in units of frequency
+// squared, the step is the larger root of (material + other) dt^2 - 2 credit material dt = 4,
+// and while dt < 2 credit the mass alone must hold the rest: dt <= 2 / sqrt(other).
+double ImplicitlyDampedStep(double material, double other, double credit)
+{
+  const double a = material + other, b = 2.0 * credit * material;
+  if (!(a > 0.0))
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  const double root = (b + std::sqrt(b * b + 16.0 * a)) / (2.0 * a);
+  return other > 0.0 ? std::min(root, 2.0 / std::sqrt(other)) : root;
+}
+
 // A tet's per-vertex vectors into its first 12 TetForces slots: H's columns for vertices
 // 1..3, minus their sum for vertex 0.
 void StoreNodalColumns(const Matrix3& H, double* out)
@@ -366,6 +392,7 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
   this->Broken.resize(n, 0);
   this->Frequency.resize(n, 0.0);
   this->StepLimit.resize(n, 0.0);
+  this->Credit.resize(n, 0.0);
   this->CornerWeight.resize(4 * n, 0.0);
   const std::vector<double>& X = this->Mesh.GetMaterialPoints();
   const Id* connectivity = this->Mesh.GetTets().data();
@@ -379,6 +406,7 @@ void FractureSimulation::UpdateTets(const std::vector<Id>& tets)
     this->Volume[t] = volume;
     this->StressCacheSlot[t] = -1;
     this->Softening[t] = 1.0;
+    this->Credit[t] = this->CreditOf(t); // at rest; the force pass updates it
     std::fill_n(&this->CornerWeight[4 * t], 4, 0.0);
     double omega = 0.0;
     if (volume > 0.0)
@@ -492,6 +520,8 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
   const double stretchLimit = this->Settings.MaximumStretch * this->Settings.MaximumStretch;
   const bool breakable = this->LeastToughness > 0.0 && this->Settings.MaximumStretch > 0.0;
   const bool invertible = floor > 0.0;
+  const bool creditable = this->Settings.ImplicitDamping &&
+    (law == MaterialLaw::StVenantKirchhoff || law == MaterialLaw::Linear);
   const Id count = tets ? static_cast<Id>(tets->size()) : this->Mesh.GetNumberOfTets();
   this->ParallelFor(count,
     [&](Id begin, Id end)
@@ -524,8 +554,10 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
         Matrix3 P = law == MaterialLaw::StVenantKirchhoff
           ? Matrix3(F * StVenantKirchhoffPK2(F, C, rate, material))
           : FirstPiolaKirchhoff(F, rate, material, law);
+        this->Credit[t] = creditable ? DampingCredit(material) : 0.0;
         if (law == MaterialLaw::StVenantKirchhoff && invertible && !StretchesAtLeast(C, floor))
         {
+          this->Credit[t] = 0.0; // the extension's stiffness is not the damping's form
           // Crushed: StVK's resistance is fading; its invertible extension (the same P above
           // the floor) pushes back, plus the damping as before.
           P = InvertibleStVenantKirchhoffP(F, material, floor);
@@ -1429,7 +1461,7 @@ void FractureSimulation::RemoveBrokenTets()
       std::copy_n(&this->TetForces[16 * moved], 16, &this->TetForces[16 * t]);
       std::copy_n(&this->CornerWeight[4 * moved], 4, &this->CornerWeight[4 * t]);
       for (std::vector<double>* a : { &this->Volume, &this->Softening, &this->StepSoftening,
-             &this->Frequency, &this->StepLimit })
+             &this->Frequency, &this->StepLimit, &this->Credit })
       {
         (*a)[t] = (*a)[moved];
       }
@@ -1440,8 +1472,8 @@ void FractureSimulation::RemoveBrokenTets()
     this->DmInverse.resize(9 * n);
     this->TetForces.resize(16 * n);
     this->CornerWeight.resize(4 * n);
-    for (std::vector<double>* a :
-      { &this->Volume, &this->Softening, &this->StepSoftening, &this->Frequency, &this->StepLimit })
+    for (std::vector<double>* a : { &this->Volume, &this->Softening, &this->StepSoftening,
+           &this->Frequency, &this->StepLimit, &this->Credit })
     {
       a->resize(n);
     }
@@ -1476,6 +1508,15 @@ void FractureSimulation::EndPhase(Phase phase)
 // per tet, row by row of the free nodes; it sees a node's whole mass, so that a small or thin
 // tet among large ones (the splits' leftovers) no longer sets the step alone. The damping
 // matrix has the same blocks with phi and psi, hence each bound's own damping ratio.
+double FractureSimulation::CreditOf(Id tet) const
+{
+  const MaterialLaw law = this->Settings.Law;
+  return this->Settings.ImplicitDamping &&
+      (law == MaterialLaw::StVenantKirchhoff || law == MaterialLaw::Linear)
+    ? DampingCredit(this->MaterialOf(tet))
+    : 0.0;
+}
+
 double FractureSimulation::AutomaticStep()
 {
   const SimulationSettings& s = this->Settings;
@@ -1484,59 +1525,66 @@ double FractureSimulation::AutomaticStep()
   const double k =
     s.Ground || !s.Spheres.empty() || s.FragmentContact ? this->ContactStiffness : 0.0;
   const double inf = std::numeric_limits<double>::infinity();
-  auto limits = [k, inf](double omega2, double ratio, double& elastic, double& damped)
+  // Two steps per bound (tets, nodes): with the damping explicit (damped), and with it
+  // implicit, where the damping also steadies the elasticity by the tet's credit.
+  double damped = inf, implicit = inf;
+  const bool uniform = s.TetMaterials.empty();
+  const double ratio = DampingRatio(s.Material);
+  double stiffest = 0.0;
+  for (Id t = 0; t < this->Mesh.GetNumberOfTets(); ++t)
   {
+    const double omega2 = this->StepLimit[t];
     if (!(omega2 > 0.0))
     {
-      elastic = damped = inf; // never deforms
-      return;
+      continue; // never deforms
     }
-    const double w = std::sqrt(omega2 + k), zeta = ratio * omega2 / w;
-    elastic = 2.0 / w;
-    damped = elastic * (std::sqrt(1.0 + zeta * zeta) - zeta);
-  };
-  double elastic = inf, damped = inf;
-  if (s.TetMaterials.empty())
-  {
-    // One material's ratio: the stiffest tet decides.
-    limits(this->StepLimit.empty()
-        ? 0.0
-        : *std::max_element(this->StepLimit.begin(), this->StepLimit.end()),
-      DampingRatio(s.Material), elastic, damped);
-  }
-  else
-  {
-    for (Id t = 0; t < this->Mesh.GetNumberOfTets(); ++t)
+    // StepLimit carries the stiffening 1.5 s - 0.5 of the material part s = |F|^2 (or the
+    // further softening of a stretched softened tet).
+    const double material = std::min(
+      omega2, this->Frequency[t] * std::max(1.0, (omega2 / this->Frequency[t] + 0.5) / 1.5));
+    const double credit = this->Credit[t];
+    implicit = std::min(implicit,
+      credit > 0.0 ? ImplicitlyDampedStep(material, omega2 - material + k, credit)
+                   : ImplicitlyDampedStep(0.0, omega2 + k, 0.0));
+    if (uniform)
     {
-      double e, d;
-      limits(this->StepLimit[t], DampingRatio(this->MaterialOf(t)), e, d);
-      elastic = std::min(elastic, e);
-      damped = std::min(damped, d);
+      stiffest = std::max(stiffest, omega2); // one material: the stiffest tet decides
+    }
+    else
+    {
+      damped =
+        std::min(damped, this->ExplicitlyDampedStep(omega2, k, DampingRatio(this->MaterialOf(t))));
     }
   }
-  const double nodal = this->LargestNodalFrequency();
-  if (nodal > 0.0)
+  if (uniform && stiffest > 0.0)
   {
-    double e, d;
-    limits(nodal, this->NodalDampingRatio, e, d);
-    elastic = std::max(elastic, e);
-    damped = std::max(damped, d);
+    damped = this->ExplicitlyDampedStep(stiffest, k, ratio);
   }
+  double nodalDamped, nodalImplicit;
+  this->NodalSteps(k, nodalDamped, nodalImplicit);
+  damped = std::max(damped, nodalDamped);
+  implicit = std::max(implicit, nodalImplicit);
   if (k > 0.0)
   {
     // Several damped springs on one node (a vertex, its edges and faces on a ball; several
     // pieces) are only stable at about the step that sets k: never beyond it.
-    elastic = std::min(elastic, this->ContactStepLimit);
     damped = std::min(damped, this->ContactStepLimit);
+    implicit = std::min(implicit, this->ContactStepLimit);
   }
   // The damping solve costs about two force passes a step: it pays where the damping would
   // at least halve the explicit step (the paper's glass and bowls, not its coarse walls).
-  this->ImplicitNow = this->Damped && s.ImplicitDamping && elastic > 2.0 * damped;
-  const double step = this->ImplicitNow ? elastic : damped;
+  this->ImplicitNow = this->Damped && s.ImplicitDamping && implicit > 2.0 * damped;
+  const double step = this->ImplicitNow ? implicit : damped;
   return std::isfinite(step) ? step : this->MinimumTetStep; // else every tet is fixed
 }
 
-double FractureSimulation::LargestNodalFrequency()
+double FractureSimulation::ExplicitlyDampedStep(double omega2, double k, double ratio)
+{
+  const double w = std::sqrt(omega2 + k), zeta = ratio * omega2 / w;
+  return (2.0 / w) * (std::sqrt(1.0 + zeta * zeta) - zeta);
+}
+
+void FractureSimulation::NodalSteps(double k, double& damped, double& implicit)
 {
   if (this->IncidenceStale)
   {
@@ -1544,13 +1592,16 @@ double FractureSimulation::LargestNodalFrequency()
     this->IncidenceStale = false;
   }
   const Id points = this->Mesh.GetNumberOfPoints();
-  this->NodeFrequency.resize(points);
+  this->NodeSteps.resize(2 * points);
   this->ParallelFor(points,
-    [this](Id begin, Id end)
+    [this, k](Id begin, Id end)
     {
+      const double inf = std::numeric_limits<double>::infinity();
       for (Id p = begin; p < end; ++p)
       {
-        double sum = 0.0;
+        // Gershgorin's bound of the node's row, split into the credited material part, the
+        // rest, and the smallest credit of the node's tets.
+        double material = 0.0, other = 0.0, credit = inf;
         for (Id i = this->IncidenceStart[p]; i < this->IncidenceStart[p + 1]; ++i)
         {
           const Id offset = this->Incidence[i]; // 16 t + k
@@ -1566,15 +1617,41 @@ double FractureSimulation::LargestNodalFrequency()
           const double stiffening =
             std::max(1.0, limit / this->Frequency[t]); // >= 1 unless softened
           const double stretch = (stiffening + 0.5) / 1.5;
-          const double blocks = stretch + 0.5 * this->NodalStretchRatio * (stretch - 1.0);
-          sum += this->Frequency[t] * blocks * this->CornerWeight[4 * t + (offset & 15)];
+          const double unit = this->Frequency[t] * this->CornerWeight[4 * t + (offset & 15)];
+          const double geometric = unit * 0.5 * this->NodalStretchRatio * (stretch - 1.0);
+          if (this->Credit[t] > 0.0)
+          {
+            material += unit * stretch;
+            other += geometric;
+            credit = std::min(credit, this->Credit[t]);
+          }
+          else
+          {
+            other += unit * stretch + geometric;
+          }
         }
         const double m = this->Mass[p];
-        this->NodeFrequency[p] = this->Fixed[p] || !(m > 0.0) ? 0.0 : sum / m;
+        double* steps = &this->NodeSteps[2 * p];
+        if (this->Fixed[p] || !(m > 0.0) || !(material + other > 0.0))
+        {
+          steps[0] = steps[1] = inf;
+          continue;
+        }
+        steps[0] = this->ExplicitlyDampedStep((material + other) / m, k, this->NodalDampingRatio);
+        steps[1] = material > 0.0 ? ImplicitlyDampedStep(material / m, other / m + k, credit)
+                                  : ImplicitlyDampedStep(0.0, other / m + k, 0.0);
       }
     });
-  return points > 0 ? *std::max_element(this->NodeFrequency.begin(), this->NodeFrequency.end())
-                    : 0.0;
+  damped = implicit = std::numeric_limits<double>::infinity();
+  for (Id p = 0; p < points; ++p)
+  {
+    damped = std::min(damped, this->NodeSteps[2 * p]);
+    implicit = std::min(implicit, this->NodeSteps[2 * p + 1]);
+  }
+  if (points == 0)
+  {
+    damped = implicit = 0.0;
+  }
 }
 
 std::string FractureSimulation::Step()

@@ -19,8 +19,14 @@
 //     backward Euler for the damping, the same system as (M + dt C) v+ = M v + dt f_other.
 //     C is symmetric positive semi-definite (v . C v = sum V0 (phi tr(nu)^2 + 2 psi nu : nu),
 //     nu = sym(F^T dF/dt)); a matrix-free conjugate gradient preconditioned by the 3x3
-//     diagonal blocks of M + dt C solves it. The damping then no longer bounds the step:
-//     dt <= Courant * 2 / omega_max, the undamped elastic bound.
+//     diagonal blocks of M + dt C solves it. The damping then no longer bounds the step; it
+//     even steadies the explicit elasticity: the scheme is stable exactly while
+//     4 M + 2 dt C - dt^2 K >= 0, and as C >= theta K_material (theta = min(psi / mu,
+//     (3 phi + 2 psi) / (3 lambda + 2 mu)), same form), each tet allows
+//     dt <= (2 / omega)(zeta + sqrt(1 + zeta^2)), zeta = theta omega / 2, beyond the undamped
+//     2 / omega: a small tet whose own frequency is high is held by its damping instead of
+//     setting the step (AutomaticStep; the geometric stiffness and the penalty springs get
+//     no credit).
 //
 // The separation tensor's largest eigenvalue at a node is at most sum |f+| + |f| / 2 over its
 // tets (f the node's elastic force), and |f+| <= V0 max(0, lambda_max(sigma)) |cof(F) grad N_k|:
@@ -66,10 +72,10 @@ struct SimulationSettings
   double TimeStep = 0.0;      // 0: CourantNumber times the stable limit
   double CourantNumber = 0.8; // fraction of the stable limit used by the automatic step
   // The damping force integrated implicitly (backward Euler, see step 4): the step is bounded
-  // by elasticity alone. Off: explicit, like the other forces, and the step bounded by the
-  // damping too (about rho h^2 / (16 (3 phi + 2 psi)), 10-100 times smaller on the paper's
-  // scenes). With the automatic step, a step whose damping would not halve the explicit
-  // limit is integrated explicitly all the same (the solve would cost more than it saves).
+  // by elasticity alone, less what the damping steadies. Off: explicit, like the other forces, and
+  // the step bounded by the damping too (about rho h^2 / (16 (3 phi + 2 psi)), 10-100 times smaller
+  // on the paper's scenes). With the automatic step, a step whose damping would not halve the
+  // explicit limit is integrated explicitly all the same (the solve would cost more than it saves).
   bool ImplicitDamping = true;
   // The damping solve stops when its residual, in the preconditioner's norm, falls below this
   // fraction of the right-hand side's (or after MaxDampingIterations, counted in
@@ -299,14 +305,21 @@ private:
   // The automatic step before the Courant number, from this step's StepLimit; decides whether
   // the damping is implicit (ImplicitNow).
   double AutomaticStep();
-  // The largest of the free nodes' Gershgorin bounds of omega^2 (0 if none moves).
-  double LargestNodalFrequency();
+  // The steps that the free nodes' Gershgorin bounds allow, the smallest over the nodes, with
+  // the damping explicit and implicit (infinity if none moves; see AutomaticStep).
+  void NodalSteps(double k, double& damped, double& implicit);
+  // The stable step for a frequency bound omega^2 with the penalty spring k, the damping
+  // (this ratio, see DampingRatio) explicit.
+  static double ExplicitlyDampedStep(double omega2, double k, double ratio);
+  // The tet's damping credit (DampingCredit of its material) when the damping is implicit
+  // and its law's stiffness has the damping's form (St. Venant-Kirchhoff, linear); else 0.
+  double CreditOf(Id tet) const;
   // Per tet corner: the node's share of the nodal bound per unit of the tet's StepLimit,
   // rho V (lambda + 2 mu) |grad N_k| sum_j |grad N_j| / ((3 lambda + 2 mu) 4 sum_j |grad N_j|^2).
   std::vector<double> CornerWeight;
-  std::vector<double> NodeFrequency; // per point, this step's nodal bound
-  double NodalDampingRatio = 0.0;    // the largest (phi + 2 psi) / (2 (lambda + 2 mu))
-  double NodalStretchRatio = 1.0;    // the largest (3 lambda + 2 mu) / (lambda + 2 mu)
+  std::vector<double> NodeSteps;  // per point, this step's nodal bounds (damped, implicit)
+  double NodalDampingRatio = 0.0; // the largest (phi + 2 psi) / (2 (lambda + 2 mu))
+  double NodalStretchRatio = 1.0; // the largest (3 lambda + 2 mu) / (lambda + 2 mu)
   // The step before the Courant number at which k dt^2 = 1/4 (no step exceeds it while
   // anything can touch: a node may sit in several damped penalty springs at once).
   double ContactStepLimit = 0.0;
@@ -332,6 +345,9 @@ private:
   // Per tet: the square of the highest frequency at the reference shape (softening
   // included), and this step's, with the deformation's stiffening.
   std::vector<double> Frequency, StepLimit;
+  // Per tet: this step's damping credit (CreditOf, 0 where crushed into the invertible
+  // extension, whose stiffness the damping does not match).
+  std::vector<double> Credit;
   // Per point.
   std::vector<double> Velocity, Force, Bound, Mass, CrackTime;
   // Step 4's trial velocities, and the damping solve's unknown, right-hand side, work vectors

@@ -279,31 +279,39 @@ void TestFixedTetsDoNotSetTheStep()
 }
 }
 
-void TestStepBoundsTheHighestFrequency()
+// A thin layer among thick tets, as splits leave them: the second cubes along x 1 mm long,
+// the others 1 cm.
+fracture_test::KuhnBox ThinLayer()
 {
-  // A thin layer among thick tets, as splits leave them: the second cubes along x 1 mm long,
-  // the others 1 cm. The step's frequency bound must hold (the step at most 2 / omega_max of the
-  // assembled M^-1 K, by Eigen) and must not be the thin tets' own: their nodes also carry
-  // the thick neighbours' mass.
   fracture_test::KuhnBox box(5, 2, 2, 0.01);
   for (std::size_t p = 0; p < box.Points.size() / 3; ++p)
   {
     double& x = box.Points[3 * p];
     x = x < 0.015 ? x : x - 0.009; // x = 0.02 -> 0.011, the others follow
   }
+  return box;
+}
+
+SimulationSettings ThinLayerSettings()
+{
   SimulationSettings s;
   s.Material = fracture::MaterialFromYoungPoisson(1e8, 0.3);
   s.Density = 2500.0;
   s.Gravity[2] = 0.0;
   s.CourantNumber = 0.99;
   s.FragmentContact = false; // no penalty spring in the bound: elasticity alone
-  FractureSimulation sim(box.Points, box.Tets, s);
+  return s;
+}
 
-  // Linear elasticity at the reference shape, assembled: K_ij = V (lambda a b^T + mu b a^T +
-  // mu (a . b) I) per tet with a, b the gradients of N_i, N_j; lumped masses rho V / 4.
+// An isotropic form at the reference shape, assembled: K_ij = V (a lambda b^T + mu b a^T +
+// mu (a . b) I) per tet with a, b the gradients of N_i, N_j: the linear elastic stiffness for
+// (lambda, mu), the damping matrix for (phi, psi). Also the lumped masses rho V / 4.
+Eigen::MatrixXd AssembleIsotropic(
+  const fracture_test::KuhnBox& box, double lambda, double mu, double rho, Eigen::VectorXd& mass)
+{
   const int n = static_cast<int>(box.Points.size() / 3);
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(3 * n, 3 * n);
-  Eigen::VectorXd mass = Eigen::VectorXd::Zero(3 * n);
+  mass = Eigen::VectorXd::Zero(3 * n);
   for (std::size_t t = 0; t < box.Tets.size() / 4; ++t)
   {
     const std::int64_t* v = &box.Tets[4 * t];
@@ -325,16 +333,30 @@ void TestStepBoundsTheHighestFrequency()
     }
     for (int i = 0; i < 4; ++i)
     {
-      mass.segment<3>(3 * v[i]).array() += s.Density * volume / 4.0;
+      mass.segment<3>(3 * v[i]).array() += rho * volume / 4.0;
       for (int j = 0; j < 4; ++j)
       {
         K.block<3, 3>(3 * v[i], 3 * v[j]) += volume *
-          (s.Material.Lambda * grad[i] * grad[j].transpose() +
-            s.Material.Mu * grad[j] * grad[i].transpose() +
-            s.Material.Mu * grad[i].dot(grad[j]) * Eigen::Matrix3d::Identity());
+          (lambda * grad[i] * grad[j].transpose() + mu * grad[j] * grad[i].transpose() +
+            mu * grad[i].dot(grad[j]) * Eigen::Matrix3d::Identity());
       }
     }
   }
+  return K;
+}
+
+void TestStepBoundsTheHighestFrequency()
+{
+  // The step's frequency bound must hold (the step at most 2 / omega_max of the assembled
+  // M^-1 K, by Eigen) and must not be the thin tets' own: their nodes also carry the thick
+  // neighbours' mass.
+  const fracture_test::KuhnBox box = ThinLayer();
+  const SimulationSettings s = ThinLayerSettings();
+  FractureSimulation sim(box.Points, box.Tets, s);
+  const int n = static_cast<int>(box.Points.size() / 3);
+  Eigen::VectorXd mass;
+  const Eigen::MatrixXd K =
+    AssembleIsotropic(box, s.Material.Lambda, s.Material.Mu, s.Density, mass);
   const Eigen::VectorXd scale = mass.cwiseSqrt().cwiseInverse();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> modes(scale.asDiagonal() * K * scale.asDiagonal());
   const double omega = std::sqrt(modes.eigenvalues().maxCoeff());
@@ -382,6 +404,59 @@ void TestStepBoundsTheHighestFrequency()
   FRACTURE_CHECK(early > 0.0 && late <= 1.001 * early);
 }
 
+void TestImplicitDampingSteadiesTheStep()
+{
+  // The same layer, damped (psi = 1000 Pa s): with the damping implicit the scheme is stable
+  // exactly while 4 M + 2 dt C - dt^2 K is positive semi-definite, which a damping that
+  // resists the fast modes allows beyond the undamped limit 2 / omega_max. The automatic step
+  // must meet that condition (assembled C and K, by Eigen) and take the damping's credit.
+  const fracture_test::KuhnBox box = ThinLayer();
+  SimulationSettings s = ThinLayerSettings();
+  const double undamped = FractureSimulation(box.Points, box.Tets, s).GetStableTimeStep();
+  s.Material.Psi = 1000.0;
+  FractureSimulation sim(box.Points, box.Tets, s);
+  Eigen::VectorXd mass;
+  const Eigen::MatrixXd K =
+    AssembleIsotropic(box, s.Material.Lambda, s.Material.Mu, s.Density, mass);
+  const Eigen::MatrixXd C = AssembleIsotropic(box, s.Material.Phi, s.Material.Psi, s.Density, mass);
+  const Eigen::MatrixXd M = mass.asDiagonal();
+  auto stable = [&](double dt)
+  {
+    return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(4.0 * M + 2.0 * dt * C - dt * dt * K)
+             .eigenvalues()
+             .minCoeff() >= -1e-9 * M.maxCoeff();
+  };
+  double low = 0.0, high = 1e-3; // the exact limit, by bisection
+  for (int i = 0; i < 60; ++i)
+  {
+    (stable(0.5 * (low + high)) ? low : high) = 0.5 * (low + high);
+  }
+  const double step = sim.GetStableTimeStep();
+  std::cout << "damped thin layer: the step's bound " << step << " s (undamped " << undamped
+            << " s), the exact limit " << low << " s" << std::endl;
+  FRACTURE_CHECK(stable(step) && step <= low);
+  FRACTURE_CHECK(step > 1.5 * undamped); // the credit pays
+  FRACTURE_CHECK(!stable(1.05 * low));
+
+  // At the automatic step, random velocities die out: no mode grows.
+  std::vector<double> v(box.Points.size());
+  for (std::size_t i = 0; i < v.size(); ++i)
+  {
+    v[i] = std::sin(12.9898 * static_cast<double>(i)) * 1e-3;
+  }
+  sim.SetVelocities(v);
+  const double first = sim.ComputeEnergies().Total();
+  double late = 0.0;
+  for (int i = 0; i < 2000; ++i)
+  {
+    FRACTURE_CHECK(sim.Step().empty());
+    late = i < 1500 ? 0.0 : std::max(late, sim.ComputeEnergies().Total());
+  }
+  std::cout << "  at " << sim.GetTimeStep() << " s: energy " << first << " J, at most " << late
+            << " J in steps 1500-2000" << std::endl;
+  FRACTURE_CHECK(late < 0.01 * first);
+}
+
 int main()
 {
   TestDampedBarDecaysAtTheAnalyticRate();
@@ -389,5 +464,6 @@ int main()
   TestUndampedIsSymplecticEuler();
   TestFixedTetsDoNotSetTheStep();
   TestStepBoundsTheHighestFrequency();
+  TestImplicitDampingSteadiesTheStep();
   return FRACTURE_TEST_RESULT();
 }
