@@ -295,19 +295,22 @@ void FractureSimulation::InitializeStep()
   }
   this->UpdateTets(all);
   const SimulationSettings& s = this->Settings;
-  // The penalty spring, fixed from the start (a stiffer spring after a split shrank the step
-  // would kick the nodes already in contact): k dt^2 = 1/4 at the smallest tet's step.
-  const double reference = s.TimeStep > 0.0
-    ? s.TimeStep
-    : s.CourantNumber * std::max(this->MinimumTetStep, this->StepFloor);
-  this->ContactStiffness =
-    s.ContactStiffness > 0.0 ? s.ContactStiffness : 0.25 / (reference * reference);
-  this->ContactStepLimit = 0.5 / (s.CourantNumber * std::sqrt(this->ContactStiffness));
   // The reference shapes' step, as every step's (Step): tets of fixed nodes only never deform.
   for (Id t = 0; t < numberOfTets; ++t)
   {
     this->StepLimit[t] = this->AllFixed(t) ? 0.0 : this->Frequency[t];
   }
+  // The penalty spring, fixed from the start (a stiffer spring after a split shrank the step
+  // would kick the nodes already in contact): k dt^2 = 1/4 at the smallest tet's step, or at
+  // the first step without contact where the damping steadies the small tets.
+  this->ContactStiffness = 0.0;
+  const double free = this->AutomaticStep();
+  const double reference = s.TimeStep > 0.0 ? s.TimeStep
+                                            : s.CourantNumber *
+      std::max({ this->MinimumTetStep, this->StepFloor, this->ImplicitNow ? free : 0.0 });
+  this->ContactStiffness =
+    s.ContactStiffness > 0.0 ? s.ContactStiffness : 0.25 / (reference * reference);
+  this->ContactStepLimit = 0.5 / (s.CourantNumber * std::sqrt(this->ContactStiffness));
   this->StableStep = this->AutomaticStep();
   if (s.TimeStep > 0.0)
   {
@@ -1564,6 +1567,9 @@ double FractureSimulation::AutomaticStep()
   this->NodalSteps(k, nodalDamped, nodalImplicit);
   damped = std::max(damped, nodalDamped);
   implicit = std::max(implicit, nodalImplicit);
+  // The damping steadies small tets, but the step stays within the median tet's elastic
+  // limit, so that the waves are resolved as by the explicit scheme on a typical tet.
+  implicit = std::min(implicit, this->MedianTetStep);
   if (k > 0.0)
   {
     // Several damped springs on one node (a vertex, its edges and faces on a ball; several
