@@ -15,8 +15,6 @@ using Id = SurfaceContact::Id;
 
 namespace
 {
-// Penetrations are tracked up to this fraction of the triangle's longest edge.
-constexpr double MaxDepthFraction = 0.3;
 
 struct V3
 {
@@ -268,7 +266,7 @@ void SurfaceContact::BuildPairs(const std::vector<double>& x)
       const V3 e = Load(x, this->Faces[3 * f + k]) - Load(x, this->Faces[3 * f + (k + 1) % 3]);
       longest = std::max(longest, Dot(e, e));
     }
-    const double margin = MaxDepthFraction * std::sqrt(longest) + 2.0 * slack;
+    const double margin = this->TrackedDepth(longest) + 2.0 * slack;
     BoxedFace& b = boxed[f];
     b.Face = static_cast<Id>(f);
     b.Fragment = this->IsCrack[f] ? -1 : this->FaceFragment[f];
@@ -345,9 +343,8 @@ void SurfaceContact::BuildPairs(const std::vector<double>& x)
 }
 
 // Calls f(point, face, depth, unit outward normal of the face, barycentric weights) for each
-// surface vertex inside another piece's surface triangle (behind it by less than
-// MaxDepthFraction of the triangle's longest edge, its projection inside the triangle): the
-// nearest such triangle per vertex.
+// surface vertex inside another piece's surface triangle (behind it by less than its
+// TrackedDepth, its projection inside the triangle): the nearest such triangle per vertex.
 template <typename F>
 void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
 {
@@ -369,8 +366,8 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
     plane[1] = n.Y;
     plane[2] = n.Z;
     plane[3] = length > 0.0 ? Dot(a, n) : -std::numeric_limits<double>::infinity();
-    plane[4] = MaxDepthFraction *
-      std::sqrt(std::max({ Dot(b - a, b - a), Dot(cc - b, cc - b), Dot(a - cc, a - cc) }));
+    plane[4] =
+      this->TrackedDepth(std::max({ Dot(b - a, b - a), Dot(cc - b, cc - b), Dot(a - cc, a - cc) }));
   }
   this->BuildPairs(x);
   struct Candidate

@@ -13,7 +13,7 @@
 // applied with its opposite, spread by barycentric weights, so momentum is exact.
 //
 // Broad phase: a bounding-volume hierarchy of the triangles' boxes grown by the deepest
-// penetration tracked (30 % of the triangle's longest edge) plus a slack, rebuilt at
+// penetration tracked (TrackedDepth) plus a slack, rebuilt at
 // O(surface log surface) cost only when a surface point has moved by more than the slack
 // since (or the surface changed). Each build lists, per surface vertex, the triangles whose
 // box holds it and near whose planes it lies; every step tests only those. Both the search and
@@ -22,6 +22,8 @@
 #ifndef fracture_SurfaceContact_h
 #define fracture_SurfaceContact_h
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -76,6 +78,13 @@ public:
 
 private:
   void BuildPairs(const std::vector<double>& x);
+  // How deep behind a triangle (longest edge squared given) a vertex is still pushed out: 30 %
+  // of its longest edge, but of the median edge at most, so that the large faces of an
+  // unbroken part do not list every small chip near them as a candidate.
+  double TrackedDepth(double longestSquared) const
+  {
+    return 0.3 * std::min(std::sqrt(longestSquared), this->MedianEdge);
+  }
   template <typename F>
   void ForEachPenetration(const std::vector<double>& x, F&& f);
 
