@@ -523,8 +523,6 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
   const double stretchLimit = this->Settings.MaximumStretch * this->Settings.MaximumStretch;
   const bool breakable = this->LeastToughness > 0.0 && this->Settings.MaximumStretch > 0.0;
   const bool invertible = floor > 0.0;
-  const bool creditable = this->Settings.ImplicitDamping &&
-    (law == MaterialLaw::StVenantKirchhoff || law == MaterialLaw::Linear);
   const Id count = tets ? static_cast<Id>(tets->size()) : this->Mesh.GetNumberOfTets();
   this->ParallelFor(count,
     [&](Id begin, Id end)
@@ -557,7 +555,7 @@ void FractureSimulation::ComputeForces(const std::vector<Id>* tets)
         Matrix3 P = law == MaterialLaw::StVenantKirchhoff
           ? Matrix3(F * StVenantKirchhoffPK2(F, C, rate, material))
           : FirstPiolaKirchhoff(F, rate, material, law);
-        this->Credit[t] = creditable ? DampingCredit(material) : 0.0;
+        this->Credit[t] = this->CreditOf(t);
         if (law == MaterialLaw::StVenantKirchhoff && invertible && !StretchesAtLeast(C, floor))
         {
           this->Credit[t] = 0.0; // the extension's stiffness is not the damping's form
@@ -1504,13 +1502,6 @@ void FractureSimulation::EndPhase(Phase phase)
   this->PhaseStart = now;
 }
 
-// Two upper bounds of the highest frequency of M^-1 K, each a sufficient condition for the
-// step, and the step is the larger. The element bound: no mode is faster than the fastest tet
-// alone with lumped masses rho V / 4 (the element eigenvalue theorem). The nodal bound:
-// Gershgorin's circles by 3x3 blocks of M^-1 K, |K_ij| <= (lambda + 2 mu) V |grad N_i||grad N_j|
-// per tet, row by row of the free nodes; it sees a node's whole mass, so that a small or thin
-// tet among large ones (the splits' leftovers) no longer sets the step alone. The damping
-// matrix has the same blocks with phi and psi, hence each bound's own damping ratio.
 double FractureSimulation::CreditOf(Id tet) const
 {
   const MaterialLaw law = this->Settings.Law;
@@ -1520,6 +1511,14 @@ double FractureSimulation::CreditOf(Id tet) const
     : 0.0;
 }
 
+// Two upper bounds of the highest frequency of M^-1 K, each a sufficient condition for the
+// step, and the step is the larger. The element bound: no mode is faster than the fastest tet
+// alone with lumped masses rho V / 4 (the element eigenvalue theorem). The nodal bound:
+// Gershgorin's circles by 3x3 blocks of M^-1 K, |K_ij| <= (lambda + 2 mu) V |grad N_i||grad N_j|
+// per tet, row by row of the free nodes; it sees a node's whole mass, so that a small or thin
+// tet among large ones (the splits' leftovers) no longer sets the step alone. The damping
+// matrix has the same blocks with phi and psi, hence each bound's own damping ratio. With the
+// damping implicit, both bounds also take its credit (ImplicitlyDampedStep).
 double FractureSimulation::AutomaticStep()
 {
   const SimulationSettings& s = this->Settings;
