@@ -5,6 +5,7 @@ set(_fracture_python_files
   __main__.py
   calculix.py
   cli.py
+  frames.py
   render.py
   scenes.py
   surfaces.py)

@@ -601,7 +601,19 @@ def build_parser():
     u.add_argument("--ball", type=float, nargs=8, metavar=("X", "Y", "Z", "R", "MASS", "VX", "VY", "VZ"),
                    help="a rigid ball obstacle")
     m.set_defaults(run=cmd_simulate)
+
+    k = sub.add_parser("check", help="a viewer's check of a run's frames: pieces, inverted tets, "
+                                     "vertices inside other pieces")
+    k.add_argument("pvd", help="the run's DIR/SCENE.pvd")
+    k.add_argument("--every", type=int, default=1, help="check every K-th frame (and the last)")
+    k.set_defaults(run=cmd_check)
     return parser
+
+
+def cmd_check(args):
+    from .frames import check_run
+    check_run(args.pvd, args.every)
+    return 0
 
 
 def main(argv=None):

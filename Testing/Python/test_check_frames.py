@@ -1,11 +1,8 @@
-"""bench/check_frames.py, the viewer's check of a run's frames, on frames whose answer is known:
-two unit cubes of 12 tets each (two pieces) overlapping by 0.1 along x have exactly two
-vertices inside the other cube, each 0.1 from its surface (0.1 median surface edges, the cube
-faces' edges being 1 and their diagonals longer); moved 0.1 apart they have none, and a
-flipped tet is counted as inverted."""
-import importlib.util
-import os
-
+"""fracture.frames (`python3 -m fracture check`), the viewer's check of a run's frames, on
+frames whose answer is known: two unit cubes of 12 tets each (two pieces) overlapping by 0.1
+along x have exactly two vertices inside the other cube, each 0.1 from its surface (0.1 median
+surface edges, the cube faces' edges being 1 and their diagonals longer); moved 0.1 apart they
+have none, and a flipped tet is counted as inverted."""
 import numpy as np
 import pytest
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
@@ -13,12 +10,8 @@ from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
 from vtkmodules.vtkFiltersSources import vtkCellTypeSource
 
+from fracture import frames as check_frames
 from fracture.cli import write_data
-
-BENCH = os.path.join(os.path.dirname(__file__), "..", "..", "bench", "check_frames.py")
-spec = importlib.util.spec_from_file_location("check_frames", BENCH)
-check_frames = importlib.util.module_from_spec(spec)
-spec.loader.exec_module(check_frames)
 
 
 def two_cubes(shift, flip_one=False):

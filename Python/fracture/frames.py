@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """A viewer's check of a simulation's frames, independent of the simulation's own measures.
 
 For every frame of a run (`python3 -m fracture simulate ... --out DIR`):
@@ -12,14 +11,11 @@ For every frame of a run (`python3 -m fracture simulate ... --out DIR`):
   surface of the piece it is in, in median surface edges, the unit of the simulation's own
   measure (`FragmentPenetration`).
 
-    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/check_frames.py \\
-        DIR/SCENE.pvd [--every K]
+    python3 -m fracture check DIR/SCENE.pvd [--every K]
 
-Prints one line per frame and the worst of each column; NumPy and VTK only.
+prints one line per frame and the worst of each column (NumPy and VTK only).
 """
-import argparse
 import os
-import sys
 import xml.etree.ElementTree as ElementTree
 
 import numpy as np
@@ -174,16 +170,14 @@ def check(path):
                 largest=float(shares.max()), inverted=inverted, inside=inside, deepest=deepest)
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("pvd")
-    parser.add_argument("--every", type=int, default=1, help="check every K-th frame")
-    args = parser.parse_args()
-    folder = os.path.dirname(os.path.abspath(args.pvd))
+def check_run(pvd, every=1):
+    """Checks every `every`-th frame (and the last) of a run's PVD, printing a line each;
+    returns the worst: inverted tets, vertices inside other pieces, the deepest."""
+    folder = os.path.dirname(os.path.abspath(pvd))
     frames = [(float(d.get("timestep")), os.path.join(folder, d.get("file")))
-              for d in ElementTree.parse(args.pvd).getroot().iter("DataSet")
+              for d in ElementTree.parse(pvd).getroot().iter("DataSet")
               if d.get("part", "0") == "0"]
-    frames = frames[::args.every] + ([frames[-1]] if (len(frames) - 1) % args.every else [])
+    frames = frames[::every] + ([frames[-1]] if (len(frames) - 1) % every else [])
     print(f"{'time (s)':>9} {'tets':>7} {'pieces>=1%':>10} {'largest':>8} {'inverted':>8} "
           f"{'vertices inside others':>22} {'deepest (edges)':>15}")
     worst = dict(inverted=0, inside=0, deepest=0.0)
@@ -195,8 +189,4 @@ def main():
             worst[key] = max(worst[key], r[key])
     print(f"worst: {worst['inverted']} inverted tets, {worst['inside']} vertices inside other "
           f"pieces, the deepest {worst['deepest']:.3f} median surface edges")
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())
+    return worst
