@@ -145,8 +145,11 @@ public:
   /**
    * Integrate the damping (phi, psi) implicitly (default on): each step solves
    * (M + dt C) dv = dt f by preconditioned conjugate gradients, so the step is bounded by
-   * elasticity alone (dt <= CourantNumber * 2 / omega_max). Off: the damping is an explicit
-   * force and also bounds the step (about rho h^2 / (16 (3 phi + 2 psi))).
+   * elasticity alone, and the damping even steadies small tets: a tet allows
+   * (2 / omega)(zeta + sqrt(1 + zeta^2)), zeta = theta omega / 2, theta = min(psi / mu,
+   * (3 phi + 2 psi) / (3 lambda + 2 mu)), up to the median tet's elastic limit, times
+   * CourantNumber. Off: the damping is an explicit force and also bounds the step (about
+   * rho h^2 / (16 (3 phi + 2 psi))).
    * DampingTolerance is the solve's relative residual (default 1e-4).
    */
   vtkSetMacro(ImplicitDamping, bool);

@@ -133,8 +133,9 @@
         <Documentation>
           Integrate the damping (phi, psi) implicitly: every step solves (M + dt C) dv = dt f
           by preconditioned conjugate gradients, so the time step is bounded by elasticity
-          alone. Off: the damping is an explicit force and also bounds the step (10-100
-          times smaller on the paper's scenes).
+          alone, and small tets held by their damping do not set it (up to the median tet's
+          elastic limit). Off: the damping is an explicit force and also bounds the step (a
+          hundred to 450 times smaller on the paper's damped scenes).
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="DampingTolerance" command="SetDampingTolerance"
