@@ -457,6 +457,89 @@ void TestImplicitDampingSteadiesTheStep()
   FRACTURE_CHECK(late < 0.01 * first);
 }
 
+// St. Venant-Kirchhoff nodal forces of every tet at positions x, with the strain-rate stress of
+// velocities v (3 per point each), written out here on their own: f_k = -V0 F S Dm^-T e_k.
+Eigen::VectorXd StVenantKirchhoffForces(const fracture_test::KuhnBox& box,
+  const SimulationSettings& s, const Eigen::VectorXd& x, const Eigen::VectorXd& v)
+{
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(x.size());
+  const fracture::ElasticMaterial& m = s.Material;
+  for (std::size_t t = 0; t < box.Tets.size() / 4; ++t)
+  {
+    const std::int64_t* ids = &box.Tets[4 * t];
+    Eigen::Matrix3d Dm, Ds, Vs;
+    for (int c = 0; c < 3; ++c)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        Dm(i, c) = box.Points[3 * ids[c + 1] + i] - box.Points[3 * ids[0] + i];
+        Ds(i, c) = x(3 * ids[c + 1] + i) - x(3 * ids[0] + i);
+        Vs(i, c) = v(3 * ids[c + 1] + i) - v(3 * ids[0] + i);
+      }
+    }
+    const double volume = Dm.determinant() / 6.0;
+    const Eigen::Matrix3d inverse = Dm.inverse(), I = Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d F = Ds * inverse, E = 0.5 * (F.transpose() * F - I);
+    const Eigen::Matrix3d R = F.transpose() * (Vs * inverse);
+    const Eigen::Matrix3d S = m.Lambda * E.trace() * I + 2.0 * m.Mu * E + m.Phi * R.trace() * I +
+      m.Psi * (R + R.transpose());
+    const Eigen::Matrix3d H = -volume * F * S * inverse.transpose();
+    for (int c = 0; c < 3; ++c)
+    {
+      f.segment<3>(3 * ids[c + 1]) += H.col(c);
+      f.segment<3>(3 * ids[0]) -= H.col(c);
+    }
+  }
+  return f;
+}
+
+void TestImplicitDampingSteadiesStretchedTets()
+{
+  // The damped layer stretched 2.5 times along x: the geometric stiffness, which the damping
+  // does not resist, now counts (a bound that credited it, or dropped the cap 2 / sqrt(other)
+  // of ImplicitlyDampedStep, fails here). The step chosen there must still meet the exact condition
+  // 4 M + 2 dt C - dt^2 K >= 0, with K the tangent stiffness and C the damping matrix of the
+  // stretched layer (central differences and unit velocities of the forces written above).
+  const fracture_test::KuhnBox box = ThinLayer();
+  SimulationSettings s = ThinLayerSettings();
+  s.Material.Psi = 1000.0;
+  FractureSimulation sim(box.Points, box.Tets, s);
+  const int n = static_cast<int>(box.Points.size());
+  Eigen::VectorXd x(n), zero = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < n; ++i)
+  {
+    x(i) = box.Points[i] * (i % 3 == 0 ? 2.5 : 1.0);
+  }
+  sim.SetWorldPoints(std::vector<double>(x.data(), x.data() + n));
+  FRACTURE_CHECK(sim.Step().empty());
+  const double bound = sim.GetTimeStep() / s.CourantNumber;
+  Eigen::MatrixXd K(n, n), C(n, n);
+  const double h = 1e-7 * DampedBar::H;
+  for (int j = 0; j < n; ++j)
+  {
+    Eigen::VectorXd plus = x, minus = x, unit = zero;
+    plus(j) += h;
+    minus(j) -= h;
+    unit(j) = 1.0;
+    K.col(j) = -(StVenantKirchhoffForces(box, s, plus, zero) -
+                 StVenantKirchhoffForces(box, s, minus, zero)) /
+      (2.0 * h);
+    C.col(j) = -StVenantKirchhoffForces(box, s, x, unit) + StVenantKirchhoffForces(box, s, x, zero);
+  }
+  K = 0.5 * (K + K.transpose());
+  Eigen::VectorXd mass;
+  AssembleIsotropic(box, 0.0, 0.0, s.Density, mass);
+  const Eigen::MatrixXd M = mass.asDiagonal();
+  const double lowest =
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(4.0 * M + 2.0 * bound * C - bound * bound * K)
+      .eigenvalues()
+      .minCoeff();
+  std::cout << "stretched damped layer: the step's bound " << bound
+            << " s; lowest eigenvalue of 4 M + 2 dt C - dt^2 K " << lowest << " (of 4 M "
+            << 4.0 * mass.minCoeff() << ")" << std::endl;
+  FRACTURE_CHECK(lowest >= -1e-6 * mass.maxCoeff());
+}
+
 int main()
 {
   TestDampedBarDecaysAtTheAnalyticRate();
@@ -465,5 +548,6 @@ int main()
   TestFixedTetsDoNotSetTheStep();
   TestStepBoundsTheHighestFrequency();
   TestImplicitDampingSteadiesTheStep();
+  TestImplicitDampingSteadiesStretchedTets();
   return FRACTURE_TEST_RESULT();
 }
