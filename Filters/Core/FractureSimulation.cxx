@@ -1205,23 +1205,29 @@ void FractureSimulation::GatherColumns(std::vector<double>& out)
     });
 }
 
+Matrix3 FractureSimulation::DampingDeformation(Id tet, Matrix3& DmInv) const
+{
+  DmInv = LoadRowMajor(&this->DmInverse[9 * tet]);
+  return this->Settings.Law == MaterialLaw::Linear
+    ? Matrix3::Identity()
+    : Matrix3(
+        EdgeMatrix(this->Mesh.GetWorldPoints().data(), &this->Mesh.GetTets()[4 * tet]) * DmInv);
+}
+
 void FractureSimulation::ApplyDamping(const std::vector<double>& w, std::vector<double>& out)
 {
   // C w = sum over tets of V0 Fd S(w) grad N_k at vertex k, S(w) = phi tr(R) I + psi (R + R^T),
   // R = Fd^T (dF/dt for velocities w), Fd = F (the identity for the linear law): minus the
   // damping force the velocities w would feel. TetForces' columns are free by now.
-  const Id* connectivity = this->Mesh.GetTets().data();
-  const double* x = this->Mesh.GetWorldPoints().data();
-  const bool linear = this->Settings.Law == MaterialLaw::Linear;
   this->ParallelFor(this->Mesh.GetNumberOfTets(),
     [&](Id begin, Id end)
     {
       for (Id t = begin; t < end; ++t)
       {
-        const Id* ids = connectivity + 4 * t;
-        const Matrix3 DmInv = LoadRowMajor(&this->DmInverse[9 * t]);
-        const Matrix3 F = linear ? Matrix3::Identity() : Matrix3(EdgeMatrix(x, ids) * DmInv);
-        const Matrix3 R = F.transpose() * (EdgeMatrix(w.data(), ids) * DmInv);
+        Matrix3 DmInv;
+        const Matrix3 F = this->DampingDeformation(t, DmInv);
+        const Matrix3 R =
+          F.transpose() * (EdgeMatrix(w.data(), &this->Mesh.GetTets()[4 * t]) * DmInv);
         const Matrix3 S = StrainRateStress(R, this->MaterialOf(t));
         const Matrix3 H = (this->Volume[t] * this->StepSoftening[t]) * F * S * DmInv.transpose();
         StoreNodalColumns(H, &this->TetForces[16 * t]);
@@ -1235,18 +1241,14 @@ void FractureSimulation::UpdateDampingPreconditioner()
   // Block k of C for one tet: V0 Fd ((phi + psi) g g^T + psi |g|^2 I) Fd^T, g = grad N_k.
   // Stored per tet as a = sqrt(dt V0 (phi + psi)) Fd g (3 per vertex) and
   // dt V0 psi |g|^2 tr(Fd Fd^T) / 3 (one per vertex) in TetForces' 16 slots.
-  const Id* connectivity = this->Mesh.GetTets().data();
-  const double* x = this->Mesh.GetWorldPoints().data();
-  const bool linear = this->Settings.Law == MaterialLaw::Linear;
   const double dt = this->Dt;
   this->ParallelFor(this->Mesh.GetNumberOfTets(),
     [&](Id begin, Id end)
     {
       for (Id t = begin; t < end; ++t)
       {
-        const Id* ids = connectivity + 4 * t;
-        const Matrix3 DmInv = LoadRowMajor(&this->DmInverse[9 * t]);
-        const Matrix3 F = linear ? Matrix3::Identity() : Matrix3(EdgeMatrix(x, ids) * DmInv);
+        Matrix3 DmInv;
+        const Matrix3 F = this->DampingDeformation(t, DmInv);
         const ElasticMaterial& m = this->MaterialOf(t);
         const double scale = dt * this->Volume[t] * this->StepSoftening[t];
         const double rank = std::sqrt(scale * (m.Phi + m.Psi));

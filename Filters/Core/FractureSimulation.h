@@ -276,6 +276,9 @@ private:
   // The damping solve of step 4: (M + dt C) dv = rhs over the free nodes, from the guess in
   // dv (the last two steps' dv extrapolated).
   void SolveDamping(const std::vector<double>& rhs, std::vector<double>& dv);
+  // The tet's Dm^-1 and the deformation its damping sees, Fd = F (the identity for the linear
+  // law), shared by the damping's product and its preconditioner.
+  Matrix3 DampingDeformation(Id tet, Matrix3& DmInv) const;
   // out = C w (3 per point), C the damping matrix at the current positions.
   void ApplyDamping(const std::vector<double>& w, std::vector<double>& out);
   // Inverses of the 3x3 diagonal blocks of M + dt C (6 per point, symmetric storage), C's
