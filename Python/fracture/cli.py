@@ -19,6 +19,7 @@ import json
 import os
 import sys
 import time
+import xml.etree.ElementTree as ET
 
 from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkPolyData
@@ -612,7 +613,15 @@ def build_parser():
 
 def cmd_check(args):
     from .frames import check_run
-    check_run(args.pvd, args.every)
+    if args.every < 1:
+        print("fracture check failed: --every must be at least 1", file=sys.stderr)
+        return 1
+    try:
+        check_run(args.pvd, args.every)
+    except (OSError, ValueError, KeyError, AttributeError, ET.ParseError) as error:
+        print(f"fracture check failed: {args.pvd} is not a simulation's PVD with readable frames "
+              f"(a tet grid with point ReferencePosition per frame): {error}", file=sys.stderr)
+        return 1
     return 0
 
 

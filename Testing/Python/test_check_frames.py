@@ -59,3 +59,16 @@ def test_apart_and_inverted(tmp_path):
     assert r["pieces"] == 2 and r["inside"] == 0 and r["deepest"] == 0.0
     write_data(two_cubes((1.1, 0.0, 0.0), flip_one=True), path)
     assert check_frames.check(path)["inverted"] >= 1
+
+
+def test_bad_input_gives_a_clear_error(tmp_path):
+    import subprocess
+    import sys
+    for target, text in ((tmp_path / "missing.pvd", None),
+                         (tmp_path / "broken.pvd", "<VTKFile><Collection>")):
+        if text is not None:
+            target.write_text(text)
+        run = subprocess.run([sys.executable, "-m", "fracture", "check", str(target)],
+                             capture_output=True, text=True)
+        assert run.returncode == 1
+        assert "fracture check failed" in run.stderr and "Traceback" not in run.stderr
