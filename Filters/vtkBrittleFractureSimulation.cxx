@@ -364,6 +364,75 @@ bool ReadCellMaterials(vtkBrittleFractureSimulation* self, vtkUnstructuredGrid* 
 }
 }
 
+namespace
+{
+// The simulation's mesh in its material configuration, with point Displacement, Velocity and
+// ReferencePosition.
+vtkSmartPointer<vtkUnstructuredGrid> MaterialGrid(const fracture::FractureSimulation& sim)
+{
+  const fracture::CrackRemesher& mesh = sim.GetMesh();
+  const std::vector<double>& X = mesh.GetMaterialPoints();
+  const std::vector<double>& x = sim.GetWorldPoints();
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> materialPoints;
+  materialPoints->SetData(PointArray("Points", X));
+  grid->SetPoints(materialPoints);
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfValues(4 * mesh.GetNumberOfTets());
+  std::copy(mesh.GetTets().begin(), mesh.GetTets().end(), connectivity->GetPointer(0));
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(4, connectivity);
+  grid->SetCells(VTK_TETRA, cells);
+  std::vector<double> u(x.size());
+  std::transform(x.begin(), x.end(), X.begin(), u.begin(), std::minus<double>());
+  grid->GetPointData()->AddArray(PointArray("Displacement", u));
+  grid->GetPointData()->AddArray(PointArray("Velocity", sim.GetVelocities()));
+  grid->GetPointData()->AddArray(PointArray("ReferencePosition", X));
+  return grid;
+}
+
+// The crack faces over the world points; a face opened when the last of its points was first
+// duplicated.
+vtkSmartPointer<vtkPolyData> CrackFaces(
+  const fracture::FractureSimulation& sim, vtkPoints* worldPoints)
+{
+  const fracture::CrackRemesher& mesh = sim.GetMesh();
+  auto cracks = vtkSmartPointer<vtkPolyData>::New();
+  const double now = sim.GetTime();
+  fracture_vtk::BuildCrackSurface(
+    mesh, worldPoints,
+    [&](const Id* face)
+    {
+      double opened = -std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 3; ++k)
+      {
+        const double t = sim.GetCrackTime(mesh.GetCanonical(face[k]));
+        opened = std::isfinite(t) ? std::max(opened, t) : opened;
+      }
+      return std::isfinite(opened) ? opened : now;
+    },
+    cracks);
+  return cracks;
+}
+
+// The spheres' surfaces (the last sphere's: the filter has one obstacle).
+vtkSmartPointer<vtkPolyData> ObstacleSurface(const fracture::FractureSimulation& sim)
+{
+  auto obstacle = vtkSmartPointer<vtkPolyData>::New();
+  for (const fracture::RigidSphere& s : sim.GetSpheres())
+  {
+    vtkNew<vtkSphereSource> ball;
+    ball->SetCenter(s.Center[0], s.Center[1], s.Center[2]);
+    ball->SetRadius(s.Radius);
+    ball->SetThetaResolution(48);
+    ball->SetPhiResolution(24);
+    ball->Update();
+    obstacle->DeepCopy(ball->GetOutput());
+  }
+  return obstacle;
+}
+}
+
 //------------------------------------------------------------------------------
 bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
 {
@@ -383,6 +452,38 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
     input->GetPoint(p, &material[3 * p]);
   }
   fracture::SimulationSettings settings;
+  if (!this->MakeSettings(input, settings))
+  {
+    return false;
+  }
+  try
+  {
+    in.Simulation.reset(new fracture::FractureSimulation(
+      std::move(material), fracture_vtk::TetConnectivity(input), settings));
+  }
+  catch (const std::invalid_argument& e)
+  {
+    vtkErrorMacro("Cannot simulate this input: " << e.what() << ".");
+    return false;
+  }
+  fracture::FractureSimulation& sim = *in.Simulation;
+  sim.SetParallelFor([](Id count, const std::function<void(Id, Id)>& body)
+    { vtkSMPTools::For(0, count, [&body](vtkIdType begin, vtkIdType end) { body(begin, end); }); });
+
+  if (!this->ReadPointState(input))
+  {
+    in.Simulation.reset();
+    return false;
+  }
+  in.InitialTets = input->GetNumberOfCells();
+  this->StoreFrame();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrittleFractureSimulation::MakeSettings(
+  vtkUnstructuredGrid* input, fracture::SimulationSettings& settings)
+{
   const std::string problem = fracture::MaterialProblem(this->YoungsModulus, this->PoissonRatio);
   if (!problem.empty())
   {
@@ -427,20 +528,14 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
   settings.Split.RefuseScore = this->RefuseScore;
   settings.MaxSplitsPerStep = this->MaxSplitsPerStep;
   settings.MaximumCrackSpeed = this->MaximumCrackSpeed;
-  try
-  {
-    in.Simulation.reset(new fracture::FractureSimulation(
-      std::move(material), fracture_vtk::TetConnectivity(input), settings));
-  }
-  catch (const std::invalid_argument& e)
-  {
-    vtkErrorMacro("Cannot simulate this input: " << e.what() << ".");
-    return false;
-  }
-  fracture::FractureSimulation& sim = *in.Simulation;
-  sim.SetParallelFor([](Id count, const std::function<void(Id, Id)>& body)
-    { vtkSMPTools::For(0, count, [&body](vtkIdType begin, vtkIdType end) { body(begin, end); }); });
+  return true;
+}
 
+//------------------------------------------------------------------------------
+bool vtkBrittleFractureSimulation::ReadPointState(vtkUnstructuredGrid* input)
+{
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  fracture::FractureSimulation& sim = *this->Internal->Simulation;
   vtkPointData* pd = input->GetPointData();
   vtkDataArray* velocity = pd->GetArray("Velocity");
   if (velocity && velocity->GetNumberOfComponents() == 3)
@@ -453,7 +548,6 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
     if (!std::all_of(v.begin(), v.end(), [](double c) { return std::isfinite(c); }))
     {
       vtkErrorMacro("The point array Velocity holds NaN or infinite values.");
-      in.Simulation.reset();
       return false;
     }
     sim.SetVelocities(v);
@@ -471,8 +565,6 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
       (this->FixNodesBelow && input->GetPoint(p)[2] <= this->FixedHeight);
   }
   sim.SetFixed(fixed);
-  in.InitialTets = input->GetNumberOfCells();
-  this->StoreFrame();
   return true;
 }
 
@@ -482,26 +574,10 @@ void vtkBrittleFractureSimulation::StoreFrame()
   Internals& in = *this->Internal;
   const fracture::FractureSimulation& sim = *in.Simulation;
   const fracture::CrackRemesher& mesh = sim.GetMesh();
-  const std::vector<double>& X = mesh.GetMaterialPoints();
   const std::vector<double>& x = sim.GetWorldPoints();
 
   // The mesh in its material configuration with the displacement: vtkElasticStress's input.
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  vtkNew<vtkPoints> materialPoints;
-  materialPoints->SetData(PointArray("Points", X));
-  grid->SetPoints(materialPoints);
-  vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfValues(4 * mesh.GetNumberOfTets());
-  std::copy(mesh.GetTets().begin(), mesh.GetTets().end(), connectivity->GetPointer(0));
-  vtkNew<vtkCellArray> cells;
-  cells->SetData(4, connectivity);
-  grid->SetCells(VTK_TETRA, cells);
-  std::vector<double> u(x.size());
-  std::transform(x.begin(), x.end(), X.begin(), u.begin(), std::minus<double>());
-  grid->GetPointData()->AddArray(PointArray("Displacement", u));
-  grid->GetPointData()->AddArray(PointArray("Velocity", sim.GetVelocities()));
-  grid->GetPointData()->AddArray(PointArray("ReferencePosition", X));
-
+  vtkSmartPointer<vtkUnstructuredGrid> grid = MaterialGrid(sim);
   vtkNew<vtkElasticStress> stress;
   stress->SetInputData(grid);
   stress->SetYoungsModulus(this->YoungsModulus);
@@ -552,34 +628,8 @@ void vtkBrittleFractureSimulation::StoreFrame()
   in.FramesWithInvertedTets += in.Last.InvertedTets > 0 ? 1 : 0;
   in.MinDihedralAngle = std::min(in.MinDihedralAngle, in.Last.MinDihedralAngle);
 
-  // A crack face opened when the last of its points was first duplicated.
-  frame.Cracks = vtkSmartPointer<vtkPolyData>::New();
-  const double now = sim.GetTime();
-  fracture_vtk::BuildCrackSurface(
-    mesh, worldPoints,
-    [&](const Id* face)
-    {
-      double opened = -std::numeric_limits<double>::infinity();
-      for (int k = 0; k < 3; ++k)
-      {
-        const double t = sim.GetCrackTime(mesh.GetCanonical(face[k]));
-        opened = std::isfinite(t) ? std::max(opened, t) : opened;
-      }
-      return std::isfinite(opened) ? opened : now;
-    },
-    frame.Cracks);
-
-  frame.Obstacle = vtkSmartPointer<vtkPolyData>::New();
-  for (const fracture::RigidSphere& s : sim.GetSpheres())
-  {
-    vtkNew<vtkSphereSource> ball;
-    ball->SetCenter(s.Center[0], s.Center[1], s.Center[2]);
-    ball->SetRadius(s.Radius);
-    ball->SetThetaResolution(48);
-    ball->SetPhiResolution(24);
-    ball->Update();
-    frame.Obstacle->DeepCopy(ball->GetOutput());
-  }
+  frame.Cracks = CrackFaces(sim, worldPoints);
+  frame.Obstacle = ObstacleSurface(sim);
   in.Frames.push_back(frame);
   if (this->FileName && *this->FileName)
   {
@@ -692,59 +742,10 @@ int vtkBrittleFractureSimulation::RequestData(
     }
   }
 
-  // The frame asked for: the last one at or before the requested time (all of them when
-  // no time is asked, as from a plain Update()).
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  double requested = in.FrameTimes.back();
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  const std::size_t target = this->RequestedFrame(outputVector);
+  if (!this->AdvanceTo(target, input))
   {
-    requested = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  }
-  const double tolerance = 1e-9 * this->FrameInterval;
-  std::size_t target = 0;
-  while (target + 1 < in.FrameTimes.size() && in.FrameTimes[target + 1] <= requested + tolerance)
-  {
-    ++target;
-  }
-
-  fracture::FractureSimulation& sim = *in.Simulation;
-  const double goal = in.FrameTimes[target];
-  while (in.Frames.size() <= target)
-  {
-    if (!in.Failure.empty())
-    {
-      vtkErrorMacro("The simulation failed before this frame: " << in.Failure);
-      return 0;
-    }
-    const double next = in.FrameTimes[in.Frames.size()];
-    while (sim.GetTime() < next - 0.5 * sim.GetTimeStep())
-    {
-      const std::string failure = sim.Step();
-      if (!failure.empty())
-      {
-        in.Failure = failure;
-        vtkErrorMacro("The simulation blew up at " << failure << ". The " << in.Frames.size()
-                                                   << " frames before are kept.");
-        return 0;
-      }
-      if (sim.GetNumberOfSteps() % 20 == 0)
-      {
-        this->UpdateProgress(std::min(1.0, sim.GetTime() / goal));
-        if (this->GetAbortExecute())
-        {
-          vtkWarningMacro("Aborted at t = " << sim.GetTime()
-                                            << " s; the frames so far are kept, "
-                                               "and the next request goes on from here.");
-          // Setting the flag marked the filter modified, and so would VTK's clearing it at
-          // the next request: cleared here and the run keyed again, so that the next request
-          // goes on instead of starting over.
-          this->SetAbortExecute(0);
-          in.StartedFor = std::max(this->GetMTime(), input->GetMTime());
-          return 0;
-        }
-      }
-    }
-    this->StoreFrame();
+    return 0;
   }
 
   const Internals::Frame& frame = in.Frames[target];
@@ -771,6 +772,76 @@ int vtkBrittleFractureSimulation::RequestData(
   }
   this->UpdateProgress(1.0);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+std::size_t vtkBrittleFractureSimulation::RequestedFrame(vtkInformationVector* outputVector) const
+{
+  // The frame asked for: the last one at or before the requested time (all of them when
+  // no time is asked, as from a plain Update()).
+  const Internals& in = *this->Internal;
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  double requested = in.FrameTimes.back();
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    requested = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  }
+  const double tolerance = 1e-9 * this->FrameInterval;
+  std::size_t target = 0;
+  while (target + 1 < in.FrameTimes.size() && in.FrameTimes[target + 1] <= requested + tolerance)
+  {
+    ++target;
+  }
+  return target;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrittleFractureSimulation::AdvanceTo(std::size_t target, vtkUnstructuredGrid* input)
+{
+  // Steps on to the target frame, storing every frame on the way; false (with the error or the
+  // abort reported) where it stops short.
+  Internals& in = *this->Internal;
+  fracture::FractureSimulation& sim = *in.Simulation;
+  const double goal = in.FrameTimes[target];
+  while (in.Frames.size() <= target)
+  {
+    if (!in.Failure.empty())
+    {
+      vtkErrorMacro("The simulation failed before this frame: " << in.Failure);
+      return false;
+    }
+    const double next = in.FrameTimes[in.Frames.size()];
+    while (sim.GetTime() < next - 0.5 * sim.GetTimeStep())
+    {
+      const std::string failure = sim.Step();
+      if (!failure.empty())
+      {
+        in.Failure = failure;
+        vtkErrorMacro("The simulation blew up at " << failure << ". The " << in.Frames.size()
+                                                   << " frames before are kept.");
+        return false;
+      }
+      if (sim.GetNumberOfSteps() % 20 == 0)
+      {
+        this->UpdateProgress(std::min(1.0, sim.GetTime() / goal));
+        if (this->GetAbortExecute())
+        {
+          vtkWarningMacro("Aborted at t = " << sim.GetTime()
+                                            << " s; the frames so far are kept, "
+                                               "and the next request goes on from here.");
+          // Setting the flag marked the filter modified, and so would VTK's clearing it at
+          // the next request: cleared here and the run keyed again, so that the next request
+          // goes on instead of starting over.
+          this->SetAbortExecute(0);
+          in.StartedFor = std::max(this->GetMTime(), input->GetMTime());
+          return false;
+        }
+      }
+    }
+    this->StoreFrame();
+  }
+
+  return true;
 }
 
 //------------------------------------------------------------------------------

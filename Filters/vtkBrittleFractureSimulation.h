@@ -59,6 +59,10 @@
 #include <string> // for std::string
 
 class vtkPolyData;
+namespace fracture
+{
+struct SimulationSettings;
+}
 
 class FRACTUREFILTERS_EXPORT vtkBrittleFractureSimulation : public vtkUnstructuredGridAlgorithm
 {
@@ -404,7 +408,15 @@ private:
   struct Internals;
   std::unique_ptr<Internals> Internal;
   bool Start(vtkUnstructuredGrid* input);
+  // Start's steps: the kernel's settings from the properties and the per-cell material
+  // arrays, then the input's point Velocity and Fixed into the new simulation.
+  bool MakeSettings(vtkUnstructuredGrid* input, fracture::SimulationSettings& settings);
+  bool ReadPointState(vtkUnstructuredGrid* input);
   void StoreFrame();
+  // RequestData's steps: the frame asked for (the last at or before the requested time, the
+  // last of all without one), and the run on to it.
+  std::size_t RequestedFrame(vtkInformationVector* outputVector) const;
+  bool AdvanceTo(std::size_t target, vtkUnstructuredGrid* input);
   bool WriteFrame(std::size_t frame);
 };
 

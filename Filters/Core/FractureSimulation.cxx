@@ -114,6 +114,20 @@ int LocalIndex(const Id* tet, Id point)
   }
   return 3;
 }
+
+// Throws unless the material can be simulated (where: which tet, or "" for the default).
+void RequireMaterial(const ElasticMaterial& m, double density, const std::string& where)
+{
+  Require(density > 0.0 && std::isfinite(density),
+    "the density" + where + " must be positive and finite");
+  Require(m.Mu > 0.0 && std::isfinite(m.Mu) && std::isfinite(m.Lambda) &&
+      3.0 * m.Lambda + 2.0 * m.Mu > 0.0,
+    "the Lame constants" + where +
+      " must give a stable material: mu > 0 and 3 lambda + 2 mu > 0 "
+      "(Young's modulus > 0, Poisson's ratio in (-1, 0.5))");
+  Require(m.Phi >= 0.0 && m.Psi >= 0.0 && std::isfinite(m.Phi + m.Psi),
+    "the damping constants phi and psi" + where + " must be non-negative");
+}
 }
 
 FractureSimulation::FractureSimulation(
@@ -121,19 +135,31 @@ FractureSimulation::FractureSimulation(
   : Settings(settings)
   , Mesh(material, material, std::move(tets))
 {
-  auto requireMaterial = [](const ElasticMaterial& m, double density, const std::string& where)
+  ValidateSettings(settings);
+  const Id numberOfTets = this->Mesh.GetNumberOfTets();
+  Require(numberOfTets > 0, "the mesh has no tets");
+  for (const std::size_t size :
+    { settings.TetMaterials.size(), settings.TetDensities.size(), settings.TetToughnesses.size() })
   {
-    Require(density > 0.0 && std::isfinite(density),
-      "the density" + where + " must be positive and finite");
-    Require(m.Mu > 0.0 && std::isfinite(m.Mu) && std::isfinite(m.Lambda) &&
-        3.0 * m.Lambda + 2.0 * m.Mu > 0.0,
-      "the Lame constants" + where +
-        " must give a stable material: mu > 0 and 3 lambda + 2 mu > 0 "
-        "(Young's modulus > 0, Poisson's ratio in (-1, 0.5))");
-    Require(m.Phi >= 0.0 && m.Psi >= 0.0 && std::isfinite(m.Phi + m.Psi),
-      "the damping constants phi and psi" + where + " must be non-negative");
-  };
-  requireMaterial(settings.Material, settings.Density, "");
+    Require(size == 0 || size == static_cast<std::size_t>(numberOfTets),
+      "per-tet materials, densities and toughnesses need one value per tet (or none)");
+  }
+  this->ScanMaterials();
+  const Id numberOfPoints = this->Mesh.GetNumberOfPoints();
+  for (Id id : this->Mesh.GetTets())
+  {
+    Require(id >= 0 && id < numberOfPoints, "a tet names a point that does not exist");
+  }
+  for (double c : material)
+  {
+    Require(std::isfinite(c), "a material point is not finite (NaN or infinity)");
+  }
+  this->InitializeState();
+}
+
+void FractureSimulation::ValidateSettings(const SimulationSettings& settings)
+{
+  RequireMaterial(settings.Material, settings.Density, "");
   Require(settings.CourantNumber > 0.0 && settings.CourantNumber <= 1.0,
     "the Courant number must lie in (0, 1]");
   Require(settings.TimeStep >= 0.0 && std::isfinite(settings.TimeStep),
@@ -160,14 +186,12 @@ FractureSimulation::FractureSimulation(
   {
     Require(s.Radius > 0.0 && s.Mass > 0.0, "every sphere needs a positive radius and mass");
   }
+}
+
+void FractureSimulation::ScanMaterials()
+{
+  const SimulationSettings& settings = this->Settings;
   const Id numberOfTets = this->Mesh.GetNumberOfTets();
-  Require(numberOfTets > 0, "the mesh has no tets");
-  for (const std::size_t size :
-    { settings.TetMaterials.size(), settings.TetDensities.size(), settings.TetToughnesses.size() })
-  {
-    Require(size == 0 || size == static_cast<std::size_t>(numberOfTets),
-      "per-tet materials, densities and toughnesses need one value per tet (or none)");
-  }
   // The fastest and the slowest waves, and whether anything is damped or can break.
   double fastest = 0.0, slowestRayleigh = std::numeric_limits<double>::infinity();
   this->LeastToughness =
@@ -179,7 +203,7 @@ FractureSimulation::FractureSimulation(
     const double rho = settings.TetDensities.empty() ? settings.Density : settings.TetDensities[t];
     if (!settings.TetMaterials.empty() || !settings.TetDensities.empty())
     {
-      requireMaterial(m, rho, " of tet " + std::to_string(t));
+      RequireMaterial(m, rho, " of tet " + std::to_string(t));
     }
     if (!settings.TetToughnesses.empty())
     {
@@ -207,22 +231,15 @@ FractureSimulation::FractureSimulation(
   this->WaveSpeed = std::sqrt(fastest);
   this->CrackSpeed =
     settings.MaximumCrackSpeed > 0.0 ? settings.MaximumCrackSpeed : slowestRayleigh;
-  const Id numberOfPoints = this->Mesh.GetNumberOfPoints();
-  for (Id id : this->Mesh.GetTets())
-  {
-    Require(id >= 0 && id < numberOfPoints, "a tet names a point that does not exist");
-  }
-  for (double c : material)
-  {
-    Require(std::isfinite(c), "a material point is not finite (NaN or infinity)");
-  }
+}
 
+void FractureSimulation::InitializeState()
+{
+  const Id numberOfTets = this->Mesh.GetNumberOfTets();
+  const Id numberOfPoints = this->Mesh.GetNumberOfPoints();
   this->Fixed.assign(numberOfPoints, 0);
   std::vector<Id> all(numberOfTets);
-  for (Id t = 0; t < numberOfTets; ++t)
-  {
-    all[t] = t;
-  }
+  std::iota(all.begin(), all.end(), Id{ 0 });
   this->UpdateTets(all);
   for (Id t = 0; t < numberOfTets; ++t)
   {
@@ -242,10 +259,7 @@ FractureSimulation::FractureSimulation(
   this->ReadyTime.assign(numberOfPoints, 0.0);
   this->Mass.assign(numberOfPoints, 0.0);
   std::vector<Id> points(numberOfPoints);
-  for (Id p = 0; p < numberOfPoints; ++p)
-  {
-    points[p] = p;
-  }
+  std::iota(points.begin(), points.end(), Id{ 0 });
   this->UpdateMasses(points);
   this->ParallelFor = [](Id count, const std::function<void(Id, Id)>& body) { body(0, count); };
   this->InitialVolume = std::accumulate(this->Volume.begin(), this->Volume.end(), 0.0);
@@ -289,10 +303,7 @@ void FractureSimulation::InitializeStep()
   // from the start on, are softened (see UpdateTets).
   this->StepFloor = this->Settings.MinimumStepFraction * this->MedianTetStep;
   std::vector<Id> all(numberOfTets);
-  for (Id t = 0; t < numberOfTets; ++t)
-  {
-    all[t] = t;
-  }
+  std::iota(all.begin(), all.end(), Id{ 0 });
   this->UpdateTets(all);
   const SimulationSettings& s = this->Settings;
   // The reference shapes' step, as every step's (Step): tets of fixed nodes only never deform.
@@ -817,18 +828,8 @@ double FractureSimulation::NodeToughness(Id node) const
   return least;
 }
 
-int FractureSimulation::Fracture()
+std::vector<FractureSimulation::Candidate> FractureSimulation::FindFractureCandidates()
 {
-  if (!(this->LeastToughness > 0.0) || this->Settings.MaxSplitsPerStep == 0)
-  {
-    return 0;
-  }
-  struct Candidate
-  {
-    double Margin;
-    Id Node;
-    double Normal[3];
-  };
   std::vector<Candidate> candidates;
   const Id numberOfPoints = this->Mesh.GetNumberOfPoints();
   // The nodes whose bound passes their toughness need their tets' exact split: all at once.
@@ -859,18 +860,28 @@ int FractureSimulation::Fracture()
       candidates.push_back(c);
     }
   }
+  std::stable_sort(candidates.begin(), candidates.end(),
+    [](const Candidate& a, const Candidate& b) { return a.Margin > b.Margin; });
+  return candidates;
+}
+
+int FractureSimulation::Fracture()
+{
+  if (!(this->LeastToughness > 0.0) || this->Settings.MaxSplitsPerStep == 0)
+  {
+    return 0;
+  }
+  std::vector<Candidate> candidates = this->FindFractureCandidates();
   if (candidates.empty())
   {
     this->ClearStressCache();
     this->EndPhase(FractureTestPhase);
     return 0;
   }
-  std::stable_sort(candidates.begin(), candidates.end(),
-    [](const Candidate& a, const Candidate& b) { return a.Margin > b.Margin; });
   this->EndPhase(FractureTestPhase);
 
   int splits = 0;
-  std::vector<char> touched(numberOfPoints, 0);
+  std::vector<char> touched(this->Mesh.GetNumberOfPoints(), 0);
   for (Candidate& c : candidates)
   {
     if (splits >= this->Settings.MaxSplitsPerStep)
@@ -888,79 +899,9 @@ int FractureSimulation::Fracture()
         continue;
       }
     }
-    // The node's neighbours before the split: a crack from it reaches them no sooner than
-    // their distance allows.
-    std::vector<Id> affected;
-    for (Id t : this->Mesh.GetPointTets(c.Node))
+    if (this->SplitNode(c, touched))
     {
-      const Id* v = &this->Mesh.GetTets()[4 * t];
-      affected.insert(affected.end(), v, v + 4);
-    }
-    const Id before = this->Mesh.GetNumberOfPoints();
-    if (!this->Mesh.Split(c.Node, c.Normal, this->Settings.Split))
-    {
-      continue;
-    }
-    ++splits;
-    ++this->FractureEvents;
-
-    // New points: velocity and fixedness by where they came from (a copy, or a point on an
-    // edge, interpolated like its position); cracked canonical points get the time.
-    const Id after = this->Mesh.GetNumberOfPoints();
-    this->Velocity.resize(3 * after);
-    this->Force.resize(3 * after, 0.0);
-    this->Bound.resize(after, 0.0);
-    this->Mass.resize(after, 0.0);
-    this->Fixed.resize(after, 0);
-    this->CrackTime.resize(after, std::numeric_limits<double>::infinity());
-    this->ReadyTime.resize(after, 0.0);
-    touched.resize(after, 1);
-    const std::vector<CrackRemesher::PointOrigin>& origins = this->Mesh.GetOrigins();
-    for (Id p = before; p < after; ++p)
-    {
-      const CrackRemesher::PointOrigin& o = origins[p];
-      this->ReadyTime[p] =
-        o.B < 0 ? this->ReadyTime[o.A] : std::max(this->ReadyTime[o.A], this->ReadyTime[o.B]);
-      for (int i = 0; i < 3; ++i)
-      {
-        const double a = this->Velocity[3 * o.A + i];
-        this->Velocity[3 * p + i] = o.B < 0 ? a : a + o.T * (this->Velocity[3 * o.B + i] - a);
-      }
-      this->Fixed[p] = this->Fixed[o.A] && (o.B < 0 || this->Fixed[o.B]);
-      if (o.B < 0)
-      {
-        double& when = this->CrackTime[this->Mesh.GetCanonical(p)];
-        when = std::min(when, this->Time);
-      }
-      affected.push_back(p);
-    }
-    const std::vector<Id> reshaped = this->Mesh.GetReshapedTets();
-    this->UpdateTets(reshaped);
-    for (Id t : reshaped)
-    {
-      if (this->Mesh.GetTetQuality(t) < this->Settings.SliverQuality)
-      {
-        this->Slivers.push_back(t);
-      }
-    }
-    this->Reshaped.insert(this->Reshaped.end(), reshaped.begin(), reshaped.end());
-    const Id* connectivity = this->Mesh.GetTets().data();
-    for (Id t : reshaped)
-    {
-      affected.insert(affected.end(), connectivity + 4 * t, connectivity + 4 * t + 4);
-    }
-    std::sort(affected.begin(), affected.end());
-    affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
-    this->UpdateMasses(affected);
-    const double* X = this->Mesh.GetMaterialPoints().data();
-    const double* origin = X + 3 * c.Node;
-    for (Id p : affected)
-    {
-      touched[p] = 1;
-      const double* Xp = X + 3 * p;
-      const double distance = std::sqrt((Xp[0] - origin[0]) * (Xp[0] - origin[0]) +
-        (Xp[1] - origin[1]) * (Xp[1] - origin[1]) + (Xp[2] - origin[2]) * (Xp[2] - origin[2]));
-      this->ReadyTime[p] = std::max(this->ReadyTime[p], this->Time + distance / this->CrackSpeed);
+      ++splits;
     }
   }
   this->ClearStressCache();
@@ -968,6 +909,88 @@ int FractureSimulation::Fracture()
   this->SurfaceStale |= splits > 0;
   this->EndPhase(SplitPhase);
   return splits;
+}
+
+bool FractureSimulation::SplitNode(const Candidate& c, std::vector<char>& touched)
+{
+  // The node's neighbours before the split: a crack from it reaches them no sooner than
+  // their distance allows.
+  std::vector<Id> affected;
+  for (Id t : this->Mesh.GetPointTets(c.Node))
+  {
+    const Id* v = &this->Mesh.GetTets()[4 * t];
+    affected.insert(affected.end(), v, v + 4);
+  }
+  const Id before = this->Mesh.GetNumberOfPoints();
+  if (!this->Mesh.Split(c.Node, c.Normal, this->Settings.Split))
+  {
+    return false;
+  }
+  ++this->FractureEvents;
+  this->InheritNewPoints(before, affected);
+  touched.resize(this->Mesh.GetNumberOfPoints(), 1);
+  const std::vector<Id> reshaped = this->Mesh.GetReshapedTets();
+  this->UpdateTets(reshaped);
+  for (Id t : reshaped)
+  {
+    if (this->Mesh.GetTetQuality(t) < this->Settings.SliverQuality)
+    {
+      this->Slivers.push_back(t);
+    }
+  }
+  this->Reshaped.insert(this->Reshaped.end(), reshaped.begin(), reshaped.end());
+  const Id* connectivity = this->Mesh.GetTets().data();
+  for (Id t : reshaped)
+  {
+    affected.insert(affected.end(), connectivity + 4 * t, connectivity + 4 * t + 4);
+  }
+  std::sort(affected.begin(), affected.end());
+  affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
+  this->UpdateMasses(affected);
+  const double* X = this->Mesh.GetMaterialPoints().data();
+  const double* origin = X + 3 * c.Node;
+  for (Id p : affected)
+  {
+    touched[p] = 1;
+    const double* Xp = X + 3 * p;
+    const double distance = std::sqrt((Xp[0] - origin[0]) * (Xp[0] - origin[0]) +
+      (Xp[1] - origin[1]) * (Xp[1] - origin[1]) + (Xp[2] - origin[2]) * (Xp[2] - origin[2]));
+    this->ReadyTime[p] = std::max(this->ReadyTime[p], this->Time + distance / this->CrackSpeed);
+  }
+  return true;
+}
+
+void FractureSimulation::InheritNewPoints(Id before, std::vector<Id>& affected)
+{
+  // New points: velocity and fixedness by where they came from (a copy, or a point on an
+  // edge, interpolated like its position); cracked canonical points get the time.
+  const Id after = this->Mesh.GetNumberOfPoints();
+  this->Velocity.resize(3 * after);
+  this->Force.resize(3 * after, 0.0);
+  this->Bound.resize(after, 0.0);
+  this->Mass.resize(after, 0.0);
+  this->Fixed.resize(after, 0);
+  this->CrackTime.resize(after, std::numeric_limits<double>::infinity());
+  this->ReadyTime.resize(after, 0.0);
+  const std::vector<CrackRemesher::PointOrigin>& origins = this->Mesh.GetOrigins();
+  for (Id p = before; p < after; ++p)
+  {
+    const CrackRemesher::PointOrigin& o = origins[p];
+    this->ReadyTime[p] =
+      o.B < 0 ? this->ReadyTime[o.A] : std::max(this->ReadyTime[o.A], this->ReadyTime[o.B]);
+    for (int i = 0; i < 3; ++i)
+    {
+      const double a = this->Velocity[3 * o.A + i];
+      this->Velocity[3 * p + i] = o.B < 0 ? a : a + o.T * (this->Velocity[3 * o.B + i] - a);
+    }
+    this->Fixed[p] = this->Fixed[o.A] && (o.B < 0 || this->Fixed[o.B]);
+    if (o.B < 0)
+    {
+      double& when = this->CrackTime[this->Mesh.GetCanonical(p)];
+      when = std::min(when, this->Time);
+    }
+    affected.push_back(p);
+  }
 }
 
 void FractureSimulation::RefreshSurface()
@@ -1068,16 +1091,35 @@ double FractureSimulation::GetSpherePenetration() const
 
 std::string FractureSimulation::Integrate()
 {
+  // The trial velocities v + dt a, every force explicit (contact, friction and the damping
+  // at the current velocity included): the new velocities without damping.
+  std::vector<Vector3> sphereForce(this->Settings.Spheres.size(), Vector3::Zero());
+  this->ComputeTrialVelocities(sphereForce);
+  if (this->ImplicitNow)
+  {
+    this->DampTrialVelocities();
+  }
+  const std::string error = this->MovePoints();
+  if (!error.empty())
+  {
+    return error;
+  }
+  this->MoveSpheres(sphereForce);
+  this->Time += this->Dt;
+  ++this->Steps;
+  this->EndPhase(UpdatePhase);
+  return std::string();
+}
+
+void FractureSimulation::ComputeTrialVelocities(std::vector<Vector3>& sphereForce)
+{
   const SimulationSettings& s = this->Settings;
   const double dt = this->Dt;
   const double k = this->ContactStiffness;
   const double damping = 2.0 * s.ContactDamping * std::sqrt(k);
   const double* x = this->Mesh.GetWorldPoints().data();
   const Id n = this->Mesh.GetNumberOfPoints();
-  // The trial velocities v + dt a, every force explicit (contact, friction and the damping
-  // at the current velocity included): the new velocities without damping.
   this->Trial.resize(3 * n);
-  std::vector<Vector3> sphereForce(s.Spheres.size(), Vector3::Zero());
   this->ComputeContact(sphereForce);
   for (Id p = 0; p < n; ++p)
   {
@@ -1113,35 +1155,43 @@ std::string FractureSimulation::Integrate()
     trial[1] = velocity(1);
     trial[2] = velocity(2);
   }
-  if (this->ImplicitNow)
+}
+
+void FractureSimulation::DampTrialVelocities()
+{
+  const Id n = this->Mesh.GetNumberOfPoints();
+  // M (trial - v) = dt f: solve (M + dt C) dv = dt f instead (see the header).
+  this->DampingRhs.resize(3 * n);
+  for (Id i = 0; i < 3 * n; ++i)
   {
-    // M (trial - v) = dt f: solve (M + dt C) dv = dt f instead (see the header).
-    this->DampingRhs.resize(3 * n);
+    this->DampingRhs[i] = this->Mass[i / 3] * (this->Trial[i] - this->Velocity[i]);
+  }
+  this->EndPhase(UpdatePhase);
+  // Start the solve from the last two steps' dv extrapolated: the accelerations change
+  // smoothly, and this guess saves 40 % of the iterations where nothing breaks (bowl-1).
+  // After splits (new points) the last dv alone.
+  std::swap(this->PreviousDeltaV, this->LastDeltaV);
+  this->LastDeltaV = this->DeltaV;
+  if (this->PreviousDeltaV.size() == this->DeltaV.size() &&
+    this->DeltaV.size() == 3 * static_cast<std::size_t>(n))
+  {
     for (Id i = 0; i < 3 * n; ++i)
     {
-      this->DampingRhs[i] = this->Mass[i / 3] * (this->Trial[i] - this->Velocity[i]);
-    }
-    this->EndPhase(UpdatePhase);
-    // Start the solve from the last two steps' dv extrapolated: the accelerations change
-    // smoothly, and this guess saves 40 % of the iterations where nothing breaks (bowl-1).
-    // After splits (new points) the last dv alone.
-    std::swap(this->PreviousDeltaV, this->LastDeltaV);
-    this->LastDeltaV = this->DeltaV;
-    if (this->PreviousDeltaV.size() == this->DeltaV.size() &&
-      this->DeltaV.size() == 3 * static_cast<std::size_t>(n))
-    {
-      for (Id i = 0; i < 3 * n; ++i)
-      {
-        this->DeltaV[i] = 2.0 * this->DeltaV[i] - this->PreviousDeltaV[i];
-      }
-    }
-    this->SolveDamping(this->DampingRhs, this->DeltaV);
-    this->EndPhase(DampingSolvePhase);
-    for (Id i = 0; i < 3 * n; ++i)
-    {
-      this->Trial[i] = this->Velocity[i] + this->DeltaV[i];
+      this->DeltaV[i] = 2.0 * this->DeltaV[i] - this->PreviousDeltaV[i];
     }
   }
+  this->SolveDamping(this->DampingRhs, this->DeltaV);
+  this->EndPhase(DampingSolvePhase);
+  for (Id i = 0; i < 3 * n; ++i)
+  {
+    this->Trial[i] = this->Velocity[i] + this->DeltaV[i];
+  }
+}
+
+std::string FractureSimulation::MovePoints()
+{
+  const double dt = this->Dt;
+  const Id n = this->Mesh.GetNumberOfPoints();
   for (Id p = 0; p < n; ++p)
   {
     const double* trial = &this->Trial[3 * p];
@@ -1166,6 +1216,13 @@ std::string FractureSimulation::Integrate()
       xp[i] += dt * vp[i];
     }
   }
+  return std::string();
+}
+
+void FractureSimulation::MoveSpheres(const std::vector<Vector3>& sphereForce)
+{
+  const SimulationSettings& s = this->Settings;
+  const double dt = this->Dt;
   for (std::size_t i = 0; i < s.Spheres.size(); ++i)
   {
     RigidSphere& sphere = this->Settings.Spheres[i];
@@ -1176,10 +1233,6 @@ std::string FractureSimulation::Integrate()
       sphere.Center[c] += dt * sphere.Velocity[c];
     }
   }
-  this->Time += dt;
-  ++this->Steps;
-  this->EndPhase(UpdatePhase);
-  return std::string();
 }
 
 void FractureSimulation::GatherColumns(std::vector<double>& out)
@@ -1327,21 +1380,8 @@ void FractureSimulation::SolveDamping(const std::vector<double>& rhs, std::vecto
     this->PreconditionerStep = this->Steps;
     this->PreconditionerDt = dt;
   }
-  auto precondition = [&](const std::vector<double>& in, std::vector<double>& out)
-  {
-    double dot = 0.0;
-    for (Id p = 0; p < n; ++p)
-    {
-      const double* B = &this->BlockInverse[6 * p];
-      const double* u = &in[3 * p];
-      double* o = &out[3 * p];
-      o[0] = B[0] * u[0] + B[3] * u[1] + B[5] * u[2];
-      o[1] = B[3] * u[0] + B[1] * u[1] + B[4] * u[2];
-      o[2] = B[5] * u[0] + B[4] * u[1] + B[2] * u[2];
-      dot += u[0] * o[0] + u[1] * o[1] + u[2] * o[2];
-    }
-    return dot;
-  };
+  auto precondition = [this](const std::vector<double>& in, std::vector<double>& out)
+  { return this->PreconditionDamping(in, out); };
   // q = A u over the free nodes.
   auto apply = [&](std::vector<double>& u)
   {
@@ -1394,9 +1434,34 @@ void FractureSimulation::SolveDamping(const std::vector<double>& rhs, std::vecto
     ++iteration;
   }
   this->DampingIterations += iteration;
+  this->RestoreMomentum(rhs, free, dv);
+}
+
+double FractureSimulation::PreconditionDamping(
+  const std::vector<double>& in, std::vector<double>& out) const
+{
+  double dot = 0.0;
+  const Id n = this->Mesh.GetNumberOfPoints();
+  for (Id p = 0; p < n; ++p)
+  {
+    const double* B = &this->BlockInverse[6 * p];
+    const double* u = &in[3 * p];
+    double* o = &out[3 * p];
+    o[0] = B[0] * u[0] + B[3] * u[1] + B[5] * u[2];
+    o[1] = B[3] * u[0] + B[1] * u[1] + B[4] * u[2];
+    o[2] = B[5] * u[0] + B[4] * u[1] + B[2] * u[2];
+    dot += u[0] * o[0] + u[1] * o[1] + u[2] * o[2];
+  }
+  return dot;
+}
+
+void FractureSimulation::RestoreMomentum(
+  const std::vector<double>& rhs, const std::vector<char>& free, std::vector<double>& dv) const
+{
   // C's rows sum to zero (internal forces), so the exact dv carries the impulse of rhs; the
   // truncated solve's residual does not sum to zero. A uniform velocity, which C does not
   // see, restores the momentum exactly when nothing is fixed (fixed nodes take reactions).
+  const Id n = this->Mesh.GetNumberOfPoints();
   double impulse[3] = { 0.0, 0.0, 0.0 }, mass = 0.0;
   for (Id p = 0; p < n; ++p)
   {

@@ -255,7 +255,27 @@ private:
   std::vector<Id> Reshaped; // tets made or reshaped by this step's splits
   void GatherForces(Id begin, Id end);
   void UpdateIncidence();
+  // The constructor's steps: the settings' checks, the materials' wave speeds, toughness and
+  // damping (checked per tet), then the per-tet and per-point state.
+  static void ValidateSettings(const SimulationSettings& settings);
+  void ScanMaterials();
+  void InitializeState();
   int Fracture(); // step 3; returns the number of splits
+  // A node whose separation tensor passes its toughness: by how much, and the crack's normal.
+  struct Candidate
+  {
+    double Margin;
+    Id Node;
+    double Normal[3];
+  };
+  // The failing nodes (ready, by the crack speed), the largest margin first.
+  std::vector<Candidate> FindFractureCandidates();
+  // Splits at one candidate and updates what depends on the mesh near it; touched marks the
+  // nodes whose tets changed (to be tested again). False where the remesher refused.
+  bool SplitNode(const Candidate& c, std::vector<char>& touched);
+  // The points the last split added (from index before on): their state from where they came
+  // from; they join affected.
+  void InheritNewPoints(Id before, std::vector<Id>& affected);
   // Exact separation tensor of a node: its largest eigenvalue and unit eigenvector, or -inf
   // when that eigenvalue is below `threshold` (decided without the eigen-decomposition).
   double SeparationEigen(Id node, double threshold, double direction[3]);
@@ -270,12 +290,26 @@ private:
   // time with the vectorised EvaluateBatch (the other laws, and tets it flags, one by one).
   void PrecomputeSplitForces(const std::vector<Id>& nodes);
   std::string Integrate(); // step 4
+  // Step 4's parts: the trial velocities with every force explicit (contact and the ground
+  // included; the contact's push on each sphere into sphereForce), the implicit damping's
+  // correction of them, the move of the points (an error where a velocity runs away) and of
+  // the spheres.
+  void ComputeTrialVelocities(std::vector<Vector3>& sphereForce);
+  void DampTrialVelocities();
+  std::string MovePoints();
+  void MoveSpheres(const std::vector<Vector3>& sphereForce);
   // Contact forces on the surface (fragments, cracks, spheres) into ContactForce.
   void ComputeContact(std::vector<Vector3>& sphereForce);
   void RefreshSurface(); // the contact's surface, after splits
   // The damping solve of step 4: (M + dt C) dv = rhs over the free nodes, from the guess in
   // dv (the last two steps' dv extrapolated).
   void SolveDamping(const std::vector<double>& rhs, std::vector<double>& dv);
+  // out = B^-1 in with the block-Jacobi inverses; returns in . out.
+  double PreconditionDamping(const std::vector<double>& in, std::vector<double>& out) const;
+  // Adds the uniform velocity that gives dv the impulse of rhs exactly (the truncated solve's
+  // residual carries some), unless a node is fixed. free: per point, whether it moves.
+  void RestoreMomentum(
+    const std::vector<double>& rhs, const std::vector<char>& free, std::vector<double>& dv) const;
   // The tet's Dm^-1 and the deformation its damping sees, Fd = F (the identity for the linear
   // law), shared by the damping's product and its preconditioner.
   Matrix3 DampingDeformation(Id tet, Matrix3& DmInv) const;
