@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <mutex>
 
@@ -46,6 +47,87 @@ std::vector<std::vector<LevelSetId>> FragmentBoundaries(const LevelSetId* tets,
     }
   }
   return result;
+}
+
+std::vector<Fragment> MeasureFragments(const double* points, const double* material,
+  const LevelSetId* tets, LevelSetId numberOfTets, const LevelSetId* fragmentOfTet,
+  LevelSetId numberOfFragments, const double* tetDensity, double density)
+{
+  std::vector<Fragment> fragments(numberOfFragments);
+  auto sixVolume = [](const double* x, const LevelSetId* v)
+  {
+    double e[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        e[k][i] = x[3 * v[k + 1] + i] - x[3 * v[0] + i];
+      }
+    }
+    return e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+      e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+      e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+  };
+  for (LevelSetId c = 0; c < numberOfTets; ++c)
+  {
+    Fragment& f = fragments[fragmentOfTet[c]];
+    const LevelSetId* v = &tets[4 * c];
+    const double volume = sixVolume(points, v) / 6.0;
+    const double mass = (tetDensity ? tetDensity[c] : density) * sixVolume(material, v) / 6.0;
+    f.Volume += volume;
+    f.Mass += mass;
+    for (int k = 0; k < 4; ++k)
+    {
+      const double* x = &points[3 * v[k]];
+      for (int i = 0; i < 3; ++i)
+      {
+        f.Centroid[i] += 0.25 * mass * x[i];
+        f.Bounds[2 * i] = std::min(f.Bounds[2 * i], x[i]);
+        f.Bounds[2 * i + 1] = std::max(f.Bounds[2 * i + 1], x[i]);
+      }
+    }
+  }
+  std::vector<std::vector<LevelSetId>> boundaries =
+    FragmentBoundaries(tets, numberOfTets, fragmentOfTet, numberOfFragments);
+  for (std::size_t i = 0; i < fragments.size(); ++i)
+  {
+    Fragment& f = fragments[i];
+    for (double& c : f.Centroid)
+    {
+      c /= f.Mass > 0.0 ? f.Mass : 1.0;
+    }
+    f.Triangles = std::move(boundaries[i]);
+    for (std::size_t t = 0; t < f.Triangles.size(); t += 3)
+    {
+      const double* a = &points[3 * f.Triangles[t]];
+      const double* b = &points[3 * f.Triangles[t + 1]];
+      const double* c = &points[3 * f.Triangles[t + 2]];
+      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+      f.Area += 0.5 *
+        std::sqrt(std::pow(u[1] * w[2] - u[2] * w[1], 2) + std::pow(u[2] * w[0] - u[0] * w[2], 2) +
+          std::pow(u[0] * w[1] - u[1] * w[0], 2));
+    }
+  }
+  return fragments;
+}
+
+double FragmentVoxelSize(const Fragment& f, double absolute, double relative)
+{
+  if (absolute > 0.0)
+  {
+    return absolute;
+  }
+  const double dx = f.Bounds[1] - f.Bounds[0], dy = f.Bounds[3] - f.Bounds[2],
+               dz = f.Bounds[5] - f.Bounds[4];
+  return relative * std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+bool TooSmall(const Fragment& f, double h)
+{
+  const double extent =
+    std::max({ f.Bounds[1] - f.Bounds[0], f.Bounds[3] - f.Bounds[2], f.Bounds[5] - f.Bounds[4] });
+  return f.Triangles.empty() || !(h > 0.0) || extent < h;
 }
 
 double EstimateNarrowBandVoxels(double area, double voxelSize, double halfBandVoxels)

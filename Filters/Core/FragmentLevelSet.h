@@ -18,6 +18,32 @@ using LevelSetId = std::int64_t;
 std::vector<std::vector<LevelSetId>> FragmentBoundaries(const LevelSetId* tets,
   LevelSetId numberOfTets, const LevelSetId* fragmentOfTet, LevelSetId numberOfFragments);
 
+// A fragment of a tet mesh: its boundary triangles (outward, ids into the points) and its
+// measures in the configuration of those points.
+struct Fragment
+{
+  LevelSetId Id = 0;                 // the caller's id (e.g. VTK's FragmentId value)
+  std::vector<LevelSetId> Triangles; // boundary
+  double Volume = 0.0;               // in the given (deformed) configuration
+  double Mass = 0.0;                 // density x material volume
+  double Centroid[3] = { 0, 0, 0 };  // mass weighted
+  double Bounds[6] = { 1e300, -1e300, 1e300, -1e300, 1e300, -1e300 };
+  double Area = 0.0;
+};
+
+// Every fragment's boundary, volume, area and bounds at `points` (3 per point), its mass from
+// the material volume at `material` times the tet's density (tetDensity per tet, or `density`
+// for all when null). fragmentOfTet: 0 .. numberOfFragments-1; the Ids stay 0.
+std::vector<Fragment> MeasureFragments(const double* points, const double* material,
+  const LevelSetId* tets, LevelSetId numberOfTets, const LevelSetId* fragmentOfTet,
+  LevelSetId numberOfFragments, const double* tetDensity, double density);
+
+// The voxel size of a fragment: absolute when given, else relative to its bounding diagonal.
+double FragmentVoxelSize(const Fragment& f, double absolute, double relative);
+
+// Whether a fragment is too small for a level set at voxel size h (or has no surface).
+bool TooSmall(const Fragment& f, double h);
+
 // Narrow-band voxels a surface of this area needs: area / voxel^2 * 2 * half band.
 double EstimateNarrowBandVoxels(double area, double voxelSize, double halfBandVoxels);
 

@@ -1,6 +1,7 @@
 // Fragment level sets: the boundary of a cube of 6 tets is its 12 surface triangles; its
 // level set holds the cube's volume within 2 % at a fine voxel, the smooth surface's area
-// approaches 6 as the voxel shrinks, and two fragments get two boundaries.
+// approaches 6 as the voxel shrinks, and two fragments get two boundaries; the fragments'
+// volumes, masses, areas and centroids are the cubes'.
 #include "FragmentLevelSet.h"
 #include "KernelTest.h"
 
@@ -69,6 +70,37 @@ int main()
     }
   }
   const auto boundaries = fracture::FragmentBoundaries(tets.data(), 12, fragment.data(), 2);
+  // The measures of the two cubes, the second stretched to twice its length in x (its
+  // material cube unchanged): volumes 1 and 2, masses density x 1, areas 6 and 10, centroids
+  // at the cubes' centres, bounds the cubes'.
+  {
+    std::vector<double> stretched = points;
+    for (std::size_t i = 24; i < stretched.size(); i += 3)
+    {
+      stretched[i] = 2.0 + 2.0 * (stretched[i] - 2.0);
+    }
+    std::vector<double> density(12, 3.0);
+    std::fill(density.begin() + 6, density.end(), 5.0);
+    const auto measured = fracture::MeasureFragments(
+      stretched.data(), points.data(), tets.data(), 12, fragment.data(), 2, density.data(), 0.0);
+    FRACTURE_CHECK(measured.size() == 2);
+    FRACTURE_CHECK_NEAR(measured[0].Volume, 1.0, 1e-12);
+    FRACTURE_CHECK_NEAR(measured[1].Volume, 2.0, 1e-12);
+    FRACTURE_CHECK_NEAR(measured[0].Mass, 3.0, 1e-12);
+    FRACTURE_CHECK_NEAR(measured[1].Mass, 5.0, 1e-12);
+    FRACTURE_CHECK_NEAR(measured[0].Area, 6.0, 1e-12);
+    FRACTURE_CHECK_NEAR(measured[1].Area, 10.0, 1e-12);
+    FRACTURE_CHECK_NEAR(measured[1].Centroid[0], 3.0, 1e-12);
+    FRACTURE_CHECK_NEAR(measured[1].Centroid[1], 0.5, 1e-12);
+    FRACTURE_CHECK_NEAR(measured[1].Bounds[1], 4.0, 1e-12);
+    FRACTURE_CHECK(measured[1].Triangles.size() == 3 * 12);
+    const auto uniform = fracture::MeasureFragments(
+      points.data(), points.data(), tets.data(), 12, fragment.data(), 2, nullptr, 7.0);
+    FRACTURE_CHECK_NEAR(uniform[1].Mass, 7.0, 1e-12);
+    FRACTURE_CHECK_NEAR(
+      fracture::FragmentVoxelSize(uniform[0], 0.0, 0.1), 0.1 * std::sqrt(3.0), 1e-12);
+    FRACTURE_CHECK(!fracture::TooSmall(uniform[0], 0.5) && fracture::TooSmall(uniform[0], 1.5));
+  }
   // Turn the cubes 20 degrees about (1, 1, 1) so that no face lines up with the voxels.
   {
     const double a = 20.0 * M_PI / 180.0, c = std::cos(a), s = std::sin(a), k = 1 / std::sqrt(3.0);
