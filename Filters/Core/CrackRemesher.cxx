@@ -37,6 +37,16 @@ void Bisect(std::vector<Tet>& pieces, const CutEdge& cut)
   }
 }
 
+// Cuts in the global order (by end points), each edge once.
+void SortUnique(std::vector<CutEdge>& cuts)
+{
+  std::sort(cuts.begin(), cuts.end(),
+    [](const CutEdge& x, const CutEdge& y) { return x.A != y.A ? x.A < y.A : x.B < y.B; });
+  cuts.erase(std::unique(cuts.begin(), cuts.end(),
+               [](const CutEdge& x, const CutEdge& y) { return x.A == y.A && x.B == y.B; }),
+    cuts.end());
+}
+
 // The faces of tet (v0, v1, v2, v3), each oriented outward for a positive tet.
 const int FaceVertices[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
 
@@ -509,7 +519,16 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
 std::vector<detail::CutEdge> CrackRemesher::PlanCuts(
   Id node, const std::vector<Id>& star, std::unordered_map<Id, double>& distance) const
 {
-  // Cut edges: vertex pairs of the star's tets on opposite sides, in a global order.
+  std::vector<CutEdge> cuts = this->DirectCuts(node, star, distance);
+  this->ShareCrackParameters(cuts);
+  this->AddTwinCuts(cuts);
+  SortUnique(cuts);
+  return cuts;
+}
+
+std::vector<detail::CutEdge> CrackRemesher::DirectCuts(
+  Id node, const std::vector<Id>& star, std::unordered_map<Id, double>& distance) const
+{
   std::vector<CutEdge> cuts;
   for (Id t : star)
   {
@@ -526,18 +545,12 @@ std::vector<detail::CutEdge> CrackRemesher::PlanCuts(
       }
     }
   }
-  auto sortUnique = [&cuts]()
-  {
-    std::sort(cuts.begin(), cuts.end(),
-      [](const CutEdge& x, const CutEdge& y) { return x.A != y.A ? x.A < y.A : x.B < y.B; });
-    cuts.erase(std::unique(cuts.begin(), cuts.end(),
-                 [](const CutEdge& x, const CutEdge& y) { return x.A == y.A && x.B == y.B; }),
-      cuts.end());
-  };
-  sortUnique();
-  // Both sides of an old crack can be cut directly (its front runs through the star): their
-  // points become one canonical point, so they must share one edge parameter, although the
-  // opened crack puts the two sides at different world distances.
+  SortUnique(cuts);
+  return cuts;
+}
+
+void CrackRemesher::ShareCrackParameters(std::vector<detail::CutEdge>& cuts) const
+{
   std::vector<std::pair<std::pair<Id, Id>, double>> parameterOfEdge; // from lower canonical end
   for (CutEdge& cut : cuts)
   {
@@ -558,8 +571,10 @@ std::vector<detail::CutEdge> CrackRemesher::PlanCuts(
       cut.T = flip ? 1.0 - known->second : known->second;
     }
   }
-  // A cut edge on a crack face has a twin edge on the crack's other side (the same canonical
-  // end points): cut it too, at the same place, so the two sides stay face to face.
+}
+
+void CrackRemesher::AddTwinCuts(std::vector<detail::CutEdge>& cuts) const
+{
   const std::size_t direct = cuts.size();
   for (std::size_t c = 0; c < direct; ++c)
   {
@@ -588,9 +603,6 @@ std::vector<detail::CutEdge> CrackRemesher::PlanCuts(
       }
     }
   }
-  sortUnique();
-
-  return cuts;
 }
 
 double CrackRemesher::WorstCutScore(Id node, const std::vector<Id>& star,

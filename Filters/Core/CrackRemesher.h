@@ -152,6 +152,17 @@ private:
   // where, shared by the two sides of an old crack, and their twin edges on its other side.
   std::vector<detail::CutEdge> PlanCuts(
     Id node, const std::vector<Id>& star, std::unordered_map<Id, double>& distance) const;
+  // Cut edges: vertex pairs of the star's tets on opposite sides, in a global order.
+  std::vector<detail::CutEdge> DirectCuts(
+    Id node, const std::vector<Id>& star, std::unordered_map<Id, double>& distance) const;
+  // Both sides of an old crack can be cut directly (its front runs through the star): their
+  // points become one canonical point, so they must share one edge parameter, although the
+  // opened crack puts the two sides at different world distances.
+  void ShareCrackParameters(std::vector<detail::CutEdge>& cuts) const;
+  // A cut edge on a crack face has a twin edge on the crack's other side (the same canonical
+  // end points): cut it too, at the same place, so the two sides stay face to face. Appended
+  // unsorted.
+  void AddTwinCuts(std::vector<detail::CutEdge>& cuts) const;
   // The worst score of the tets a cut with these (snapped) distances would make: the least
   // of quality / MinimumQuality and size / (MinimumSize * ReferenceSize); >= 1 meets both.
   double WorstCutScore(Id node, const std::vector<Id>& star,
