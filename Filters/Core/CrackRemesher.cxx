@@ -400,10 +400,16 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
   this->Reshaped.clear();
 
   std::vector<CutEdge> cuts = this->PlanCuts(node, star, distance);
+  TetCuts tetCuts = this->AddCutPoints(star, cuts, distance);
+  this->BisectCutTets(cuts, tetCuts);
+  this->Separate(node, cuts, distance);
+  return true;
+}
 
-  // New points; an edge whose tets all hold the node lies on the surface: two points.
-  // Points on twin edges share one canonical point.
-  std::vector<std::pair<Id, std::size_t>> tetCuts; // (tet, cut index)
+CrackRemesher::TetCuts CrackRemesher::AddCutPoints(const std::vector<Id>& star,
+  std::vector<detail::CutEdge>& cuts, std::unordered_map<Id, double>& distance)
+{
+  TetCuts tetCuts;
   std::vector<std::pair<std::pair<Id, Id>, Id>> canonicalOfEdge;
   for (std::size_t c = 0; c < cuts.size(); ++c)
   {
@@ -439,9 +445,11 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
       distance[cut.Twin] = 0.0;
     }
   }
+  return tetCuts;
+}
 
-  // Bisect every tet holding cut edges, edge after edge in one global order: by canonical
-  // point, so that the two sides of an old crack triangulate their faces alike.
+void CrackRemesher::BisectCutTets(const std::vector<detail::CutEdge>& cuts, TetCuts& tetCuts)
+{
   std::sort(tetCuts.begin(), tetCuts.end(),
     [&](const auto& x, const auto& y)
     {
@@ -464,26 +472,33 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
     {
       Bisect(pieces, cuts[tetCuts[i].second]);
     }
-    for (int k = 0; k < 4; ++k)
-    {
-      std::vector<Id>& list = this->PointTets[this->Connectivity[4 * t + k]];
-      list.erase(std::find(list.begin(), list.end(), t));
-    }
-    std::copy(pieces[0].begin(), pieces[0].end(), &this->Connectivity[4 * t]);
-    this->Reshaped.push_back(t);
-    for (int k = 0; k < 4; ++k)
-    {
-      this->PointTets[pieces[0][k]].push_back(t);
-    }
-    for (std::size_t p = 1; p < pieces.size(); ++p)
-    {
-      this->Reshaped.push_back(this->GetNumberOfTets());
-      this->AddTet(pieces[p].data(), this->Parents[t]);
-    }
+    this->ReplaceTet(t, pieces);
   }
+}
 
-  // Separate: the node's tets on the minus side take its copy (and the surface edges'
-  // second points).
+void CrackRemesher::ReplaceTet(Id t, const std::vector<std::array<Id, 4>>& pieces)
+{
+  for (int k = 0; k < 4; ++k)
+  {
+    std::vector<Id>& list = this->PointTets[this->Connectivity[4 * t + k]];
+    list.erase(std::find(list.begin(), list.end(), t));
+  }
+  std::copy(pieces[0].begin(), pieces[0].end(), &this->Connectivity[4 * t]);
+  this->Reshaped.push_back(t);
+  for (int k = 0; k < 4; ++k)
+  {
+    this->PointTets[pieces[0][k]].push_back(t);
+  }
+  for (std::size_t p = 1; p < pieces.size(); ++p)
+  {
+    this->Reshaped.push_back(this->GetNumberOfTets());
+    this->AddTet(pieces[p].data(), this->Parents[t]);
+  }
+}
+
+void CrackRemesher::Separate(
+  Id node, const std::vector<detail::CutEdge>& cuts, std::unordered_map<Id, double>& distance)
+{
   const Id copy = this->AddPoint({ node, -1, 0.0 }, this->Canonical[node]);
   const std::vector<Id> around = this->PointTets[node];
   for (Id t : around)
@@ -513,7 +528,6 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
       }
     }
   }
-  return true;
 }
 
 std::vector<detail::CutEdge> CrackRemesher::PlanCuts(

@@ -31,6 +31,7 @@
 #include <array>
 #include <cstdint>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace fracture
@@ -148,6 +149,8 @@ private:
   Id AddPoint(const PointOrigin& origin, Id canonical);
   void AddTet(const Id* v, Id parent);
   void ReplaceVertex(Id tet, Id from, Id to);
+  // The tet becomes the first piece, the others new tets of its parent; all are reshaped.
+  void ReplaceTet(Id t, const std::vector<std::array<Id, 4>>& pieces);
   // The edges a cut with these (snapped) distances crosses, sorted, with the parameter
   // where, shared by the two sides of an old crack, and their twin edges on its other side.
   std::vector<detail::CutEdge> PlanCuts(
@@ -167,6 +170,20 @@ private:
   // of quality / MinimumQuality and size / (MinimumSize * ReferenceSize); >= 1 meets both.
   double WorstCutScore(Id node, const std::vector<Id>& star,
     std::unordered_map<Id, double>& distance, const SplitOptions& options) const;
+
+  // Split's steps after the snap is chosen.
+  using TetCuts = std::vector<std::pair<Id, std::size_t>>; // (tet, cut index)
+  // New points; an edge whose tets all hold the node lies on the surface: two points.
+  // Points on twin edges share one canonical point. Returns the tets holding each cut.
+  TetCuts AddCutPoints(const std::vector<Id>& star, std::vector<detail::CutEdge>& cuts,
+    std::unordered_map<Id, double>& distance);
+  // Bisect every tet holding cut edges, edge after edge in one global order: by canonical
+  // point, so that the two sides of an old crack triangulate their faces alike.
+  void BisectCutTets(const std::vector<detail::CutEdge>& cuts, TetCuts& tetCuts);
+  // Separate: the node's tets on the minus side take its copy (and the surface edges'
+  // second points).
+  void Separate(
+    Id node, const std::vector<detail::CutEdge>& cuts, std::unordered_map<Id, double>& distance);
 
   std::vector<double> Material, World;
   std::vector<Id> Connectivity, Parents, Canonical, Reshaped;
