@@ -110,6 +110,29 @@ double ShapeQuality(const double* const p[4])
   return longest > 0.0 ? size / longest : 0.0;
 }
 
+// Two directions in the plane: u, any unit vector normal to n, and w = n x u.
+void InPlaneDirections(const double normal[3], double u[3], double w[3])
+{
+  const int axis = std::abs(normal[0]) < 0.6 ? 0 : (std::abs(normal[1]) < 0.6 ? 1 : 2);
+  u[0] = u[1] = u[2] = 0.0;
+  u[axis] = 1.0;
+  const double along = u[0] * normal[0] + u[1] * normal[1] + u[2] * normal[2];
+  double length = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    u[i] -= along * normal[i];
+    length += u[i] * u[i];
+  }
+  length = std::sqrt(length);
+  for (int i = 0; i < 3; ++i)
+  {
+    u[i] /= length;
+  }
+  w[0] = normal[1] * u[2] - normal[2] * u[1];
+  w[1] = normal[2] * u[0] - normal[0] * u[2];
+  w[2] = normal[0] * u[1] - normal[1] * u[0];
+}
+
 Id FindRoot(std::vector<Id>& parent, Id i)
 {
   while (parent[i] != i)
@@ -246,163 +269,203 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
     return false;
   }
   std::sort(star.begin(), star.end());
-  const double* xn = &this->World[3 * node];
-
-  // Signed distances to the plane of the star's vertices, snapped to 0 near the plane.
   std::unordered_map<Id, double> distance;
-  double meanEdge = 0.0;
-  for (Id t : star)
+  if (!this->ChooseSnap(node, star, normal, options, distance))
   {
-    for (int k = 0; k < 4; ++k)
-    {
-      const Id v = this->Connectivity[4 * t + k];
-      if (v != node && distance.emplace(v, 0.0).second)
-      {
-        const double* xv = &this->World[3 * v];
-        meanEdge += std::sqrt((xv[0] - xn[0]) * (xv[0] - xn[0]) +
-          (xv[1] - xn[1]) * (xv[1] - xn[1]) + (xv[2] - xn[2]) * (xv[2] - xn[2]));
-      }
-    }
-  }
-  meanEdge /= static_cast<double>(distance.size());
-  // Signed distances snapped with a given snap distance (relative): a vertex near the plane
-  // lies on it, and so does the nearer end of an edge the plane would cut too near that end.
-  std::unordered_map<Id, double> snapped;
-  const double sinSnap = std::sin(options.SnapAngle);
-  // Calls f(a, b) for every edge of the star's tets that does not touch the node and that
-  // the plane crosses (its ends on opposite sides).
-  auto forEachCrossingEdge = [&](auto&& f)
-  {
-    for (Id t : star)
-    {
-      const Id* v = &this->Connectivity[4 * t];
-      for (int i = 0; i < 4; ++i)
-      {
-        for (int j = i + 1; j < 4; ++j)
-        {
-          if (v[i] != node && v[j] != node && distance[v[i]] * distance[v[j]] < 0.0)
-          {
-            f(std::min(v[i], v[j]), std::max(v[i], v[j]));
-          }
-        }
-      }
-    }
-  };
-  double plane[3] = { normal[0], normal[1], normal[2] }; // the plane being tried
-  auto snap = [&](double snapDistance)
-  {
-    for (auto& [v, d] : distance)
-    {
-      const double* xv = &this->World[3 * v];
-      const double e[3] = { xv[0] - xn[0], xv[1] - xn[1], xv[2] - xn[2] };
-      d = plane[0] * e[0] + plane[1] * e[1] + plane[2] * e[2];
-      const double length = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-      if (std::abs(d) <= snapDistance * meanEdge || std::abs(d) <= sinSnap * length)
-      {
-        d = 0.0;
-      }
-    }
-    // Until every cut edge is cut within [snapDistance, 1 - snapDistance] of its length.
-    for (bool changed = true; changed;)
-    {
-      changed = false;
-      forEachCrossingEdge(
-        [&](Id a, Id b)
-        {
-          double& da = distance[a];
-          double& db = distance[b];
-          const double s = da / (da - db); // where the edge is cut, from a
-          if (s < snapDistance || s > 1.0 - snapDistance)
-          {
-            (s < 0.5 ? da : db) = 0.0;
-            changed = true;
-          }
-        });
-    }
-    bool plus = false, minus = false;
-    for (const auto& vd : distance)
-    {
-      plus |= vd.second > 0.0;
-      minus |= vd.second < 0.0;
-    }
-    return plus && minus;
-  };
-  // Quality-aware snapping: the smallest snap distance (from options.SnapDistance up) whose
-  // cut leaves no tet below options.MinimumQuality or options.MinimumSize (see CutScore);
-  // failing that, the same with the plane turned by the snap angle towards each of four
-  // directions; else the cut whose worst tet is best.
-  double bestScore = -1.0;
-  auto sweep = [&]()
-  {
-    for (double snapDistance = options.SnapDistance;; snapDistance += 0.1)
-    {
-      snapDistance = std::min(snapDistance, options.MaximumSnapDistance);
-      if (snap(snapDistance))
-      {
-        const double score = this->WorstCutScore(node, star, distance, options);
-        if (score > bestScore)
-        {
-          bestScore = score;
-          snapped = distance;
-        }
-        if (score >= 1.0)
-        {
-          return true;
-        }
-      }
-      if (snapDistance >= options.MaximumSnapDistance)
-      {
-        return false;
-      }
-    }
-  };
-  if (!sweep() && options.SnapAngle > 0.0)
-  {
-    // Two directions in the plane: u, any unit vector normal to n, and w = n x u.
-    const int axis = std::abs(normal[0]) < 0.6 ? 0 : (std::abs(normal[1]) < 0.6 ? 1 : 2);
-    double u[3] = { 0.0, 0.0, 0.0 };
-    u[axis] = 1.0;
-    const double along = u[0] * normal[0] + u[1] * normal[1] + u[2] * normal[2];
-    double length = 0.0;
-    for (int i = 0; i < 3; ++i)
-    {
-      u[i] -= along * normal[i];
-      length += u[i] * u[i];
-    }
-    length = std::sqrt(length);
-    for (double& c : u)
-    {
-      c /= length;
-    }
-    const double w[3] = { normal[1] * u[2] - normal[2] * u[1], normal[2] * u[0] - normal[0] * u[2],
-      normal[0] * u[1] - normal[1] * u[0] };
-    const double c = std::cos(options.SnapAngle), s = std::sin(options.SnapAngle);
-    const double turns[4][2] = { { s, 0.0 }, { -s, 0.0 }, { 0.0, s }, { 0.0, -s } };
-    for (const auto& turn : turns)
-    {
-      for (int i = 0; i < 3; ++i)
-      {
-        plane[i] = c * normal[i] + turn[0] * u[i] + turn[1] * w[i];
-      }
-      if (sweep())
-      {
-        break;
-      }
-    }
-  }
-  if (bestScore < options.RefuseScore)
-  {
-    // Every snap leaves all of the node's tets on one side (-1), or makes a tet so thin or
-    // small that it would be removed or set the step of the whole mesh: no split now.
     return false;
   }
-  distance = std::move(snapped);
   this->Reshaped.clear();
 
   std::vector<CutEdge> cuts = this->PlanCuts(node, star, distance);
   TetCuts tetCuts = this->AddCutPoints(star, cuts, distance);
   this->BisectCutTets(cuts, tetCuts);
   this->Separate(node, cuts, distance);
+  return true;
+}
+
+// Split's search for the snap, and the plane, whose cut leaves the best tets: the star's
+// vertices with their snapped signed distances to the plane being tried, and the best yet.
+struct CrackRemesher::SnapSearch
+{
+  SnapSearch(const CrackRemesher& mesh, Id node, const std::vector<Id>& star,
+    const double normal[3], const SplitOptions& options);
+  // Calls f(a, b) for every edge of the star's tets that does not touch the node and that
+  // the plane crosses (its ends on opposite sides).
+  template <typename F>
+  void ForEachCrossingEdge(F&& f);
+  // Signed distances snapped with a given snap distance (relative): a vertex near the plane
+  // lies on it, and so does the nearer end of an edge the plane would cut too near that end.
+  // False when they leave all of the node's tets on one side.
+  bool Snap(double snapDistance);
+  // The snap distances from options.SnapDistance up to options.MaximumSnapDistance, keeping
+  // the best; true at the first whose cut leaves no tet below the bounds.
+  bool Sweep();
+  // The same with the plane turned by the snap angle towards each of four directions, until
+  // one sweep succeeds.
+  void SweepTurnedPlanes(const double normal[3]);
+
+  const CrackRemesher& Mesh;
+  const Id Node;
+  const std::vector<Id>& Star;
+  const SplitOptions& Options;
+  const double* Xn; // the node's world position
+  const double SinSnap;
+  double MeanEdge = 0.0;
+  double Plane[3];                         // the plane being tried
+  std::unordered_map<Id, double> Distance; // of the snap being tried
+  std::unordered_map<Id, double> Snapped;  // of the best snap yet
+  double BestScore = -1.0;                 // its WorstCutScore; -1: none splits the star
+};
+
+CrackRemesher::SnapSearch::SnapSearch(const CrackRemesher& mesh, Id node,
+  const std::vector<Id>& star, const double normal[3], const SplitOptions& options)
+  : Mesh(mesh)
+  , Node(node)
+  , Star(star)
+  , Options(options)
+  , Xn(&mesh.World[3 * node])
+  , SinSnap(std::sin(options.SnapAngle))
+  , Plane{ normal[0], normal[1], normal[2] }
+{
+  const double* xn = this->Xn;
+  for (Id t : star)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const Id v = mesh.Connectivity[4 * t + k];
+      if (v != node && this->Distance.emplace(v, 0.0).second)
+      {
+        const double* xv = &mesh.World[3 * v];
+        this->MeanEdge += std::sqrt((xv[0] - xn[0]) * (xv[0] - xn[0]) +
+          (xv[1] - xn[1]) * (xv[1] - xn[1]) + (xv[2] - xn[2]) * (xv[2] - xn[2]));
+      }
+    }
+  }
+  this->MeanEdge /= static_cast<double>(this->Distance.size());
+}
+
+template <typename F>
+void CrackRemesher::SnapSearch::ForEachCrossingEdge(F&& f)
+{
+  std::unordered_map<Id, double>& distance = this->Distance;
+  for (Id t : this->Star)
+  {
+    const Id* v = &this->Mesh.Connectivity[4 * t];
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        if (v[i] != this->Node && v[j] != this->Node && distance[v[i]] * distance[v[j]] < 0.0)
+        {
+          f(std::min(v[i], v[j]), std::max(v[i], v[j]));
+        }
+      }
+    }
+  }
+}
+
+bool CrackRemesher::SnapSearch::Snap(double snapDistance)
+{
+  const double* xn = this->Xn;
+  const double* plane = this->Plane;
+  for (auto& [v, d] : this->Distance)
+  {
+    const double* xv = &this->Mesh.World[3 * v];
+    const double e[3] = { xv[0] - xn[0], xv[1] - xn[1], xv[2] - xn[2] };
+    d = plane[0] * e[0] + plane[1] * e[1] + plane[2] * e[2];
+    const double length = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    if (std::abs(d) <= snapDistance * this->MeanEdge || std::abs(d) <= this->SinSnap * length)
+    {
+      d = 0.0;
+    }
+  }
+  // Until every cut edge is cut within [snapDistance, 1 - snapDistance] of its length.
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    this->ForEachCrossingEdge(
+      [&](Id a, Id b)
+      {
+        double& da = this->Distance[a];
+        double& db = this->Distance[b];
+        const double s = da / (da - db); // where the edge is cut, from a
+        if (s < snapDistance || s > 1.0 - snapDistance)
+        {
+          (s < 0.5 ? da : db) = 0.0;
+          changed = true;
+        }
+      });
+  }
+  bool plus = false, minus = false;
+  for (const auto& vd : this->Distance)
+  {
+    plus |= vd.second > 0.0;
+    minus |= vd.second < 0.0;
+  }
+  return plus && minus;
+}
+
+bool CrackRemesher::SnapSearch::Sweep()
+{
+  const SplitOptions& options = this->Options;
+  for (double snapDistance = options.SnapDistance;; snapDistance += 0.1)
+  {
+    snapDistance = std::min(snapDistance, options.MaximumSnapDistance);
+    if (this->Snap(snapDistance))
+    {
+      const double score =
+        this->Mesh.WorstCutScore(this->Node, this->Star, this->Distance, options);
+      if (score > this->BestScore)
+      {
+        this->BestScore = score;
+        this->Snapped = this->Distance;
+      }
+      if (score >= 1.0)
+      {
+        return true;
+      }
+    }
+    if (snapDistance >= options.MaximumSnapDistance)
+    {
+      return false;
+    }
+  }
+}
+
+void CrackRemesher::SnapSearch::SweepTurnedPlanes(const double normal[3])
+{
+  double u[3], w[3];
+  InPlaneDirections(normal, u, w);
+  const double c = std::cos(this->Options.SnapAngle), s = std::sin(this->Options.SnapAngle);
+  const double turns[4][2] = { { s, 0.0 }, { -s, 0.0 }, { 0.0, s }, { 0.0, -s } };
+  for (const auto& turn : turns)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      this->Plane[i] = c * normal[i] + turn[0] * u[i] + turn[1] * w[i];
+    }
+    if (this->Sweep())
+    {
+      break;
+    }
+  }
+}
+
+bool CrackRemesher::ChooseSnap(Id node, const std::vector<Id>& star, const double normal[3],
+  const SplitOptions& options, std::unordered_map<Id, double>& distance) const
+{
+  SnapSearch search(*this, node, star, normal, options);
+  if (!search.Sweep() && options.SnapAngle > 0.0)
+  {
+    search.SweepTurnedPlanes(normal);
+  }
+  if (search.BestScore < options.RefuseScore)
+  {
+    // Every snap leaves all of the node's tets on one side (-1), or makes a tet so thin or
+    // small that it would be removed or set the step of the whole mesh: no split now.
+    return false;
+  }
+  distance = std::move(search.Snapped);
   return true;
 }
 

@@ -171,7 +171,15 @@ private:
   double WorstCutScore(Id node, const std::vector<Id>& star,
     std::unordered_map<Id, double>& distance, const SplitOptions& options) const;
 
-  // Split's steps after the snap is chosen.
+  // Split's steps. Signed distances to the plane of the star's vertices, snapped to 0 near
+  // the plane. Quality-aware snapping: the smallest snap distance (from
+  // options.SnapDistance up) whose cut leaves no tet below options.MinimumQuality or
+  // options.MinimumSize (see WorstCutScore); failing that, the same with the plane turned by
+  // the snap angle towards each of four directions; else the cut whose worst tet is best.
+  // False, the split refused, when that is below options.RefuseScore.
+  struct SnapSearch;
+  bool ChooseSnap(Id node, const std::vector<Id>& star, const double normal[3],
+    const SplitOptions& options, std::unordered_map<Id, double>& distance) const;
   using TetCuts = std::vector<std::pair<Id, std::size_t>>; // (tet, cut index)
   // New points; an edge whose tets all hold the node lies on the surface: two points.
   // Points on twin edges share one canonical point. Returns the tets holding each cut.
