@@ -110,6 +110,26 @@ double ShapeQuality(const double* const p[4])
   return longest > 0.0 ? size / longest : 0.0;
 }
 
+// A tet's score against the bounds of options: the least of quality / MinimumQuality and
+// size / (MinimumSize * referenceSize). Each requirement met scores >= 1; a tet that is both
+// small and thin scores its worse.
+double CutTetScore(
+  const double* const corners[4], const SplitOptions& options, double referenceSize)
+{
+  double size, longest;
+  SizeAndLongestEdge(corners, size, longest);
+  double score = std::numeric_limits<double>::infinity();
+  if (options.MinimumQuality > 0.0)
+  {
+    score = longest > 0.0 ? size / longest / options.MinimumQuality : 0.0;
+  }
+  if (options.MinimumSize > 0.0 && referenceSize > 0.0)
+  {
+    score = std::min(score, size / (options.MinimumSize * referenceSize));
+  }
+  return score;
+}
+
 // Two directions in the plane: u, any unit vector normal to n, and w = n x u.
 void InPlaneDirections(const double normal[3], double u[3], double w[3])
 {
@@ -141,6 +161,25 @@ Id FindRoot(std::vector<Id>& parent, Id i)
     i = parent[i];
   }
   return i;
+}
+
+// The fragments of the union-find forest of tets, numbered in tet order; returns how many.
+Id NumberFragments(std::vector<Id>& parent, std::vector<Id>& fragmentOfTet)
+{
+  const Id n = static_cast<Id>(parent.size());
+  Id count = 0;
+  fragmentOfTet.assign(n, -1);
+  std::vector<Id> fragmentOfRoot(n, -1);
+  for (Id t = 0; t < n; ++t)
+  {
+    const Id root = FindRoot(parent, t);
+    if (fragmentOfRoot[root] < 0)
+    {
+      fragmentOfRoot[root] = count++;
+    }
+    fragmentOfTet[t] = fragmentOfRoot[root];
+  }
+  return count;
 }
 }
 
@@ -744,19 +783,7 @@ double CrackRemesher::WorstCutScore(Id node, const std::vector<Id>& star,
     {
       const double* corners[4] = { position(piece[0]), position(piece[1]), position(piece[2]),
         position(piece[3]) };
-      double size, longest;
-      SizeAndLongestEdge(corners, size, longest);
-      // Each requirement met scores >= 1; a tet that is both small and thin scores its worse.
-      double score = std::numeric_limits<double>::infinity();
-      if (options.MinimumQuality > 0.0)
-      {
-        score = longest > 0.0 ? size / longest / options.MinimumQuality : 0.0;
-      }
-      if (options.MinimumSize > 0.0 && this->ReferenceSize > 0.0)
-      {
-        score = std::min(score, size / (options.MinimumSize * this->ReferenceSize));
-      }
-      worst = std::min(worst, score);
+      worst = std::min(worst, CutTetScore(corners, options, this->ReferenceSize));
     }
   }
   return worst;
@@ -882,21 +909,7 @@ Id CrackRemesher::ComputeSurface(std::vector<Id>* faces, std::vector<char>* isCr
     }
     i = j;
   }
-  Id count = 0;
-  if (fragmentOfTet)
-  {
-    fragmentOfTet->assign(n, -1);
-    std::vector<Id> fragmentOfRoot(n, -1);
-    for (Id t = 0; t < n; ++t)
-    {
-      const Id root = FindRoot(parent, t);
-      if (fragmentOfRoot[root] < 0)
-      {
-        fragmentOfRoot[root] = count++;
-      }
-      (*fragmentOfTet)[t] = fragmentOfRoot[root];
-    }
-  }
+  const Id count = fragmentOfTet ? NumberFragments(parent, *fragmentOfTet) : 0;
   if (!faces)
   {
     return count;
