@@ -31,6 +31,7 @@
 #include <array>
 #include <cstdint>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace fracture
@@ -148,14 +149,49 @@ private:
   Id AddPoint(const PointOrigin& origin, Id canonical);
   void AddTet(const Id* v, Id parent);
   void ReplaceVertex(Id tet, Id from, Id to);
+  // The tet becomes the first piece, the others new tets of its parent; all are reshaped.
+  void ReplaceTet(Id t, const std::vector<std::array<Id, 4>>& pieces);
   // The edges a cut with these (snapped) distances crosses, sorted, with the parameter
   // where, shared by the two sides of an old crack, and their twin edges on its other side.
   std::vector<detail::CutEdge> PlanCuts(
     Id node, const std::vector<Id>& star, std::unordered_map<Id, double>& distance) const;
+  // Cut edges: vertex pairs of the star's tets on opposite sides, in a global order.
+  std::vector<detail::CutEdge> DirectCuts(
+    Id node, const std::vector<Id>& star, std::unordered_map<Id, double>& distance) const;
+  // Both sides of an old crack can be cut directly (its front runs through the star): their
+  // points become one canonical point, so they must share one edge parameter, although the
+  // opened crack puts the two sides at different world distances.
+  void ShareCrackParameters(std::vector<detail::CutEdge>& cuts) const;
+  // A cut edge on a crack face has a twin edge on the crack's other side (the same canonical
+  // end points): cut it too, at the same place, so the two sides stay face to face. Appended
+  // unsorted.
+  void AddTwinCuts(std::vector<detail::CutEdge>& cuts) const;
   // The worst score of the tets a cut with these (snapped) distances would make: the least
   // of quality / MinimumQuality and size / (MinimumSize * ReferenceSize); >= 1 meets both.
   double WorstCutScore(Id node, const std::vector<Id>& star,
     std::unordered_map<Id, double>& distance, const SplitOptions& options) const;
+
+  // Split's steps. Signed distances to the plane of the star's vertices, snapped to 0 near
+  // the plane. Quality-aware snapping: the smallest snap distance (from
+  // options.SnapDistance up) whose cut leaves no tet below options.MinimumQuality or
+  // options.MinimumSize (see WorstCutScore); failing that, the same with the plane turned by
+  // the snap angle towards each of four directions; else the cut whose worst tet is best.
+  // False, the split refused, when that is below options.RefuseScore.
+  struct SnapSearch;
+  bool ChooseSnap(Id node, const std::vector<Id>& star, const double normal[3],
+    const SplitOptions& options, std::unordered_map<Id, double>& distance) const;
+  using TetCuts = std::vector<std::pair<Id, std::size_t>>; // (tet, cut index)
+  // New points; an edge whose tets all hold the node lies on the surface: two points.
+  // Points on twin edges share one canonical point. Returns the tets holding each cut.
+  TetCuts AddCutPoints(const std::vector<Id>& star, std::vector<detail::CutEdge>& cuts,
+    std::unordered_map<Id, double>& distance);
+  // Bisect every tet holding cut edges, edge after edge in one global order: by canonical
+  // point, so that the two sides of an old crack triangulate their faces alike.
+  void BisectCutTets(const std::vector<detail::CutEdge>& cuts, TetCuts& tetCuts);
+  // Separate: the node's tets on the minus side take its copy (and the surface edges'
+  // second points).
+  void Separate(
+    Id node, const std::vector<detail::CutEdge>& cuts, std::unordered_map<Id, double>& distance);
 
   std::vector<double> Material, World;
   std::vector<Id> Connectivity, Parents, Canonical, Reshaped;
