@@ -69,6 +69,37 @@ bool Barycentric(const V3& q, const V3& a, const V3& b, const V3& c, double w[3]
   return true;
 }
 
+// Runs collect(begin, end, result) over the ranges of [0, count) that parallelFor makes,
+// each range into a result of its own, then visit(result) for every range in the order of
+// their beginnings: whatever the threads and the order they ran in, visit sees the same
+// sequence as one loop would.
+template <typename Result, typename Collect, typename Visit>
+void CollectInRanges(const SurfaceContact::ParallelForFunction& parallelFor, Id count,
+  Collect&& collect, Visit&& visit)
+{
+  struct Range
+  {
+    Id Begin;
+    Result Value;
+  };
+  std::vector<Range> ranges;
+  std::mutex joining;
+  parallelFor(count,
+    [&](Id begin, Id end)
+    {
+      Range range{ begin, {} };
+      collect(begin, end, range.Value);
+      const std::lock_guard<std::mutex> guard(joining);
+      ranges.push_back(std::move(range));
+    });
+  std::sort(
+    ranges.begin(), ranges.end(), [](const Range& a, const Range& b) { return a.Begin < b.Begin; });
+  for (const Range& range : ranges)
+  {
+    visit(range.Value);
+  }
+}
+
 }
 
 void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
@@ -288,17 +319,16 @@ void SurfaceContact::BuildPairs(const std::vector<double>& x)
   // it, that are not its own piece's outer surface nor hold its canonical point, and whose
   // plane it is near (it and they may move by the slack meanwhile).
   // Each range of points lists its pairs apart; the ranges are then joined in order.
-  struct Range
+  struct PairList
   {
-    Id Begin;
     std::vector<Id> Ends, Faces; // per point, the end of its pairs in Faces
   };
-  std::vector<Range> ranges;
-  std::mutex joining;
-  this->ParallelFor(static_cast<Id>(this->Points.size()),
-    [&](Id begin, Id end)
+  this->PairStart.assign(1, 0);
+  this->PairFaces.clear();
+  CollectInRanges<PairList>(
+    this->ParallelFor, static_cast<Id>(this->Points.size()),
+    [&](Id begin, Id end, PairList& range)
     {
-      Range range{ begin, {}, {} };
       range.Ends.reserve(end - begin);
       for (Id i = begin; i < end; ++i)
       {
@@ -324,22 +354,16 @@ void SurfaceContact::BuildPairs(const std::vector<double>& x)
           });
         range.Ends.push_back(static_cast<Id>(range.Faces.size()));
       }
-      const std::lock_guard<std::mutex> guard(joining);
-      ranges.push_back(std::move(range));
-    });
-  std::sort(
-    ranges.begin(), ranges.end(), [](const Range& a, const Range& b) { return a.Begin < b.Begin; });
-  this->PairStart.assign(1, 0);
-  this->PairFaces.clear();
-  for (const Range& range : ranges)
-  {
-    const Id offset = static_cast<Id>(this->PairFaces.size());
-    this->PairFaces.insert(this->PairFaces.end(), range.Faces.begin(), range.Faces.end());
-    for (Id e : range.Ends)
+    },
+    [&](const PairList& range)
     {
-      this->PairStart.push_back(offset + e);
-    }
-  }
+      const Id offset = static_cast<Id>(this->PairFaces.size());
+      this->PairFaces.insert(this->PairFaces.end(), range.Faces.begin(), range.Faces.end());
+      for (Id e : range.Ends)
+      {
+        this->PairStart.push_back(offset + e);
+      }
+    });
 }
 
 // Calls f(point, face, depth, unit outward normal of the face, barycentric weights) for each
@@ -379,17 +403,11 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
   };
   // The search runs per range of points (in parallel); each range keeps its points' contacts
   // in order, and f is then called in point order: the same forces whatever the threads.
-  struct Range
-  {
-    Id Begin;
-    std::vector<std::pair<Id, Candidate>> Hits; // point, its contact
-  };
-  std::vector<Range> ranges;
-  std::mutex joining;
-  this->ParallelFor(static_cast<Id>(this->Points.size()),
-    [&](Id first, Id last)
+  using Hits = std::vector<std::pair<Id, Candidate>>; // point, its contact
+  CollectInRanges<Hits>(
+    this->ParallelFor, static_cast<Id>(this->Points.size()),
+    [&](Id first, Id last, Hits& hits)
     {
-      Range range{ first, {} };
       std::vector<Candidate> candidates;
       for (Id i = first; i < last; ++i)
       {
@@ -480,20 +498,16 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
             }
           }
         }
-        range.Hits.emplace_back(p, *best);
+        hits.emplace_back(p, *best);
       }
-      const std::lock_guard<std::mutex> guard(joining);
-      ranges.push_back(std::move(range));
-    });
-  std::sort(
-    ranges.begin(), ranges.end(), [](const Range& a, const Range& b) { return a.Begin < b.Begin; });
-  for (const Range& range : ranges)
-  {
-    for (const auto& hit : range.Hits)
+    },
+    [&](const Hits& hits)
     {
-      f(hit.first, hit.second.Face, hit.second.Depth, hit.second.Normal, hit.second.W);
-    }
-  }
+      for (const auto& hit : hits)
+      {
+        f(hit.first, hit.second.Face, hit.second.Depth, hit.second.Normal, hit.second.W);
+      }
+    });
 }
 
 double SurfaceContact::DeepestPenetration(const std::vector<double>& x)
