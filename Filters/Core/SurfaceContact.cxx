@@ -259,34 +259,24 @@ void SurfaceContact::BoxTree::Visit(const double q[3], Id skipFragment, F&& f) c
   }
 }
 
-void SurfaceContact::BuildPairs(const std::vector<double>& x)
+// Whether no surface point has moved by more than the slack since the pairs were built: then
+// every triangle is still inside the boxes it was filed under.
+bool SurfaceContact::WithinSlack(const std::vector<double>& x, double slack) const
 {
-  const double slack = 0.1 * this->SmallEdge;
-  if (!(this->SmallEdge > 0.0))
-  {
-    return;
-  }
-  if (!this->PairsStale)
-  {
-    double moved = 0.0;
-    for (std::size_t i = 0; i < this->Points.size(); ++i)
-    {
-      const V3 d = Load(x, this->Points[i]) - Load(this->PairPositions, static_cast<Id>(i));
-      moved = std::max(moved, Dot(d, d));
-    }
-    if (moved <= slack * slack)
-    {
-      return; // every triangle is still inside the boxes it was filed under
-    }
-  }
-  this->PairsStale = false;
-  this->PairPositions.resize(3 * this->Points.size());
+  double moved = 0.0;
   for (std::size_t i = 0; i < this->Points.size(); ++i)
   {
-    std::copy(&x[3 * this->Points[i]], &x[3 * this->Points[i]] + 3, &this->PairPositions[3 * i]);
+    const V3 d = Load(x, this->Points[i]) - Load(this->PairPositions, static_cast<Id>(i));
+    moved = std::max(moved, Dot(d, d));
   }
-  // The triangles' boxes, grown by the deepest tracked penetration and by the slack a point
-  // and a triangle may each move before the next build; then a hierarchy of them.
+  return moved <= slack * slack;
+}
+
+// The triangles' boxes, grown by the deepest tracked penetration and by the slack a point
+// and a triangle may each move before the next build.
+std::vector<SurfaceContact::BoxedFace> SurfaceContact::GrownBoxes(
+  const std::vector<double>& x, double slack) const
+{
   const std::size_t faces = this->Opposite.size();
   std::vector<BoxedFace> boxed(faces);
   for (std::size_t f = 0; f < faces; ++f)
@@ -314,47 +304,68 @@ void SurfaceContact::BuildPairs(const std::vector<double>& x)
       b.Hi[i] = hi;
     }
   }
-  this->Tree.Build(std::move(boxed));
-  // The pairs to test until the next build: per surface point, the triangles whose box holds
-  // it, that are not its own piece's outer surface nor hold its canonical point, and whose
-  // plane it is near (it and they may move by the slack meanwhile).
-  // Each range of points lists its pairs apart; the ranges are then joined in order.
-  struct PairList
+  return boxed;
+}
+
+// The pairs of the surface points [begin, end): per point, the triangles whose box holds it,
+// that are not its own piece's outer surface nor hold its canonical point, and whose plane it
+// is near (it and they may move by the slack meanwhile).
+void SurfaceContact::ListPairs(
+  const std::vector<double>& x, double slack, Id begin, Id end, PairList& range) const
+{
+  range.Ends.reserve(end - begin);
+  for (Id i = begin; i < end; ++i)
   {
-    std::vector<Id> Ends, Faces; // per point, the end of its pairs in Faces
-  };
+    const Id p = this->Points[i];
+    const V3 xp = Load(x, p);
+    const Id own = this->PointFragment[p], c = this->Canonical[p];
+    const double q[3] = { xp.X, xp.Y, xp.Z };
+    this->Tree.Visit(q, own,
+      [&](Id face)
+      {
+        const double* plane = &this->Normals[5 * face];
+        const double d = Dot(xp, V3{ plane[0], plane[1], plane[2] }) - plane[3];
+        if (!(d < 2.0 * slack && -d < plane[4] + 2.0 * slack))
+        {
+          return;
+        }
+        const Id* v = &this->Faces[3 * face];
+        if (this->Canonical[v[0]] != c && this->Canonical[v[1]] != c &&
+          this->Canonical[v[2]] != c && this->Canonical[this->Opposite[face]] != c)
+        {
+          range.Faces.push_back(face);
+        }
+      });
+    range.Ends.push_back(static_cast<Id>(range.Faces.size()));
+  }
+}
+
+void SurfaceContact::BuildPairs(const std::vector<double>& x)
+{
+  const double slack = 0.1 * this->SmallEdge;
+  if (!(this->SmallEdge > 0.0))
+  {
+    return;
+  }
+  if (!this->PairsStale && this->WithinSlack(x, slack))
+  {
+    return; // every triangle is still inside the boxes it was filed under
+  }
+  this->PairsStale = false;
+  this->PairPositions.resize(3 * this->Points.size());
+  for (std::size_t i = 0; i < this->Points.size(); ++i)
+  {
+    std::copy(&x[3 * this->Points[i]], &x[3 * this->Points[i]] + 3, &this->PairPositions[3 * i]);
+  }
+  // The triangles' grown boxes; then a hierarchy of them.
+  this->Tree.Build(this->GrownBoxes(x, slack));
+  // The pairs to test until the next build (ListPairs).
+  // Each range of points lists its pairs apart; the ranges are then joined in order.
   this->PairStart.assign(1, 0);
   this->PairFaces.clear();
   CollectInRanges<PairList>(
     this->ParallelFor, static_cast<Id>(this->Points.size()),
-    [&](Id begin, Id end, PairList& range)
-    {
-      range.Ends.reserve(end - begin);
-      for (Id i = begin; i < end; ++i)
-      {
-        const Id p = this->Points[i];
-        const V3 xp = Load(x, p);
-        const Id own = this->PointFragment[p], c = this->Canonical[p];
-        const double q[3] = { xp.X, xp.Y, xp.Z };
-        this->Tree.Visit(q, own,
-          [&](Id face)
-          {
-            const double* plane = &this->Normals[5 * face];
-            const double d = Dot(xp, V3{ plane[0], plane[1], plane[2] }) - plane[3];
-            if (!(d < 2.0 * slack && -d < plane[4] + 2.0 * slack))
-            {
-              return;
-            }
-            const Id* v = &this->Faces[3 * face];
-            if (this->Canonical[v[0]] != c && this->Canonical[v[1]] != c &&
-              this->Canonical[v[2]] != c && this->Canonical[this->Opposite[face]] != c)
-            {
-              range.Faces.push_back(face);
-            }
-          });
-        range.Ends.push_back(static_cast<Id>(range.Faces.size()));
-      }
-    },
+    [&](Id begin, Id end, PairList& range) { this->ListPairs(x, slack, begin, end, range); },
     [&](const PairList& range)
     {
       const Id offset = static_cast<Id>(this->PairFaces.size());

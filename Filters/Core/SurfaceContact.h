@@ -122,6 +122,15 @@ private:
     std::vector<BoxedFace> Leaves;
   };
   BoxTree Tree;
+  // The steps of BuildPairs (see there).
+  bool WithinSlack(const std::vector<double>& x, double slack) const;
+  std::vector<BoxedFace> GrownBoxes(const std::vector<double>& x, double slack) const;
+  struct PairList
+  {
+    std::vector<Id> Ends, Faces; // per point, the end of its pairs in Faces
+  };
+  void ListPairs(
+    const std::vector<double>& x, double slack, Id begin, Id end, PairList& range) const;
   std::vector<double> PairPositions;    // of the surface points when the pairs were built
   std::vector<Id> PairStart, PairFaces; // per surface point (CSR): the triangles to test
   bool PairsStale = true;
