@@ -69,6 +69,47 @@ bool Barycentric(const V3& q, const V3& a, const V3& b, const V3& c, double w[3]
   return true;
 }
 
+// Whether q lies over triangle (a, b, c), its edges included (a vertex may meet one
+// exactly), with w its barycentric weights there, clamped to the triangle and of sum one.
+bool OverTriangle(const V3& q, const V3& a, const V3& b, const V3& c, double w[3])
+{
+  // In barycentric units: a vertex at a (bent) edge meets both sides.
+  const double edge = -1e-3;
+  if (!Barycentric(q, a, b, c, w) || w[0] < edge || w[1] < edge || w[2] < edge)
+  {
+    return false;
+  }
+  double sum = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    sum += (w[k] = std::max(w[k], 0.0));
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    w[k] /= sum; // weights of one, so that the two sides' forces cancel exactly
+  }
+  return true;
+}
+
+// Whether q, known to be behind face (a, b, c) of the tet (a, b, c, o), is inside that tet:
+// on the inner side of its three other faces too (within 1e-9 smallEdge).
+bool InsideTet(const V3& q, const V3& a, const V3& b, const V3& c, const V3& o, double smallEdge)
+{
+  const V3 corners[3] = { a, b, c };
+  bool inside = true;
+  for (int k = 0; k < 3 && inside; ++k)
+  {
+    const V3& e0 = corners[k];
+    const V3& e1 = corners[(k + 1) % 3];
+    const V3 side = Cross(e1 - e0, o - e0); // a face (e0, e1, o)
+    const V3& other = corners[(k + 2) % 3];
+    const double scale = std::sqrt(Dot(side, side));
+    inside = Dot(side, other - e0) >= 0.0 ? Dot(side, q - e0) >= -1e-9 * smallEdge * scale
+                                          : Dot(side, q - e0) <= 1e-9 * smallEdge * scale;
+  }
+  return inside;
+}
+
 // Runs collect(begin, end, result) over the ranges of [0, count) that parallelFor makes,
 // each range into a result of its own, then visit(result) for every range in the order of
 // their beginnings: whatever the threads and the order they ran in, visit sees the same
@@ -377,17 +418,20 @@ void SurfaceContact::BuildPairs(const std::vector<double>& x)
     });
 }
 
-// Calls f(point, face, depth, unit outward normal of the face, barycentric weights) for each
-// surface vertex inside another piece's surface triangle (behind it by less than its
-// TrackedDepth, its projection inside the triangle): the nearest such triangle per vertex.
-template <typename F>
-void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
+// A triangle a vertex is behind (not too deep) and over: its depth, outward normal and the
+// vertex's barycentric weights on it, and whether its tet holds the vertex.
+struct SurfaceContact::Candidate
 {
-  if (!(this->SmallEdge > 0.0))
-  {
-    return;
-  }
-  const double touching = 1e-6 * this->SmallEdge;
+  Id Face;
+  double Depth, W[3];
+  V3 Normal;
+  bool Holds;
+};
+
+// Every triangle's unit outward normal and offset (a degenerate one is never in front of a
+// point), and its TrackedDepth: the planes of this pass.
+void SurfaceContact::ComputePlanes(const std::vector<double>& x)
+{
   this->Normals.resize(5 * this->Opposite.size());
   for (std::size_t f = 0; f < this->Opposite.size(); ++f)
   {
@@ -404,14 +448,97 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
     plane[4] =
       this->TrackedDepth(std::max({ Dot(b - a, b - a), Dot(cc - b, cc - b), Dot(a - cc, a - cc) }));
   }
-  this->BuildPairs(x);
-  struct Candidate
+}
+
+// The candidates of surface point i (in the order of its pairs): the pairs the last build
+// found, the point behind (not too deep, touching excluded) and over the triangle.
+void SurfaceContact::FindCandidates(
+  const std::vector<double>& x, Id i, double touching, std::vector<Candidate>& candidates) const
+{
+  const Id p = this->Points[i];
+  const V3 xp = Load(x, p);
+  const Id c = this->Canonical[p];
+  candidates.clear();
+  for (Id k = this->PairStart[i]; k < this->PairStart[i + 1]; ++k)
   {
-    Id Face;
-    double Depth, W[3];
-    V3 Normal;
-    bool Holds;
-  };
+    const Id face = this->PairFaces[k];
+    const double* plane = &this->Normals[5 * face];
+    const V3 n{ plane[0], plane[1], plane[2] };
+    const double d = Dot(xp, n) - plane[3];
+    if (!(d < -touching && -d < plane[4])) // coincident (a fresh crack) is not inside
+    {
+      continue;
+    }
+    const Id* v = &this->Faces[3 * face];
+    const Id o = this->Opposite[face];
+    if (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c || this->Canonical[v[2]] == c ||
+      this->Canonical[o] == c)
+    {
+      continue; // one of its own tets, or the tet of its other side across a crack
+    }
+    const V3 a = Load(x, v[0]), b = Load(x, v[1]), cc = Load(x, v[2]);
+    Candidate candidate;
+    if (!OverTriangle(xp, a, b, cc, candidate.W))
+    {
+      continue;
+    }
+    candidate.Face = face;
+    candidate.Depth = -d;
+    candidate.Normal = n;
+    candidate.Holds = InsideTet(xp, a, b, cc, Load(x, o), this->SmallEdge);
+    candidates.push_back(candidate);
+  }
+}
+
+// The gate: the shallowest candidate whose tet holds the point (the first of equals), or
+// none.
+const SurfaceContact::Candidate* SurfaceContact::Gate(const std::vector<Candidate>& candidates)
+{
+  const Candidate* gate = nullptr;
+  for (const Candidate& k : candidates)
+  {
+    if (k.Holds && (!gate || k.Depth < gate->Depth))
+    {
+      gate = &k;
+    }
+  }
+  return gate;
+}
+
+// The contact of point p through the gate: out through the nearest triangle (the first of
+// equals, the gate before them) of the gate's piece if that is another piece than p's, else
+// (across a crack within one piece) through the gate itself.
+const SurfaceContact::Candidate* SurfaceContact::NearestOfPiece(
+  Id p, const Candidate* gate, const std::vector<Candidate>& candidates) const
+{
+  const Id piece = this->FaceFragment[gate->Face];
+  const Candidate* best = gate;
+  if (piece != this->PointFragment[p])
+  {
+    for (const Candidate& k : candidates) // out through that piece's nearest triangle
+    {
+      if (this->FaceFragment[k.Face] == piece && k.Depth < best->Depth)
+      {
+        best = &k;
+      }
+    }
+  }
+  return best;
+}
+
+// Calls f(point, face, depth, unit outward normal of the face, barycentric weights) for each
+// surface vertex inside another piece's surface triangle (behind it by less than its
+// TrackedDepth, its projection inside the triangle): the nearest such triangle per vertex.
+template <typename F>
+void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
+{
+  if (!(this->SmallEdge > 0.0))
+  {
+    return;
+  }
+  const double touching = 1e-6 * this->SmallEdge;
+  this->ComputePlanes(x);
+  this->BuildPairs(x);
   // The search runs per range of points (in parallel); each range keeps its points' contacts
   // in order, and f is then called in point order: the same forces whatever the threads.
   using Hits = std::vector<std::pair<Id, Candidate>>; // point, its contact
@@ -422,94 +549,16 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
       std::vector<Candidate> candidates;
       for (Id i = first; i < last; ++i)
       {
-        const Id p = this->Points[i];
-        const V3 xp = Load(x, p);
-        const Id c = this->Canonical[p];
-        candidates.clear();
         // Candidates: the pairs the last build found, p behind (not too deep) and over the
         // triangle; the gate: one whose tet holds p.
-        for (Id k = this->PairStart[i]; k < this->PairStart[i + 1]; ++k)
-        {
-          const Id face = this->PairFaces[k];
-          const double* plane = &this->Normals[5 * face];
-          const V3 n{ plane[0], plane[1], plane[2] };
-          const double d = Dot(xp, n) - plane[3];
-          if (!(d < -touching && -d < plane[4])) // coincident (a fresh crack) is not inside
-          {
-            continue;
-          }
-          const Id* v = &this->Faces[3 * face];
-          const Id o = this->Opposite[face];
-          if (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c ||
-            this->Canonical[v[2]] == c || this->Canonical[o] == c)
-          {
-            continue; // one of its own tets, or the tet of its other side across a crack
-          }
-          const V3 a = Load(x, v[0]), b = Load(x, v[1]), cc = Load(x, v[2]);
-          Candidate candidate;
-          // Over the triangle, its edges included (a vertex may meet one exactly).
-          // In barycentric units: a vertex at a (bent) edge meets both sides.
-          const double edge = -1e-3;
-          if (!Barycentric(xp, a, b, cc, candidate.W) || candidate.W[0] < edge ||
-            candidate.W[1] < edge || candidate.W[2] < edge)
-          {
-            continue;
-          }
-          double sum = 0.0;
-          for (double& w : candidate.W)
-          {
-            sum += (w = std::max(w, 0.0));
-          }
-          for (double& w : candidate.W)
-          {
-            w /= sum; // weights of one, so that the two sides' forces cancel exactly
-          }
-          // Inside the tet behind the face: on the inner side of its three other faces too.
-          const V3 to = Load(x, o);
-          const V3 corners[3] = { a, b, cc };
-          bool inside = true;
-          for (int k = 0; k < 3 && inside; ++k)
-          {
-            const V3& e0 = corners[k];
-            const V3& e1 = corners[(k + 1) % 3];
-            const V3 side = Cross(e1 - e0, to - e0); // a face (e0, e1, o)
-            const V3& other = corners[(k + 2) % 3];
-            const double scale = std::sqrt(Dot(side, side));
-            inside = Dot(side, other - e0) >= 0.0
-              ? Dot(side, xp - e0) >= -1e-9 * this->SmallEdge * scale
-              : Dot(side, xp - e0) <= 1e-9 * this->SmallEdge * scale;
-          }
-          candidate.Face = face;
-          candidate.Depth = -d;
-          candidate.Normal = n;
-          candidate.Holds = inside;
-          candidates.push_back(candidate);
-        }
-        const Candidate* gate = nullptr;
-        for (const Candidate& k : candidates)
-        {
-          if (k.Holds && (!gate || k.Depth < gate->Depth))
-          {
-            gate = &k;
-          }
-        }
+        this->FindCandidates(x, i, touching, candidates);
+        const Candidate* gate = Gate(candidates);
         if (!gate)
         {
           continue;
         }
-        const Id piece = this->FaceFragment[gate->Face];
-        const Candidate* best = gate;
-        if (piece != this->PointFragment[p])
-        {
-          for (const Candidate& k : candidates) // out through that piece's nearest triangle
-          {
-            if (this->FaceFragment[k.Face] == piece && k.Depth < best->Depth)
-            {
-              best = &k;
-            }
-          }
-        }
-        hits.emplace_back(p, *best);
+        const Id p = this->Points[i];
+        hits.emplace_back(p, *this->NearestOfPiece(p, gate, candidates));
       }
     },
     [&](const Hits& hits)

@@ -131,6 +131,14 @@ private:
   };
   void ListPairs(
     const std::vector<double>& x, double slack, Id begin, Id end, PairList& range) const;
+  // The steps of ForEachPenetration (see there); a Candidate is defined in the .cxx.
+  struct Candidate;
+  void ComputePlanes(const std::vector<double>& x);
+  void FindCandidates(
+    const std::vector<double>& x, Id i, double touching, std::vector<Candidate>& candidates) const;
+  static const Candidate* Gate(const std::vector<Candidate>& candidates);
+  const Candidate* NearestOfPiece(
+    Id p, const Candidate* gate, const std::vector<Candidate>& candidates) const;
   std::vector<double> PairPositions;    // of the surface points when the pairs were built
   std::vector<Id> PairStart, PairFaces; // per surface point (CSR): the triangles to test
   bool PairsStale = true;
