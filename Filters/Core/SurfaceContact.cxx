@@ -578,44 +578,76 @@ double SurfaceContact::DeepestPenetration(const std::vector<double>& x)
   return deepest;
 }
 
-void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<double>& v,
-  const std::vector<double>& mass, const std::vector<char>& fixed,
-  const std::vector<RigidSphere>& spheres, const Parameters& prm, std::vector<double>& force,
-  std::vector<double>& sphereForce)
+namespace
 {
-  auto movable = [&](Id p) { return !fixed[p] && mass[p] > 0.0; };
+
+// The bodies' side of the contact forces: which points move, the mass a contact sees, the
+// penalty force, and its spreading over the nodes (into force, 3 per point).
+class ContactForces
+{
+public:
+  ContactForces(const std::vector<double>& v, const std::vector<double>& mass,
+    const std::vector<char>& fixed, const SurfaceContact::Parameters& prm,
+    std::vector<double>& force)
+    : V(v)
+    , Mass(mass)
+    , Fixed(fixed)
+    , Prm(prm)
+    , Force(force)
+  {
+  }
+
+  // Neither fixed nor massless: takes a force.
+  bool Movable(Id p) const { return !this->Fixed[p] && this->Mass[p] > 0.0; }
+
   // A force f at a point with weights w over some nodes accelerates that point by
   // f sum w_k^2 / m_k: the inverse of the mass the contact sees there (fixed nodes: none).
   // The spring per unit of the reduced mass of the two sides then keeps the explicit step's
   // limit whatever the nodes' masses.
-  auto InverseMass = [&](const Id* ids, const double* w, int count)
+  double InverseMass(const Id* ids, const double* w, int count) const
   {
     double inverse = 0.0;
     for (int k = 0; k < count; ++k)
     {
-      inverse += movable(ids[k]) ? w[k] * w[k] / mass[ids[k]] : 0.0;
+      inverse += this->Movable(ids[k]) ? w[k] * w[k] / this->Mass[ids[k]] : 0.0;
     }
     return inverse;
-  };
-  auto ReducedMass = [](double inverseA, double inverseB)
-  { return inverseA + inverseB > 0.0 ? 1.0 / (inverseA + inverseB) : 0.0; };
+  }
+  static double ReducedMass(double inverseA, double inverseB)
+  {
+    return inverseA + inverseB > 0.0 ? 1.0 / (inverseA + inverseB) : 0.0;
+  }
+
+  // The velocity at a point with weights w over `ids` (count of them).
+  V3 Velocity(const Id* ids, const double* w, int count) const
+  {
+    V3 velocity{ 0, 0, 0 };
+    for (int k = 0; k < count; ++k)
+    {
+      velocity = velocity + w[k] * Load(this->V, ids[k]);
+    }
+    return velocity;
+  }
+
   // A force f at the point with weights w over `ids` (count of them), f's opposite on the
   // other body: the shares of fixed or massless points are dropped.
-  auto spread = [&](const Id* ids, const double* w, int count, const V3& f)
+  void Spread(const Id* ids, const double* w, int count, const V3& f)
   {
     for (int k = 0; k < count; ++k)
     {
-      if (movable(ids[k]))
+      if (this->Movable(ids[k]))
       {
-        Add(force, ids[k], w[k] * f);
+        Add(this->Force, ids[k], w[k] * f);
       }
     }
-  };
+  }
+
   // Penalty spring, damper and Coulomb friction between two bodies at one contact: mass is
   // the reduced mass there, depth > 0, n from the second body to the first, relative the
   // first's velocity minus the second's. Returns the force on the first.
-  auto penalty = [&](double m, double depth, const V3& n, const V3& relative, bool damped)
+  V3 Penalty(double m, double depth, const V3& n, const V3& relative, bool damped) const
   {
+    const SurfaceContact::Parameters& prm = this->Prm;
     const double normalSpeed = Dot(relative, n);
     const double push =
       m * std::max(0.0, prm.Stiffness * depth - (damped ? prm.Damping * normalSpeed : 0.0));
@@ -628,107 +660,78 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
       f = f + (-friction / speed) * tangential;
     }
     return f;
-  };
+  }
 
-  // Between pieces and across cracks.
-  auto betweenPieces = [&](Id p, Id face, double depth, const V3& n, const double* w)
+  // Between pieces and across cracks: vertex p at depth behind the triangle `ids` (weights w,
+  // outward normal n) and the triangle's nodes take a force and its opposite.
+  void BetweenPieces(Id p, const Id* ids, double depth, const V3& n, const double* w)
   {
-    const Id* ids = &this->Faces[3 * face];
-    V3 faceVelocity{ 0, 0, 0 };
-    for (int k = 0; k < 3; ++k)
-    {
-      faceVelocity = faceVelocity + w[k] * Load(v, ids[k]);
-    }
+    const V3 faceVelocity = this->Velocity(ids, w, 3);
     const double one = 1.0;
-    const double m = ReducedMass(InverseMass(&p, &one, 1), InverseMass(ids, w, 3));
+    const double m = ReducedMass(this->InverseMass(&p, &one, 1), this->InverseMass(ids, w, 3));
     if (!(m > 0.0))
     {
       return;
     }
-    const V3 f = penalty(m, depth, n, Load(v, p) - faceVelocity, true);
-    if (movable(p))
+    const V3 f = this->Penalty(m, depth, n, Load(this->V, p) - faceVelocity, true);
+    if (this->Movable(p))
     {
-      Add(force, p, f);
+      Add(this->Force, p, f);
     }
-    spread(ids, w, 3, -1.0 * f);
-  };
-  if (prm.BetweenPieces)
-  {
-    this->ForEachPenetration(x, betweenPieces);
+    this->Spread(ids, w, 3, -1.0 * f);
   }
 
-  // Spheres: every surface vertex inside; then the part of an edge or a triangle that sinks
-  // deeper than its corners (the penalty grows with the depth beyond the corners' own).
-  for (std::size_t s = 0; s < spheres.size(); ++s)
+private:
+  const std::vector<double>& V;
+  const std::vector<double>& Mass;
+  const std::vector<char>& Fixed;
+  const SurfaceContact::Parameters& Prm;
+  std::vector<double>& Force;
+};
+
+// One rigid sphere against the surface: every surface vertex inside; then the part of an
+// edge or a triangle that sinks deeper than its corners (the penalty grows with the depth
+// beyond the corners' own). Sums the force on the ball.
+class SphereContact
+{
+public:
+  SphereContact(const RigidSphere& ball, const std::vector<double>& x, ContactForces& forces)
+    : Ball(ball)
+    , Centre{ ball.Center[0], ball.Center[1], ball.Center[2] }
+    , BallVelocity{ ball.Velocity[0], ball.Velocity[1], ball.Velocity[2] }
+    , X(x)
+    , Forces(forces)
   {
-    const RigidSphere& ball = spheres[s];
-    const V3 centre{ ball.Center[0], ball.Center[1], ball.Center[2] };
-    const V3 ballVelocity{ ball.Velocity[0], ball.Velocity[1], ball.Velocity[2] };
-    V3 onBall{ 0, 0, 0 };
-    auto depthAt = [&](const V3& q, V3& n)
-    {
-      const V3 r = q - centre;
-      const double distance = std::sqrt(Dot(r, r));
-      n = distance > 0.0 ? (1.0 / distance) * r : V3{ 0, 0, 1 };
-      return ball.Radius - distance;
-    };
-    // One contact at q with weights w over ids, `beyond` the depth already taken by corners.
-    // Only the vertices' springs are damped: a node takes part in several edges and
-    // triangles, and their dampers together would break the explicit step's limit.
-    auto contact = [&](const Id* ids, const double* w, int count, const V3& q, double beyond)
+  }
+
+  // The force on the ball so far.
+  const V3& GetOnBall() const { return this->OnBall; }
+
+  // Every surface vertex inside the ball (their depths are kept for the corners).
+  void Vertices(const std::vector<Id>& points)
+  {
+    for (Id p : points)
     {
       V3 n;
-      const double depth = depthAt(q, n) - beyond;
-      V3 velocity{ 0, 0, 0 };
-      for (int k = 0; k < count; ++k)
-      {
-        velocity = velocity + w[k] * Load(v, ids[k]);
-      }
-      const double m = ReducedMass(InverseMass(ids, w, count), 1.0 / ball.Mass);
-      if (!(depth > 0.0) || !(m > 0.0))
-      {
-        return;
-      }
-      const V3 f = penalty(m, depth, n, velocity - ballVelocity, count == 1);
-      spread(ids, w, count, f);
-      onBall = onBall - f;
-    };
-    std::unordered_map<Id, double> vertexDepth;
-    for (Id p : this->Points)
-    {
-      V3 n;
-      const double depth = depthAt(Load(x, p), n);
+      const double depth = this->DepthAt(Load(this->X, p), n);
       if (depth > 0.0)
       {
-        vertexDepth[p] = depth;
+        this->VertexDepth[p] = depth;
         const double one = 1.0;
-        contact(&p, &one, 1, Load(x, p), 0.0);
+        this->Contact(&p, &one, 1, Load(this->X, p), 0.0);
       }
     }
-    auto cornerDepth = [&](Id p)
+  }
+
+  // Every edge (2 ids each) whose closest point to the centre sinks deeper than its corners.
+  void Edges(const std::vector<Id>& edges)
+  {
+    const std::vector<double>& x = this->X;
+    const V3& centre = this->Centre;
+    for (std::size_t e = 0; e < edges.size() / 2; ++e)
     {
-      auto it = vertexDepth.find(p);
-      return it == vertexDepth.end() ? 0.0 : it->second;
-    };
-    // An edge or a triangle reaches into the ball only if a corner is within the radius
-    // plus its longest side (from that corner) of the centre.
-    auto far = [&](const Id* ids, int count)
-    {
-      const V3 a = Load(x, ids[0]);
-      const V3 r = a - centre;
-      double side = 0.0;
-      for (int k = 1; k < count; ++k)
-      {
-        const V3 e = Load(x, ids[k]) - a;
-        side = std::max(side, Dot(e, e));
-      }
-      const double reach = ball.Radius + std::sqrt(side);
-      return Dot(r, r) > reach * reach;
-    };
-    for (std::size_t e = 0; e < this->Edges.size() / 2; ++e)
-    {
-      const Id ids[2] = { this->Edges[2 * e], this->Edges[2 * e + 1] };
-      if (far(ids, 2))
+      const Id ids[2] = { edges[2 * e], edges[2 * e + 1] };
+      if (this->Far(ids, 2))
       {
         continue;
       }
@@ -746,17 +749,25 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
       }
       const V3 q = a + t * ab;
       V3 n;
-      const double beyond = std::max(cornerDepth(ids[0]), cornerDepth(ids[1]));
-      if (depthAt(q, n) > beyond)
+      const double beyond = std::max(this->CornerDepth(ids[0]), this->CornerDepth(ids[1]));
+      if (this->DepthAt(q, n) > beyond)
       {
         const double w[2] = { 1.0 - t, t };
-        contact(ids, w, 2, q, beyond);
+        this->Contact(ids, w, 2, q, beyond);
       }
     }
-    for (std::size_t f = 0; f < this->Opposite.size(); ++f)
+  }
+
+  // Every triangle (of faces' first count) over whose inside the centre lies, beyond the
+  // deepest of its corners and edges.
+  void Triangles(const std::vector<Id>& faces, std::size_t count)
+  {
+    const std::vector<double>& x = this->X;
+    const V3& centre = this->Centre;
+    for (std::size_t f = 0; f < count; ++f)
     {
-      const Id* ids = &this->Faces[3 * f];
-      if (far(ids, 3))
+      const Id* ids = &faces[3 * f];
+      if (this->Far(ids, 3))
       {
         continue;
       }
@@ -768,13 +779,14 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
       }
       const V3 q = w[0] * a + w[1] * b + w[2] * c;
       V3 n;
-      const double depth = depthAt(q, n);
+      const double depth = this->DepthAt(q, n);
       if (!(depth > 0.0))
       {
         continue;
       }
       // The deepest of its corners and of its edges' closest points.
-      double beyond = std::max({ cornerDepth(ids[0]), cornerDepth(ids[1]), cornerDepth(ids[2]) });
+      double beyond = std::max(
+        { this->CornerDepth(ids[0]), this->CornerDepth(ids[1]), this->CornerDepth(ids[2]) });
       for (int k = 0; k < 3; ++k)
       {
         const Id p = ids[k], r = ids[(k + 1) % 3];
@@ -783,10 +795,96 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
         const double t =
           length2 > 0.0 ? std::clamp(Dot(centre - Load(x, p), pr) / length2, 0.0, 1.0) : 0.0;
         V3 m;
-        beyond = std::max(beyond, depthAt(Load(x, p) + t * pr, m));
+        beyond = std::max(beyond, this->DepthAt(Load(x, p) + t * pr, m));
       }
-      contact(ids, w, 3, q, std::max(0.0, beyond));
+      this->Contact(ids, w, 3, q, std::max(0.0, beyond));
     }
+  }
+
+private:
+  // How deep q is inside the ball, with n the outward normal there.
+  double DepthAt(const V3& q, V3& n) const
+  {
+    const V3 r = q - this->Centre;
+    const double distance = std::sqrt(Dot(r, r));
+    n = distance > 0.0 ? (1.0 / distance) * r : V3{ 0, 0, 1 };
+    return this->Ball.Radius - distance;
+  }
+
+  // One contact at q with weights w over ids, `beyond` the depth already taken by corners.
+  // Only the vertices' springs are damped: a node takes part in several edges and
+  // triangles, and their dampers together would break the explicit step's limit.
+  void Contact(const Id* ids, const double* w, int count, const V3& q, double beyond)
+  {
+    V3 n;
+    const double depth = this->DepthAt(q, n) - beyond;
+    const V3 velocity = this->Forces.Velocity(ids, w, count);
+    const double m =
+      ContactForces::ReducedMass(this->Forces.InverseMass(ids, w, count), 1.0 / this->Ball.Mass);
+    if (!(depth > 0.0) || !(m > 0.0))
+    {
+      return;
+    }
+    const V3 f = this->Forces.Penalty(m, depth, n, velocity - this->BallVelocity, count == 1);
+    this->Forces.Spread(ids, w, count, f);
+    this->OnBall = this->OnBall - f;
+  }
+
+  // The depth of vertex p inside the ball (0 if outside).
+  double CornerDepth(Id p) const
+  {
+    auto it = this->VertexDepth.find(p);
+    return it == this->VertexDepth.end() ? 0.0 : it->second;
+  }
+
+  // An edge or a triangle reaches into the ball only if a corner is within the radius
+  // plus its longest side (from that corner) of the centre.
+  bool Far(const Id* ids, int count) const
+  {
+    const V3 a = Load(this->X, ids[0]);
+    const V3 r = a - this->Centre;
+    double side = 0.0;
+    for (int k = 1; k < count; ++k)
+    {
+      const V3 e = Load(this->X, ids[k]) - a;
+      side = std::max(side, Dot(e, e));
+    }
+    const double reach = this->Ball.Radius + std::sqrt(side);
+    return Dot(r, r) > reach * reach;
+  }
+
+  const RigidSphere& Ball;
+  const V3 Centre, BallVelocity;
+  V3 OnBall{ 0, 0, 0 };
+  std::unordered_map<Id, double> VertexDepth;
+  const std::vector<double>& X;
+  ContactForces& Forces;
+};
+
+}
+
+void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<double>& v,
+  const std::vector<double>& mass, const std::vector<char>& fixed,
+  const std::vector<RigidSphere>& spheres, const Parameters& prm, std::vector<double>& force,
+  std::vector<double>& sphereForce)
+{
+  ContactForces forces(v, mass, fixed, prm, force);
+  // Between pieces and across cracks.
+  if (prm.BetweenPieces)
+  {
+    this->ForEachPenetration(x,
+      [&](Id p, Id face, double depth, const V3& n, const double* w)
+      { forces.BetweenPieces(p, &this->Faces[3 * face], depth, n, w); });
+  }
+  // Spheres: every surface vertex inside; then the part of an edge or a triangle that sinks
+  // deeper than its corners (the penalty grows with the depth beyond the corners' own).
+  for (std::size_t s = 0; s < spheres.size(); ++s)
+  {
+    SphereContact ball(spheres[s], x, forces);
+    ball.Vertices(this->Points);
+    ball.Edges(this->Edges);
+    ball.Triangles(this->Faces, this->Opposite.size());
+    const V3& onBall = ball.GetOnBall();
     for (int i = 0; i < 3; ++i)
     {
       sphereForce[3 * s + i] += i == 0 ? onBall.X : i == 1 ? onBall.Y : onBall.Z;
