@@ -69,6 +69,78 @@ bool Barycentric(const V3& q, const V3& a, const V3& b, const V3& c, double w[3]
   return true;
 }
 
+// Whether q lies over triangle (a, b, c), its edges included (a vertex may meet one
+// exactly), with w its barycentric weights there, clamped to the triangle and of sum one.
+bool OverTriangle(const V3& q, const V3& a, const V3& b, const V3& c, double w[3])
+{
+  // In barycentric units: a vertex at a (bent) edge meets both sides.
+  const double edge = -1e-3;
+  if (!Barycentric(q, a, b, c, w) || w[0] < edge || w[1] < edge || w[2] < edge)
+  {
+    return false;
+  }
+  double sum = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    sum += (w[k] = std::max(w[k], 0.0));
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    w[k] /= sum; // weights of one, so that the two sides' forces cancel exactly
+  }
+  return true;
+}
+
+// Whether q, known to be behind face (a, b, c) of the tet (a, b, c, o), is inside that tet:
+// on the inner side of its three other faces too (within 1e-9 smallEdge).
+bool InsideTet(const V3& q, const V3& a, const V3& b, const V3& c, const V3& o, double smallEdge)
+{
+  const V3 corners[3] = { a, b, c };
+  bool inside = true;
+  for (int k = 0; k < 3 && inside; ++k)
+  {
+    const V3& e0 = corners[k];
+    const V3& e1 = corners[(k + 1) % 3];
+    const V3 side = Cross(e1 - e0, o - e0); // a face (e0, e1, o)
+    const V3& other = corners[(k + 2) % 3];
+    const double scale = std::sqrt(Dot(side, side));
+    inside = Dot(side, other - e0) >= 0.0 ? Dot(side, q - e0) >= -1e-9 * smallEdge * scale
+                                          : Dot(side, q - e0) <= 1e-9 * smallEdge * scale;
+  }
+  return inside;
+}
+
+// Runs collect(begin, end, result) over the ranges of [0, count) that parallelFor makes,
+// each range into a result of its own, then visit(result) for every range in the order of
+// their beginnings: whatever the threads and the order they ran in, visit sees the same
+// sequence as one loop would.
+template <typename Result, typename Collect, typename Visit>
+void CollectInRanges(const SurfaceContact::ParallelForFunction& parallelFor, Id count,
+  Collect&& collect, Visit&& visit)
+{
+  struct Range
+  {
+    Id Begin;
+    Result Value;
+  };
+  std::vector<Range> ranges;
+  std::mutex joining;
+  parallelFor(count,
+    [&](Id begin, Id end)
+    {
+      Range range{ begin, {} };
+      collect(begin, end, range.Value);
+      const std::lock_guard<std::mutex> guard(joining);
+      ranges.push_back(std::move(range));
+    });
+  std::sort(
+    ranges.begin(), ranges.end(), [](const Range& a, const Range& b) { return a.Begin < b.Begin; });
+  for (const Range& range : ranges)
+  {
+    visit(range.Value);
+  }
+}
+
 }
 
 void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
@@ -228,34 +300,24 @@ void SurfaceContact::BoxTree::Visit(const double q[3], Id skipFragment, F&& f) c
   }
 }
 
-void SurfaceContact::BuildPairs(const std::vector<double>& x)
+// Whether no surface point has moved by more than the slack since the pairs were built: then
+// every triangle is still inside the boxes it was filed under.
+bool SurfaceContact::WithinSlack(const std::vector<double>& x, double slack) const
 {
-  const double slack = 0.1 * this->SmallEdge;
-  if (!(this->SmallEdge > 0.0))
-  {
-    return;
-  }
-  if (!this->PairsStale)
-  {
-    double moved = 0.0;
-    for (std::size_t i = 0; i < this->Points.size(); ++i)
-    {
-      const V3 d = Load(x, this->Points[i]) - Load(this->PairPositions, static_cast<Id>(i));
-      moved = std::max(moved, Dot(d, d));
-    }
-    if (moved <= slack * slack)
-    {
-      return; // every triangle is still inside the boxes it was filed under
-    }
-  }
-  this->PairsStale = false;
-  this->PairPositions.resize(3 * this->Points.size());
+  double moved = 0.0;
   for (std::size_t i = 0; i < this->Points.size(); ++i)
   {
-    std::copy(&x[3 * this->Points[i]], &x[3 * this->Points[i]] + 3, &this->PairPositions[3 * i]);
+    const V3 d = Load(x, this->Points[i]) - Load(this->PairPositions, static_cast<Id>(i));
+    moved = std::max(moved, Dot(d, d));
   }
-  // The triangles' boxes, grown by the deepest tracked penetration and by the slack a point
-  // and a triangle may each move before the next build; then a hierarchy of them.
+  return moved <= slack * slack;
+}
+
+// The triangles' boxes, grown by the deepest tracked penetration and by the slack a point
+// and a triangle may each move before the next build.
+std::vector<SurfaceContact::BoxedFace> SurfaceContact::GrownBoxes(
+  const std::vector<double>& x, double slack) const
+{
   const std::size_t faces = this->Opposite.size();
   std::vector<BoxedFace> boxed(faces);
   for (std::size_t f = 0; f < faces; ++f)
@@ -283,76 +345,93 @@ void SurfaceContact::BuildPairs(const std::vector<double>& x)
       b.Hi[i] = hi;
     }
   }
-  this->Tree.Build(std::move(boxed));
-  // The pairs to test until the next build: per surface point, the triangles whose box holds
-  // it, that are not its own piece's outer surface nor hold its canonical point, and whose
-  // plane it is near (it and they may move by the slack meanwhile).
-  // Each range of points lists its pairs apart; the ranges are then joined in order.
-  struct Range
+  return boxed;
+}
+
+// The pairs of the surface points [begin, end): per point, the triangles whose box holds it,
+// that are not its own piece's outer surface nor hold its canonical point, and whose plane it
+// is near (it and they may move by the slack meanwhile).
+void SurfaceContact::ListPairs(
+  const std::vector<double>& x, double slack, Id begin, Id end, PairList& range) const
+{
+  range.Ends.reserve(end - begin);
+  for (Id i = begin; i < end; ++i)
   {
-    Id Begin;
-    std::vector<Id> Ends, Faces; // per point, the end of its pairs in Faces
-  };
-  std::vector<Range> ranges;
-  std::mutex joining;
-  this->ParallelFor(static_cast<Id>(this->Points.size()),
-    [&](Id begin, Id end)
-    {
-      Range range{ begin, {}, {} };
-      range.Ends.reserve(end - begin);
-      for (Id i = begin; i < end; ++i)
+    const Id p = this->Points[i];
+    const V3 xp = Load(x, p);
+    const Id own = this->PointFragment[p], c = this->Canonical[p];
+    const double q[3] = { xp.X, xp.Y, xp.Z };
+    this->Tree.Visit(q, own,
+      [&](Id face)
       {
-        const Id p = this->Points[i];
-        const V3 xp = Load(x, p);
-        const Id own = this->PointFragment[p], c = this->Canonical[p];
-        const double q[3] = { xp.X, xp.Y, xp.Z };
-        this->Tree.Visit(q, own,
-          [&](Id face)
-          {
-            const double* plane = &this->Normals[5 * face];
-            const double d = Dot(xp, V3{ plane[0], plane[1], plane[2] }) - plane[3];
-            if (!(d < 2.0 * slack && -d < plane[4] + 2.0 * slack))
-            {
-              return;
-            }
-            const Id* v = &this->Faces[3 * face];
-            if (this->Canonical[v[0]] != c && this->Canonical[v[1]] != c &&
-              this->Canonical[v[2]] != c && this->Canonical[this->Opposite[face]] != c)
-            {
-              range.Faces.push_back(face);
-            }
-          });
-        range.Ends.push_back(static_cast<Id>(range.Faces.size()));
-      }
-      const std::lock_guard<std::mutex> guard(joining);
-      ranges.push_back(std::move(range));
-    });
-  std::sort(
-    ranges.begin(), ranges.end(), [](const Range& a, const Range& b) { return a.Begin < b.Begin; });
-  this->PairStart.assign(1, 0);
-  this->PairFaces.clear();
-  for (const Range& range : ranges)
-  {
-    const Id offset = static_cast<Id>(this->PairFaces.size());
-    this->PairFaces.insert(this->PairFaces.end(), range.Faces.begin(), range.Faces.end());
-    for (Id e : range.Ends)
-    {
-      this->PairStart.push_back(offset + e);
-    }
+        const double* plane = &this->Normals[5 * face];
+        const double d = Dot(xp, V3{ plane[0], plane[1], plane[2] }) - plane[3];
+        if (!(d < 2.0 * slack && -d < plane[4] + 2.0 * slack))
+        {
+          return;
+        }
+        const Id* v = &this->Faces[3 * face];
+        if (this->Canonical[v[0]] != c && this->Canonical[v[1]] != c &&
+          this->Canonical[v[2]] != c && this->Canonical[this->Opposite[face]] != c)
+        {
+          range.Faces.push_back(face);
+        }
+      });
+    range.Ends.push_back(static_cast<Id>(range.Faces.size()));
   }
 }
 
-// Calls f(point, face, depth, unit outward normal of the face, barycentric weights) for each
-// surface vertex inside another piece's surface triangle (behind it by less than its
-// TrackedDepth, its projection inside the triangle): the nearest such triangle per vertex.
-template <typename F>
-void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
+void SurfaceContact::BuildPairs(const std::vector<double>& x)
 {
+  const double slack = 0.1 * this->SmallEdge;
   if (!(this->SmallEdge > 0.0))
   {
     return;
   }
-  const double touching = 1e-6 * this->SmallEdge;
+  if (!this->PairsStale && this->WithinSlack(x, slack))
+  {
+    return; // every triangle is still inside the boxes it was filed under
+  }
+  this->PairsStale = false;
+  this->PairPositions.resize(3 * this->Points.size());
+  for (std::size_t i = 0; i < this->Points.size(); ++i)
+  {
+    std::copy(&x[3 * this->Points[i]], &x[3 * this->Points[i]] + 3, &this->PairPositions[3 * i]);
+  }
+  // The triangles' grown boxes; then a hierarchy of them.
+  this->Tree.Build(this->GrownBoxes(x, slack));
+  // The pairs to test until the next build (ListPairs).
+  // Each range of points lists its pairs apart; the ranges are then joined in order.
+  this->PairStart.assign(1, 0);
+  this->PairFaces.clear();
+  CollectInRanges<PairList>(
+    this->ParallelFor, static_cast<Id>(this->Points.size()),
+    [&](Id begin, Id end, PairList& range) { this->ListPairs(x, slack, begin, end, range); },
+    [&](const PairList& range)
+    {
+      const Id offset = static_cast<Id>(this->PairFaces.size());
+      this->PairFaces.insert(this->PairFaces.end(), range.Faces.begin(), range.Faces.end());
+      for (Id e : range.Ends)
+      {
+        this->PairStart.push_back(offset + e);
+      }
+    });
+}
+
+// A triangle a vertex is behind (not too deep) and over: its depth, outward normal and the
+// vertex's barycentric weights on it, and whether its tet holds the vertex.
+struct SurfaceContact::Candidate
+{
+  Id Face;
+  double Depth, W[3];
+  V3 Normal;
+  bool Holds;
+};
+
+// Every triangle's unit outward normal and offset (a degenerate one is never in front of a
+// point), and its TrackedDepth: the planes of this pass.
+void SurfaceContact::ComputePlanes(const std::vector<double>& x)
+{
   this->Normals.resize(5 * this->Opposite.size());
   for (std::size_t f = 0; f < this->Opposite.size(); ++f)
   {
@@ -369,131 +448,126 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
     plane[4] =
       this->TrackedDepth(std::max({ Dot(b - a, b - a), Dot(cc - b, cc - b), Dot(a - cc, a - cc) }));
   }
-  this->BuildPairs(x);
-  struct Candidate
+}
+
+// The candidates of surface point i (in the order of its pairs): the pairs the last build
+// found, the point behind (not too deep, touching excluded) and over the triangle.
+void SurfaceContact::FindCandidates(
+  const std::vector<double>& x, Id i, double touching, std::vector<Candidate>& candidates) const
+{
+  const Id p = this->Points[i];
+  const V3 xp = Load(x, p);
+  const Id c = this->Canonical[p];
+  candidates.clear();
+  for (Id k = this->PairStart[i]; k < this->PairStart[i + 1]; ++k)
   {
-    Id Face;
-    double Depth, W[3];
-    V3 Normal;
-    bool Holds;
-  };
+    const Id face = this->PairFaces[k];
+    const double* plane = &this->Normals[5 * face];
+    const V3 n{ plane[0], plane[1], plane[2] };
+    const double d = Dot(xp, n) - plane[3];
+    if (!(d < -touching && -d < plane[4])) // coincident (a fresh crack) is not inside
+    {
+      continue;
+    }
+    const Id* v = &this->Faces[3 * face];
+    const Id o = this->Opposite[face];
+    if (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c || this->Canonical[v[2]] == c ||
+      this->Canonical[o] == c)
+    {
+      continue; // one of its own tets, or the tet of its other side across a crack
+    }
+    const V3 a = Load(x, v[0]), b = Load(x, v[1]), cc = Load(x, v[2]);
+    Candidate candidate;
+    if (!OverTriangle(xp, a, b, cc, candidate.W))
+    {
+      continue;
+    }
+    candidate.Face = face;
+    candidate.Depth = -d;
+    candidate.Normal = n;
+    candidate.Holds = InsideTet(xp, a, b, cc, Load(x, o), this->SmallEdge);
+    candidates.push_back(candidate);
+  }
+}
+
+// The gate: the shallowest candidate whose tet holds the point (the first of equals), or
+// none.
+const SurfaceContact::Candidate* SurfaceContact::Gate(const std::vector<Candidate>& candidates)
+{
+  const Candidate* gate = nullptr;
+  for (const Candidate& k : candidates)
+  {
+    if (k.Holds && (!gate || k.Depth < gate->Depth))
+    {
+      gate = &k;
+    }
+  }
+  return gate;
+}
+
+// The contact of point p through the gate: out through the nearest triangle (the first of
+// equals, the gate before them) of the gate's piece if that is another piece than p's, else
+// (across a crack within one piece) through the gate itself.
+const SurfaceContact::Candidate* SurfaceContact::NearestOfPiece(
+  Id p, const Candidate* gate, const std::vector<Candidate>& candidates) const
+{
+  const Id piece = this->FaceFragment[gate->Face];
+  const Candidate* best = gate;
+  if (piece != this->PointFragment[p])
+  {
+    for (const Candidate& k : candidates) // out through that piece's nearest triangle
+    {
+      if (this->FaceFragment[k.Face] == piece && k.Depth < best->Depth)
+      {
+        best = &k;
+      }
+    }
+  }
+  return best;
+}
+
+// Calls f(point, face, depth, unit outward normal of the face, barycentric weights) for each
+// surface vertex inside another piece's surface triangle (behind it by less than its
+// TrackedDepth, its projection inside the triangle): the nearest such triangle per vertex.
+template <typename F>
+void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
+{
+  if (!(this->SmallEdge > 0.0))
+  {
+    return;
+  }
+  const double touching = 1e-6 * this->SmallEdge;
+  this->ComputePlanes(x);
+  this->BuildPairs(x);
   // The search runs per range of points (in parallel); each range keeps its points' contacts
   // in order, and f is then called in point order: the same forces whatever the threads.
-  struct Range
-  {
-    Id Begin;
-    std::vector<std::pair<Id, Candidate>> Hits; // point, its contact
-  };
-  std::vector<Range> ranges;
-  std::mutex joining;
-  this->ParallelFor(static_cast<Id>(this->Points.size()),
-    [&](Id first, Id last)
+  using Hits = std::vector<std::pair<Id, Candidate>>; // point, its contact
+  CollectInRanges<Hits>(
+    this->ParallelFor, static_cast<Id>(this->Points.size()),
+    [&](Id first, Id last, Hits& hits)
     {
-      Range range{ first, {} };
       std::vector<Candidate> candidates;
       for (Id i = first; i < last; ++i)
       {
-        const Id p = this->Points[i];
-        const V3 xp = Load(x, p);
-        const Id c = this->Canonical[p];
-        candidates.clear();
         // Candidates: the pairs the last build found, p behind (not too deep) and over the
         // triangle; the gate: one whose tet holds p.
-        for (Id k = this->PairStart[i]; k < this->PairStart[i + 1]; ++k)
-        {
-          const Id face = this->PairFaces[k];
-          const double* plane = &this->Normals[5 * face];
-          const V3 n{ plane[0], plane[1], plane[2] };
-          const double d = Dot(xp, n) - plane[3];
-          if (!(d < -touching && -d < plane[4])) // coincident (a fresh crack) is not inside
-          {
-            continue;
-          }
-          const Id* v = &this->Faces[3 * face];
-          const Id o = this->Opposite[face];
-          if (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c ||
-            this->Canonical[v[2]] == c || this->Canonical[o] == c)
-          {
-            continue; // one of its own tets, or the tet of its other side across a crack
-          }
-          const V3 a = Load(x, v[0]), b = Load(x, v[1]), cc = Load(x, v[2]);
-          Candidate candidate;
-          // Over the triangle, its edges included (a vertex may meet one exactly).
-          // In barycentric units: a vertex at a (bent) edge meets both sides.
-          const double edge = -1e-3;
-          if (!Barycentric(xp, a, b, cc, candidate.W) || candidate.W[0] < edge ||
-            candidate.W[1] < edge || candidate.W[2] < edge)
-          {
-            continue;
-          }
-          double sum = 0.0;
-          for (double& w : candidate.W)
-          {
-            sum += (w = std::max(w, 0.0));
-          }
-          for (double& w : candidate.W)
-          {
-            w /= sum; // weights of one, so that the two sides' forces cancel exactly
-          }
-          // Inside the tet behind the face: on the inner side of its three other faces too.
-          const V3 to = Load(x, o);
-          const V3 corners[3] = { a, b, cc };
-          bool inside = true;
-          for (int k = 0; k < 3 && inside; ++k)
-          {
-            const V3& e0 = corners[k];
-            const V3& e1 = corners[(k + 1) % 3];
-            const V3 side = Cross(e1 - e0, to - e0); // a face (e0, e1, o)
-            const V3& other = corners[(k + 2) % 3];
-            const double scale = std::sqrt(Dot(side, side));
-            inside = Dot(side, other - e0) >= 0.0
-              ? Dot(side, xp - e0) >= -1e-9 * this->SmallEdge * scale
-              : Dot(side, xp - e0) <= 1e-9 * this->SmallEdge * scale;
-          }
-          candidate.Face = face;
-          candidate.Depth = -d;
-          candidate.Normal = n;
-          candidate.Holds = inside;
-          candidates.push_back(candidate);
-        }
-        const Candidate* gate = nullptr;
-        for (const Candidate& k : candidates)
-        {
-          if (k.Holds && (!gate || k.Depth < gate->Depth))
-          {
-            gate = &k;
-          }
-        }
+        this->FindCandidates(x, i, touching, candidates);
+        const Candidate* gate = Gate(candidates);
         if (!gate)
         {
           continue;
         }
-        const Id piece = this->FaceFragment[gate->Face];
-        const Candidate* best = gate;
-        if (piece != this->PointFragment[p])
-        {
-          for (const Candidate& k : candidates) // out through that piece's nearest triangle
-          {
-            if (this->FaceFragment[k.Face] == piece && k.Depth < best->Depth)
-            {
-              best = &k;
-            }
-          }
-        }
-        range.Hits.emplace_back(p, *best);
+        const Id p = this->Points[i];
+        hits.emplace_back(p, *this->NearestOfPiece(p, gate, candidates));
       }
-      const std::lock_guard<std::mutex> guard(joining);
-      ranges.push_back(std::move(range));
-    });
-  std::sort(
-    ranges.begin(), ranges.end(), [](const Range& a, const Range& b) { return a.Begin < b.Begin; });
-  for (const Range& range : ranges)
-  {
-    for (const auto& hit : range.Hits)
+    },
+    [&](const Hits& hits)
     {
-      f(hit.first, hit.second.Face, hit.second.Depth, hit.second.Normal, hit.second.W);
-    }
-  }
+      for (const auto& hit : hits)
+      {
+        f(hit.first, hit.second.Face, hit.second.Depth, hit.second.Normal, hit.second.W);
+      }
+    });
 }
 
 double SurfaceContact::DeepestPenetration(const std::vector<double>& x)
@@ -504,44 +578,76 @@ double SurfaceContact::DeepestPenetration(const std::vector<double>& x)
   return deepest;
 }
 
-void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<double>& v,
-  const std::vector<double>& mass, const std::vector<char>& fixed,
-  const std::vector<RigidSphere>& spheres, const Parameters& prm, std::vector<double>& force,
-  std::vector<double>& sphereForce)
+namespace
 {
-  auto movable = [&](Id p) { return !fixed[p] && mass[p] > 0.0; };
+
+// The bodies' side of the contact forces: which points move, the mass a contact sees, the
+// penalty force, and its spreading over the nodes (into force, 3 per point).
+class ContactForces
+{
+public:
+  ContactForces(const std::vector<double>& v, const std::vector<double>& mass,
+    const std::vector<char>& fixed, const SurfaceContact::Parameters& prm,
+    std::vector<double>& force)
+    : V(v)
+    , Mass(mass)
+    , Fixed(fixed)
+    , Prm(prm)
+    , Force(force)
+  {
+  }
+
+  // Neither fixed nor massless: takes a force.
+  bool Movable(Id p) const { return !this->Fixed[p] && this->Mass[p] > 0.0; }
+
   // A force f at a point with weights w over some nodes accelerates that point by
   // f sum w_k^2 / m_k: the inverse of the mass the contact sees there (fixed nodes: none).
   // The spring per unit of the reduced mass of the two sides then keeps the explicit step's
   // limit whatever the nodes' masses.
-  auto InverseMass = [&](const Id* ids, const double* w, int count)
+  double InverseMass(const Id* ids, const double* w, int count) const
   {
     double inverse = 0.0;
     for (int k = 0; k < count; ++k)
     {
-      inverse += movable(ids[k]) ? w[k] * w[k] / mass[ids[k]] : 0.0;
+      inverse += this->Movable(ids[k]) ? w[k] * w[k] / this->Mass[ids[k]] : 0.0;
     }
     return inverse;
-  };
-  auto ReducedMass = [](double inverseA, double inverseB)
-  { return inverseA + inverseB > 0.0 ? 1.0 / (inverseA + inverseB) : 0.0; };
+  }
+  static double ReducedMass(double inverseA, double inverseB)
+  {
+    return inverseA + inverseB > 0.0 ? 1.0 / (inverseA + inverseB) : 0.0;
+  }
+
+  // The velocity at a point with weights w over `ids` (count of them).
+  V3 Velocity(const Id* ids, const double* w, int count) const
+  {
+    V3 velocity{ 0, 0, 0 };
+    for (int k = 0; k < count; ++k)
+    {
+      velocity = velocity + w[k] * Load(this->V, ids[k]);
+    }
+    return velocity;
+  }
+
   // A force f at the point with weights w over `ids` (count of them), f's opposite on the
   // other body: the shares of fixed or massless points are dropped.
-  auto spread = [&](const Id* ids, const double* w, int count, const V3& f)
+  void Spread(const Id* ids, const double* w, int count, const V3& f)
   {
     for (int k = 0; k < count; ++k)
     {
-      if (movable(ids[k]))
+      if (this->Movable(ids[k]))
       {
-        Add(force, ids[k], w[k] * f);
+        Add(this->Force, ids[k], w[k] * f);
       }
     }
-  };
+  }
+
   // Penalty spring, damper and Coulomb friction between two bodies at one contact: mass is
   // the reduced mass there, depth > 0, n from the second body to the first, relative the
   // first's velocity minus the second's. Returns the force on the first.
-  auto penalty = [&](double m, double depth, const V3& n, const V3& relative, bool damped)
+  V3 Penalty(double m, double depth, const V3& n, const V3& relative, bool damped) const
   {
+    const SurfaceContact::Parameters& prm = this->Prm;
     const double normalSpeed = Dot(relative, n);
     const double push =
       m * std::max(0.0, prm.Stiffness * depth - (damped ? prm.Damping * normalSpeed : 0.0));
@@ -554,107 +660,78 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
       f = f + (-friction / speed) * tangential;
     }
     return f;
-  };
+  }
 
-  // Between pieces and across cracks.
-  auto betweenPieces = [&](Id p, Id face, double depth, const V3& n, const double* w)
+  // Between pieces and across cracks: vertex p at depth behind the triangle `ids` (weights w,
+  // outward normal n) and the triangle's nodes take a force and its opposite.
+  void BetweenPieces(Id p, const Id* ids, double depth, const V3& n, const double* w)
   {
-    const Id* ids = &this->Faces[3 * face];
-    V3 faceVelocity{ 0, 0, 0 };
-    for (int k = 0; k < 3; ++k)
-    {
-      faceVelocity = faceVelocity + w[k] * Load(v, ids[k]);
-    }
+    const V3 faceVelocity = this->Velocity(ids, w, 3);
     const double one = 1.0;
-    const double m = ReducedMass(InverseMass(&p, &one, 1), InverseMass(ids, w, 3));
+    const double m = ReducedMass(this->InverseMass(&p, &one, 1), this->InverseMass(ids, w, 3));
     if (!(m > 0.0))
     {
       return;
     }
-    const V3 f = penalty(m, depth, n, Load(v, p) - faceVelocity, true);
-    if (movable(p))
+    const V3 f = this->Penalty(m, depth, n, Load(this->V, p) - faceVelocity, true);
+    if (this->Movable(p))
     {
-      Add(force, p, f);
+      Add(this->Force, p, f);
     }
-    spread(ids, w, 3, -1.0 * f);
-  };
-  if (prm.BetweenPieces)
-  {
-    this->ForEachPenetration(x, betweenPieces);
+    this->Spread(ids, w, 3, -1.0 * f);
   }
 
-  // Spheres: every surface vertex inside; then the part of an edge or a triangle that sinks
-  // deeper than its corners (the penalty grows with the depth beyond the corners' own).
-  for (std::size_t s = 0; s < spheres.size(); ++s)
+private:
+  const std::vector<double>& V;
+  const std::vector<double>& Mass;
+  const std::vector<char>& Fixed;
+  const SurfaceContact::Parameters& Prm;
+  std::vector<double>& Force;
+};
+
+// One rigid sphere against the surface: every surface vertex inside; then the part of an
+// edge or a triangle that sinks deeper than its corners (the penalty grows with the depth
+// beyond the corners' own). Sums the force on the ball.
+class SphereContact
+{
+public:
+  SphereContact(const RigidSphere& ball, const std::vector<double>& x, ContactForces& forces)
+    : Ball(ball)
+    , Centre{ ball.Center[0], ball.Center[1], ball.Center[2] }
+    , BallVelocity{ ball.Velocity[0], ball.Velocity[1], ball.Velocity[2] }
+    , X(x)
+    , Forces(forces)
   {
-    const RigidSphere& ball = spheres[s];
-    const V3 centre{ ball.Center[0], ball.Center[1], ball.Center[2] };
-    const V3 ballVelocity{ ball.Velocity[0], ball.Velocity[1], ball.Velocity[2] };
-    V3 onBall{ 0, 0, 0 };
-    auto depthAt = [&](const V3& q, V3& n)
-    {
-      const V3 r = q - centre;
-      const double distance = std::sqrt(Dot(r, r));
-      n = distance > 0.0 ? (1.0 / distance) * r : V3{ 0, 0, 1 };
-      return ball.Radius - distance;
-    };
-    // One contact at q with weights w over ids, `beyond` the depth already taken by corners.
-    // Only the vertices' springs are damped: a node takes part in several edges and
-    // triangles, and their dampers together would break the explicit step's limit.
-    auto contact = [&](const Id* ids, const double* w, int count, const V3& q, double beyond)
+  }
+
+  // The force on the ball so far.
+  const V3& GetOnBall() const { return this->OnBall; }
+
+  // Every surface vertex inside the ball (their depths are kept for the corners).
+  void Vertices(const std::vector<Id>& points)
+  {
+    for (Id p : points)
     {
       V3 n;
-      const double depth = depthAt(q, n) - beyond;
-      V3 velocity{ 0, 0, 0 };
-      for (int k = 0; k < count; ++k)
-      {
-        velocity = velocity + w[k] * Load(v, ids[k]);
-      }
-      const double m = ReducedMass(InverseMass(ids, w, count), 1.0 / ball.Mass);
-      if (!(depth > 0.0) || !(m > 0.0))
-      {
-        return;
-      }
-      const V3 f = penalty(m, depth, n, velocity - ballVelocity, count == 1);
-      spread(ids, w, count, f);
-      onBall = onBall - f;
-    };
-    std::unordered_map<Id, double> vertexDepth;
-    for (Id p : this->Points)
-    {
-      V3 n;
-      const double depth = depthAt(Load(x, p), n);
+      const double depth = this->DepthAt(Load(this->X, p), n);
       if (depth > 0.0)
       {
-        vertexDepth[p] = depth;
+        this->VertexDepth[p] = depth;
         const double one = 1.0;
-        contact(&p, &one, 1, Load(x, p), 0.0);
+        this->Contact(&p, &one, 1, Load(this->X, p), 0.0);
       }
     }
-    auto cornerDepth = [&](Id p)
+  }
+
+  // Every edge (2 ids each) whose closest point to the centre sinks deeper than its corners.
+  void Edges(const std::vector<Id>& edges)
+  {
+    const std::vector<double>& x = this->X;
+    const V3& centre = this->Centre;
+    for (std::size_t e = 0; e < edges.size() / 2; ++e)
     {
-      auto it = vertexDepth.find(p);
-      return it == vertexDepth.end() ? 0.0 : it->second;
-    };
-    // An edge or a triangle reaches into the ball only if a corner is within the radius
-    // plus its longest side (from that corner) of the centre.
-    auto far = [&](const Id* ids, int count)
-    {
-      const V3 a = Load(x, ids[0]);
-      const V3 r = a - centre;
-      double side = 0.0;
-      for (int k = 1; k < count; ++k)
-      {
-        const V3 e = Load(x, ids[k]) - a;
-        side = std::max(side, Dot(e, e));
-      }
-      const double reach = ball.Radius + std::sqrt(side);
-      return Dot(r, r) > reach * reach;
-    };
-    for (std::size_t e = 0; e < this->Edges.size() / 2; ++e)
-    {
-      const Id ids[2] = { this->Edges[2 * e], this->Edges[2 * e + 1] };
-      if (far(ids, 2))
+      const Id ids[2] = { edges[2 * e], edges[2 * e + 1] };
+      if (this->Far(ids, 2))
       {
         continue;
       }
@@ -672,17 +749,25 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
       }
       const V3 q = a + t * ab;
       V3 n;
-      const double beyond = std::max(cornerDepth(ids[0]), cornerDepth(ids[1]));
-      if (depthAt(q, n) > beyond)
+      const double beyond = std::max(this->CornerDepth(ids[0]), this->CornerDepth(ids[1]));
+      if (this->DepthAt(q, n) > beyond)
       {
         const double w[2] = { 1.0 - t, t };
-        contact(ids, w, 2, q, beyond);
+        this->Contact(ids, w, 2, q, beyond);
       }
     }
-    for (std::size_t f = 0; f < this->Opposite.size(); ++f)
+  }
+
+  // Every triangle (of faces' first count) over whose inside the centre lies, beyond the
+  // deepest of its corners and edges.
+  void Triangles(const std::vector<Id>& faces, std::size_t count)
+  {
+    const std::vector<double>& x = this->X;
+    const V3& centre = this->Centre;
+    for (std::size_t f = 0; f < count; ++f)
     {
-      const Id* ids = &this->Faces[3 * f];
-      if (far(ids, 3))
+      const Id* ids = &faces[3 * f];
+      if (this->Far(ids, 3))
       {
         continue;
       }
@@ -694,13 +779,14 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
       }
       const V3 q = w[0] * a + w[1] * b + w[2] * c;
       V3 n;
-      const double depth = depthAt(q, n);
+      const double depth = this->DepthAt(q, n);
       if (!(depth > 0.0))
       {
         continue;
       }
       // The deepest of its corners and of its edges' closest points.
-      double beyond = std::max({ cornerDepth(ids[0]), cornerDepth(ids[1]), cornerDepth(ids[2]) });
+      double beyond = std::max(
+        { this->CornerDepth(ids[0]), this->CornerDepth(ids[1]), this->CornerDepth(ids[2]) });
       for (int k = 0; k < 3; ++k)
       {
         const Id p = ids[k], r = ids[(k + 1) % 3];
@@ -709,10 +795,96 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
         const double t =
           length2 > 0.0 ? std::clamp(Dot(centre - Load(x, p), pr) / length2, 0.0, 1.0) : 0.0;
         V3 m;
-        beyond = std::max(beyond, depthAt(Load(x, p) + t * pr, m));
+        beyond = std::max(beyond, this->DepthAt(Load(x, p) + t * pr, m));
       }
-      contact(ids, w, 3, q, std::max(0.0, beyond));
+      this->Contact(ids, w, 3, q, std::max(0.0, beyond));
     }
+  }
+
+private:
+  // How deep q is inside the ball, with n the outward normal there.
+  double DepthAt(const V3& q, V3& n) const
+  {
+    const V3 r = q - this->Centre;
+    const double distance = std::sqrt(Dot(r, r));
+    n = distance > 0.0 ? (1.0 / distance) * r : V3{ 0, 0, 1 };
+    return this->Ball.Radius - distance;
+  }
+
+  // One contact at q with weights w over ids, `beyond` the depth already taken by corners.
+  // Only the vertices' springs are damped: a node takes part in several edges and
+  // triangles, and their dampers together would break the explicit step's limit.
+  void Contact(const Id* ids, const double* w, int count, const V3& q, double beyond)
+  {
+    V3 n;
+    const double depth = this->DepthAt(q, n) - beyond;
+    const V3 velocity = this->Forces.Velocity(ids, w, count);
+    const double m =
+      ContactForces::ReducedMass(this->Forces.InverseMass(ids, w, count), 1.0 / this->Ball.Mass);
+    if (!(depth > 0.0) || !(m > 0.0))
+    {
+      return;
+    }
+    const V3 f = this->Forces.Penalty(m, depth, n, velocity - this->BallVelocity, count == 1);
+    this->Forces.Spread(ids, w, count, f);
+    this->OnBall = this->OnBall - f;
+  }
+
+  // The depth of vertex p inside the ball (0 if outside).
+  double CornerDepth(Id p) const
+  {
+    auto it = this->VertexDepth.find(p);
+    return it == this->VertexDepth.end() ? 0.0 : it->second;
+  }
+
+  // An edge or a triangle reaches into the ball only if a corner is within the radius
+  // plus its longest side (from that corner) of the centre.
+  bool Far(const Id* ids, int count) const
+  {
+    const V3 a = Load(this->X, ids[0]);
+    const V3 r = a - this->Centre;
+    double side = 0.0;
+    for (int k = 1; k < count; ++k)
+    {
+      const V3 e = Load(this->X, ids[k]) - a;
+      side = std::max(side, Dot(e, e));
+    }
+    const double reach = this->Ball.Radius + std::sqrt(side);
+    return Dot(r, r) > reach * reach;
+  }
+
+  const RigidSphere& Ball;
+  const V3 Centre, BallVelocity;
+  V3 OnBall{ 0, 0, 0 };
+  std::unordered_map<Id, double> VertexDepth;
+  const std::vector<double>& X;
+  ContactForces& Forces;
+};
+
+}
+
+void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<double>& v,
+  const std::vector<double>& mass, const std::vector<char>& fixed,
+  const std::vector<RigidSphere>& spheres, const Parameters& prm, std::vector<double>& force,
+  std::vector<double>& sphereForce)
+{
+  ContactForces forces(v, mass, fixed, prm, force);
+  // Between pieces and across cracks.
+  if (prm.BetweenPieces)
+  {
+    this->ForEachPenetration(x,
+      [&](Id p, Id face, double depth, const V3& n, const double* w)
+      { forces.BetweenPieces(p, &this->Faces[3 * face], depth, n, w); });
+  }
+  // Spheres: every surface vertex inside; then the part of an edge or a triangle that sinks
+  // deeper than its corners (the penalty grows with the depth beyond the corners' own).
+  for (std::size_t s = 0; s < spheres.size(); ++s)
+  {
+    SphereContact ball(spheres[s], x, forces);
+    ball.Vertices(this->Points);
+    ball.Edges(this->Edges);
+    ball.Triangles(this->Faces, this->Opposite.size());
+    const V3& onBall = ball.GetOnBall();
     for (int i = 0; i < 3; ++i)
     {
       sphereForce[3 * s + i] += i == 0 ? onBall.X : i == 1 ? onBall.Y : onBall.Z;
