@@ -50,18 +50,130 @@ struct CellStressTargets
     *VolumeRatio;
 };
 
+// What CellCentreStresses counts, by index: degenerate and inside-out reference cells, cells
+// with an impossible material, inverted deformed cells.
+enum CellCount
+{
+  DegenerateCell = 0,
+  InsideOutCell = 1,
+  BadMaterialCell = 2,
+  InvertedCell = 3
+};
+
+// CellCentreStresses' first step: the shape functions' derivatives at the cell's parametric
+// centre into `derivs` (VTK's layout: dN_i/dr, then ds, then dt) and the reference Jacobian
+// J = sum X_i (dN_i/dxi)^T.
+fracture::Matrix3 CentreJacobian(vtkGenericCell* cell, std::vector<double>& derivs)
+{
+  const int n = cell->GetNumberOfPoints();
+  double pcoords[3];
+  cell->GetParametricCenter(pcoords);
+  derivs.resize(3 * n);
+  cell->InterpolateDerivs(pcoords, derivs.data());
+  fracture::Matrix3 J = fracture::Matrix3::Zero();
+  for (int i = 0; i < n; ++i)
+  {
+    double X[3];
+    cell->GetPoints()->GetPoint(i, X);
+    for (int a = 0; a < 3; ++a)
+    {
+      for (int b = 0; b < 3; ++b)
+      {
+        J(a, b) += X[a] * derivs[b * n + i];
+      }
+    }
+  }
+  return J;
+}
+
+// The second: whether the reference cell is degenerate (DegenerateCell) or inside out
+// (InsideOutCell) at its centre; -1 when it is fine. det J > 0 in VTK's node order, but for
+// wedges, whose parametric base triangle turns the other way (vtkCellTypeSource's wedges have
+// det J < 0): the other sign is a cell turned inside out.
+int ReferenceProblem(const fracture::Matrix3& J, int type)
+{
+  const double detJ = J.determinant();
+  if (!(std::abs(detJ) > 1e-14 * std::pow(J.norm(), 3)))
+  {
+    return DegenerateCell;
+  }
+  const bool wedge = type == VTK_WEDGE || type == VTK_QUADRATIC_WEDGE ||
+    type == VTK_QUADRATIC_LINEAR_WEDGE || type == VTK_BIQUADRATIC_QUADRATIC_WEDGE;
+  return (detJ < 0.0) != wedge ? InsideOutCell : -1;
+}
+
+// The third: the displacement gradient H = sum u_i grad N_i^T, grad N_i = J^-T dN_i/dxi, and
+// with velocities (V not null) its rate Hdot.
+void DisplacementGradient(vtkGenericCell* cell, const std::vector<double>& derivs,
+  const fracture::Matrix3& J, const double* U, const double* V, fracture::Matrix3& H,
+  fracture::Matrix3& Hdot)
+{
+  using fracture::Vector3;
+  const int n = cell->GetNumberOfPoints();
+  const fracture::Matrix3 JinvT = J.inverse().transpose();
+  H = fracture::Matrix3::Zero();
+  Hdot = fracture::Matrix3::Zero();
+  for (int i = 0; i < n; ++i)
+  {
+    const Vector3 grad = JinvT * Vector3(derivs[i], derivs[n + i], derivs[2 * n + i]);
+    const vtkIdType p = cell->GetPointId(i);
+    H += Vector3(U[3 * p], U[3 * p + 1], U[3 * p + 2]) * grad.transpose();
+    if (V)
+    {
+      Hdot += Vector3(V[3 * p], V[3 * p + 1], V[3 * p + 2]) * grad.transpose();
+    }
+  }
+}
+
+// The last: cell c's outputs, the wanted ones.
+void StoreCellStress(vtkIdType c, const fracture::Matrix3& F, const fracture::TetStress& s,
+  double strainScale, const CellStressTargets& out)
+{
+  if (out.F)
+  {
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(out.F + 9 * c) = F;
+  }
+  if (out.GreenStrain)
+  {
+    fracture::StoreSymmetric(strainScale * s.GreenStrain, out.GreenStrain + 6 * c);
+  }
+  if (out.PK2)
+  {
+    fracture::StoreSymmetric(s.PK2, out.PK2 + 6 * c);
+  }
+  if (out.Cauchy)
+  {
+    fracture::StoreSymmetric(s.Cauchy, out.Cauchy + 6 * c);
+  }
+  const fracture::Vector3& l = s.Principal;
+  if (out.Principal)
+  {
+    std::copy(l.data(), l.data() + 3, out.Principal + 3 * c);
+    out.MaxPrincipal[c] = l(0);
+    std::copy(s.Directions.col(0).data(), s.Directions.col(0).data() + 3, out.MaxDirection + 3 * c);
+  }
+  if (out.VonMises)
+  {
+    out.VonMises[c] = std::sqrt(0.5 *
+      ((l(0) - l(1)) * (l(0) - l(1)) + (l(1) - l(2)) * (l(1) - l(2)) +
+        (l(2) - l(0)) * (l(2) - l(0))));
+  }
+  if (out.VolumeRatio)
+  {
+    out.VolumeRatio[c] = s.J;
+  }
+}
+
 // Stresses at the centre of every cell, from the isoparametric derivatives of its shape
 // functions (vtkCell::InterpolateDerivs): grad N = J^-T dN/dxi with J = sum X_i (dN_i/dxi)^T,
 // F = I + sum u_i grad N_i^T. Exact for a linear displacement on every cell type (the patch
-// test). Returns the degenerate and the inside-out reference cells, the impossible materials
-// and the inverted deformed cells.
+// test). Returns the counts of CellCount.
 std::array<vtkIdType, 4> CellCentreStresses(vtkUnstructuredGrid* grid, const double* U,
   const double* V, const double* cellYoung, const double* cellPoisson, double young, double poisson,
   double phi, double psi, fracture::MaterialLaw law, double strainScale,
   const CellStressTargets& out)
 {
   using fracture::Matrix3;
-  using fracture::Vector3;
   vtkNew<vtkGenericCell> first;
   grid->GetCell(0, first); // builds what GetCell needs before the threads share the grid
   vtkSMPThreadLocalObject<vtkGenericCell> cells;
@@ -75,58 +187,20 @@ std::array<vtkIdType, 4> CellCentreStresses(vtkUnstructuredGrid* grid, const dou
       for (vtkIdType c = begin; c < end; ++c)
       {
         grid->GetCell(c, cell);
-        const int n = cell->GetNumberOfPoints();
-        double pcoords[3];
-        cell->GetParametricCenter(pcoords);
-        derivs.resize(3 * n);
-        cell->InterpolateDerivs(pcoords, derivs.data());
-        Matrix3 J = Matrix3::Zero();
-        for (int i = 0; i < n; ++i)
+        const Matrix3 J = CentreJacobian(cell, derivs);
+        const int problem = ReferenceProblem(J, cell->GetCellType());
+        if (problem >= 0)
         {
-          double X[3];
-          cell->GetPoints()->GetPoint(i, X);
-          for (int a = 0; a < 3; ++a)
-          {
-            for (int b = 0; b < 3; ++b)
-            {
-              J(a, b) += X[a] * derivs[b * n + i];
-            }
-          }
-        }
-        // det J > 0 in VTK's node order, but for wedges, whose parametric base triangle turns
-        // the other way (vtkCellTypeSource's wedges have det J < 0): the other sign is a cell
-        // turned inside out.
-        const double detJ = J.determinant();
-        if (!(std::abs(detJ) > 1e-14 * std::pow(J.norm(), 3)))
-        {
-          ++count[0];
+          ++count[problem];
           continue;
         }
-        const int type = cell->GetCellType();
-        const bool wedge = type == VTK_WEDGE || type == VTK_QUADRATIC_WEDGE ||
-          type == VTK_QUADRATIC_LINEAR_WEDGE || type == VTK_BIQUADRATIC_QUADRATIC_WEDGE;
-        if ((detJ < 0.0) != wedge)
-        {
-          ++count[1];
-          continue;
-        }
-        const Matrix3 JinvT = J.inverse().transpose();
-        Matrix3 H = Matrix3::Zero(), Hdot = Matrix3::Zero();
-        for (int i = 0; i < n; ++i)
-        {
-          const Vector3 grad = JinvT * Vector3(derivs[i], derivs[n + i], derivs[2 * n + i]);
-          const vtkIdType p = cell->GetPointId(i);
-          H += Vector3(U[3 * p], U[3 * p + 1], U[3 * p + 2]) * grad.transpose();
-          if (V)
-          {
-            Hdot += Vector3(V[3 * p], V[3 * p + 1], V[3 * p + 2]) * grad.transpose();
-          }
-        }
+        Matrix3 H, Hdot;
+        DisplacementGradient(cell, derivs, J, U, V, H, Hdot);
         const double E = cellYoung ? cellYoung[c] : young,
                      nu = cellPoisson ? cellPoisson[c] : poisson;
         if (!(E > 0.0) || !(nu > -1.0 && nu < 0.5))
         {
-          ++count[2];
+          ++count[BadMaterialCell];
           continue;
         }
         fracture::ElasticMaterial m = fracture::MaterialFromYoungPoisson(E, nu);
@@ -136,41 +210,8 @@ std::array<vtkIdType, 4> CellCentreStresses(vtkUnstructuredGrid* grid, const dou
         Matrix3 G;
         const Matrix3 F = Matrix3::Identity() + H;
         fracture::EvaluateStress(F, V ? &Hdot : nullptr, m, law, s, G);
-        count[3] += s.J <= 0.0 ? 1 : 0;
-        if (out.F)
-        {
-          Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(out.F + 9 * c) = F;
-        }
-        if (out.GreenStrain)
-        {
-          fracture::StoreSymmetric(strainScale * s.GreenStrain, out.GreenStrain + 6 * c);
-        }
-        if (out.PK2)
-        {
-          fracture::StoreSymmetric(s.PK2, out.PK2 + 6 * c);
-        }
-        if (out.Cauchy)
-        {
-          fracture::StoreSymmetric(s.Cauchy, out.Cauchy + 6 * c);
-        }
-        const Vector3& l = s.Principal;
-        if (out.Principal)
-        {
-          std::copy(l.data(), l.data() + 3, out.Principal + 3 * c);
-          out.MaxPrincipal[c] = l(0);
-          std::copy(
-            s.Directions.col(0).data(), s.Directions.col(0).data() + 3, out.MaxDirection + 3 * c);
-        }
-        if (out.VonMises)
-        {
-          out.VonMises[c] = std::sqrt(0.5 *
-            ((l(0) - l(1)) * (l(0) - l(1)) + (l(1) - l(2)) * (l(1) - l(2)) +
-              (l(2) - l(0)) * (l(2) - l(0))));
-        }
-        if (out.VolumeRatio)
-        {
-          out.VolumeRatio[c] = s.J;
-        }
+        count[InvertedCell] += s.J <= 0.0 ? 1 : 0;
+        StoreCellStress(c, F, s, strainScale, out);
       }
     });
   std::array<vtkIdType, 4> total{ 0, 0, 0, 0 };
@@ -1221,8 +1262,8 @@ void vtkElasticStress::EvaluateOtherCells(Execution& e)
   const std::array<vtkIdType, 4> counts = CellCentreStresses(e.Input, e.U.Data, e.V.Data,
     e.CellYoung.Data, e.CellPoisson.Data, this->YoungsModulus, this->PoissonRatio, this->DampingPhi,
     this->DampingPsi, law, this->PaperStrainConvention ? 2.0 : 1.0, targets);
-  this->NumberOfInvertedTets = counts[3];
-  e.Bad = { counts[0], counts[1], counts[2] };
+  this->NumberOfInvertedTets = counts[InvertedCell];
+  e.Bad = { counts[DegenerateCell], counts[InsideOutCell], counts[BadMaterialCell] };
   if (e.Scatter && !counts[0] && !counts[1] && !counts[2])
   {
     CellNodalForces(e.Input, e.U.Data, e.V.Data, e.CellYoung.Data, e.CellPoisson.Data,
