@@ -27,7 +27,7 @@ void YoungPoissonFromLame(double lambda, double mu, double& youngsModulus, doubl
 
 std::string MaterialProblem(double youngsModulus, double poissonRatio)
 {
-  if (youngsModulus > 0.0 && poissonRatio > -1.0 && poissonRatio < 0.5)
+  if (IsMaterial(youngsModulus, poissonRatio))
   {
     return std::string();
   }

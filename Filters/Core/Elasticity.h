@@ -45,9 +45,48 @@ ElasticMaterial MaterialFromYoungPoisson(double youngsModulus, double poissonRat
 // The inverse: E = mu (3 lambda + 2 mu) / (lambda + mu), nu = lambda / (2 (lambda + mu)).
 void YoungPoissonFromLame(double lambda, double mu, double& youngsModulus, double& poissonRatio);
 
+// Whether E and nu make a material: E > 0 and nu in (-1, 1/2) (false for NaN).
+inline bool IsMaterial(double youngsModulus, double poissonRatio)
+{
+  return youngsModulus > 0.0 && poissonRatio > -1.0 && poissonRatio < 0.5;
+}
+
 // Why E and nu make no material (E <= 0 or nu outside (-1, 1/2), NaN included), in words for
 // an error message; empty when they do. The filters that take a material share it.
 std::string MaterialProblem(double youngsModulus, double poissonRatio);
+
+// The materials of a mesh's cells: one E, nu and damping for all, E and nu overridden cell by
+// cell where per-cell arrays are given (the damping stays uniform).
+struct CellMaterials
+{
+  double YoungsModulus = 0.0; // where there is no per-cell array
+  double PoissonRatio = 0.0;
+  const double* CellYoungsModulus = nullptr; // one per cell, or null
+  const double* CellPoissonRatio = nullptr;
+  ElasticMaterial Uniform; // from YoungsModulus and PoissonRatio, with every cell's Phi and Psi
+
+  bool PerCell() const { return this->CellYoungsModulus || this->CellPoissonRatio; }
+
+  // Cell c's material into m; false, m untouched, when the cell's own E and nu make none.
+  bool At(std::int64_t c, ElasticMaterial& m) const
+  {
+    if (!this->PerCell())
+    {
+      m = this->Uniform;
+      return true;
+    }
+    const double E = this->CellYoungsModulus ? this->CellYoungsModulus[c] : this->YoungsModulus;
+    const double nu = this->CellPoissonRatio ? this->CellPoissonRatio[c] : this->PoissonRatio;
+    if (!IsMaterial(E, nu))
+    {
+      return false;
+    }
+    m = MaterialFromYoungPoisson(E, nu);
+    m.Phi = this->Uniform.Phi;
+    m.Psi = this->Uniform.Psi;
+    return true;
+  }
+};
 
 using Matrix3 = Eigen::Matrix3d;
 using Vector3 = Eigen::Vector3d;

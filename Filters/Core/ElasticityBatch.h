@@ -4,12 +4,15 @@
 // closed-form eigen-decomposition of the Cauchy stress, the tensile/compressive nodal forces)
 // in SIMD registers. Lanes whose Cauchy stress has (nearly) repeated eigenvalues, where the
 // closed form loses its eigenvectors, are redone with the scalar EvaluateTet, so results
-// match it everywhere. No VTK here; vtkElasticStress gathers tets into batches and scatters
-// the results.
+// match it everywhere. No VTK here: GatherTets packs a mesh's tets into a batch and
+// AddLaneForces adds a lane's nodal forces to the mesh's sums; vtkElasticStress only moves its
+// arrays in and out.
 #ifndef fracture_ElasticityBatch_h
 #define fracture_ElasticityBatch_h
 
 #include "Elasticity.h"
+
+#include <cstdint>
 
 namespace fracture
 {
@@ -58,6 +61,88 @@ struct TetBatch
 // other laws (and St. Venant-Kirchhoff lanes with repeated principal stresses) run the scalar
 // EvaluateTet lane by lane.
 void EvaluateBatch(TetBatch& batch, int count, MaterialLaw law, bool damped, bool mDifference);
+
+// A mesh of linear tets on flat arrays, as GatherTets reads it: 4 point ids per tet (TId: the
+// caller's index type), the reference points X, the displacements U (world x = X + u) and the
+// velocities V (3 per point; V may be null), and the tets' materials.
+template <typename TId>
+struct TetMeshArrays
+{
+  const TId* Tets = nullptr;
+  const double* X = nullptr;
+  const double* U = nullptr;
+  const double* V = nullptr;
+  CellMaterials Materials;
+
+  // Whether the batches evaluate the strain-rate damping: velocities and a damping to apply.
+  bool Damped() const
+  {
+    return this->V && (this->Materials.Uniform.Phi != 0.0 || this->Materials.Uniform.Psi != 0.0);
+  }
+};
+
+// Gathers tets first .. first + count - 1 (count <= TetBatchWidth) into lanes 0 .. count - 1
+// of `batch`: reference and world positions, the velocities when `damped`, and each tet's
+// material (CellMaterials::At). goodMaterial[l] is false where the tet's own E and nu make no
+// material; its lane then gets the uniform material, and its results are not to be used.
+template <typename TId>
+void GatherTets(const TetMeshArrays<TId>& mesh, std::int64_t first, int count, bool damped,
+  TetBatch& batch, bool* goodMaterial)
+{
+  for (int l = 0; l < count; ++l)
+  {
+    const std::int64_t c = first + l;
+    const TId* ids = mesh.Tets + 4 * c;
+    for (int k = 0; k < 4; ++k)
+    {
+      const double* X = mesh.X + 3 * ids[k];
+      const double* u = mesh.U + 3 * ids[k];
+      for (int i = 0; i < 3; ++i)
+      {
+        batch.Reference[k][i][l] = X[i];
+        batch.World[k][i][l] = X[i] + u[i];
+      }
+      if (damped)
+      {
+        const double* v = mesh.V + 3 * ids[k];
+        for (int i = 0; i < 3; ++i)
+        {
+          batch.Velocity[k][i][l] = v[i];
+        }
+      }
+    }
+    ElasticMaterial m = mesh.Materials.Uniform;
+    goodMaterial[l] = mesh.Materials.At(c, m);
+    batch.Lambda[l] = m.Lambda;
+    batch.Mu[l] = m.Mu;
+    batch.Phi[l] = m.Phi;
+    batch.Psi[l] = m.Psi;
+  }
+}
+
+// Adds lane l's nodal forces to the sums at the points `ids` of its tet: tensile and
+// compressive (3 per point), and m(f+) - m(f-) (6 per point) unless mDifference is null.
+template <typename TId>
+void AddLaneForces(const TetBatch& batch, int l, const TId* ids, double* tensile,
+  double* compressive, double* mDifference)
+{
+  for (int k = 0; k < 4; ++k)
+  {
+    const std::int64_t p = ids[k];
+    for (int i = 0; i < 3; ++i)
+    {
+      tensile[3 * p + i] += batch.Tensile[k][i][l];
+      compressive[3 * p + i] += batch.Compressive[k][i][l];
+    }
+    if (mDifference)
+    {
+      for (int i = 0; i < 6; ++i)
+      {
+        mDifference[6 * p + i] += batch.MDifference[k][i][l];
+      }
+    }
+  }
+}
 
 // Symmetric 3x3 tensors, lane by lane, and their eigen-decomposition.
 struct EigenBatch
