@@ -2,6 +2,7 @@
 
 #include "FractureCrackSurface.h"
 #include "FractureDistributed.h"
+#include "FractureMaterialProperties.h"
 #include "FractureMeshAccess.h"
 #include "FractureSimulation.h"
 #include "vtkElasticStress.h"
@@ -103,10 +104,7 @@ vtkBrittleFractureSimulation::~vtkBrittleFractureSimulation()
 //------------------------------------------------------------------------------
 void vtkBrittleFractureSimulation::SetLameParameters(double lambda, double mu)
 {
-  double young, poisson;
-  fracture::YoungPoissonFromLame(lambda, mu, young, poisson);
-  this->SetYoungsModulus(young);
-  this->SetPoissonRatio(poisson);
+  fracture_vtk::SetLameParameters(this, lambda, mu);
 }
 
 vtkPolyData* vtkBrittleFractureSimulation::GetCrackSurface()
@@ -350,14 +348,12 @@ bool ReadCellMaterials(vtkBrittleFractureSimulation* self, vtkUnstructuredGrid* 
   }
   if (!young.empty() || !poisson.empty())
   {
+    const auto material = fracture_vtk::MaterialProperties::Of(self);
     settings.TetMaterials.resize(cells);
     for (vtkIdType c = 0; c < cells; ++c)
     {
-      fracture::ElasticMaterial& m = settings.TetMaterials[c];
-      m = fracture::MaterialFromYoungPoisson(young.empty() ? self->GetYoungsModulus() : young[c],
-        poisson.empty() ? self->GetPoissonRatio() : poisson[c]);
-      m.Phi = settings.Material.Phi;
-      m.Psi = settings.Material.Psi;
+      settings.TetMaterials[c] = material.Kernel(young.empty() ? material.YoungsModulus : young[c],
+        poisson.empty() ? material.PoissonRatio : poisson[c]);
     }
   }
   return true;
@@ -484,16 +480,15 @@ bool vtkBrittleFractureSimulation::Start(vtkUnstructuredGrid* input)
 bool vtkBrittleFractureSimulation::MakeSettings(
   vtkUnstructuredGrid* input, fracture::SimulationSettings& settings)
 {
-  const std::string problem = fracture::MaterialProblem(this->YoungsModulus, this->PoissonRatio);
+  const auto material = fracture_vtk::MaterialProperties::Of(this);
+  const std::string problem = material.Problem();
   if (!problem.empty())
   {
     vtkErrorMacro(<< problem);
     return false;
   }
-  settings.Material = fracture::MaterialFromYoungPoisson(this->YoungsModulus, this->PoissonRatio);
-  settings.Material.Phi = this->DampingPhi;
-  settings.Material.Psi = this->DampingPsi;
-  settings.Law = static_cast<fracture::MaterialLaw>(this->MaterialLaw);
+  settings.Material = material.Kernel();
+  settings.Law = material.Law();
   settings.Density = this->Density;
   settings.Toughness = this->Toughness;
   if (!ReadCellMaterials(this, input, settings))
@@ -580,12 +575,7 @@ void vtkBrittleFractureSimulation::StoreFrame()
   vtkSmartPointer<vtkUnstructuredGrid> grid = MaterialGrid(sim);
   vtkNew<vtkElasticStress> stress;
   stress->SetInputData(grid);
-  stress->SetYoungsModulus(this->YoungsModulus);
-  stress->SetPoissonRatio(this->PoissonRatio);
-  stress->SetMaterialLaw(this->MaterialLaw);
-  stress->SetDampingPhi(this->DampingPhi);
-  stress->SetDampingPsi(this->DampingPsi);
-  stress->SetPaperStrainConvention(this->PaperStrainConvention);
+  fracture_vtk::MaterialProperties::Of(this).ApplyTo(stress.Get());
   stress->ComputeDeformationGradientOff();
   stress->ComputeGreenStrainOff();
   stress->ComputePK2StressOff();
@@ -848,11 +838,7 @@ bool vtkBrittleFractureSimulation::AdvanceTo(std::size_t target, vtkUnstructured
 void vtkBrittleFractureSimulation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "YoungsModulus: " << this->YoungsModulus << "\n";
-  os << indent << "PoissonRatio: " << this->PoissonRatio << "\n";
-  os << indent << "MaterialLaw: " << this->MaterialLaw << "\n";
-  os << indent << "DampingPhi: " << this->DampingPhi << "\n";
-  os << indent << "DampingPsi: " << this->DampingPsi << "\n";
+  fracture_vtk::MaterialProperties::Of(this).Print(os, indent);
   os << indent << "Density: " << this->Density << "\n";
   os << indent << "Toughness: " << this->Toughness << "\n";
   os << indent << "PaperStrainConvention: " << this->PaperStrainConvention << "\n";

@@ -3,6 +3,7 @@
 #include "Elasticity.h"
 #include "ElasticityBatch.h"
 #include "FractureDistributed.h"
+#include "FractureMaterialProperties.h"
 #include "FractureMeshAccess.h"
 
 #include "vtkCellArray.h"
@@ -169,9 +170,8 @@ void StoreCellStress(vtkIdType c, const fracture::Matrix3& F, const fracture::Te
 // F = I + sum u_i grad N_i^T. Exact for a linear displacement on every cell type (the patch
 // test). Returns the counts of CellCount.
 std::array<vtkIdType, 4> CellCentreStresses(vtkUnstructuredGrid* grid, const double* U,
-  const double* V, const double* cellYoung, const double* cellPoisson, double young, double poisson,
-  double phi, double psi, fracture::MaterialLaw law, double strainScale,
-  const CellStressTargets& out)
+  const double* V, const fracture::CellMaterials& materials, fracture::MaterialLaw law,
+  double strainScale, const CellStressTargets& out)
 {
   using fracture::Matrix3;
   vtkNew<vtkGenericCell> first;
@@ -196,16 +196,12 @@ std::array<vtkIdType, 4> CellCentreStresses(vtkUnstructuredGrid* grid, const dou
         }
         Matrix3 H, Hdot;
         DisplacementGradient(cell, derivs, J, U, V, H, Hdot);
-        const double E = cellYoung ? cellYoung[c] : young,
-                     nu = cellPoisson ? cellPoisson[c] : poisson;
-        if (!(E > 0.0) || !(nu > -1.0 && nu < 0.5))
+        fracture::ElasticMaterial m;
+        if (!materials.At(c, m))
         {
           ++count[BadMaterialCell];
           continue;
         }
-        fracture::ElasticMaterial m = fracture::MaterialFromYoungPoisson(E, nu);
-        m.Phi = phi;
-        m.Psi = psi;
         fracture::TetStress s;
         Matrix3 G;
         const Matrix3 F = Matrix3::Identity() + H;
@@ -309,8 +305,8 @@ bool EveryCellHasARule(vtkUnstructuredGrid* grid)
 // tensile part (sigma's positive part) and the rest, and added into the node sums the tet
 // kernel makes: tensile (3), compressive (3) and m(f+) - m(f-) (6) per node.
 void CellNodalForces(vtkUnstructuredGrid* grid, const double* U, const double* V,
-  const double* cellYoung, const double* cellPoisson, double young, double poisson, double phi,
-  double psi, fracture::MaterialLaw law, double* tensile, double* compressive, double* mDifference)
+  const fracture::CellMaterials& materials, fracture::MaterialLaw law, double* tensile,
+  double* compressive, double* mDifference)
 {
   using fracture::Matrix3;
   using fracture::Vector3;
@@ -326,10 +322,8 @@ void CellNodalForces(vtkUnstructuredGrid* grid, const double* U, const double* V
     grad.resize(n);
     plus.assign(n, Vector3::Zero());
     minus.assign(n, Vector3::Zero());
-    fracture::ElasticMaterial m = fracture::MaterialFromYoungPoisson(
-      cellYoung ? cellYoung[c] : young, cellPoisson ? cellPoisson[c] : poisson);
-    m.Phi = phi;
-    m.Psi = psi;
+    fracture::ElasticMaterial m;
+    materials.At(c, m); // every cell's material is possible here (CellCentreStresses said so)
     for (const auto& q : rule)
     {
       cell->InterpolateDerivs(const_cast<double*>(q.data()), derivs.data());
@@ -385,13 +379,6 @@ void CellNodalForces(vtkUnstructuredGrid* grid, const double* U, const double* V
 }
 
 vtkStandardNewMacro(vtkElasticStress);
-
-// The filters' material laws are the kernel's, value for value (the simulation casts them).
-static_assert(vtkElasticStress::ST_VENANT_KIRCHHOFF ==
-      static_cast<int>(fracture::MaterialLaw::StVenantKirchhoff) &&
-    vtkElasticStress::LINEAR == static_cast<int>(fracture::MaterialLaw::Linear) &&
-    vtkElasticStress::COROTATED == static_cast<int>(fracture::MaterialLaw::Corotated),
-  "vtkElasticStress::MaterialLaws and fracture::MaterialLaw differ");
 
 namespace
 {
@@ -546,15 +533,9 @@ template <typename TId>
 struct StressWorker
 {
   // Input.
-  const TId* Tets;
-  const double* X;
-  const double* U;
-  const double* V;
-  const double* CellYoung;
-  const double* CellPoisson;
-  double Young, Poisson, Phi, Psi;
-  double PaperScale; // 2 with the paper's strain convention: it scales the reported strain only
+  fracture::TetMeshArrays<TId> Mesh;
   fracture::MaterialLaw Law;
+  double StrainScale; // 2 with the paper's strain convention: it scales the reported strain only
   // Cell outputs (null when off).
   double *F, *GreenStrain, *PK2, *Cauchy, *Principal, *MaxPrincipal, *MaxDirection, *VonMises,
     *VolumeRatio;
@@ -597,54 +578,14 @@ struct StressWorker
     vtkIdType& badMaterial = this->BadMaterial.Local();
     constexpr int W = fracture::TetBatchWidth;
     fracture::TetBatch b;
-    const bool damped = this->V && (this->Phi != 0.0 || this->Psi != 0.0);
-    fracture::ElasticMaterial uniform =
-      fracture::MaterialFromYoungPoisson(this->Young, this->Poisson);
+    const bool damped = this->Mesh.Damped();
     // Batches start at multiples of W, so whole batches cover whole cache lines of the outputs.
     for (vtkIdType c0 = begin, c1; c0 < end; c0 = c1)
     {
       c1 = std::min(end, (c0 / W + 1) * W);
       const int count = static_cast<int>(c1 - c0);
       bool goodMaterial[W];
-      for (int l = 0; l < count; ++l)
-      {
-        const vtkIdType c = c0 + l;
-        const TId* ids = this->Tets + 4 * c;
-        for (int k = 0; k < 4; ++k)
-        {
-          const double* X = this->X + 3 * ids[k];
-          const double* u = this->U + 3 * ids[k];
-          for (int i = 0; i < 3; ++i)
-          {
-            b.Reference[k][i][l] = X[i];
-            b.World[k][i][l] = X[i] + u[i];
-          }
-          if (damped)
-          {
-            const double* v = this->V + 3 * ids[k];
-            for (int i = 0; i < 3; ++i)
-            {
-              b.Velocity[k][i][l] = v[i];
-            }
-          }
-        }
-        fracture::ElasticMaterial m = uniform;
-        goodMaterial[l] = true;
-        if (this->CellYoung || this->CellPoisson)
-        {
-          const double E = this->CellYoung ? this->CellYoung[c] : this->Young;
-          const double nu = this->CellPoisson ? this->CellPoisson[c] : this->Poisson;
-          goodMaterial[l] = E > 0.0 && nu > -1.0 && nu < 0.5;
-          if (goodMaterial[l])
-          {
-            m = fracture::MaterialFromYoungPoisson(E, nu);
-          }
-        }
-        b.Lambda[l] = m.Lambda;
-        b.Mu[l] = m.Mu;
-        b.Phi[l] = this->Phi;
-        b.Psi[l] = this->Psi;
-      }
+      fracture::GatherTets(this->Mesh, c0, count, damped, b, goodMaterial);
       fracture::EvaluateBatch(b, count, this->Law, damped, sums && sums->MDifference);
       bool keep[W];
       for (int l = 0; l < W; ++l)
@@ -665,27 +606,11 @@ struct StressWorker
           ++(b.Status[l] == fracture::TetDegenerateReference ? degenerate : invertedReference);
           continue;
         }
-        const vtkIdType c = c0 + l;
         inverted += b.J[l] <= 0.0 ? 1 : 0;
         if (sums)
         {
-          const TId* ids = this->Tets + 4 * c;
-          for (int k = 0; k < 4; ++k)
-          {
-            const vtkIdType p = ids[k];
-            for (int i = 0; i < 3; ++i)
-            {
-              sums->Tensile[3 * p + i] += b.Tensile[k][i][l];
-              sums->Compressive[3 * p + i] += b.Compressive[k][i][l];
-            }
-            if (sums->MDifference)
-            {
-              for (int i = 0; i < 6; ++i)
-              {
-                sums->MDifference[6 * p + i] += b.MDifference[k][i][l];
-              }
-            }
-          }
+          fracture::AddLaneForces(b, l, this->Mesh.Tets + 4 * (c0 + l), sums->Tensile,
+            sums->Compressive, sums->MDifference);
         }
       }
     }
@@ -729,7 +654,7 @@ struct StressWorker
       }
     };
     put(this->F, b.F, 9);
-    put(this->GreenStrain, b.GreenStrain, 6, this->PaperScale);
+    put(this->GreenStrain, b.GreenStrain, 6, this->StrainScale);
     put(this->PK2, b.PK2, 6);
     put(this->Cauchy, b.Cauchy, 6);
     put(this->Principal, b.Principal, 3);
@@ -827,10 +752,7 @@ vtkElasticStress::vtkElasticStress()
 //------------------------------------------------------------------------------
 void vtkElasticStress::SetLameParameters(double lambda, double mu)
 {
-  double young, poisson;
-  fracture::YoungPoissonFromLame(lambda, mu, young, poisson);
-  this->SetYoungsModulus(young);
-  this->SetPoissonRatio(poisson);
+  fracture_vtk::SetLameParameters(this, lambda, mu);
 }
 
 //------------------------------------------------------------------------------
@@ -1145,7 +1067,7 @@ bool vtkElasticStress::CheckInput(Execution& e)
     vtkWarningMacro("The velocity array is not a 3-component point array: damping is off.");
     velocity = nullptr;
   }
-  const std::string material = fracture::MaterialProblem(this->YoungsModulus, this->PoissonRatio);
+  const std::string material = fracture_vtk::MaterialProperties::Of(this).Problem();
   if (!material.empty())
   {
     vtkErrorMacro(<< material);
@@ -1197,19 +1119,15 @@ void vtkElasticStress::EvaluateTets(Execution& e)
   auto run = [&](auto* tets)
   {
     using TId = std::remove_const_t<std::remove_pointer_t<decltype(tets)>>;
+    const auto material = fracture_vtk::MaterialProperties::Of(this);
     StressWorker<TId> w;
-    w.Tets = tets;
-    w.X = e.X.Data;
-    w.U = e.U.Data;
-    w.V = e.V.Data;
-    w.CellYoung = e.CellYoung.Data;
-    w.CellPoisson = e.CellPoisson.Data;
-    w.Young = this->YoungsModulus;
-    w.Poisson = this->PoissonRatio;
-    w.Phi = this->DampingPhi;
-    w.Psi = this->DampingPsi;
-    w.PaperScale = this->PaperStrainConvention ? 2.0 : 1.0;
-    w.Law = static_cast<fracture::MaterialLaw>(this->MaterialLaw);
+    w.Mesh.Tets = tets;
+    w.Mesh.X = e.X.Data;
+    w.Mesh.U = e.U.Data;
+    w.Mesh.V = e.V.Data;
+    w.Mesh.Materials = material.Cells(e.CellYoung.Data, e.CellPoisson.Data);
+    w.Law = material.Law();
+    w.StrainScale = material.StrainScale();
     w.F = Pointer(e.F);
     w.GreenStrain = Pointer(e.GreenStrain);
     w.PK2 = Pointer(e.PK2);
@@ -1258,18 +1176,16 @@ void vtkElasticStress::EvaluateOtherCells(Execution& e)
   const CellStressTargets targets{ Pointer(e.F), Pointer(e.GreenStrain), Pointer(e.PK2),
     Pointer(e.Cauchy), Pointer(e.Principal), Pointer(e.MaxPrincipal), Pointer(e.MaxDirection),
     Pointer(e.VonMises), Pointer(e.VolumeRatio) };
-  const auto law = static_cast<fracture::MaterialLaw>(this->MaterialLaw);
-  const std::array<vtkIdType, 4> counts = CellCentreStresses(e.Input, e.U.Data, e.V.Data,
-    e.CellYoung.Data, e.CellPoisson.Data, this->YoungsModulus, this->PoissonRatio, this->DampingPhi,
-    this->DampingPsi, law, this->PaperStrainConvention ? 2.0 : 1.0, targets);
+  const auto material = fracture_vtk::MaterialProperties::Of(this);
+  const fracture::CellMaterials materials = material.Cells(e.CellYoung.Data, e.CellPoisson.Data);
+  const std::array<vtkIdType, 4> counts = CellCentreStresses(
+    e.Input, e.U.Data, e.V.Data, materials, material.Law(), material.StrainScale(), targets);
   this->NumberOfInvertedTets = counts[InvertedCell];
   e.Bad = { counts[DegenerateCell], counts[InsideOutCell], counts[BadMaterialCell] };
-  if (e.Scatter && !counts[0] && !counts[1] && !counts[2])
+  if (e.Scatter && !e.Bad[0] && !e.Bad[1] && !e.Bad[2])
   {
-    CellNodalForces(e.Input, e.U.Data, e.V.Data, e.CellYoung.Data, e.CellPoisson.Data,
-      this->YoungsModulus, this->PoissonRatio, this->DampingPhi, this->DampingPsi, law,
-      Pointer(e.Tensile), Pointer(e.Compressive),
-      e.Separation ? Pointer(e.SeparationTensor) : nullptr);
+    CellNodalForces(e.Input, e.U.Data, e.V.Data, materials, material.Law(), Pointer(e.Tensile),
+      Pointer(e.Compressive), e.Separation ? Pointer(e.SeparationTensor) : nullptr);
   }
 }
 
@@ -1340,11 +1256,7 @@ void vtkElasticStress::AddOutputArrays(const Execution& e, vtkUnstructuredGrid* 
 void vtkElasticStress::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "YoungsModulus: " << this->YoungsModulus << "\n";
-  os << indent << "PoissonRatio: " << this->PoissonRatio << "\n";
-  os << indent << "MaterialLaw: " << this->MaterialLaw << "\n";
-  os << indent << "DampingPhi: " << this->DampingPhi << "\n";
-  os << indent << "DampingPsi: " << this->DampingPsi << "\n";
+  fracture_vtk::MaterialProperties::Of(this).Print(os, indent);
   os << indent << "PaperStrainConvention: " << this->PaperStrainConvention << "\n";
   os << indent << "ComputeDeformationGradient: " << this->ComputeDeformationGradient << "\n";
   os << indent << "ComputeGreenStrain: " << this->ComputeGreenStrain << "\n";
