@@ -281,8 +281,9 @@ void FractureSimulation::InitializeStep()
 {
   // The stable steps of the tets that move (a tet of fixed nodes only never deforms).
   const Id numberOfTets = this->Mesh.GetNumberOfTets();
-  std::vector<double> steps;
+  std::vector<double> steps, elastic;
   steps.reserve(numberOfTets);
+  elastic.reserve(numberOfTets);
   for (int pass = 0; pass < 2 && steps.empty(); ++pass)
   {
     for (Id t = 0; t < numberOfTets; ++t)
@@ -291,12 +292,15 @@ void FractureSimulation::InitializeStep()
       {
         double omega;
         steps.push_back(this->ElementStableStep(t, LoadRowMajor(&this->DmInverse[9 * t]), omega));
+        elastic.push_back(2.0 / omega);
       }
     }
   }
   const std::size_t middle = steps.size() / 2;
   std::nth_element(steps.begin(), steps.begin() + middle, steps.end());
   this->MedianTetStep = steps[middle];
+  std::nth_element(elastic.begin(), elastic.begin() + middle, elastic.end());
+  this->MedianElasticStep = elastic[middle];
   this->MinimumTetStep = *std::min_element(steps.begin(), steps.end());
   // The floor: a fraction of the median tet's step, so that neither one bad tet of the input
   // mesh nor the slivers of later splits set the step of the whole mesh. Tets under it,
@@ -313,12 +317,14 @@ void FractureSimulation::InitializeStep()
   }
   // The penalty spring, fixed from the start (a stiffer spring after a split shrank the step
   // would kick the nodes already in contact): k dt^2 = 1/4 at the smallest tet's step, or at
-  // the first step without contact where the damping steadies the small tets.
+  // the first step without contact where the implicit damping steadies the small tets. That
+  // step also where the damping runs explicit: the contact is the same whichever way the
+  // damping is integrated.
   this->ContactStiffness = 0.0;
-  const double free = this->AutomaticStep();
+  this->AutomaticStep();
   const double reference = s.TimeStep > 0.0 ? s.TimeStep
                                             : s.CourantNumber *
-      std::max({ this->MinimumTetStep, this->StepFloor, this->ImplicitNow ? free : 0.0 });
+      std::max({ this->MinimumTetStep, this->StepFloor, this->ImplicitlyDampedStepLimit });
   this->ContactStiffness =
     s.ContactStiffness > 0.0 ? s.ContactStiffness : 0.25 / (reference * reference);
   this->ContactStepLimit = 0.5 / (s.CourantNumber * std::sqrt(this->ContactStiffness));
@@ -1572,8 +1578,7 @@ void FractureSimulation::EndPhase(Phase phase)
 double FractureSimulation::CreditOf(Id tet) const
 {
   const MaterialLaw law = this->Settings.Law;
-  return this->Settings.ImplicitDamping &&
-      (law == MaterialLaw::StVenantKirchhoff || law == MaterialLaw::Linear)
+  return law == MaterialLaw::StVenantKirchhoff || law == MaterialLaw::Linear
     ? DampingCredit(this->MaterialOf(tet))
     : 0.0;
 }
@@ -1635,7 +1640,7 @@ double FractureSimulation::AutomaticStep()
   implicit = std::max(implicit, nodalImplicit);
   // The damping steadies small tets, but the step stays within the median tet's elastic
   // limit, so that the waves are resolved as by the explicit scheme on a typical tet.
-  implicit = std::min(implicit, this->MedianTetStep);
+  implicit = std::min(implicit, this->MedianElasticStep);
   if (k > 0.0)
   {
     // Several damped springs on one node (a vertex, its edges and faces on a ball; several
@@ -1645,7 +1650,9 @@ double FractureSimulation::AutomaticStep()
   }
   // The damping solve costs about two force passes a step: it pays where the damping would
   // at least halve the explicit step (the paper's glass and bowls, not its coarse walls).
-  this->ImplicitNow = this->Damped && s.ImplicitDamping && implicit > 2.0 * damped;
+  const bool implicitPays = this->Damped && implicit > 2.0 * damped;
+  this->ImplicitlyDampedStepLimit = implicitPays && std::isfinite(implicit) ? implicit : 0.0;
+  this->ImplicitNow = implicitPays && s.ImplicitDamping;
   const double step = this->ImplicitNow ? implicit : damped;
   return std::isfinite(step) ? step : this->MinimumTetStep; // else every tet is fixed
 }

@@ -172,6 +172,8 @@ public:
   // before the Courant factor and any softening): the median and the smallest.
   double GetMedianTetStep() const { return this->MedianTetStep; }
   double GetMinimumTetStep() const { return this->MinimumTetStep; }
+  // The penalty spring per unit mass (1/s^2) in use: ContactStiffness, or the automatic one.
+  double GetContactStiffness() const { return this->ContactStiffness; }
   // Conjugate-gradient iterations of the implicit damping over all steps.
   long GetDampingIterations() const { return this->DampingIterations; }
   // Where the time of all steps so far went, in seconds of wall time per phase: the force
@@ -348,8 +350,9 @@ private:
   // The stable step for a frequency bound omega^2 with the penalty spring k, the damping
   // (this ratio, see DampingRatio) explicit.
   static double ExplicitlyDampedStep(double omega2, double k, double ratio);
-  // The tet's damping credit (DampingCredit of its material) when the damping is implicit
-  // and its law's stiffness has the damping's form (St. Venant-Kirchhoff, linear); else 0.
+  // The tet's damping credit (DampingCredit of its material), which the implicit damping adds
+  // to the step, where its law's stiffness has the damping's form (St. Venant-Kirchhoff,
+  // linear); else 0. Kept in both modes: the implicit step it gives also sets the spring.
   double CreditOf(Id tet) const;
   // Per tet corner: the node's share of the nodal bound per unit of the tet's StepLimit,
   // rho V (lambda + 2 mu) |grad N_k| sum_j |grad N_j| / ((3 lambda + 2 mu) 4 sum_j |grad N_j|^2).
@@ -360,6 +363,9 @@ private:
   // The step before the Courant number at which k dt^2 = 1/4 (no step exceeds it while
   // anything can touch: a node may sit in several damped penalty springs at once).
   double ContactStepLimit = 0.0;
+  // The last AutomaticStep's step with the damping implicit where that pays (else 0), whether
+  // or not the damping runs implicit: it sets the penalty spring in both modes.
+  double ImplicitlyDampedStepLimit = 0.0;
   // A tet's softening at its current C = F^T F and its highest frequency squared there (the
   // automatic step's limit): softened tets get softer when stretched past the floor.
   double CurrentSoftening(Id tet, const Matrix3& C, double& frequency) const;
@@ -400,9 +406,10 @@ private:
   long PreconditionerStep = 0; // when BlockInverse was computed, and for which step size
   double PreconditionerDt = 0.0;
   double MedianTetStep = 0.0, MinimumTetStep = 0.0;
-  std::vector<char> Broken;     // per tet: stretched past MaximumStretch in the last force pass
-  std::vector<Id> Slivers;      // made by the last step's splits, below SliverQuality
-  std::vector<double> KeptMass; // per point: the mass of removed tets it carries on
+  double MedianElasticStep = 0.0; // the median tet's step without damping, 2 / omega
+  std::vector<char> Broken;       // per tet: stretched past MaximumStretch in the last force pass
+  std::vector<Id> Slivers;        // made by the last step's splits, below SliverQuality
+  std::vector<double> KeptMass;   // per point: the mass of removed tets it carries on
   long RemovedTets = 0;
   double RemovedVolume = 0.0, InitialVolume = 1.0;
   SurfaceContact Contact;

@@ -1,7 +1,8 @@
 // The implicit damping of FractureSimulation against numbers known without it: a damped bar's
 // first mode decays at the analytic rate at steps 10 and 50 times the explicit viscous limit,
 // halving the solve's tolerance changes nothing visible, the energy never grows, rigid motion
-// is not damped (a stretching motion is), and undamped runs are symplectic Euler bit for bit.
+// is not damped (a stretching motion is), undamped runs are symplectic Euler bit for bit, and
+// the contact's spring is the same whichever way the damping is integrated.
 #include "FractureSimulation.h"
 #include "KernelTest.h"
 #include "KuhnBox.h"
@@ -540,6 +541,57 @@ void TestImplicitDampingSteadiesStretchedTets()
   FRACTURE_CHECK(lowest >= -1e-6 * mass.maxCoeff());
 }
 
+// A damped box (the bowls' material) resting on the ground under gravity, the penalty spring
+// chosen automatically: the damping integrated implicitly or explicitly, the spring is the same
+// (set at the implicit damping's first step) and the box settles at the spring's static depth
+// M g / (k sum of its bottom nodes' masses).
+void TestContactIsTheSameEitherWay()
+{
+  const fracture_test::KuhnBox box(4, 4, 2, 0.01);
+  double stiffness[2] = { 0.0, 0.0 };
+  for (const bool implicit : { true, false })
+  {
+    SimulationSettings s;
+    s.Material.Lambda = 2.65e6;
+    s.Material.Mu = 3.97e6;
+    s.Material.Phi = 264.0;
+    s.Material.Psi = 397.0;
+    s.Density = 1013.0;
+    s.Ground = true;
+    s.MinimumStepFraction = 0.0;
+    s.ImplicitDamping = implicit;
+    FractureSimulation sim(box.Points, box.Tets, s);
+    const double k = sim.GetContactStiffness();
+    while (sim.GetTime() < 0.05)
+    {
+      FRACTURE_CHECK(sim.Step().empty());
+    }
+    double bottomMass = 0.0, depth = 0.0, fastest = 0.0;
+    const std::vector<double>& x = sim.GetWorldPoints();
+    for (std::size_t p = 0; p < x.size() / 3; ++p)
+    {
+      if (box.Points[3 * p + 2] == 0.0)
+      {
+        bottomMass += sim.GetMasses()[p];
+        depth += -x[3 * p + 2] * sim.GetMasses()[p];
+      }
+      for (int i = 0; i < 3; ++i)
+      {
+        fastest = std::max(fastest, std::abs(sim.GetVelocities()[3 * p + i]));
+      }
+    }
+    depth /= bottomMass;
+    const double expected = sim.GetTotalMass() * 9.81 / (k * bottomMass);
+    std::cout << "  damping " << (implicit ? "implicit" : "explicit") << ": step "
+              << sim.GetTimeStep() << " s, spring " << k << " /s^2, mass-weighted depth " << depth
+              << " m (static " << expected << "), fastest node " << fastest << " m/s\n";
+    FRACTURE_CHECK_NEAR(depth, expected, 0.02 * expected);
+    FRACTURE_CHECK(fastest < 1e-3);
+    stiffness[implicit ? 0 : 1] = k;
+  }
+  FRACTURE_CHECK(stiffness[0] > 0.0 && stiffness[0] == stiffness[1]);
+}
+
 int main()
 {
   TestDampedBarDecaysAtTheAnalyticRate();
@@ -549,5 +601,6 @@ int main()
   TestStepBoundsTheHighestFrequency();
   TestImplicitDampingSteadiesTheStep();
   TestImplicitDampingSteadiesStretchedTets();
+  TestContactIsTheSameEitherWay();
   return FRACTURE_TEST_RESULT();
 }
