@@ -163,21 +163,22 @@ Id FindRoot(std::vector<Id>& parent, Id i)
   return i;
 }
 
-// The fragments of the union-find forest of tets, numbered in tet order; returns how many.
-Id NumberFragments(std::vector<Id>& parent, std::vector<Id>& fragmentOfTet)
+// The components of a union-find forest (of tets, or of crack faces), numbered in order of
+// their first member; returns how many.
+Id NumberComponents(std::vector<Id>& parent, std::vector<Id>& componentOf)
 {
   const Id n = static_cast<Id>(parent.size());
   Id count = 0;
-  fragmentOfTet.assign(n, -1);
-  std::vector<Id> fragmentOfRoot(n, -1);
+  componentOf.assign(n, -1);
+  std::vector<Id> componentOfRoot(n, -1);
   for (Id t = 0; t < n; ++t)
   {
     const Id root = FindRoot(parent, t);
-    if (fragmentOfRoot[root] < 0)
+    if (componentOfRoot[root] < 0)
     {
-      fragmentOfRoot[root] = count++;
+      componentOfRoot[root] = count++;
     }
-    fragmentOfTet[t] = fragmentOfRoot[root];
+    componentOf[t] = componentOfRoot[root];
   }
   return count;
 }
@@ -909,7 +910,7 @@ Id CrackRemesher::ComputeSurface(std::vector<Id>* faces, std::vector<char>* isCr
     }
     i = j;
   }
-  const Id count = fragmentOfTet ? NumberFragments(parent, *fragmentOfTet) : 0;
+  const Id count = fragmentOfTet ? NumberComponents(parent, *fragmentOfTet) : 0;
   if (!faces)
   {
     return count;
@@ -952,5 +953,36 @@ Id CrackRemesher::ComputeSurface(std::vector<Id>* faces, std::vector<char>* isCr
     }
   }
   return count;
+}
+
+std::vector<Id> CrackRemesher::CrackSheets(
+  const std::vector<Id>& faces, const std::vector<Id>& crackFaces) const
+{
+  std::vector<Id> parent(crackFaces.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::unordered_map<std::uint64_t, Id> edgeOwner; // canonical edge -> its first crack face
+  for (std::size_t c = 0; c < crackFaces.size(); ++c)
+  {
+    const Id* f = &faces[3 * crackFaces[c]];
+    for (int k = 0; k < 3; ++k)
+    {
+      Id a = this->Canonical[f[k]], b = this->Canonical[f[(k + 1) % 3]];
+      if (a > b)
+      {
+        std::swap(a, b);
+      }
+      const std::uint64_t key =
+        (static_cast<std::uint64_t>(a) << 32) ^ static_cast<std::uint64_t>(b);
+      auto [it, first] = edgeOwner.emplace(key, static_cast<Id>(c));
+      if (!first)
+      {
+        const Id ra = FindRoot(parent, it->second), rb = FindRoot(parent, static_cast<Id>(c));
+        parent[std::max(ra, rb)] = std::min(ra, rb);
+      }
+    }
+  }
+  std::vector<Id> sheetOfFace;
+  NumberComponents(parent, sheetOfFace);
+  return sheetOfFace;
 }
 }

@@ -137,6 +137,12 @@ public:
   // need faces). Returns the number of fragments when fragmentOfTet is given, else 0.
   Id ComputeSurface(std::vector<Id>* faces, std::vector<char>* isCrack, std::vector<Id>* faceTets,
     std::vector<Id>* fragmentOfTet) const;
+  // The connected crack sheets: crack faces that share an edge of canonical points are one
+  // sheet, so the two sides of a crack are too. faces: 3 point ids each (ComputeBoundary's);
+  // crackFaces: the indices of the crack faces among them. Returns each crack face's sheet,
+  // the sheets numbered in order of their first face in crackFaces. O(crack faces).
+  std::vector<Id> CrackSheets(
+    const std::vector<Id>& faces, const std::vector<Id>& crackFaces) const;
 
 private:
   struct TetFace

@@ -1,15 +1,18 @@
 // The crack remesher on a box of Kuhn-subdivided cubes: a crack along a lattice plane makes
 // two fragments of the right volumes, a single node makes a crack face inside one fragment,
 // a tilted plane at the surface gives surface edges two points, snapping avoids slivers,
+// separate cracks are separate crack sheets (both sides of one crack sharing its sheet),
 // and random splits keep every invariant, the side-of-plane one of each split included.
 #include "CrackRemesher.h"
 #include "KernelTest.h"
 #include "KuhnBox.h"
 #include "RemesherInvariants.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <random>
+#include <set>
 #include <string>
 
 using fracture::CrackRemesher;
@@ -127,7 +130,60 @@ int main()
     FRACTURE_CHECK(!corner.Split(Node(n, 0, 0, 0), diagonal));
   }
 
-  // A single tet cut from a vertex: its cut edge belongs to it alone, so the crack reaches
+  // Crack sheets: two interior nodes on the planes x = 1 and x = 4 of a 6^3 box make two
+  // separate cracks, two sheets; the two sides of each share their sheet. Then a neighbour
+  // of the first node on its plane extends that crack: still two sheets.
+  {
+    const int m = 6;
+    CrackRemesher mesh = Box(m);
+    const double normal[3] = { 1, 0, 0 };
+    FRACTURE_CHECK(mesh.Split(Node(m, 1, 3, 3), normal));
+    FRACTURE_CHECK(mesh.Split(Node(m, 4, 3, 3), normal));
+    auto checkSheets = [&mesh](std::size_t expectedFaces)
+    {
+      std::vector<Id> faces;
+      std::vector<char> isCrack;
+      mesh.ComputeBoundary(faces, isCrack);
+      std::vector<Id> crackFaces;
+      for (std::size_t f = 0; f < isCrack.size(); ++f)
+      {
+        if (isCrack[f])
+        {
+          crackFaces.push_back(static_cast<Id>(f));
+        }
+      }
+      FRACTURE_CHECK(crackFaces.size() == expectedFaces);
+      const std::vector<Id> sheet = mesh.CrackSheets(faces, crackFaces);
+      FRACTURE_CHECK(sheet.size() == crackFaces.size());
+      // Per plane (x = 1, x = 4) and side (face normal -x, +x): the sheets seen there.
+      std::set<Id> seen[2][2];
+      const std::vector<double>& X = mesh.GetMaterialPoints();
+      for (std::size_t c = 0; c < crackFaces.size(); ++c)
+      {
+        const Id* p = &faces[3 * crackFaces[c]];
+        const double ab[2] = { X[3 * p[1] + 1] - X[3 * p[0] + 1],
+          X[3 * p[1] + 2] - X[3 * p[0] + 2] };
+        const double ac[2] = { X[3 * p[2] + 1] - X[3 * p[0] + 1],
+          X[3 * p[2] + 2] - X[3 * p[0] + 2] };
+        const double normalX = ab[0] * ac[1] - ab[1] * ac[0];
+        seen[X[3 * p[0]] > 2.5 ? 1 : 0][normalX > 0 ? 1 : 0].insert(sheet[c]);
+      }
+      // Numbered in order of first appearance, the first face's sheet is 0.
+      FRACTURE_CHECK(!sheet.empty() && sheet[0] == 0);
+      for (int plane = 0; plane < 2; ++plane)
+      {
+        FRACTURE_CHECK(seen[plane][0].size() == 1 && seen[plane][0] == seen[plane][1]);
+      }
+      FRACTURE_CHECK(*seen[0][0].begin() != *seen[1][0].begin());
+      FRACTURE_CHECK(*std::max_element(sheet.begin(), sheet.end()) == 1);
+    };
+    // Each node's crack: the 6 triangles of the lattice plane that hold it, on both sides; the
+    // neighbour shares 2 of its 6 with the first node.
+    checkSheets(2 * 2 * 6);
+    FRACTURE_CHECK(mesh.Split(Node(m, 1, 4, 3), normal));
+    checkSheets(2 * (6 + 4 + 6));
+  }
+
   // the surface there, the edge gets two points, and the tet falls into two pieces.
   {
     CrackRemesher one({ 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1 },
