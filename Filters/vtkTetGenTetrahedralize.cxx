@@ -26,7 +26,6 @@
 #include "vtkPolyDataConnectivityFilter.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkRemoveDuplicatePolys.h"
-#include "vtkSelectEnclosedPoints.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticCleanPolyData.h"
 #include "vtkTriangleFilter.h"
@@ -46,50 +45,6 @@ vtkStandardNewMacro(vtkTetGenTetrahedralize);
 
 namespace
 {
-// A point just inside the shell, next to the centre of its largest triangle.
-bool PointInsideShell(const std::vector<double>& points, const std::vector<std::int64_t>& tris,
-  const std::vector<int>& shellOfTriangle, int shell, vtkSelectEnclosedPoints* inside,
-  double result[3])
-{
-  using Vec = Eigen::Vector3d;
-  double bestArea = -1.0;
-  Vec centre = Vec::Zero(), normal = Vec::Zero();
-  double inradius = 0.0;
-  for (std::size_t t = 0; t < shellOfTriangle.size(); ++t)
-  {
-    if (shellOfTriangle[t] != shell)
-    {
-      continue;
-    }
-    const Vec a = Vec::Map(&points[3 * tris[3 * t]]);
-    const Vec b = Vec::Map(&points[3 * tris[3 * t + 1]]);
-    const Vec c = Vec::Map(&points[3 * tris[3 * t + 2]]);
-    const Vec n = (b - a).cross(c - a);
-    const double area = 0.5 * n.norm();
-    if (area > bestArea)
-    {
-      bestArea = area;
-      centre = (a + b + c) / 3.0;
-      normal = n.normalized();
-      inradius = 2.0 * area / ((b - a).norm() + (c - b).norm() + (a - c).norm());
-    }
-  }
-  if (bestArea <= 0.0)
-  {
-    return false;
-  }
-  for (const double side : { -1.0, 1.0 })
-  {
-    Vec x = centre + side * 0.1 * inradius * normal;
-    if (inside->IsInsideSurface(x.data()))
-    {
-      Vec::Map(result) = x;
-      return true;
-    }
-  }
-  return false;
-}
-
 // What Repair changed, in the order of RepairReport's components.
 struct RepairCounts
 {
@@ -590,7 +545,7 @@ bool vtkTetGenTetrahedralize::CheckTopology(MeshingState& state)
 }
 
 //------------------------------------------------------------------------------
-// 4. Several shells: nesting depth decides between hole (odd) and region (even).
+// 4. Several shells: the kernel's nesting depth decides between hole (odd) and region (even).
 bool vtkTetGenTetrahedralize::FindHolesAndRegions(MeshingState& state)
 {
   const fracture::SurfaceTopology& topology = state.Topology;
@@ -600,54 +555,29 @@ bool vtkTetGenTetrahedralize::FindHolesAndRegions(MeshingState& state)
   std::vector<double>& regions = state.Regions;
   if (topology.NumberOfShells > 1)
   {
-    const int n = topology.NumberOfShells;
-    std::vector<vtkSmartPointer<vtkSelectEnclosedPoints>> inside(n);
-    std::vector<double> seeds(3 * n);
-    for (int s = 0; s < n; ++s)
+    const fracture::ShellNesting nesting =
+      fracture::NestShells(points.data(), tris.data(), state.NumberOfTriangles, topology);
+    if (nesting.EmptyShell >= 0)
     {
-      vtkNew<vtkCellArray> shellPolys;
-      for (std::size_t t = 0; t < state.NumberOfTriangles; ++t)
-      {
-        if (topology.ShellOfTriangle[t] == s)
-        {
-          shellPolys->InsertNextCell({ tris[3 * t], tris[3 * t + 1], tris[3 * t + 2] });
-        }
-      }
-      vtkNew<vtkPolyData> shell;
-      shell->SetPoints(state.Triangles->GetPoints());
-      shell->SetPolys(shellPolys);
-      inside[s] = vtkSmartPointer<vtkSelectEnclosedPoints>::New();
-      inside[s]->SetTolerance(1e-9);
-      inside[s]->Initialize(shell);
-      if (!PointInsideShell(points, tris, topology.ShellOfTriangle, s, inside[s], &seeds[3 * s]))
-      {
-        vtkErrorMacro("Shell " << s << " of the surface encloses no volume; remove it.");
-        return false;
-      }
+      vtkErrorMacro(
+        "Shell " << nesting.EmptyShell << " of the surface encloses no volume; remove it.");
+      return false;
     }
     int region = 0;
-    for (int s = 0; s < n; ++s)
+    for (int s = 0; s < topology.NumberOfShells; ++s)
     {
-      int depth = 0;
-      for (int o = 0; o < n; ++o)
+      const double* seed = &nesting.InteriorPoints[3 * s];
+      if (nesting.Depth[s] % 2 == 1)
       {
-        depth += (o != s && inside[o]->IsInsideSurface(&seeds[3 * s])) ? 1 : 0;
-      }
-      if (depth % 2 == 1)
-      {
-        holes.insert(holes.end(), &seeds[3 * s], &seeds[3 * s] + 3);
+        holes.insert(holes.end(), seed, seed + 3);
         state.EnclosedVolume -= 2.0 * std::abs(state.ShellVolume[s]);
       }
       else
       {
-        regions.insert(regions.end(), &seeds[3 * s], &seeds[3 * s] + 3);
+        regions.insert(regions.end(), seed, seed + 3);
         regions.push_back(region++);
         regions.push_back(-1.0); // no volume constraint of its own
       }
-    }
-    for (auto& i : inside)
-    {
-      i->Complete();
     }
   }
   return true;

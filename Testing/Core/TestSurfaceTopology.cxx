@@ -1,4 +1,5 @@
-// Closed, open, misoriented, non-manifold and multi-shell triangle sets with known answers.
+// Closed, open, misoriented, non-manifold and multi-shell triangle sets with known answers,
+// and how shells nest: cubes in cubes, cubes apart.
 #include "KernelTest.h"
 #include "SurfaceTopology.h"
 
@@ -6,6 +7,49 @@
 #include <vector>
 
 using fracture::AnalyzeSurface;
+
+namespace
+{
+// Axis-aligned cubes as one surface: 8 points and 12 outward triangles each (`inward` flips
+// them).
+struct Cubes
+{
+  std::vector<double> Points;
+  std::vector<std::int64_t> Triangles;
+
+  void Add(double x, double y, double z, double side, bool inward = false)
+  {
+    const std::int64_t first = static_cast<std::int64_t>(this->Points.size() / 3);
+    for (int v = 0; v < 8; ++v) // v = i + 2 j + 4 k
+    {
+      this->Points.insert(this->Points.end(),
+        { x + side * (v & 1), y + side * ((v >> 1) & 1), z + side * ((v >> 2) & 1) });
+    }
+    const int outward[12][3] = { { 0, 2, 3 }, { 0, 3, 1 }, { 4, 5, 7 }, { 4, 7, 6 }, { 0, 1, 5 },
+      { 0, 5, 4 }, { 2, 6, 7 }, { 2, 7, 3 }, { 0, 4, 6 }, { 0, 6, 2 }, { 1, 3, 7 }, { 1, 7, 5 } };
+    for (const auto& t : outward)
+    {
+      this->Triangles.insert(this->Triangles.end(),
+        { first + t[0], first + (inward ? t[2] : t[1]), first + (inward ? t[1] : t[2]) });
+    }
+  }
+  std::size_t NumberOfTriangles() const { return this->Triangles.size() / 3; }
+};
+
+// The shells' nesting depths (and the whole nesting when asked for).
+std::vector<int> Depths(const Cubes& cubes, fracture::ShellNesting* nesting = nullptr)
+{
+  const std::size_t n = cubes.NumberOfTriangles();
+  const fracture::SurfaceTopology topology = AnalyzeSurface(cubes.Triangles.data(), n);
+  const fracture::ShellNesting result =
+    fracture::NestShells(cubes.Points.data(), cubes.Triangles.data(), n, topology);
+  if (nesting)
+  {
+    *nesting = result;
+  }
+  return result.Depth;
+}
+}
 
 int main()
 {
@@ -66,6 +110,75 @@ int main()
   std::vector<std::int64_t> degenerate = tet;
   degenerate.insert(degenerate.end(), { 1, 1, 2 });
   FRACTURE_CHECK(AnalyzeSurface(degenerate.data(), 5).DegenerateTriangles == 1);
+
+  // Inside a closed shell, either way oriented; outside it, near or far.
+  for (bool inward : { false, true })
+  {
+    Cubes cube;
+    cube.Add(0, 0, 0, 2.0, inward);
+    const std::size_t n = cube.NumberOfTriangles();
+    const auto topology = AnalyzeSurface(cube.Triangles.data(), n);
+    FRACTURE_CHECK(topology.IsClosedManifold() && topology.MisorientedEdges == 0);
+    FRACTURE_CHECK_NEAR(
+      fracture::ShellVolumes(cube.Points.data(), cube.Triangles.data(), n, topology)[0],
+      inward ? -8.0 : 8.0, 1e-12);
+    auto inside = [&](double x, double y, double z)
+    {
+      const double p[3] = { x, y, z };
+      return fracture::IsInsideShell(cube.Points.data(), cube.Triangles.data(), n, topology, 0, p);
+    };
+    FRACTURE_CHECK(inside(1, 1, 1) && inside(0.01, 1.99, 0.5) && inside(1e-6, 1, 1));
+    FRACTURE_CHECK(!inside(-1e-6, 1, 1) && !inside(3, 1, 1) && !inside(2.5, 2.5, 2.5));
+    FRACTURE_CHECK(!inside(100, -50, 7));
+  }
+
+  // A cube inside a cube: depths 0 and 1 (the inner one a cavity), whichever way the inner
+  // one is oriented; each interior point inside its own shell and, for the outer cube, not
+  // in the cavity.
+  for (bool inward : { false, true })
+  {
+    Cubes nested;
+    nested.Add(0, 0, 0, 3.0);
+    nested.Add(1, 1, 1, 1.0, inward);
+    fracture::ShellNesting nesting;
+    FRACTURE_CHECK(Depths(nested, &nesting) == std::vector<int>({ 0, 1 }));
+    FRACTURE_CHECK(nesting.EmptyShell == -1 && nesting.InteriorPoints.size() == 6);
+    const auto topology = AnalyzeSurface(nested.Triangles.data(), nested.NumberOfTriangles());
+    for (int s = 0; s < 2; ++s)
+    {
+      const double* x = &nesting.InteriorPoints[3 * s];
+      FRACTURE_CHECK(fracture::IsInsideShell(
+        nested.Points.data(), nested.Triangles.data(), nested.NumberOfTriangles(), topology, s, x));
+    }
+    const double* outer = nesting.InteriorPoints.data();
+    FRACTURE_CHECK(!(outer[0] > 1 && outer[0] < 2 && outer[1] > 1 && outer[1] < 2 && outer[2] > 1 &&
+      outer[2] < 2));
+  }
+
+  // Two cubes apart: both outer boundaries. An island in a cavity, and a cube beside: 0, 1,
+  // 2, 0.
+  {
+    Cubes apart;
+    apart.Add(0, 0, 0, 1.0);
+    apart.Add(3, 0, 0, 2.0);
+    FRACTURE_CHECK(Depths(apart) == std::vector<int>({ 0, 0 }));
+    Cubes island;
+    island.Add(0, 0, 0, 5.0);
+    island.Add(1, 1, 1, 3.0, true);
+    island.Add(2, 2, 2, 1.0);
+    island.Add(7, 0, 0, 1.0);
+    FRACTURE_CHECK(Depths(island) == std::vector<int>({ 0, 1, 2, 0 }));
+  }
+
+  // A shell of zero area encloses nothing: NestShells names it.
+  {
+    Cubes flat;
+    flat.Add(0, 0, 0, 1.0);
+    flat.Add(3, 0, 0, 0.0);
+    fracture::ShellNesting nesting;
+    Depths(flat, &nesting);
+    FRACTURE_CHECK(nesting.EmptyShell == 1 && nesting.Depth.empty());
+  }
 
   return FRACTURE_TEST_RESULT();
 }
