@@ -1,11 +1,11 @@
 // The crack surface of a remeshed body as vtkPolyData (private to the filters): the crack
 // faces over the given points, cell `CrackId` numbering the connected crack sheets (the
-// kernel's CrackRemesher::CrackSheets: both sides of a crack share an id) and `OpeningTime`
+// kernel's FractureSplit::CrackSheets: both sides of a crack share an id) and `OpeningTime`
 // per face.
 #ifndef FractureCrackSurface_h
 #define FractureCrackSurface_h
 
-#include "CrackRemesher.h"
+#include "FractureSplit.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -21,10 +21,10 @@
 namespace fracture_vtk
 {
 // openingTime(face's three point ids) gives the face's OpeningTime.
-inline void BuildCrackSurface(const fracture::CrackRemesher& mesh, vtkPoints* points,
-  const std::function<double(const fracture::CrackRemesher::Id*)>& openingTime, vtkPolyData* cracks)
+inline void BuildCrackSurface(const fracture::FractureSplit& mesh, vtkPoints* points,
+  const std::function<double(const fracture::FractureSplit::Id*)>& openingTime, vtkPolyData* cracks)
 {
-  using Id = fracture::CrackRemesher::Id;
+  using Id = fracture::FractureSplit::Id;
   std::vector<Id> faces;
   std::vector<char> isCrack;
   mesh.ComputeBoundary(faces, isCrack);

@@ -366,7 +366,7 @@ namespace
 // ReferencePosition.
 vtkSmartPointer<vtkUnstructuredGrid> MaterialGrid(const fracture::FractureSimulation& sim)
 {
-  const fracture::CrackRemesher& mesh = sim.GetMesh();
+  const fracture::FractureSplit& mesh = sim.GetMesh();
   const std::vector<double>& X = mesh.GetMaterialPoints();
   const std::vector<double>& x = sim.GetWorldPoints();
   auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
@@ -392,7 +392,7 @@ vtkSmartPointer<vtkUnstructuredGrid> MaterialGrid(const fracture::FractureSimula
 vtkSmartPointer<vtkPolyData> CrackFaces(
   const fracture::FractureSimulation& sim, vtkPoints* worldPoints)
 {
-  const fracture::CrackRemesher& mesh = sim.GetMesh();
+  const fracture::FractureSplit& mesh = sim.GetMesh();
   auto cracks = vtkSmartPointer<vtkPolyData>::New();
   const double now = sim.GetTime();
   fracture_vtk::BuildCrackSurface(
@@ -568,7 +568,7 @@ void vtkBrittleFractureSimulation::StoreFrame()
 {
   Internals& in = *this->Internal;
   const fracture::FractureSimulation& sim = *in.Simulation;
-  const fracture::CrackRemesher& mesh = sim.GetMesh();
+  const fracture::FractureSplit& mesh = sim.GetMesh();
   const std::vector<double>& x = sim.GetWorldPoints();
 
   // The mesh in its material configuration with the displacement: vtkElasticStress's input.

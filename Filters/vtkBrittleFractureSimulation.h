@@ -15,7 +15,7 @@
  * symplectic Euler; then the separation-tensor fracture test at every node, and the nodes
  * whose largest eigenvalue exceeds the toughness are split along the plane normal to its
  * eigenvector, largest margin first (see fracture::FractureSimulation and
- * fracture::CrackRemesher). The time step is CourantNumber times a stable limit (the larger
+ * fracture::FractureSplit). The time step is CourantNumber times a stable limit (the larger
  * of two upper bounds of the highest frequency, damping included: each tet's own, and each
  * node's with its whole mass), re-checked every step, unless TimeStep is set.
  *
@@ -250,7 +250,7 @@ public:
 
   ///@{
   /**
-   * Quality-aware snapping (Filters/Core/CrackRemesher.h): a cut that would leave a tet whose
+   * Quality-aware snapping (Filters/Core/FractureSplit.h): a cut that would leave a tet whose
    * shape quality (0 flat, 1 regular) is under MinimumQuality, or whose size is under
    * MinimumSize times the median input tet's, snaps farther (up to MaximumSnapDistance of an
    * edge, then with the plane turned by SnapAngle). When even the best option leaves a tet

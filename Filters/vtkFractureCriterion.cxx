@@ -1,6 +1,6 @@
 #include "vtkFractureCriterion.h"
 
-#include "FractureCriteria.h"
+#include "FractureCriterion.h"
 #include "FractureDistributed.h"
 
 #include "vtkCellArray.h"

@@ -1,9 +1,9 @@
 #include "vtkFractureSplit.h"
 
-#include "CrackRemesher.h"
 #include "FractureCrackSurface.h"
 #include "FractureDistributed.h"
 #include "FractureMeshAccess.h"
+#include "FractureSplit.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -30,12 +30,13 @@ vtkStandardNewMacro(vtkFractureSplit);
 
 namespace
 {
-using Remesher = fracture::CrackRemesher;
-using Id = Remesher::Id;
+using fracture::FractureSplit;
+using Id = FractureSplit::Id;
 
 // Extend `array` (one tuple per input point) to every output point: copies copy, edge
 // points interpolate with the edge parameter. Origins refer to earlier points only.
-vtkSmartPointer<vtkAbstractArray> ExtendPointArray(vtkAbstractArray* array, const Remesher& mesh)
+vtkSmartPointer<vtkAbstractArray> ExtendPointArray(
+  vtkAbstractArray* array, const FractureSplit& mesh)
 {
   vtkSmartPointer<vtkAbstractArray> out;
   out.TakeReference(array->NewInstance());
@@ -46,10 +47,10 @@ vtkSmartPointer<vtkAbstractArray> ExtendPointArray(vtkAbstractArray* array, cons
   {
     out->SetTuple(p, p, array);
   }
-  const std::vector<Remesher::PointOrigin>& origins = mesh.GetOrigins();
+  const std::vector<FractureSplit::PointOrigin>& origins = mesh.GetOrigins();
   for (Id p = mesh.GetNumberOfOriginalPoints(); p < mesh.GetNumberOfPoints(); ++p)
   {
-    const Remesher::PointOrigin& o = origins[p];
+    const FractureSplit::PointOrigin& o = origins[p];
     if (o.B < 0)
     {
       out->SetTuple(p, o.A, out);
@@ -142,7 +143,7 @@ std::vector<Id> OrderCandidates(vtkDataArray* candidate, vtkDataArray* normal, v
 
 // Splits the first `count` candidates in order, each on the mesh as the splits before it left
 // it, with progress; false when aborted. isolated: candidates that belong to no tet.
-bool SplitInOrder(vtkAlgorithm* self, Remesher& mesh, const std::vector<Id>& order,
+bool SplitInOrder(vtkAlgorithm* self, FractureSplit& mesh, const std::vector<Id>& order,
   std::size_t count, vtkDataArray* normal, const fracture::SplitOptions& options, vtkIdType& splits,
   vtkIdType& isolated)
 {
@@ -172,8 +173,8 @@ bool SplitInOrder(vtkAlgorithm* self, Remesher& mesh, const std::vector<Id>& ord
 
 // Output 0 from the split mesh: points and point data extended, tets with their parents'
 // cell data, ReferencePosition when the input had none, FragmentId. Returns the fragments.
-Id WriteMesh(const Remesher& mesh, vtkUnstructuredGrid* input, bool hadReference, vtkPoints* points,
-  vtkUnstructuredGrid* output)
+Id WriteMesh(const FractureSplit& mesh, vtkUnstructuredGrid* input, bool hadReference,
+  vtkPoints* points, vtkUnstructuredGrid* output)
 {
   const Id outPoints = mesh.GetNumberOfPoints(), outTets = mesh.GetNumberOfTets();
   points->SetData(
@@ -306,7 +307,7 @@ int vtkFractureSplit::RequestData(
                     << "FractureMargin; they were skipped.");
   }
 
-  Remesher mesh(material, world, fracture_vtk::TetConnectivity(input));
+  FractureSplit mesh(material, world, fracture_vtk::TetConnectivity(input));
   fracture::SplitOptions options;
   options.SnapDistance = this->SnapDistance;
   options.SnapAngle = this->SnapAngle;

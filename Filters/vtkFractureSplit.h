@@ -11,7 +11,7 @@
  *
  * Candidates are split one after the other, largest margin first, at most MaxSplits of them,
  * each on the mesh as the previous splits left it (O'Brien & Hodgins, section 4; the rules
- * are in Filters/Core/CrackRemesher.h): the node is duplicated, its tets go to the side of
+ * are in Filters/Core/FractureSplit.h): the node is duplicated, its tets go to the side of
  * the plane they lie on, the tets the plane cuts become 3 (or 2), and every tet sharing a cut
  * edge is split too, so the mesh stays conforming. A candidate whose tets were already
  * changed by an earlier split in the same pass is still split with its own plane; the
@@ -65,7 +65,7 @@ public:
 
   ///@{
   /**
-   * Quality-aware snapping (Filters/Core/CrackRemesher.h): a cut that would leave a tet whose
+   * Quality-aware snapping (Filters/Core/FractureSplit.h): a cut that would leave a tet whose
    * shape quality (0 flat, 1 regular) is under MinimumQuality, or whose size is under
    * MinimumSize times the median input tet's, snaps farther (up to MaximumSnapDistance of an
    * edge, then with the plane turned by SnapAngle). When even the best option leaves a tet

@@ -2,7 +2,7 @@
 
 #include "FractureDistributed.h"
 #include "FractureTetGenRunner.h"
-#include "SurfaceTopology.h"
+#include "TetGenTetrahedralize.h"
 
 #include "vtkAppendPolyData.h"
 #include "vtkBooleanOperationPolyDataFilter.h"
@@ -311,7 +311,7 @@ struct vtkTetGenTetrahedralize::MeshingState
   std::vector<double> Points;       // the triangles' points, 3 coordinates each
   std::vector<std::int64_t> Tris;   // 3 point ids per triangle
   vtkDataArray* MeshSize = nullptr; // the wanted edge length per point, when given
-  fracture::SurfaceTopology Topology;
+  fracture::SurfaceAnalysis Topology;
   std::vector<double> ShellVolume;
   double EnclosedVolume = 0.0;
   std::vector<double> Holes;   // a point inside each hole
@@ -515,7 +515,7 @@ bool vtkTetGenTetrahedralize::CheckTopology(MeshingState& state)
 {
   const std::size_t numberOfTriangles = state.NumberOfTriangles;
   state.Topology = fracture::AnalyzeSurface(state.Tris.data(), numberOfTriangles);
-  const fracture::SurfaceTopology& topology = state.Topology;
+  const fracture::SurfaceAnalysis& topology = state.Topology;
   if (numberOfTriangles == 0 || topology.BoundaryEdges > 0)
   {
     vtkErrorMacro("The surface is open: " << topology.BoundaryEdges
@@ -548,7 +548,7 @@ bool vtkTetGenTetrahedralize::CheckTopology(MeshingState& state)
 // 4. Several shells: the kernel's nesting depth decides between hole (odd) and region (even).
 bool vtkTetGenTetrahedralize::FindHolesAndRegions(MeshingState& state)
 {
-  const fracture::SurfaceTopology& topology = state.Topology;
+  const fracture::SurfaceAnalysis& topology = state.Topology;
   const std::vector<double>& points = state.Points;
   const std::vector<std::int64_t>& tris = state.Tris;
   std::vector<double>& holes = state.Holes;

@@ -3,8 +3,8 @@
 // remesher's adjacency measured apart; then one planar cut of the 2M mesh with
 // vtkTableBasedClipDataSet, the way a VTK user would cut, against one split.
 //
-//   build/bin/FractureBenchSplit
-#include "CrackRemesher.h"
+//   build/bin/FractureBenchFractureSplit
+#include "FractureSplit.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellTypeSource.h"
@@ -23,7 +23,7 @@
 #include <random>
 #include <vector>
 
-using fracture::CrackRemesher;
+using fracture::FractureSplit;
 using Clock = std::chrono::steady_clock;
 
 namespace
@@ -60,7 +60,7 @@ int main()
     {
       grid->GetPoint(p, &X[3 * p]);
     }
-    std::vector<CrackRemesher::Id> tets(4 * nt);
+    std::vector<FractureSplit::Id> tets(4 * nt);
     for (vtkIdType c = 0; c < nt; ++c)
     {
       vtkIdType npts;
@@ -69,12 +69,12 @@ int main()
       std::copy(pts, pts + 4, &tets[4 * c]);
     }
     auto start = Clock::now();
-    CrackRemesher mesh(X, X, tets);
+    FractureSplit mesh(X, X, tets);
     const double fixed = Seconds(start);
     std::mt19937 random(42);
     std::normal_distribution<double> g(0.0, 1.0);
     // Well spread: every k-th original point, in random order.
-    std::vector<CrackRemesher::Id> nodes;
+    std::vector<FractureSplit::Id> nodes;
     for (vtkIdType p = 0; p < np; p += std::max<vtkIdType>(1, np / (2 * splits)))
     {
       nodes.push_back(p);
@@ -98,7 +98,7 @@ int main()
       done += mesh.Split(nodes[i], normals[i].data()) ? 1 : 0;
     }
     const double perSplit = Seconds(start) / splits;
-    std::vector<CrackRemesher::Id> fragments;
+    std::vector<FractureSplit::Id> fragments;
     std::printf("%10lld %12.3f %14.2f %14lld %12lld\n", static_cast<long long>(nt), fixed,
       1e6 * perSplit, static_cast<long long>(mesh.GetNumberOfTets()),
       static_cast<long long>(mesh.ComputeFragments(fragments)));

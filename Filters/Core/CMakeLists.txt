@@ -1,14 +1,14 @@
 # Plain C++ kernels on flat arrays: no VTK here, so they can be unit-tested on their own
 # (Testing/Core) and called from the filters, the simulation and anything else.
 add_library(FractureCore STATIC
-  CrackRemesher.cxx
+  FractureSplit.cxx
   Elasticity.cxx
   ElasticityBatch.cxx
-  FractureCriteria.cxx
+  FractureCriterion.cxx
   FractureSimulation.cxx
   SurfaceContact.cxx
   FragmentLevelSet.cxx
-  SurfaceTopology.cxx)
+  TetGenTetrahedralize.cxx)
 target_include_directories(FractureCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(FractureCore PUBLIC Eigen3::Eigen OpenVDB::openvdb)
 # The batch kernel's lane loops vectorise (with libmvec's acos and cos) only with OpenMP's

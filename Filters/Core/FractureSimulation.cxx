@@ -978,10 +978,10 @@ void FractureSimulation::InheritNewPoints(Id before, std::vector<Id>& affected)
   this->Fixed.resize(after, 0);
   this->CrackTime.resize(after, std::numeric_limits<double>::infinity());
   this->ReadyTime.resize(after, 0.0);
-  const std::vector<CrackRemesher::PointOrigin>& origins = this->Mesh.GetOrigins();
+  const std::vector<FractureSplit::PointOrigin>& origins = this->Mesh.GetOrigins();
   for (Id p = before; p < after; ++p)
   {
-    const CrackRemesher::PointOrigin& o = origins[p];
+    const FractureSplit::PointOrigin& o = origins[p];
     this->ReadyTime[p] =
       o.B < 0 ? this->ReadyTime[o.A] : std::max(this->ReadyTime[o.A], this->ReadyTime[o.B]);
     for (int i = 0; i < 3; ++i)

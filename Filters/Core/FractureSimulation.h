@@ -2,7 +2,7 @@
 // damping forces per tet, lumped masses, gravity, penalty contact with a ground plane and
 // with rigid spheres, symplectic Euler in time with the (linear) damping force implicit,
 // and after every step the separation-tensor fracture test with local remeshing
-// (CrackRemesher), largest margin first.
+// (FractureSplit), largest margin first.
 // Plain C++ on flat arrays; no VTK. Threads come from the caller through ParallelFor.
 //
 // One step:
@@ -35,8 +35,8 @@
 #ifndef fracture_FractureSimulation_h
 #define fracture_FractureSimulation_h
 
-#include "CrackRemesher.h"
 #include "Elasticity.h"
+#include "FractureSplit.h"
 #include "SurfaceContact.h"
 
 #include <algorithm>
@@ -124,7 +124,7 @@ struct SimulationSettings
 class FractureSimulation
 {
 public:
-  using Id = CrackRemesher::Id;
+  using Id = FractureSplit::Id;
   // Runs body(begin, end) over [0, count), possibly in parallel; the default is a plain loop.
   using ParallelForFunction =
     std::function<void(Id count, const std::function<void(Id begin, Id end)>& body)>;
@@ -142,7 +142,7 @@ public:
   void SetVelocities(const std::vector<double>& velocity);
   // Tets that broke without a split are removed at the start of the next step, their mass
   // kept on their nodes (so mass and momentum stay exact): slivers that a split could not
-  // avoid (shape quality below SliverQuality, see CrackRemesher::GetTetQuality), and, when
+  // avoid (shape quality below SliverQuality, see FractureSplit::GetTetQuality), and, when
   // fracture is on, tets stretched past MaximumStretch (the largest principal stretch; no
   // brittle solid survives it: they are the bridges a crack left between pieces).
   // GetRemovedVolumeFraction counts what they held.
@@ -204,7 +204,7 @@ public:
   }
   double GetSoftenedVolumeFraction() const;
 
-  const CrackRemesher& GetMesh() const { return this->Mesh; }
+  const FractureSplit& GetMesh() const { return this->Mesh; }
   const std::vector<double>& GetWorldPoints() const { return this->Mesh.GetWorldPoints(); }
   const std::vector<double>& GetVelocities() const { return this->Velocity; }
   const std::vector<double>& GetMasses() const { return this->Mass; }
@@ -233,7 +233,7 @@ public:
   Energies ComputeEnergies() const;
   // The mesh as a viewer judges a frame: the smallest dihedral angle of any tet in material
   // space (degrees), the tets inverted in the world (det F <= 0), and, from the fragment of
-  // every tet (CrackRemesher::ComputeFragments), the pieces holding at least 1 % of the
+  // every tet (FractureSplit::ComputeFragments), the pieces holding at least 1 % of the
   // volume and the largest piece's share. O(tets).
   struct MeshStatistics
   {
@@ -331,7 +331,7 @@ private:
   double ExplicitDampingRatio(const ElasticMaterial& m) const;
 
   SimulationSettings Settings;
-  CrackRemesher Mesh;
+  FractureSplit Mesh;
   ParallelForFunction ParallelFor;
   // Per tet: Dm^-1 (9, row-major), reference volume, and the step's 3x4 nodal forces
   // followed by the 4 separation bounds (16).

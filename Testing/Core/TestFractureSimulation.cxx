@@ -9,7 +9,7 @@
 #include "FractureSimulation.h"
 #include "KernelTest.h"
 #include "KuhnBox.h"
-#include "RemesherInvariants.h"
+#include "SplitInvariants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -46,7 +46,7 @@ double MinimumZ(const FractureSimulation& sim)
 // The largest eigenvalue of the exact separation tensor at every node, from EvaluateTet.
 std::vector<double> NodeSeparations(const FractureSimulation& sim)
 {
-  const fracture::CrackRemesher& mesh = sim.GetMesh();
+  const fracture::FractureSplit& mesh = sim.GetMesh();
   const std::vector<double>& X = mesh.GetMaterialPoints();
   const std::vector<double>& x = mesh.GetWorldPoints();
   const std::vector<Id>& tets = mesh.GetTets();

@@ -1,11 +1,11 @@
 // Shared by the split tests: TetGen meshes of the bundled surfaces, and the property test
 // that splits at random nodes along random planes and checks every invariant after each, the
-// side-of-plane one of the split (RemesherInvariants.h, CheckSplitSides) included.
+// side-of-plane one of the split (SplitInvariants.h, CheckSplitSides) included.
 #ifndef SplitPropertyTest_h
 #define SplitPropertyTest_h
 
-#include "CrackRemesher.h"
-#include "RemesherInvariants.h"
+#include "FractureSplit.h"
+#include "SplitInvariants.h"
 #include "vtkTetGenTetrahedralize.h"
 
 #include "vtkNew.h"
@@ -20,7 +20,7 @@
 
 namespace fracture_test
 {
-using Id = fracture::CrackRemesher::Id;
+using Id = fracture::FractureSplit::Id;
 
 inline vtkSmartPointer<vtkUnstructuredGrid> Mesh(const char* file, double relativeVolume)
 {
@@ -50,7 +50,7 @@ inline bool PropertyTest(const char* name, vtkUnstructuredGrid* grid, int splits
     grid->GetCellPoints(c, npts, p);
     std::copy(p, p + 4, &tets[4 * c]);
   }
-  fracture::CrackRemesher mesh(X, X, tets);
+  fracture::FractureSplit mesh(X, X, tets);
   MeshMeasures initial;
   if (!Measure(mesh, initial).empty())
   {

@@ -2,7 +2,7 @@
 // fields stay exact; random splits on TetGen meshes of the sphere and the bowl keep every
 // invariant after every split, and FragmentId equals the face-connected components; bad
 // input is refused.
-#include "CrackRemesher.h"
+#include "FractureSplit.h"
 #include "FractureTestHelpers.h"
 #include "SplitPropertyTest.h"
 #include "vtkFractureSplit.h"
@@ -23,7 +23,7 @@
 #include <random>
 
 using namespace fracture_test;
-using Id = fracture::CrackRemesher::Id;
+using Id = fracture::FractureSplit::Id;
 
 namespace
 {

@@ -1,5 +1,5 @@
 // Every criterion on hand-computed stress states: values, plane normals, and compression.
-#include "FractureCriteria.h"
+#include "FractureCriterion.h"
 #include "KernelTest.h"
 
 #include <algorithm>

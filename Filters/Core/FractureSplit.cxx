@@ -1,4 +1,4 @@
-#include "CrackRemesher.h"
+#include "FractureSplit.h"
 
 #include <algorithm>
 #include <array>
@@ -11,7 +11,7 @@ namespace fracture
 {
 namespace
 {
-using Id = CrackRemesher::Id;
+using Id = FractureSplit::Id;
 using Tet = std::array<Id, 4>;
 
 using CutEdge = detail::CutEdge;
@@ -184,7 +184,7 @@ Id NumberComponents(std::vector<Id>& parent, std::vector<Id>& componentOf)
 }
 }
 
-CrackRemesher::CrackRemesher(
+FractureSplit::FractureSplit(
   std::vector<double> material, std::vector<double> world, std::vector<Id> tets)
   : Material(std::move(material))
   , World(std::move(world))
@@ -231,7 +231,7 @@ CrackRemesher::CrackRemesher(
   }
 }
 
-Id CrackRemesher::AddPoint(const PointOrigin& origin, Id canonical)
+Id FractureSplit::AddPoint(const PointOrigin& origin, Id canonical)
 {
   const Id p = this->GetNumberOfPoints();
   for (std::vector<double>* xyz : { &this->Material, &this->World })
@@ -252,7 +252,7 @@ Id CrackRemesher::AddPoint(const PointOrigin& origin, Id canonical)
   return p;
 }
 
-void CrackRemesher::AddTet(const Id* v, Id parent)
+void FractureSplit::AddTet(const Id* v, Id parent)
 {
   const Id t = this->GetNumberOfTets();
   this->Connectivity.insert(this->Connectivity.end(), v, v + 4);
@@ -263,7 +263,7 @@ void CrackRemesher::AddTet(const Id* v, Id parent)
   }
 }
 
-Id CrackRemesher::RemoveTet(Id tet)
+Id FractureSplit::RemoveTet(Id tet)
 {
   const Id last = this->GetNumberOfTets() - 1;
   for (int k = 0; k < 4; ++k)
@@ -286,7 +286,7 @@ Id CrackRemesher::RemoveTet(Id tet)
   return tet != last ? last : -1;
 }
 
-void CrackRemesher::ReplaceVertex(Id tet, Id from, Id to)
+void FractureSplit::ReplaceVertex(Id tet, Id from, Id to)
 {
   Id* v = &this->Connectivity[4 * tet];
   for (int k = 0; k < 4; ++k)
@@ -301,7 +301,7 @@ void CrackRemesher::ReplaceVertex(Id tet, Id from, Id to)
   this->PointTets[to].push_back(tet);
 }
 
-bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& options)
+bool FractureSplit::Split(Id node, const double normal[3], const SplitOptions& options)
 {
   std::vector<Id> star = this->PointTets[node];
   if (star.empty())
@@ -325,9 +325,9 @@ bool CrackRemesher::Split(Id node, const double normal[3], const SplitOptions& o
 
 // Split's search for the snap, and the plane, whose cut leaves the best tets: the star's
 // vertices with their snapped signed distances to the plane being tried, and the best yet.
-struct CrackRemesher::SnapSearch
+struct FractureSplit::SnapSearch
 {
-  SnapSearch(const CrackRemesher& mesh, Id node, const std::vector<Id>& star,
+  SnapSearch(const FractureSplit& mesh, Id node, const std::vector<Id>& star,
     const double normal[3], const SplitOptions& options);
   // Calls f(a, b) for every edge of the star's tets that does not touch the node and that
   // the plane crosses (its ends on opposite sides).
@@ -344,7 +344,7 @@ struct CrackRemesher::SnapSearch
   // one sweep succeeds.
   void SweepTurnedPlanes(const double normal[3]);
 
-  const CrackRemesher& Mesh;
+  const FractureSplit& Mesh;
   const Id Node;
   const std::vector<Id>& Star;
   const SplitOptions& Options;
@@ -357,7 +357,7 @@ struct CrackRemesher::SnapSearch
   double BestScore = -1.0;                 // its WorstCutScore; -1: none splits the star
 };
 
-CrackRemesher::SnapSearch::SnapSearch(const CrackRemesher& mesh, Id node,
+FractureSplit::SnapSearch::SnapSearch(const FractureSplit& mesh, Id node,
   const std::vector<Id>& star, const double normal[3], const SplitOptions& options)
   : Mesh(mesh)
   , Node(node)
@@ -385,7 +385,7 @@ CrackRemesher::SnapSearch::SnapSearch(const CrackRemesher& mesh, Id node,
 }
 
 template <typename F>
-void CrackRemesher::SnapSearch::ForEachCrossingEdge(F&& f)
+void FractureSplit::SnapSearch::ForEachCrossingEdge(F&& f)
 {
   std::unordered_map<Id, double>& distance = this->Distance;
   for (Id t : this->Star)
@@ -404,7 +404,7 @@ void CrackRemesher::SnapSearch::ForEachCrossingEdge(F&& f)
   }
 }
 
-bool CrackRemesher::SnapSearch::Snap(double snapDistance)
+bool FractureSplit::SnapSearch::Snap(double snapDistance)
 {
   const double* xn = this->Xn;
   const double* plane = this->Plane;
@@ -445,7 +445,7 @@ bool CrackRemesher::SnapSearch::Snap(double snapDistance)
   return plus && minus;
 }
 
-bool CrackRemesher::SnapSearch::Sweep()
+bool FractureSplit::SnapSearch::Sweep()
 {
   const SplitOptions& options = this->Options;
   for (double snapDistance = options.SnapDistance;; snapDistance += 0.1)
@@ -472,7 +472,7 @@ bool CrackRemesher::SnapSearch::Sweep()
   }
 }
 
-void CrackRemesher::SnapSearch::SweepTurnedPlanes(const double normal[3])
+void FractureSplit::SnapSearch::SweepTurnedPlanes(const double normal[3])
 {
   double u[3], w[3];
   InPlaneDirections(normal, u, w);
@@ -491,7 +491,7 @@ void CrackRemesher::SnapSearch::SweepTurnedPlanes(const double normal[3])
   }
 }
 
-bool CrackRemesher::ChooseSnap(Id node, const std::vector<Id>& star, const double normal[3],
+bool FractureSplit::ChooseSnap(Id node, const std::vector<Id>& star, const double normal[3],
   const SplitOptions& options, std::unordered_map<Id, double>& distance) const
 {
   SnapSearch search(*this, node, star, normal, options);
@@ -509,7 +509,7 @@ bool CrackRemesher::ChooseSnap(Id node, const std::vector<Id>& star, const doubl
   return true;
 }
 
-CrackRemesher::TetCuts CrackRemesher::AddCutPoints(const std::vector<Id>& star,
+FractureSplit::TetCuts FractureSplit::AddCutPoints(const std::vector<Id>& star,
   std::vector<detail::CutEdge>& cuts, std::unordered_map<Id, double>& distance)
 {
   TetCuts tetCuts;
@@ -551,7 +551,7 @@ CrackRemesher::TetCuts CrackRemesher::AddCutPoints(const std::vector<Id>& star,
   return tetCuts;
 }
 
-void CrackRemesher::BisectCutTets(const std::vector<detail::CutEdge>& cuts, TetCuts& tetCuts)
+void FractureSplit::BisectCutTets(const std::vector<detail::CutEdge>& cuts, TetCuts& tetCuts)
 {
   std::sort(tetCuts.begin(), tetCuts.end(),
     [&](const auto& x, const auto& y)
@@ -579,7 +579,7 @@ void CrackRemesher::BisectCutTets(const std::vector<detail::CutEdge>& cuts, TetC
   }
 }
 
-void CrackRemesher::ReplaceTet(Id t, const std::vector<std::array<Id, 4>>& pieces)
+void FractureSplit::ReplaceTet(Id t, const std::vector<std::array<Id, 4>>& pieces)
 {
   for (int k = 0; k < 4; ++k)
   {
@@ -599,7 +599,7 @@ void CrackRemesher::ReplaceTet(Id t, const std::vector<std::array<Id, 4>>& piece
   }
 }
 
-void CrackRemesher::Separate(
+void FractureSplit::Separate(
   Id node, const std::vector<detail::CutEdge>& cuts, std::unordered_map<Id, double>& distance)
 {
   const Id copy = this->AddPoint({ node, -1, 0.0 }, this->Canonical[node]);
@@ -633,7 +633,7 @@ void CrackRemesher::Separate(
   }
 }
 
-std::vector<detail::CutEdge> CrackRemesher::PlanCuts(
+std::vector<detail::CutEdge> FractureSplit::PlanCuts(
   Id node, const std::vector<Id>& star, std::unordered_map<Id, double>& distance) const
 {
   std::vector<CutEdge> cuts = this->DirectCuts(node, star, distance);
@@ -643,7 +643,7 @@ std::vector<detail::CutEdge> CrackRemesher::PlanCuts(
   return cuts;
 }
 
-std::vector<detail::CutEdge> CrackRemesher::DirectCuts(
+std::vector<detail::CutEdge> FractureSplit::DirectCuts(
   Id node, const std::vector<Id>& star, std::unordered_map<Id, double>& distance) const
 {
   std::vector<CutEdge> cuts;
@@ -666,7 +666,7 @@ std::vector<detail::CutEdge> CrackRemesher::DirectCuts(
   return cuts;
 }
 
-void CrackRemesher::ShareCrackParameters(std::vector<detail::CutEdge>& cuts) const
+void FractureSplit::ShareCrackParameters(std::vector<detail::CutEdge>& cuts) const
 {
   std::vector<std::pair<std::pair<Id, Id>, double>> parameterOfEdge; // from lower canonical end
   for (CutEdge& cut : cuts)
@@ -690,7 +690,7 @@ void CrackRemesher::ShareCrackParameters(std::vector<detail::CutEdge>& cuts) con
   }
 }
 
-void CrackRemesher::AddTwinCuts(std::vector<detail::CutEdge>& cuts) const
+void FractureSplit::AddTwinCuts(std::vector<detail::CutEdge>& cuts) const
 {
   const std::size_t direct = cuts.size();
   for (std::size_t c = 0; c < direct; ++c)
@@ -722,7 +722,7 @@ void CrackRemesher::AddTwinCuts(std::vector<detail::CutEdge>& cuts) const
   }
 }
 
-double CrackRemesher::WorstCutScore(Id node, const std::vector<Id>& star,
+double FractureSplit::WorstCutScore(Id node, const std::vector<Id>& star,
   std::unordered_map<Id, double>& distance, const SplitOptions& options) const
 {
   // The cuts Split would make (twins across old cracks and shared parameters included) and
@@ -790,7 +790,7 @@ double CrackRemesher::WorstCutScore(Id node, const std::vector<Id>& star,
   return worst;
 }
 
-double CrackRemesher::GetTetQuality(Id tet) const
+double FractureSplit::GetTetQuality(Id tet) const
 {
   const Id* v = &this->Connectivity[4 * tet];
   const double* corners[4] = { &this->Material[3 * v[0]], &this->Material[3 * v[1]],
@@ -798,7 +798,7 @@ double CrackRemesher::GetTetQuality(Id tet) const
   return ShapeQuality(corners);
 }
 
-double CrackRemesher::GetTetSize(Id tet) const
+double FractureSplit::GetTetSize(Id tet) const
 {
   const Id* v = &this->Connectivity[4 * tet];
   const double* corners[4] = { &this->Material[3 * v[0]], &this->Material[3 * v[1]],
@@ -808,7 +808,7 @@ double CrackRemesher::GetTetSize(Id tet) const
   return size;
 }
 
-double CrackRemesher::GetTetMinDihedralAngle(Id tet) const
+double FractureSplit::GetTetMinDihedralAngle(Id tet) const
 {
   const Id* v = &this->Connectivity[4 * tet];
   double normal[4][3]; // unit outward normals of the faces opposite each vertex
@@ -845,7 +845,7 @@ double CrackRemesher::GetTetMinDihedralAngle(Id tet) const
   return std::acos(std::min(1.0, largestCosine)) * 180.0 / std::acos(-1.0);
 }
 
-std::vector<CrackRemesher::TetFace> CrackRemesher::SortedFaces() const
+std::vector<FractureSplit::TetFace> FractureSplit::SortedFaces() const
 {
   const Id n = this->GetNumberOfTets();
   std::vector<TetFace> faces(4 * static_cast<std::size_t>(n));
@@ -873,18 +873,18 @@ std::vector<CrackRemesher::TetFace> CrackRemesher::SortedFaces() const
   return faces;
 }
 
-Id CrackRemesher::ComputeFragments(std::vector<Id>& fragmentOfTet) const
+Id FractureSplit::ComputeFragments(std::vector<Id>& fragmentOfTet) const
 {
   return this->ComputeSurface(nullptr, nullptr, nullptr, &fragmentOfTet);
 }
 
-void CrackRemesher::ComputeBoundary(
+void FractureSplit::ComputeBoundary(
   std::vector<Id>& faces, std::vector<char>& isCrack, std::vector<Id>* faceTets) const
 {
   this->ComputeSurface(&faces, &isCrack, faceTets, nullptr);
 }
 
-Id CrackRemesher::ComputeSurface(std::vector<Id>* faces, std::vector<char>* isCrack,
+Id FractureSplit::ComputeSurface(std::vector<Id>* faces, std::vector<char>* isCrack,
   std::vector<Id>* faceTets, std::vector<Id>* fragmentOfTet) const
 {
   const Id n = this->GetNumberOfTets();
@@ -955,7 +955,7 @@ Id CrackRemesher::ComputeSurface(std::vector<Id>* faces, std::vector<char>* isCr
   return count;
 }
 
-std::vector<Id> CrackRemesher::CrackSheets(
+std::vector<Id> FractureSplit::CrackSheets(
   const std::vector<Id>& faces, const std::vector<Id>& crackFaces) const
 {
   std::vector<Id> parent(crackFaces.size());

@@ -1,4 +1,4 @@
-#include "FractureCriteria.h"
+#include "FractureCriterion.h"
 
 #include "Elasticity.h"
 #include "ElasticityBatch.h"

@@ -3,10 +3,10 @@
 // a tilted plane at the surface gives surface edges two points, snapping avoids slivers,
 // separate cracks are separate crack sheets (both sides of one crack sharing its sheet),
 // and random splits keep every invariant, the side-of-plane one of each split included.
-#include "CrackRemesher.h"
+#include "FractureSplit.h"
 #include "KernelTest.h"
 #include "KuhnBox.h"
-#include "RemesherInvariants.h"
+#include "SplitInvariants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,16 +15,16 @@
 #include <set>
 #include <string>
 
-using fracture::CrackRemesher;
-using Id = CrackRemesher::Id;
+using fracture::FractureSplit;
+using Id = FractureSplit::Id;
 
 namespace
 {
 // n^3 unit cubes in Kuhn tets.
-CrackRemesher Box(int n)
+FractureSplit Box(int n)
 {
   const fracture_test::KuhnBox box(n, n, n);
-  return CrackRemesher(box.Points, box.Points, box.Tets);
+  return FractureSplit(box.Points, box.Points, box.Tets);
 }
 
 Id Node(int n, int i, int j, int k)
@@ -33,7 +33,7 @@ Id Node(int n, int i, int j, int k)
 }
 
 // A random node of the mesh and a random unit normal (uniform on the sphere).
-Id RandomSplit(const CrackRemesher& mesh, std::mt19937& random, double normal[3])
+Id RandomSplit(const FractureSplit& mesh, std::mt19937& random, double normal[3])
 {
   const Id node = std::uniform_int_distribution<Id>(0, mesh.GetNumberOfPoints() - 1)(random);
   std::normal_distribution<double> g(0.0, 1.0);
@@ -50,7 +50,7 @@ Id RandomSplit(const CrackRemesher& mesh, std::mt19937& random, double normal[3]
   return node;
 }
 
-bool Valid(const CrackRemesher& mesh, double volume, double area, double floor)
+bool Valid(const FractureSplit& mesh, double volume, double area, double floor)
 {
   fracture_test::MeshMeasures m;
   const std::string problem = fracture_test::Measure(mesh, m);
@@ -83,7 +83,7 @@ int main()
 
   // Every node of the lattice plane x = 2, normal x: two fragments of volume 32.
   {
-    CrackRemesher mesh = Box(n);
+    FractureSplit mesh = Box(n);
     for (int k = 0; k <= n; ++k)
     {
       for (int j = 0; j <= n; ++j)
@@ -114,7 +114,7 @@ int main()
 
   // A single interior node: a crack inside one fragment, with faces on both sides.
   {
-    CrackRemesher mesh = Box(n);
+    FractureSplit mesh = Box(n);
     const double normal[3] = { 1, 0, 0 };
     FRACTURE_CHECK(mesh.Split(Node(n, 2, 2, 2), normal));
     std::vector<Id> fragment;
@@ -125,7 +125,7 @@ int main()
     FRACTURE_CHECK(mesh.GetNumberOfPoints() == (n + 1) * (n + 1) * (n + 1) + 1);
     FRACTURE_CHECK(Valid(mesh, volume, area, 0.99 * tetVolume));
     // A plane that leaves everything on one side splits nothing.
-    CrackRemesher corner = Box(n);
+    FractureSplit corner = Box(n);
     const double diagonal[3] = { 1 / std::sqrt(3.0), 1 / std::sqrt(3.0), 1 / std::sqrt(3.0) };
     FRACTURE_CHECK(!corner.Split(Node(n, 0, 0, 0), diagonal));
   }
@@ -135,7 +135,7 @@ int main()
   // of the first node on its plane extends that crack: still two sheets.
   {
     const int m = 6;
-    CrackRemesher mesh = Box(m);
+    FractureSplit mesh = Box(m);
     const double normal[3] = { 1, 0, 0 };
     FRACTURE_CHECK(mesh.Split(Node(m, 1, 3, 3), normal));
     FRACTURE_CHECK(mesh.Split(Node(m, 4, 3, 3), normal));
@@ -186,7 +186,7 @@ int main()
 
   // the surface there, the edge gets two points, and the tet falls into two pieces.
   {
-    CrackRemesher one({ 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1 },
+    FractureSplit one({ 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1 },
       { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1 }, { 0, 1, 2, 3 });
     const double normal[3] = { std::sqrt(0.5), -std::sqrt(0.5), 0.0 };
     FRACTURE_CHECK(one.Split(0, normal));
@@ -200,7 +200,7 @@ int main()
   // A tilted plane through a node on the surface cuts tets and their neighbours get the
   // edge points (here every cut surface edge also has tets without the node: no twins).
   {
-    CrackRemesher mesh = Box(n);
+    FractureSplit mesh = Box(n);
     const double s = 1.0 / std::sqrt(1.0 + 0.3 * 0.3 + 0.2 * 0.2);
     const double normal[3] = { s, 0.3 * s, 0.2 * s };
     FRACTURE_CHECK(mesh.Split(Node(n, 2, 2, 0), normal));
@@ -219,7 +219,7 @@ int main()
 
   // Snapping: a plane 1 % of an edge away from a lattice vertex snaps onto it, no sliver.
   {
-    CrackRemesher mesh = Box(n);
+    FractureSplit mesh = Box(n);
     // Through (2,2,2), nearly containing (3,2,2)... tilted by 0.01 rad about z.
     const double normal[3] = { std::sin(0.01), std::cos(0.01), 0.0 };
     FRACTURE_CHECK(mesh.Split(Node(n, 2, 2, 2), normal));
@@ -237,7 +237,7 @@ int main()
     Id small[2] = { 0, 0 };
     for (int bounded = 0; bounded < 2; ++bounded)
     {
-      CrackRemesher mesh = Box(n);
+      FractureSplit mesh = Box(n);
       fracture::SplitOptions options;
       options.MinimumQuality = 0.0;
       options.MinimumSize = bounded ? 0.3 : 0.0;
@@ -270,7 +270,7 @@ int main()
     // With every default (quality and size bounds, the plane turned within the snap angle
     // when no snap distance suffices, cuts refused below a quarter of either bound) the same
     // splits make no tet thinner than 0.25 * 0.2 nor smaller than 0.25 * 0.3.
-    CrackRemesher mesh = Box(n);
+    FractureSplit mesh = Box(n);
     std::mt19937 random(7);
     double worstQuality = 1.0, worstSize = 1.0;
     int splits = 0;
@@ -293,7 +293,7 @@ int main()
 
   // Random splits, invariants after every one.
   {
-    CrackRemesher mesh = Box(n);
+    FractureSplit mesh = Box(n);
     std::mt19937 random(2024);
     int splits = 0;
     fracture_test::SideStatistics sides;

@@ -4,7 +4,7 @@
 // geometrically, so the volume floor is 1e-12 of the initial smallest tet instead of the
 // suite's 1e-6; the run prints the smallest ratio it saw.
 //
-//   build/bin/FractureBenchSplitProperty [SPLITS]
+//   build/bin/FractureBenchFractureSplitProperty [SPLITS]
 #include "SplitPropertyTest.h"
 
 #include <chrono>

@@ -4,7 +4,7 @@
 // two (each on its own half: the speed-up two cores give a compute-bound kernel), on 200,000
 // mildly deformed tets in memory, best of 3.
 //
-//     build/bin/FractureBenchElasticityKernel
+//     build/bin/FractureBenchElasticStressKernel
 #include "Elasticity.h"
 #include "ElasticityBatch.h"
 

@@ -1,3 +1,4 @@
+// The kernel of vtkFractureSplit (the crack remesher), also the simulation's mesh.
 // Local remeshing along a fracture plane (O'Brien & Hodgins 1999, section 4): the failing
 // node is duplicated, the tets around it go to either side of the plane, the tets the plane
 // cuts are split, and every tet sharing a cut edge is split too so that the mesh stays
@@ -22,11 +23,11 @@
 // them is thinner than MinimumQuality or smaller than MinimumSize the snap distance grows
 // (the crack then follows the mesh a little more and the plane a little less).
 //
-// Invariants (tested in Testing/Core/TestCrackRemesher.cxx): material volume is exactly
+// Invariants (tested in Testing/Core/TestFractureSplitKernel.cxx): material volume is exactly
 // conserved, every tet keeps a positive volume, every interior face has exactly two tets,
 // crack faces come in coincident pairs of opposite orientation.
-#ifndef fracture_CrackRemesher_h
-#define fracture_CrackRemesher_h
+#ifndef fracture_FractureSplit_h
+#define fracture_FractureSplit_h
 
 #include <array>
 #include <cstdint>
@@ -52,7 +53,7 @@ struct SplitOptions
   double SnapDistance = 0.05; // relative to the mean edge length at the node
   double SnapAngle = 0.1;     // radians
   // Quality-aware snapping: when the cut would leave a tet whose shape quality (see
-  // CrackRemesher::GetTetQuality) is below MinimumQuality, or whose size (GetTetSize) is
+  // FractureSplit::GetTetQuality) is below MinimumQuality, or whose size (GetTetSize) is
   // below MinimumSize times the median input tet's, the snap distance grows in steps of 0.1
   // up to MaximumSnapDistance, and the first snap that keeps every new tet above both is
   // taken (else the one whose worst tet is best). Either 0: not checked. The size bound
@@ -66,7 +67,7 @@ struct SplitOptions
   double RefuseScore = 0.25;
 };
 
-class CrackRemesher
+class FractureSplit
 {
 public:
   using Id = std::int64_t;
@@ -81,7 +82,7 @@ public:
   };
 
   // material and world: xyz per point; tets: 4 point ids per tet, positive volume.
-  CrackRemesher(std::vector<double> material, std::vector<double> world, std::vector<Id> tets);
+  FractureSplit(std::vector<double> material, std::vector<double> world, std::vector<Id> tets);
 
   // Split at `node` along the plane through its world position with unit `normal` (world
   // space). Returns false, changing nothing, when the plane leaves all of the node's tets on

@@ -1,7 +1,7 @@
 // Closed, open, misoriented, non-manifold and multi-shell triangle sets with known answers,
 // and how shells nest: cubes in cubes, cubes apart.
 #include "KernelTest.h"
-#include "SurfaceTopology.h"
+#include "TetGenTetrahedralize.h"
 
 #include <cstdint>
 #include <vector>
@@ -40,7 +40,7 @@ struct Cubes
 std::vector<int> Depths(const Cubes& cubes, fracture::ShellNesting* nesting = nullptr)
 {
   const std::size_t n = cubes.NumberOfTriangles();
-  const fracture::SurfaceTopology topology = AnalyzeSurface(cubes.Triangles.data(), n);
+  const fracture::SurfaceAnalysis topology = AnalyzeSurface(cubes.Triangles.data(), n);
   const fracture::ShellNesting result =
     fracture::NestShells(cubes.Points.data(), cubes.Triangles.data(), n, topology);
   if (nesting)

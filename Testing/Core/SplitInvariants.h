@@ -1,12 +1,12 @@
 // The invariants every sequence of splits must keep (DESIGN.md, "Splitting"), checked on a
-// CrackRemesher: positive tets above a volume floor, material volume and surface area
+// FractureSplit: positive tets above a volume floor, material volume and surface area
 // conserved (a hanging node, or a crack face without its twin, would add surface area), no
 // face in more than two tets, crack faces in coincident pairs of opposite orientation; and
 // the side-of-plane invariant of each split (BeforeSplit, CheckSplitSides).
-#ifndef fracture_RemesherInvariants_h
-#define fracture_RemesherInvariants_h
+#ifndef fracture_SplitInvariants_h
+#define fracture_SplitInvariants_h
 
-#include "CrackRemesher.h"
+#include "FractureSplit.h"
 
 #include <algorithm>
 #include <array>
@@ -20,7 +20,7 @@ namespace fracture_test
 {
 struct TripleHash
 {
-  std::size_t operator()(const std::array<fracture::CrackRemesher::Id, 3>& k) const
+  std::size_t operator()(const std::array<fracture::FractureSplit::Id, 3>& k) const
   {
     std::size_t h = 1469598103934665603ull;
     for (auto v : k)
@@ -31,7 +31,7 @@ struct TripleHash
   }
 };
 template <typename T>
-using TripleMap = std::unordered_map<std::array<fracture::CrackRemesher::Id, 3>, T, TripleHash>;
+using TripleMap = std::unordered_map<std::array<fracture::FractureSplit::Id, 3>, T, TripleHash>;
 
 struct MeshMeasures
 {
@@ -58,9 +58,9 @@ inline void Cross(const double* a, const double* b, double* r)
 
 // Measures the mesh and checks the face invariants; a non-empty string names a violation.
 // Independent of the remesher's own ComputeBoundary.
-inline std::string Measure(const fracture::CrackRemesher& mesh, MeshMeasures& m)
+inline std::string Measure(const fracture::FractureSplit& mesh, MeshMeasures& m)
 {
-  using Id = fracture::CrackRemesher::Id;
+  using Id = fracture::FractureSplit::Id;
   const std::vector<double>& X = mesh.GetMaterialPoints();
   const std::vector<Id>& T = mesh.GetTets();
   m = MeshMeasures();
@@ -159,7 +159,7 @@ inline std::string Measure(const fracture::CrackRemesher& mesh, MeshMeasures& m)
   }
   return "";
 }
-// The side-of-plane invariant of one Split(node, n) (CrackRemesher.h, "Snapping"), from the
+// The side-of-plane invariant of one Split(node, n) (FractureSplit.h, "Snapping"), from the
 // mesh before and after it. Split cuts along a plane through the node's world position with
 // a unit normal n' (n itself, or n turned by at most SnapAngle when no snap along n keeps
 // the tets' quality: MaximumTurn below), takes the signed distances d_v = n' . (x_v - x_node)
@@ -189,14 +189,14 @@ inline std::string Measure(const fracture::CrackRemesher& mesh, MeshMeasures& m)
 // vertices on the plane from d > 0 can outweigh the fourth; SideStatistics counts those.)
 struct SplitPlane
 {
-  using Id = fracture::CrackRemesher::Id;
+  using Id = fracture::FractureSplit::Id;
   Id Node = -1, PointsBefore = 0, TetsBefore = 0;
   double Origin[3] = { 0.0, 0.0, 0.0 }, Normal[3] = { 0.0, 0.0, 0.0 };
   double MeanEdge = 0.0, SnapDistance = 0.0, MaximumSnapDistance = 0.0, SinSnapAngle = 0.0;
   double MaximumTurn = 0.0;
   std::unordered_map<Id, std::vector<Id>>
     Neighbours; // star vertices: their star edges off the node
-  double FromNode(const fracture::CrackRemesher& mesh, Id v) const
+  double FromNode(const fracture::FractureSplit& mesh, Id v) const
   {
     const double* x = &mesh.GetWorldPoints()[3 * v];
     double e[3];
@@ -218,10 +218,10 @@ struct SideStatistics
 };
 
 // Call before Split(node, normal, options); maximumTurn: how far Split may turn the plane.
-inline SplitPlane BeforeSplit(const fracture::CrackRemesher& mesh, fracture::CrackRemesher::Id node,
+inline SplitPlane BeforeSplit(const fracture::FractureSplit& mesh, fracture::FractureSplit::Id node,
   const double normal[3], const fracture::SplitOptions& options, double maximumTurn)
 {
-  using Id = fracture::CrackRemesher::Id;
+  using Id = fracture::FractureSplit::Id;
   SplitPlane plane;
   plane.Node = node;
   plane.PointsBefore = mesh.GetNumberOfPoints();
@@ -259,10 +259,10 @@ inline SplitPlane BeforeSplit(const fracture::CrackRemesher& mesh, fracture::Cra
 }
 
 // Call after it, with what it returned; a non-empty string names the violation.
-inline std::string CheckSplitSides(const fracture::CrackRemesher& mesh, const SplitPlane& plane,
+inline std::string CheckSplitSides(const fracture::FractureSplit& mesh, const SplitPlane& plane,
   bool split, SideStatistics* statistics = nullptr)
 {
-  using Id = fracture::CrackRemesher::Id;
+  using Id = fracture::FractureSplit::Id;
   auto text = [](const char* format, auto... values)
   {
     char buffer[400];
@@ -284,7 +284,7 @@ inline std::string CheckSplitSides(const fracture::CrackRemesher& mesh, const Sp
   const std::vector<Id>& T = mesh.GetTets();
   // 5. The copy.
   const Id copy = mesh.GetNumberOfPoints() - 1;
-  const fracture::CrackRemesher::PointOrigin& origin = mesh.GetOrigins()[copy];
+  const fracture::FractureSplit::PointOrigin& origin = mesh.GetOrigins()[copy];
   if (copy < plane.PointsBefore || origin.A != plane.Node || origin.B != -1 ||
     mesh.GetCanonical(copy) != mesh.GetCanonical(plane.Node) || x[3 * copy] != plane.Origin[0] ||
     x[3 * copy + 1] != plane.Origin[1] || x[3 * copy + 2] != plane.Origin[2])
@@ -309,7 +309,7 @@ inline std::string CheckSplitSides(const fracture::CrackRemesher& mesh, const Sp
   std::vector<Id> edgePoints;
   for (Id p = plane.PointsBefore; p < copy; ++p)
   {
-    const fracture::CrackRemesher::PointOrigin& o = mesh.GetOrigins()[p];
+    const fracture::FractureSplit::PointOrigin& o = mesh.GetOrigins()[p];
     if (o.B < 0) // a surface edge's second point: on its first
     {
       if (o.A < plane.PointsBefore || o.A >= p || mesh.GetOrigins()[o.A].B < 0 ||
@@ -376,7 +376,7 @@ inline std::string CheckSplitSides(const fracture::CrackRemesher& mesh, const Sp
     // The parameter from the lower canonical end.
     auto parameter = [&](Id p)
     {
-      const fracture::CrackRemesher::PointOrigin& o = mesh.GetOrigins()[p];
+      const fracture::FractureSplit::PointOrigin& o = mesh.GetOrigins()[p];
       return mesh.GetCanonical(o.A) < mesh.GetCanonical(o.B) ? o.T : 1.0 - o.T;
     };
     bool onPlane = false;

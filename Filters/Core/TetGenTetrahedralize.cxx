@@ -1,4 +1,4 @@
-#include "SurfaceTopology.h"
+#include "TetGenTetrahedralize.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -34,7 +34,7 @@ int FindRoot(std::vector<int>& parent, int i)
 
 // Each shell's triangles, in order.
 std::vector<std::vector<std::size_t>> TrianglesOfShells(
-  std::size_t numberOfTriangles, const SurfaceTopology& topology)
+  std::size_t numberOfTriangles, const SurfaceAnalysis& topology)
 {
   std::vector<std::vector<std::size_t>> trianglesOfShell(topology.NumberOfShells);
   for (std::size_t t = 0; t < numberOfTriangles; ++t)
@@ -103,9 +103,9 @@ bool InteriorCandidates(const double* points, const std::int64_t* triangles,
 }
 }
 
-SurfaceTopology AnalyzeSurface(const std::int64_t* triangles, std::size_t numberOfTriangles)
+SurfaceAnalysis AnalyzeSurface(const std::int64_t* triangles, std::size_t numberOfTriangles)
 {
-  SurfaceTopology result;
+  SurfaceAnalysis result;
   std::vector<EdgeUse> uses;
   uses.reserve(3 * numberOfTriangles);
   for (std::size_t t = 0; t < numberOfTriangles; ++t)
@@ -171,7 +171,7 @@ SurfaceTopology AnalyzeSurface(const std::int64_t* triangles, std::size_t number
 }
 
 std::vector<double> ShellVolumes(const double* points, const std::int64_t* triangles,
-  std::size_t numberOfTriangles, const SurfaceTopology& topology)
+  std::size_t numberOfTriangles, const SurfaceAnalysis& topology)
 {
   std::vector<double> volume(topology.NumberOfShells, 0.0);
   for (std::size_t t = 0; t < numberOfTriangles; ++t)
@@ -189,13 +189,13 @@ std::vector<double> ShellVolumes(const double* points, const std::int64_t* trian
 }
 
 bool IsInsideShell(const double* points, const std::int64_t* triangles,
-  std::size_t numberOfTriangles, const SurfaceTopology& topology, int shell, const double x[3])
+  std::size_t numberOfTriangles, const SurfaceAnalysis& topology, int shell, const double x[3])
 {
   return Encloses(points, triangles, TrianglesOfShells(numberOfTriangles, topology)[shell], x);
 }
 
 ShellNesting NestShells(const double* points, const std::int64_t* triangles,
-  std::size_t numberOfTriangles, const SurfaceTopology& topology)
+  std::size_t numberOfTriangles, const SurfaceAnalysis& topology)
 {
   const std::vector<std::vector<std::size_t>> trianglesOfShell =
     TrianglesOfShells(numberOfTriangles, topology);

@@ -12,8 +12,8 @@
 //                      (threshold St): fails when s1 / St - s3 / Sc >= 1. Normal in the
 //                      v1-v3 plane at the angle 45 deg + phi / 2 from v3, where
 //                      sin phi = (Sc - St) / (Sc + St): v1 for St << Sc, as Tresca for St = Sc.
-#ifndef fracture_FractureCriteria_h
-#define fracture_FractureCriteria_h
+#ifndef fracture_FractureCriterion_h
+#define fracture_FractureCriterion_h
 
 #include <cstddef>
 

@@ -1,8 +1,9 @@
-// Topology checks of a triangle surface given as flat index triples: is it a closed,
-// manifold, consistently oriented set of shells, which triangles form which shell, and how
-// the shells nest (outer boundaries, cavities, islands in cavities).
-#ifndef fracture_SurfaceTopology_h
-#define fracture_SurfaceTopology_h
+// The kernel of vtkTetGenTetrahedralize: the checks that prepare TetGen's input. Topology of
+// a triangle surface given as flat index triples (AnalyzeSurface): is it a closed, manifold,
+// consistently oriented set of shells, which triangles form which shell; and how the shells
+// nest (NestShells: outer boundaries, cavities, islands in cavities).
+#ifndef fracture_TetGenTetrahedralize_h
+#define fracture_TetGenTetrahedralize_h
 
 #include <cstddef>
 #include <cstdint>
@@ -11,7 +12,7 @@
 namespace fracture
 {
 
-struct SurfaceTopology
+struct SurfaceAnalysis
 {
   std::size_t BoundaryEdges = 0;       // edges of exactly one triangle (holes)
   std::size_t NonManifoldEdges = 0;    // edges of three or more triangles
@@ -28,19 +29,19 @@ struct SurfaceTopology
 };
 
 // Analyse `numberOfTriangles` triangles stored as 3 point ids each. Cost O(n log n).
-SurfaceTopology AnalyzeSurface(const std::int64_t* triangles, std::size_t numberOfTriangles);
+SurfaceAnalysis AnalyzeSurface(const std::int64_t* triangles, std::size_t numberOfTriangles);
 
 // Signed volume enclosed by each shell (divergence theorem); positive when the shell's
 // triangles are oriented outward. `points` holds xyz triples.
 std::vector<double> ShellVolumes(const double* points, const std::int64_t* triangles,
-  std::size_t numberOfTriangles, const SurfaceTopology& topology);
+  std::size_t numberOfTriangles, const SurfaceAnalysis& topology);
 
 // Whether x lies inside closed shell `shell`: the shell's winding number around x (its
 // triangles' solid angles summed, over 4 pi) is +-1 inside and 0 outside, whichever way the
 // shell is oriented; deterministic, unlike a random ray. Not meant for points on the shell.
 // Cost O(triangles).
 bool IsInsideShell(const double* points, const std::int64_t* triangles,
-  std::size_t numberOfTriangles, const SurfaceTopology& topology, int shell, const double x[3]);
+  std::size_t numberOfTriangles, const SurfaceAnalysis& topology, int shell, const double x[3]);
 
 struct ShellNesting
 {
@@ -55,7 +56,7 @@ struct ShellNesting
 // many other shells enclose that point. An odd depth makes a shell a cavity, an even one an
 // outer boundary. Cost O(shells * triangles).
 ShellNesting NestShells(const double* points, const std::int64_t* triangles,
-  std::size_t numberOfTriangles, const SurfaceTopology& topology);
+  std::size_t numberOfTriangles, const SurfaceAnalysis& topology);
 
 }
 
