@@ -14,6 +14,10 @@ if (FRACTURE_CLANG_FORMAT AND FRACTURE_GIT AND EXISTS "${PROJECT_SOURCE_DIR}/.gi
     COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/format.sh" --check "${FRACTURE_CLANG_FORMAT}")
 endif ()
 
+# Every mutation of mutations.txt still names code that exists (scripts/mutate.sh skips stale ones).
+add_test(NAME FractureMutationsApply
+  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/check_mutations.py" "${PROJECT_SOURCE_DIR}")
+
 # The kernels build and pass their tests without ParaView (FRACTURE_KERNELS_ONLY), in a tree
 # of their own. Not under the sanitizers (the same kernel tests run there in this build).
 if (NOT FRACTURE_ENABLE_SANITIZERS)
