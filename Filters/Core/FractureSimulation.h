@@ -86,8 +86,9 @@ struct SimulationSettings
   double GroundHeight = 0.0;
   double Friction = 0.5; // Coulomb friction coefficient with the ground
   // Penalty contact stiffness per unit nodal mass (1/s^2). 0: (0.5 / dt)^2 with dt the
-  // Courant number times the smallest initial tet's step (or TimeStep); the automatic step
-  // counts it. ContactDamping is the fraction of critical damping of that spring.
+  // Courant number times the smallest initial tet's step, or the implicit damping's first step
+  // if larger (in both damping modes), or TimeStep; the automatic step counts it.
+  // ContactDamping is the fraction of critical damping of that spring.
   double ContactStiffness = 0.0;
   double ContactDamping = 0.5;
   // Contact between fragments and across cracks (penalty, friction as the ground's; see
