@@ -317,9 +317,9 @@ void FractureSimulation::InitializeStep()
   }
   // The penalty spring, fixed from the start (a stiffer spring after a split shrank the step
   // would kick the nodes already in contact): k dt^2 = 1/4 at the smallest tet's step, or at
-  // the first step without contact where the implicit damping steadies the small tets. That
-  // step also where the damping runs explicit: the contact is the same whichever way the
-  // damping is integrated.
+  // the first step without contact where the implicit damping steadies the small tets. Where
+  // the damping runs explicit the spring is set at that same step, so that the contact is the
+  // same whichever way the damping is integrated.
   this->ContactStiffness = 0.0;
   this->AutomaticStep();
   const double reference = s.TimeStep > 0.0 ? s.TimeStep
