@@ -47,8 +47,9 @@ EOF
     echo "CAUGHT    $file: $text -> $replacement (does not build)"
     caught=$((caught + 1))
   # </dev/null: the suite's mpiexec reads standard input, which is the mutation list here.
+  # FractureMutationsApply is left out: a mutant's own line no longer applies, by design.
   elif (cd "$work/build" && xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest -j 2 \
-    >"$work/test.log" 2>&1 </dev/null); then
+    -E '^FractureMutationsApply$' >"$work/test.log" 2>&1 </dev/null); then
     echo "SURVIVED  $file: $text -> $replacement"
     survived=$((survived + 1))
   else
