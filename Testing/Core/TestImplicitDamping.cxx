@@ -547,7 +547,14 @@ void TestImplicitDampingSteadiesStretchedTets()
 // M g / (k sum of its bottom nodes' masses).
 void TestContactIsTheSameEitherWay()
 {
-  const fracture_test::KuhnBox box(4, 4, 2, 0.01);
+  // Its middle layer of cubes squashed to 2 mm, so that the damping's credit, not the median
+  // tet's elastic step, decides the implicit step the spring is set at.
+  fracture_test::KuhnBox box(4, 4, 3, 0.01);
+  for (std::size_t p = 0; p < box.Points.size() / 3; ++p)
+  {
+    double& z = box.Points[3 * p + 2];
+    z = z <= 0.01 ? z : 0.01 + 0.2 * std::min(z - 0.01, 0.01) + std::max(z - 0.02, 0.0);
+  }
   double stiffness[2] = { 0.0, 0.0 };
   for (const bool implicit : { true, false })
   {
