@@ -2,10 +2,12 @@
 // into each other stop at each other's surface (no vertex deeper than 10 % of an edge) and
 // conserve momentum exactly; a small ball dropped onto the middle of one large face, between
 // its vertices, bounces off it instead of sinking in; the contact search in ranges, run in any
-// order (as threads do), gives the same bits as one loop.
+// order (as threads do), gives the same bits as one loop; a vertex of one piece inside
+// another is found whichever piece's triangles come first.
 #include "FractureSimulation.h"
 #include "KernelTest.h"
 #include "KuhnBox.h"
+#include "SurfaceContact.h"
 
 #include <algorithm>
 #include <cmath>
@@ -173,6 +175,54 @@ void TestContactInRangesIsTheSame()
   }
   FRACTURE_CHECK(end[0] == end[1]);
 }
+// A vertex of one piece inside another is found whichever piece's triangles come first: the
+// hierarchy's root then holds both pieces' boxes, and must not be skipped as if it held only
+// one (a node knows its fragment only when every box below it is that fragment's).
+void TestEveryPieceIsSearched()
+{
+  // Piece 0: a unit tet whose apex pokes 5 cm up into piece 1, a large tet whose bottom face
+  // lies at z = 0.95.
+  const std::vector<double> x = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0.2, 0.2, 1.0, //
+    -1, -1, 0.95, 2, -1, 0.95, -1, 2, 0.95, 0.2, 0.2, 3.0 };
+  // The outward triangles of tet (0, 1, 2, 3), and the vertex opposite each.
+  const Id local[4][4] = { { 0, 2, 1, 3 }, { 0, 1, 3, 2 }, { 1, 2, 3, 0 }, { 0, 3, 2, 1 } };
+  for (const Id first : { 0, 1 })
+  {
+    std::vector<Id> faces, opposite, faceFragment;
+    for (const Id piece : { first, 1 - first })
+    {
+      for (const auto& f : local)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          faces.push_back(4 * piece + f[k]);
+        }
+        opposite.push_back(4 * piece + f[3]);
+        faceFragment.push_back(piece);
+      }
+    }
+    const std::vector<Id> canonical = { 0, 1, 2, 3, 4, 5, 6, 7 };
+    fracture::SurfaceContact contact;
+    contact.SetSurface(faces, opposite, faceFragment, std::vector<char>(8, 0),
+      { 0, 0, 0, 0, 1, 1, 1, 1 }, canonical, x);
+    const double depth = contact.DeepestPenetration(x);
+    fracture::SurfaceContact::Parameters p;
+    p.Stiffness = 1.0;
+    std::vector<double> force(x.size(), 0.0), sphereForce;
+    contact.AddForces(x, std::vector<double>(x.size(), 0.0), std::vector<double>(8, 1.0),
+      std::vector<char>(8, 0), {}, p, force, sphereForce);
+    std::cout << "piece " << first << "'s triangles first: deepest " << depth
+              << " m, force on the apex " << force[3 * 3 + 2] << std::endl;
+    FRACTURE_CHECK(std::abs(depth - 0.05) < 1e-12);
+    FRACTURE_CHECK(force[3 * 3 + 2] < 0.0); // pushed back down, out of piece 1
+    double total = 0.0;
+    for (std::size_t i = 2; i < force.size(); i += 3)
+    {
+      total += force[i];
+    }
+    FRACTURE_CHECK(std::abs(total) < 1e-12 * std::abs(force[3 * 3 + 2]));
+  }
+}
 }
 
 int main()
@@ -180,5 +230,6 @@ int main()
   TestBlocksCollide();
   TestBallBetweenVertices();
   TestContactInRangesIsTheSame();
+  TestEveryPieceIsSearched();
   return FRACTURE_TEST_RESULT();
 }
