@@ -154,6 +154,7 @@ FractureSimulation::FractureSimulation(
   {
     Require(std::isfinite(c), "a material point is not finite (NaN or infinity)");
   }
+  this->Contact.SetIncrementalPairs(settings.IncrementalContactPairs);
   this->InitializeState();
 }
 
@@ -1037,8 +1038,8 @@ void FractureSimulation::RefreshSurface()
   {
     canonical[p] = this->Mesh.GetCanonical(p);
   }
-  this->Contact.SetSurface(std::move(faces), std::move(opposite), std::move(faceFragment),
-    std::move(isCrack), std::move(pointFragment), canonical, this->Mesh.GetWorldPoints());
+  this->Contact.SetSurface(std::move(faces), std::move(opposite), std::move(faceFragment), isCrack,
+    std::move(pointFragment), canonical, this->Mesh.GetWorldPoints());
   this->SurfaceStale = false;
 }
 

@@ -94,6 +94,9 @@ struct SimulationSettings
   // Contact between fragments and across cracks (penalty, friction as the ground's; see
   // SurfaceContact). Spheres always act on the whole surface.
   bool FragmentContact = true;
+  // Off: the contact's pair lists are searched whole after every split, not updated where the
+  // surface changed (the same forces to the bit, slower; for tests).
+  bool IncrementalContactPairs = true;
   // Optional, one value per input tet (empty: Material, Density and Toughness everywhere): a
   // heterogeneous body, e.g. bricks and mortar. Tets made by splits take their input tet's;
   // a node's toughness is the smallest of its tets'.
@@ -206,6 +209,7 @@ public:
   double GetSoftenedVolumeFraction() const;
 
   const FractureSplit& GetMesh() const { return this->Mesh; }
+  const SurfaceContact& GetContact() const { return this->Contact; }
   const std::vector<double>& GetWorldPoints() const { return this->Mesh.GetWorldPoints(); }
   const std::vector<double>& GetVelocities() const { return this->Velocity; }
   const std::vector<double>& GetMasses() const { return this->Mass; }

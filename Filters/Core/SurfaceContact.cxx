@@ -3,6 +3,7 @@
 #include "FractureSimulation.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -141,18 +142,83 @@ void CollectInRanges(const SurfaceContact::ParallelForFunction& parallelFor, Id 
   }
 }
 
+// A hash of a triangle's points and the vertex behind it.
+struct FaceHash
+{
+  std::size_t operator()(const std::array<Id, 4>& k) const
+  {
+    std::size_t h = 0;
+    for (const Id v : k)
+    {
+      h = h * 0x9E3779B97F4A7C15ull + static_cast<std::size_t>(v);
+    }
+    return h ^ (h >> 29);
+  }
+};
+
+// The fragment whose points skip each triangle: its own, as a piece's vertices never need
+// pushing out of that piece, but none (-1) for a crack face whose other side (the face of the
+// same canonical points) is the same piece: there the crack has not yet cut it through, and its
+// two sides meet.
+std::vector<Id> SkippingFragments(const std::vector<Id>& faces, const std::vector<Id>& faceFragment,
+  const std::vector<char>& isCrack, const std::vector<Id>& canonical)
+{
+  std::vector<Id> skippedBy = faceFragment;
+  std::vector<std::pair<std::array<Id, 3>, Id>> sides; // canonical triangle, face
+  for (std::size_t f = 0; f < faceFragment.size(); ++f)
+  {
+    if (isCrack[f])
+    {
+      std::array<Id, 3> key = { canonical[faces[3 * f]], canonical[faces[3 * f + 1]],
+        canonical[faces[3 * f + 2]] };
+      std::sort(key.begin(), key.end());
+      sides.emplace_back(key, static_cast<Id>(f));
+    }
+  }
+  std::sort(sides.begin(), sides.end());
+  for (std::size_t begin = 0, end = 0; begin < sides.size(); begin = end)
+  {
+    for (end = begin + 1; end < sides.size() && sides[end].first == sides[begin].first; ++end)
+    {
+    }
+    for (std::size_t a = begin; a < end; ++a)
+    {
+      for (std::size_t b = begin; b < end; ++b)
+      {
+        if (a != b && faceFragment[sides[a].second] == faceFragment[sides[b].second])
+        {
+          skippedBy[sides[a].second] = -1;
+        }
+      }
+    }
+  }
+  return skippedBy;
+}
+
 }
 
 void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
-  std::vector<Id> faceFragment, std::vector<char> isCrack, std::vector<Id> pointFragment,
+  std::vector<Id> faceFragment, const std::vector<char>& isCrack, std::vector<Id> pointFragment,
   const std::vector<Id>& canonical, const std::vector<double>& x)
 {
-  this->IsCrack = std::move(isCrack);
+  if (this->Listed) // the surface the pairs were listed for: the next build updates them
+  {
+    this->Previous.Faces = std::move(this->Faces);
+    this->Previous.Opposite = std::move(this->Opposite);
+    this->Previous.Points = std::move(this->Points);
+    this->Previous.PointFragment = std::move(this->PointFragment);
+    this->Previous.FaceFragment = std::move(this->FaceFragment);
+    this->Previous.PairStart = std::move(this->PairStart);
+    this->Previous.PairFaces = std::move(this->PairFaces);
+    this->Previous.Valid = true;
+    this->Listed = false;
+  }
   this->Faces = std::move(faces);
   this->Opposite = std::move(opposite);
   this->FaceFragment = std::move(faceFragment);
   this->PointFragment = std::move(pointFragment);
   this->Canonical = canonical;
+  this->SkippedBy = SkippingFragments(this->Faces, this->FaceFragment, isCrack, canonical);
   const Id n = static_cast<Id>(canonical.size());
   std::vector<char> onSurface(n, 0);
   this->Points.clear();
@@ -200,7 +266,8 @@ void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
     std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 10, lengths.end());
     this->SmallEdge = lengths[lengths.size() / 10];
   }
-  this->PairsStale = true;
+  this->Referenced.resize(n, 0);
+  this->Reference.resize(3 * n, 0.0);
 }
 
 void SurfaceContact::BoxTree::Build(std::vector<BoxedFace> boxed)
@@ -300,38 +367,47 @@ void SurfaceContact::BoxTree::Visit(const double q[3], Id skipFragment, F&& f) c
   }
 }
 
-// Whether no surface point has moved by more than the slack since the pairs were built: then
-// every triangle is still inside the boxes it was filed under.
-bool SurfaceContact::WithinSlack(const std::vector<double>& x, double slack) const
+// How far a surface point has moved at most since its pairs were listed (0 for the points not
+// listed yet).
+double SurfaceContact::Moved(const std::vector<double>& x) const
 {
   double moved = 0.0;
-  for (std::size_t i = 0; i < this->Points.size(); ++i)
+  for (const Id p : this->Points)
   {
-    const V3 d = Load(x, this->Points[i]) - Load(this->PairPositions, static_cast<Id>(i));
-    moved = std::max(moved, Dot(d, d));
+    if (this->Referenced[p])
+    {
+      const V3 d = Load(x, p) - Load(this->Reference, p);
+      moved = std::max(moved, Dot(d, d));
+    }
   }
-  return moved <= slack * slack;
+  return std::sqrt(moved);
 }
 
-// The triangles' boxes, grown by the deepest tracked penetration and by the slack a point
-// and a triangle may each move before the next build.
+// The boxes of the triangles chosen (all if none are), grown by the deepest tracked
+// penetration and by how far a point and a triangle may move together before the next build.
 std::vector<SurfaceContact::BoxedFace> SurfaceContact::GrownBoxes(
-  const std::vector<double>& x, double slack) const
+  const std::vector<double>& x, double grow, const std::vector<char>* chosen) const
 {
   const std::size_t faces = this->Opposite.size();
-  std::vector<BoxedFace> boxed(faces);
+  std::vector<BoxedFace> boxed;
+  boxed.reserve(chosen ? 0 : faces);
   for (std::size_t f = 0; f < faces; ++f)
   {
+    if (chosen && !(*chosen)[f])
+    {
+      continue;
+    }
     double longest = 0.0;
     for (int k = 0; k < 3; ++k)
     {
       const V3 e = Load(x, this->Faces[3 * f + k]) - Load(x, this->Faces[3 * f + (k + 1) % 3]);
       longest = std::max(longest, Dot(e, e));
     }
-    const double margin = this->TrackedDepth(longest) + 2.0 * slack;
-    BoxedFace& b = boxed[f];
+    const double margin = this->TrackedDepth(longest) + grow;
+    boxed.emplace_back();
+    BoxedFace& b = boxed.back();
     b.Face = static_cast<Id>(f);
-    b.Fragment = this->IsCrack[f] ? -1 : this->FaceFragment[f];
+    b.Fragment = this->SkippedBy[f];
     for (int i = 0; i < 3; ++i)
     {
       double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -348,74 +424,243 @@ std::vector<SurfaceContact::BoxedFace> SurfaceContact::GrownBoxes(
   return boxed;
 }
 
-// The pairs of the surface points [begin, end): per point, the triangles whose box holds it,
-// that are not its own piece's outer surface nor hold its canonical point, and whose plane it
-// is near (it and they may move by the slack meanwhile).
-void SurfaceContact::ListPairs(
-  const std::vector<double>& x, double slack, Id begin, Id end, PairList& range) const
+// Appends to pairs the triangles of tree whose box holds point p, that accept takes, that are
+// not p's own piece's to skip (SkippedBy) nor hold its canonical point, and whose plane it is
+// near (it and they may move by grow together before the next build).
+template <typename Accept>
+void SurfaceContact::NearFaces(const BoxTree& tree, const std::vector<double>& x, Id p, double grow,
+  Accept&& accept, std::vector<Id>& pairs) const
+{
+  const V3 xp = Load(x, p);
+  const Id c = this->Canonical[p];
+  const double q[3] = { xp.X, xp.Y, xp.Z };
+  tree.Visit(q, this->PointFragment[p],
+    [&](Id face)
+    {
+      const double* plane = &this->Normals[5 * face];
+      const double d = Dot(xp, V3{ plane[0], plane[1], plane[2] }) - plane[3];
+      if (!(d < grow && -d < plane[4] + grow) || !accept(face))
+      {
+        return;
+      }
+      const Id* v = &this->Faces[3 * face];
+      if (this->Canonical[v[0]] != c && this->Canonical[v[1]] != c && this->Canonical[v[2]] != c &&
+        this->Canonical[this->Opposite[face]] != c)
+      {
+        pairs.push_back(face);
+      }
+    });
+}
+
+// The pairs of the surface points [begin, end), each point's in the order of the triangles: a
+// point listed before (update non-empty) keeps its pairs with the triangles still there (but
+// those of its own piece) and adds the triangles that came since or that its piece is to meet
+// now; any other searches every triangle.
+void SurfaceContact::ListPairs(const std::vector<double>& x, double grow, const PairUpdate& update,
+  Id begin, Id end, PairList& range) const
 {
   range.Ends.reserve(end - begin);
+  const auto every = [](Id) { return true; };
   for (Id i = begin; i < end; ++i)
   {
-    const Id p = this->Points[i];
-    const V3 xp = Load(x, p);
-    const Id own = this->PointFragment[p], c = this->Canonical[p];
-    const double q[3] = { xp.X, xp.Y, xp.Z };
-    this->Tree.Visit(q, own,
-      [&](Id face)
+    const Id p = this->Points[i], own = this->PointFragment[p];
+    const std::size_t first = range.Faces.size();
+    const Id slot = update.Slot.empty() ? -1 : update.Slot[p];
+    if (slot < 0)
+    {
+      this->NearFaces(this->Tree, x, p, grow, every, range.Faces);
+    }
+    else
+    {
+      const std::vector<Id>& start = this->Previous.PairStart;
+      for (Id k = start[slot]; k < start[slot + 1]; ++k)
       {
-        const double* plane = &this->Normals[5 * face];
-        const double d = Dot(xp, V3{ plane[0], plane[1], plane[2] }) - plane[3];
-        if (!(d < 2.0 * slack && -d < plane[4] + 2.0 * slack))
-        {
-          return;
-        }
-        const Id* v = &this->Faces[3 * face];
-        if (this->Canonical[v[0]] != c && this->Canonical[v[1]] != c &&
-          this->Canonical[v[2]] != c && this->Canonical[this->Opposite[face]] != c)
+        const Id face = update.Face[this->Previous.PairFaces[k]];
+        if (face >= 0 && this->SkippedBy[face] != own)
         {
           range.Faces.push_back(face);
         }
-      });
+      }
+      this->NearFaces(
+        this->Additions, x, p, grow,
+        [&](Id face)
+        {
+          return update.Added[face] &&
+            (update.IsNew[face] || update.BigSibling[this->FaceFragment[face]] == own);
+        },
+        range.Faces);
+    }
+    std::sort(range.Faces.begin() + first, range.Faces.end());
+    range.Faces.erase(
+      std::unique(range.Faces.begin() + first, range.Faces.end()), range.Faces.end());
     range.Ends.push_back(static_cast<Id>(range.Faces.size()));
   }
 }
 
+// What the pairs listed for the previous surface tell about this one (see BuildPairs).
+SurfaceContact::PairUpdate SurfaceContact::ComparePrevious() const
+{
+  PairUpdate update;
+  const Listing& old = this->Previous;
+  const Id n = static_cast<Id>(this->Canonical.size());
+  // The triangles of both surfaces, by their points and the vertex behind.
+  std::unordered_map<std::array<Id, 4>, Id, FaceHash> before;
+  before.reserve(old.Opposite.size());
+  for (std::size_t f = 0; f < old.Opposite.size(); ++f)
+  {
+    before.emplace(std::array<Id, 4>{ old.Faces[3 * f], old.Faces[3 * f + 1], old.Faces[3 * f + 2],
+                     old.Opposite[f] },
+      static_cast<Id>(f));
+  }
+  update.Face.assign(old.Opposite.size(), -1);
+  update.IsNew.assign(this->Opposite.size(), 1);
+  for (std::size_t f = 0; f < this->Opposite.size(); ++f)
+  {
+    const auto found = before.find(std::array<Id, 4>{
+      this->Faces[3 * f], this->Faces[3 * f + 1], this->Faces[3 * f + 2], this->Opposite[f] });
+    if (found != before.end())
+    {
+      update.Face[found->second] = static_cast<Id>(f);
+      update.IsNew[f] = 0;
+    }
+  }
+  update.Slot.assign(n, -1);
+  for (std::size_t i = 0; i < old.Points.size(); ++i)
+  {
+    update.Slot[old.Points[i]] = static_cast<Id>(i);
+  }
+  // The pieces that broke since: an old piece whose kept triangles are now in several. Its
+  // largest part (most triangles) goes on as that piece: it keeps its points' pairs and adds
+  // the other parts' triangles; the other parts' points search everything, as do points now
+  // counted to another piece than the one their old piece goes on as (a point where two pieces
+  // touch at an edge or a corner belongs to either).
+  Id pieces = 0, oldPieces = 0;
+  for (const Id f : this->FaceFragment)
+  {
+    pieces = std::max(pieces, f + 1);
+  }
+  std::vector<std::array<Id, 3>> parts; // old piece, new piece, triangles
+  for (std::size_t f = 0; f < old.Opposite.size(); ++f)
+  {
+    if (update.Face[f] >= 0)
+    {
+      parts.push_back({ old.FaceFragment[f], this->FaceFragment[update.Face[f]], 1 });
+      oldPieces = std::max(oldPieces, old.FaceFragment[f] + 1);
+    }
+  }
+  std::sort(parts.begin(), parts.end());
+  std::vector<std::array<Id, 3>> counted;
+  for (const auto& part : parts)
+  {
+    if (!counted.empty() && counted.back()[0] == part[0] && counted.back()[1] == part[1])
+    {
+      ++counted.back()[2];
+    }
+    else
+    {
+      counted.push_back(part);
+    }
+  }
+  update.BigSibling.assign(pieces, -1);
+  std::vector<Id> goesOnAs(oldPieces, -1);
+  for (std::size_t begin = 0, end = 0; begin < counted.size(); begin = end)
+  {
+    std::size_t largest = begin;
+    for (end = begin + 1; end < counted.size() && counted[end][0] == counted[begin][0]; ++end)
+    {
+      largest = counted[end][2] > counted[largest][2] ? end : largest;
+    }
+    goesOnAs[counted[begin][0]] = counted[largest][1];
+    for (std::size_t k = begin; k < end; ++k)
+    {
+      if (k != largest)
+      {
+        update.BigSibling[counted[k][1]] = counted[largest][1];
+      }
+    }
+  }
+  for (const Id p : old.Points)
+  {
+    const Id was = old.PointFragment[p];
+    if (was >= oldPieces || goesOnAs[was] != this->PointFragment[p])
+    {
+      update.Slot[p] = -1; // searches everything
+    }
+  }
+  // The triangles the kept points add: new ones, and those of a broken piece's smaller parts.
+  update.Added.assign(this->Opposite.size(), 0);
+  for (std::size_t f = 0; f < this->Opposite.size(); ++f)
+  {
+    update.Added[f] = update.IsNew[f] || update.BigSibling[this->FaceFragment[f]] >= 0;
+  }
+  return update;
+}
+
+// The pairs to test until a point moves by more than the slack from where its pairs were
+// listed. A new surface updates the pairs of the last one while no point has moved by more than
+// the slack since: only the points and triangles that changed are searched, with the boxes and
+// planes grown by twice that motion, so that every pair a full search would find is there.
 void SurfaceContact::BuildPairs(const std::vector<double>& x)
 {
-  const double slack = 0.1 * this->SmallEdge;
   if (!(this->SmallEdge > 0.0))
   {
     return;
   }
-  if (!this->PairsStale && this->WithinSlack(x, slack))
+  const double moved = this->Moved(x);
+  if (this->Listed && moved <= this->Slack)
   {
     return; // every triangle is still inside the boxes it was filed under
   }
-  this->PairsStale = false;
-  this->PairPositions.resize(3 * this->Points.size());
-  for (std::size_t i = 0; i < this->Points.size(); ++i)
+  // (An update keeps the tracked depths it listed for: the median edge has not grown.)
+  const bool update = !this->Listed && this->Previous.Valid && this->IncrementalPairs &&
+    moved <= std::min(this->Slack, 0.1 * this->SmallEdge) &&
+    this->MedianEdge <= this->ListedMedianEdge;
+  double grow = 0.0;
+  ++(update ? this->PairUpdates : this->PairSearches);
+  if (update)
   {
-    std::copy(&x[3 * this->Points[i]], &x[3 * this->Points[i]] + 3, &this->PairPositions[3 * i]);
+    this->Slack = std::min(this->Slack, 0.1 * this->SmallEdge);
+    grow = 2.0 * (this->Slack + moved);
   }
-  // The triangles' grown boxes; then a hierarchy of them.
-  this->Tree.Build(this->GrownBoxes(x, slack));
-  // The pairs to test until the next build (ListPairs).
+  else
+  {
+    this->Slack = 0.1 * this->SmallEdge;
+    this->ListedMedianEdge = this->MedianEdge;
+    grow = 2.0 * this->Slack;
+    std::fill(this->Referenced.begin(), this->Referenced.end(), 0);
+  }
+  for (const Id p : this->Points)
+  {
+    if (!this->Referenced[p])
+    {
+      this->Referenced[p] = 1;
+      std::copy(&x[3 * p], &x[3 * p] + 3, &this->Reference[3 * p]);
+    }
+  }
+  const PairUpdate changes = update ? this->ComparePrevious() : PairUpdate();
+  // A hierarchy of the triangles' grown boxes, and one of the triangles the kept points add.
+  this->Tree.Build(this->GrownBoxes(x, grow, nullptr));
+  this->Additions.Build(
+    update ? this->GrownBoxes(x, grow, &changes.Added) : std::vector<BoxedFace>());
   // Each range of points lists its pairs apart; the ranges are then joined in order.
-  this->PairStart.assign(1, 0);
-  this->PairFaces.clear();
+  std::vector<Id> start(1, 0), pairs;
   CollectInRanges<PairList>(
     this->ParallelFor, static_cast<Id>(this->Points.size()),
-    [&](Id begin, Id end, PairList& range) { this->ListPairs(x, slack, begin, end, range); },
+    [&](Id begin, Id end, PairList& range)
+    { this->ListPairs(x, grow, changes, begin, end, range); },
     [&](const PairList& range)
     {
-      const Id offset = static_cast<Id>(this->PairFaces.size());
-      this->PairFaces.insert(this->PairFaces.end(), range.Faces.begin(), range.Faces.end());
+      const Id offset = static_cast<Id>(pairs.size());
+      pairs.insert(pairs.end(), range.Faces.begin(), range.Faces.end());
       for (Id e : range.Ends)
       {
-        this->PairStart.push_back(offset + e);
+        start.push_back(offset + e);
       }
     });
+  this->PairStart = std::move(start);
+  this->PairFaces = std::move(pairs);
+  this->Previous = Listing();
+  this->Listed = true;
 }
 
 // A triangle a vertex is behind (not too deep) and over: its depth, outward normal and the

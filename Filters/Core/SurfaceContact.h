@@ -13,12 +13,16 @@
 // applied with its opposite, spread by barycentric weights, so momentum is exact.
 //
 // Broad phase: a bounding-volume hierarchy of the triangles' boxes grown by the deepest
-// penetration tracked (TrackedDepth) plus a slack, rebuilt at
-// O(surface log surface) cost only when a surface point has moved by more than the slack
-// since (or the surface changed). Each build lists, per surface vertex, the triangles whose
-// box holds it and near whose planes it lies; every step tests only those. Both the search and
-// each step's test run over ranges of points (SetParallelFor); the forces are then applied in
-// point order, so threads change no bit.
+// penetration tracked (TrackedDepth) plus a slack. It lists, per surface vertex, the triangles
+// whose box holds it and near whose planes it lies (in triangle order); every step tests only
+// those, until a surface point has moved by more than the slack since its pairs were listed:
+// then every point is searched again, at O(surface log surface). A new surface (after splits)
+// only updates the lists: the triangles are matched to the last surface's by their points, and
+// only the new triangles, the points new to the surface and the parts of pieces that broke are
+// searched, so that a split costs about what it changed; the pairs are those a whole search
+// would test, and so are the forces, to the bit. Both the search and each step's test run over
+// ranges of points (SetParallelFor); the forces are then applied in point order, so threads
+// change no bit.
 #ifndef fracture_SurfaceContact_h
 #define fracture_SurfaceContact_h
 
@@ -59,10 +63,11 @@ public:
   // each, and the canonical point of every point (the two sides of a crack share theirs: a
   // vertex never pushes a tet that holds its own canonical point).
   // faceFragment: the fragment of each triangle's tet; pointFragment: of each point; isCrack:
-  // whether a triangle is a crack face (a piece's own vertices meet only those of its own).
+  // whether a triangle is a crack face. A piece's vertices meet no triangle of their own piece
+  // but a crack face whose other side is that piece too (a crack not yet through).
   void SetSurface(std::vector<Id> faces, std::vector<Id> opposite, std::vector<Id> faceFragment,
-    std::vector<char> isCrack, std::vector<Id> pointFragment, const std::vector<Id>& canonical,
-    const std::vector<double>& x);
+    const std::vector<char>& isCrack, std::vector<Id> pointFragment,
+    const std::vector<Id>& canonical, const std::vector<double>& x);
 
   // Adds the contact forces to force (3 per point) and, per sphere, the force on it to
   // sphereForce (3 each). Points that are fixed or massless take no force themselves.
@@ -75,6 +80,13 @@ public:
   // (0 if none; within the tracked depth), for the frames' checks.
   double DeepestPenetration(const std::vector<double>& x);
   double GetMedianEdge() const { return this->MedianEdge; }
+
+  // On (the default), a new surface updates the pairs listed for the last one where they still
+  // hold; off, every new surface is searched whole. Both give the same forces, to the bit.
+  void SetIncrementalPairs(bool incremental) { this->IncrementalPairs = incremental; }
+  // How often the pairs were searched whole, and updated for a new surface.
+  long GetNumberOfPairSearches() const { return this->PairSearches; }
+  long GetNumberOfPairUpdates() const { return this->PairUpdates; }
 
 private:
   void BuildPairs(const std::vector<double>& x);
@@ -89,10 +101,10 @@ private:
   void ForEachPenetration(const std::vector<double>& x, F&& f);
 
   std::vector<Id> Faces, Opposite, FaceFragment, PointFragment, Points, Canonical, Edges;
-  std::vector<char> IsCrack;
+  std::vector<Id> SkippedBy;   // per triangle: the fragment whose points skip it, or -1
   std::vector<double> Normals; // unit normal and offset of every triangle, per pass
   double MedianEdge = 0.0, SmallEdge = 0.0;
-  // A triangle's grown box, and its fragment (-1 for a crack face: never skipped).
+  // A triangle's grown box, and the fragment whose points skip it (SkippedBy).
   struct BoxedFace
   {
     double Lo[3], Hi[3];
@@ -123,14 +135,28 @@ private:
   };
   BoxTree Tree;
   // The steps of BuildPairs (see there).
-  bool WithinSlack(const std::vector<double>& x, double slack) const;
-  std::vector<BoxedFace> GrownBoxes(const std::vector<double>& x, double slack) const;
+  double Moved(const std::vector<double>& x) const;
+  std::vector<BoxedFace> GrownBoxes(
+    const std::vector<double>& x, double grow, const std::vector<char>* chosen) const;
   struct PairList
   {
     std::vector<Id> Ends, Faces; // per point, the end of its pairs in Faces
   };
-  void ListPairs(
-    const std::vector<double>& x, double slack, Id begin, Id end, PairList& range) const;
+  // What the last listing tells about the surface now: per old triangle its new index (-1:
+  // gone), per triangle whether it is new and whether kept points search it, per point id its
+  // old slot (-1: not listed, or to search everything), per piece the largest part of the piece
+  // it broke from (-1: none).
+  struct PairUpdate
+  {
+    std::vector<Id> Face, Slot, BigSibling;
+    std::vector<char> IsNew, Added;
+  };
+  PairUpdate ComparePrevious() const;
+  template <typename Accept>
+  void NearFaces(const BoxTree& tree, const std::vector<double>& x, Id p, double grow,
+    Accept&& accept, std::vector<Id>& pairs) const;
+  void ListPairs(const std::vector<double>& x, double grow, const PairUpdate& update, Id begin,
+    Id end, PairList& range) const;
   // The steps of ForEachPenetration (see there); a Candidate is defined in the .cxx.
   struct Candidate;
   void ComputePlanes(const std::vector<double>& x);
@@ -139,9 +165,23 @@ private:
   static const Candidate* Gate(const std::vector<Candidate>& candidates);
   const Candidate* NearestOfPiece(
     Id p, const Candidate* gate, const std::vector<Candidate>& candidates) const;
-  std::vector<double> PairPositions;    // of the surface points when the pairs were built
   std::vector<Id> PairStart, PairFaces; // per surface point (CSR): the triangles to test
-  bool PairsStale = true;
+  bool Listed = false;                  // the pairs are this surface's
+  bool IncrementalPairs = true;
+  long PairSearches = 0, PairUpdates = 0;
+  // The points' positions when their pairs were listed (per point id), how far they may move
+  // from there, and the median edge the tracked depths were listed with.
+  std::vector<double> Reference;
+  std::vector<char> Referenced;
+  double Slack = 0.0, ListedMedianEdge = 0.0;
+  // The surface the pairs were last listed for, while a new one waits for its pairs.
+  struct Listing
+  {
+    std::vector<Id> Faces, Opposite, Points, PointFragment, FaceFragment, PairStart, PairFaces;
+    bool Valid = false;
+  };
+  Listing Previous;
+  BoxTree Additions; // the triangles the kept points search in an update
   ParallelForFunction ParallelFor = [](Id count, const std::function<void(Id, Id)>& body)
   { body(0, count); };
 };

@@ -282,13 +282,13 @@ void TestFixedTetsDoNotSetTheStep()
 
 // A thin layer among thick tets, as splits leave them: the second cubes along x 1 mm long,
 // the others 1 cm.
-fracture_test::KuhnBox ThinLayer()
+fracture_test::KuhnBox ThinLayer(double cube = 0.01)
 {
-  fracture_test::KuhnBox box(5, 2, 2, 0.01);
+  fracture_test::KuhnBox box(5, 2, 2, cube);
   for (std::size_t p = 0; p < box.Points.size() / 3; ++p)
   {
     double& x = box.Points[3 * p];
-    x = x < 0.015 ? x : x - 0.009; // x = 0.02 -> 0.011, the others follow
+    x = x < 1.5 * cube ? x : x - (cube - 0.001); // x = 2 cube -> cube + 1 mm, the others follow
   }
   return box;
 }
@@ -407,11 +407,13 @@ void TestStepBoundsTheHighestFrequency()
 
 void TestImplicitDampingSteadiesTheStep()
 {
-  // The same layer, damped (psi = 1000 Pa s): with the damping implicit the scheme is stable
-  // exactly while 4 M + 2 dt C - dt^2 K is positive semi-definite, which a damping that
-  // resists the fast modes allows beyond the undamped limit 2 / omega_max. The automatic step
-  // must meet that condition (assembled C and K, by Eigen) and take the damping's credit.
-  const fracture_test::KuhnBox box = ThinLayer();
+  // A 1 mm layer between 4 cm cubes, damped (psi = 1000 Pa s): with the damping implicit the
+  // scheme is stable exactly while 4 M + 2 dt C - dt^2 K is positive semi-definite, which a
+  // damping that resists the fast modes allows beyond the undamped limit 2 / omega_max. The
+  // automatic step must meet that condition (assembled C and K, by Eigen) and take the
+  // damping's credit. (Cubes of 4 cm, not 1 cm: the step's cap, the median tet's elastic step,
+  // then lies above the credited step, so that the credit itself is tested.)
+  const fracture_test::KuhnBox box = ThinLayer(0.04);
   SimulationSettings s = ThinLayerSettings();
   const double undamped = FractureSimulation(box.Points, box.Tets, s).GetStableTimeStep();
   s.Material.Psi = 1000.0;
@@ -436,7 +438,7 @@ void TestImplicitDampingSteadiesTheStep()
   std::cout << "damped thin layer: the step's bound " << step << " s (undamped " << undamped
             << " s), the exact limit " << low << " s" << std::endl;
   FRACTURE_CHECK(stable(step) && step <= low);
-  FRACTURE_CHECK(step > 1.5 * undamped); // the credit pays
+  FRACTURE_CHECK(step > 1.4 * undamped); // the credit pays (1.52 times)
   FRACTURE_CHECK(!stable(1.05 * low));
 
   // At the automatic step, random velocities die out: no mode grows.

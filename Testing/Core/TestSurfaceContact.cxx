@@ -3,7 +3,8 @@
 // conserve momentum exactly; a small ball dropped onto the middle of one large face, between
 // its vertices, bounces off it instead of sinking in; the contact search in ranges, run in any
 // order (as threads do), gives the same bits as one loop; a vertex of one piece inside
-// another is found whichever piece's triangles come first.
+// another is found whichever piece's triangles come first, and once a piece breaks, by its
+// parts; pairs updated after splits give the same bits as pairs searched whole.
 #include "FractureSimulation.h"
 #include "KernelTest.h"
 #include "KuhnBox.h"
@@ -175,36 +176,57 @@ void TestContactInRangesIsTheSame()
   }
   FRACTURE_CHECK(end[0] == end[1]);
 }
-// A vertex of one piece inside another is found whichever piece's triangles come first: the
-// hierarchy's root then holds both pieces' boxes, and must not be skipped as if it held only
-// one (a node knows its fragment only when every box below it is that fragment's).
-void TestEveryPieceIsSearched()
+// Two tets apart: tet 0, a unit tet whose apex pokes 5 cm up into tet 1, a large tet whose
+// bottom face lies at z = 0.95.
+const std::vector<double> PokedTets = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0.2, 0.2, 1.0, //
+  -1, -1, 0.95, 2, -1, 0.95, -1, 2, 0.95, 0.2, 0.2, 3.0 };
+const std::vector<Id> PokedCanonical = { 0, 1, 2, 3, 4, 5, 6, 7 };
+
+struct TwoTetSurface
 {
-  // Piece 0: a unit tet whose apex pokes 5 cm up into piece 1, a large tet whose bottom face
-  // lies at z = 0.95.
-  const std::vector<double> x = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0.2, 0.2, 1.0, //
-    -1, -1, 0.95, 2, -1, 0.95, -1, 2, 0.95, 0.2, 0.2, 3.0 };
-  // The outward triangles of tet (0, 1, 2, 3), and the vertex opposite each.
-  const Id local[4][4] = { { 0, 2, 1, 3 }, { 0, 1, 3, 2 }, { 1, 2, 3, 0 }, { 0, 3, 2, 1 } };
-  for (const Id first : { 0, 1 })
+  std::vector<Id> Faces, Opposite, FaceFragment, PointFragment;
+
+  // Their outward triangles, tet first's first; tet t in piece pieces[t].
+  TwoTetSurface(Id first, const Id pieces[2])
   {
-    std::vector<Id> faces, opposite, faceFragment;
-    for (const Id piece : { first, 1 - first })
+    // The outward triangles of tet (0, 1, 2, 3), and the vertex opposite each.
+    const Id local[4][4] = { { 0, 2, 1, 3 }, { 0, 1, 3, 2 }, { 1, 2, 3, 0 }, { 0, 3, 2, 1 } };
+    for (const Id tet : { first, 1 - first })
     {
       for (const auto& f : local)
       {
         for (int k = 0; k < 3; ++k)
         {
-          faces.push_back(4 * piece + f[k]);
+          this->Faces.push_back(4 * tet + f[k]);
         }
-        opposite.push_back(4 * piece + f[3]);
-        faceFragment.push_back(piece);
+        this->Opposite.push_back(4 * tet + f[3]);
+        this->FaceFragment.push_back(pieces[tet]);
       }
     }
-    const std::vector<Id> canonical = { 0, 1, 2, 3, 4, 5, 6, 7 };
+    for (Id p = 0; p < 8; ++p)
+    {
+      this->PointFragment.push_back(pieces[p / 4]);
+    }
+  }
+
+  void SetOn(fracture::SurfaceContact& contact) const
+  {
+    contact.SetSurface(this->Faces, this->Opposite, this->FaceFragment,
+      std::vector<char>(this->Opposite.size(), 0), this->PointFragment, PokedCanonical, PokedTets);
+  }
+};
+
+// A vertex of one piece inside another is found whichever piece's triangles come first: the
+// hierarchy's root then holds both pieces' boxes, and must not be skipped as if it held only
+// one (a node knows its fragment only when every box below it is that fragment's).
+void TestEveryPieceIsSearched()
+{
+  const std::vector<double>& x = PokedTets;
+  const Id apart[2] = { 0, 1 };
+  for (const Id first : { 0, 1 })
+  {
     fracture::SurfaceContact contact;
-    contact.SetSurface(faces, opposite, faceFragment, std::vector<char>(8, 0),
-      { 0, 0, 0, 0, 1, 1, 1, 1 }, canonical, x);
+    TwoTetSurface(first, apart).SetOn(contact);
     const double depth = contact.DeepestPenetration(x);
     fracture::SurfaceContact::Parameters p;
     p.Stiffness = 1.0;
@@ -223,6 +245,103 @@ void TestEveryPieceIsSearched()
     FRACTURE_CHECK(std::abs(total) < 1e-12 * std::abs(force[3 * 3 + 2]));
   }
 }
+
+// A piece that breaks in two: its parts meet where the last listing skipped them as one
+// piece's own surface, with the pairs updated as with them searched whole.
+void TestBrokenPieceMeetsItsParts()
+{
+  const Id whole[2] = { 0, 0 }, broken[2] = { 1, 0 };
+  for (const bool incremental : { false, true })
+  {
+    fracture::SurfaceContact contact;
+    contact.SetIncrementalPairs(incremental);
+    TwoTetSurface(0, whole).SetOn(contact);
+    FRACTURE_CHECK(contact.DeepestPenetration(PokedTets) == 0.0); // one piece: its own
+    TwoTetSurface(0, broken).SetOn(contact);                      // tet 0 (the apex's) broke off
+    const double depth = contact.DeepestPenetration(PokedTets);
+    std::cout << "broken piece, pairs " << (incremental ? "updated" : "searched whole")
+              << ": deepest " << depth << " m, " << contact.GetNumberOfPairUpdates() << " updates"
+              << std::endl;
+    FRACTURE_CHECK(std::abs(depth - 0.05) < 1e-12);
+    FRACTURE_CHECK(contact.GetNumberOfPairUpdates() == (incremental ? 1 : 0));
+  }
+}
+
+// The two sides of a crack within one piece (not yet through) meet, as those of two pieces
+// do; a piece's own outer triangles are never searched for its own points.
+void TestCrackSidesMeet()
+{
+  // Tet A (0, 2, 1, 3) under the triangle z = 0, tet B (4, 5, 6, 7) over it; 4, 5, 6 are the
+  // other side of the crack at 0, 1, 2. A's apex has been pushed 5 cm up into B.
+  const std::vector<double> x = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0.2, 0.2, 0.05, //
+    0, 0, 0, 1, 0, 0, 0, 1, 0, 0.2, 0.2, 1.0 };
+  const std::vector<Id> faces = { 0, 1, 2, 0, 2, 3, 2, 1, 3, 0, 3, 1, //
+    4, 6, 5, 4, 5, 7, 5, 6, 7, 4, 7, 6 };
+  const std::vector<Id> opposite = { 3, 1, 0, 2, 7, 6, 4, 5 };
+  const std::vector<char> isCrack = { 1, 0, 0, 0, 1, 0, 0, 0 };
+  const std::vector<Id> canonical = { 0, 1, 2, 3, 0, 1, 2, 7 };
+  for (const Id pieceOfB : { 0, 1 })
+  {
+    fracture::SurfaceContact contact;
+    contact.SetSurface(faces, opposite, { 0, 0, 0, 0, pieceOfB, pieceOfB, pieceOfB, pieceOfB },
+      isCrack, { 0, 0, 0, 0, pieceOfB, pieceOfB, pieceOfB, pieceOfB }, canonical, x);
+    const double depth = contact.DeepestPenetration(x);
+    std::cout << "crack sides, " << (pieceOfB ? "two pieces" : "one piece") << ": deepest " << depth
+              << " m" << std::endl;
+    FRACTURE_CHECK(std::abs(depth - 0.05) < 1e-12);
+  }
+  // Without the crack (the same triangles as one piece's outer surface), nothing to meet.
+  fracture::SurfaceContact outer;
+  outer.SetSurface(faces, opposite, std::vector<Id>(8, 0), std::vector<char>(8, 0),
+    std::vector<Id>(8, 0), canonical, x);
+  FRACTURE_CHECK(outer.DeepestPenetration(x) == 0.0);
+}
+
+// The contact's pairs updated where splits changed the surface give the same bits as pairs
+// searched whole after every split.
+void TestUpdatedPairsAreTheSame()
+{
+  // A 12 x 12 x 6 cm block on the ground shattered by a 2 kg ball at 10 m/s from above, for
+  // 300 steps: pieces pressed into each other, into the ground and against the ball while they
+  // keep breaking.
+  const fracture_test::KuhnBox box(6, 6, 3, 0.02);
+  std::vector<double> end[2];
+  long updates[2], searches[2], events[2];
+  double deepest[2] = { 0.0, 0.0 };
+  for (int incremental = 0; incremental < 2; ++incremental)
+  {
+    SimulationSettings s = Stiff();
+    s.Toughness = 20.0;
+    s.Ground = true;
+    s.IncrementalContactPairs = incremental == 1;
+    fracture::RigidSphere ball;
+    ball.Center[0] = 0.061;
+    ball.Center[1] = 0.058;
+    ball.Center[2] = 0.06 + 0.04 + 0.001;
+    ball.Velocity[2] = -10.0;
+    ball.Radius = 0.04;
+    ball.Mass = 2.0;
+    s.Spheres.push_back(ball);
+    FractureSimulation sim(box.Points, box.Tets, s);
+    for (int step = 0; step < 300; ++step)
+    {
+      sim.Step();
+      deepest[incremental] = std::max(deepest[incremental], sim.GetDeepestPenetration());
+    }
+    end[incremental] = sim.GetWorldPoints();
+    updates[incremental] = sim.GetContact().GetNumberOfPairUpdates();
+    searches[incremental] = sim.GetContact().GetNumberOfPairSearches();
+    events[incremental] = sim.GetNumberOfFractureEvents();
+    std::cout << "shattered block, pairs " << (incremental ? "updated" : "searched whole") << ": "
+              << events[incremental] << " fracture events, " << searches[incremental]
+              << " searches, " << updates[incremental] << " updates, deepest "
+              << deepest[incremental] << " edges" << std::endl;
+  }
+  FRACTURE_CHECK(events[0] > 20);
+  FRACTURE_CHECK(deepest[0] > 0.0); // pieces met
+  FRACTURE_CHECK(updates[0] == 0 && updates[1] > 10 && searches[1] < searches[0]);
+  FRACTURE_CHECK(end[0] == end[1]);
+}
 }
 
 int main()
@@ -231,5 +350,8 @@ int main()
   TestBallBetweenVertices();
   TestContactInRangesIsTheSame();
   TestEveryPieceIsSearched();
+  TestBrokenPieceMeetsItsParts();
+  TestCrackSidesMeet();
+  TestUpdatedPairsAreTheSame();
   return FRACTURE_TEST_RESULT();
 }
