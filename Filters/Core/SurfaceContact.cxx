@@ -92,6 +92,56 @@ bool OverTriangle(const V3& q, const V3& a, const V3& b, const V3& c, double w[3
   return true;
 }
 
+// The squared distance from q to triangle (a, b, c), its edges and corners included (Ericson,
+// Real-Time Collision Detection, 5.1.5).
+double SquaredDistanceToTriangle(const V3& q, const V3& a, const V3& b, const V3& c)
+{
+  const V3 ab = b - a, ac = c - a, ap = q - a;
+  const auto at = [&](const V3& point)
+  {
+    const V3 d = q - point;
+    return Dot(d, d);
+  };
+  const double d1 = Dot(ab, ap), d2 = Dot(ac, ap);
+  if (d1 <= 0.0 && d2 <= 0.0)
+  {
+    return at(a);
+  }
+  const V3 bp = q - b;
+  const double d3 = Dot(ab, bp), d4 = Dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3)
+  {
+    return at(b);
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+  {
+    return at(a + (d1 / (d1 - d3)) * ab);
+  }
+  const V3 cp = q - c;
+  const double d5 = Dot(ab, cp), d6 = Dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6)
+  {
+    return at(c);
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+  {
+    return at(a + (d2 / (d2 - d6)) * ac);
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
+  {
+    return at(b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b));
+  }
+  const double sum = va + vb + vc;
+  if (!(sum > 0.0))
+  {
+    return std::min({ at(a), at(b), at(c) }); // degenerate: its corners
+  }
+  return at(a + (vb / sum) * ab + (vc / sum) * ac);
+}
+
 // Whether q, known to be behind face (a, b, c) of the tet (a, b, c, o), is inside that tet:
 // on the inner side of its three other faces too (within 1e-9 smallEdge).
 bool InsideTet(const V3& q, const V3& a, const V3& b, const V3& c, const V3& o, double smallEdge)
@@ -201,17 +251,9 @@ void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
   std::vector<Id> faceFragment, const std::vector<char>& isCrack, std::vector<Id> pointFragment,
   const std::vector<Id>& canonical, const std::vector<double>& x)
 {
-  if (this->Listed) // the surface the pairs were listed for: the next build updates them
+  if (this->Listed)
   {
-    this->Previous.Faces = std::move(this->Faces);
-    this->Previous.Opposite = std::move(this->Opposite);
-    this->Previous.Points = std::move(this->Points);
-    this->Previous.PointFragment = std::move(this->PointFragment);
-    this->Previous.FaceFragment = std::move(this->FaceFragment);
-    this->Previous.PairStart = std::move(this->PairStart);
-    this->Previous.PairFaces = std::move(this->PairFaces);
-    this->Previous.Valid = true;
-    this->Listed = false;
+    this->KeepListing(false);
   }
   this->Faces = std::move(faces);
   this->Opposite = std::move(opposite);
@@ -403,7 +445,7 @@ std::vector<SurfaceContact::BoxedFace> SurfaceContact::GrownBoxes(
       const V3 e = Load(x, this->Faces[3 * f + k]) - Load(x, this->Faces[3 * f + (k + 1) % 3]);
       longest = std::max(longest, Dot(e, e));
     }
-    const double margin = this->TrackedDepth(longest) + grow;
+    const double margin = MedianHeadroom * this->TrackedDepth(longest) + grow;
     boxed.emplace_back();
     BoxedFace& b = boxed.back();
     b.Face = static_cast<Id>(f);
@@ -439,13 +481,23 @@ void SurfaceContact::NearFaces(const BoxTree& tree, const std::vector<double>& x
     {
       const double* plane = &this->Normals[5 * face];
       const double d = Dot(xp, V3{ plane[0], plane[1], plane[2] }) - plane[3];
-      if (!(d < grow && -d < plane[4] + grow) || !accept(face))
+      if (!(d < grow && -d < MedianHeadroom * plane[4] + grow) || !accept(face))
       {
         return;
       }
       const Id* v = &this->Faces[3 * face];
-      if (this->Canonical[v[0]] != c && this->Canonical[v[1]] != c && this->Canonical[v[2]] != c &&
-        this->Canonical[this->Opposite[face]] != c)
+      if (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c || this->Canonical[v[2]] == c ||
+        this->Canonical[this->Opposite[face]] == c)
+      {
+        return;
+      }
+      // Near enough to come over the triangle (OverTriangle's edge allowance included) within
+      // its tracked depth.
+      const V3 a = Load(x, v[0]), b = Load(x, v[1]), cc = Load(x, v[2]);
+      const double longest =
+        std::sqrt(std::max({ Dot(b - a, b - a), Dot(cc - b, cc - b), Dot(a - cc, a - cc) }));
+      const double reach = MedianHeadroom * plane[4] + grow + 1e-3 * longest;
+      if (SquaredDistanceToTriangle(xp, a, b, cc) <= reach * reach)
       {
         pairs.push_back(face);
       }
@@ -486,7 +538,7 @@ void SurfaceContact::ListPairs(const std::vector<double>& x, double grow, const 
         [&](Id face)
         {
           return update.Added[face] &&
-            (update.IsNew[face] || update.BigSibling[this->FaceFragment[face]] == own);
+            (update.Changed[face] || update.BigSibling[this->FaceFragment[face]] == own);
         },
         range.Faces);
     }
@@ -497,8 +549,26 @@ void SurfaceContact::ListPairs(const std::vector<double>& x, double grow, const 
   }
 }
 
-// What the pairs listed for the previous surface tell about this one (see BuildPairs).
-SurfaceContact::PairUpdate SurfaceContact::ComparePrevious() const
+// The pairs listed for this surface become the base of the next build's update: moved
+// along when a new surface replaces this one, copied when this one stays (points moved).
+void SurfaceContact::KeepListing(bool staying)
+{
+  Listing& old = this->Previous;
+  old.Faces = staying ? this->Faces : std::move(this->Faces);
+  old.Opposite = staying ? this->Opposite : std::move(this->Opposite);
+  old.Points = staying ? this->Points : std::move(this->Points);
+  old.PointFragment = staying ? this->PointFragment : std::move(this->PointFragment);
+  old.FaceFragment = staying ? this->FaceFragment : std::move(this->FaceFragment);
+  old.PairStart = std::move(this->PairStart);
+  old.PairFaces = std::move(this->PairFaces);
+  old.Valid = true;
+  this->Listed = false;
+}
+
+// What the pairs listed for the previous surface tell about this one (see BuildPairs); the
+// points that moved by more than far since their listing are listed again (no longer
+// Referenced).
+SurfaceContact::PairUpdate SurfaceContact::ComparePrevious(const std::vector<double>& x, double far)
 {
   PairUpdate update;
   const Listing& old = this->Previous;
@@ -513,7 +583,7 @@ SurfaceContact::PairUpdate SurfaceContact::ComparePrevious() const
       static_cast<Id>(f));
   }
   update.Face.assign(old.Opposite.size(), -1);
-  update.IsNew.assign(this->Opposite.size(), 1);
+  update.Changed.assign(this->Opposite.size(), 1);
   for (std::size_t f = 0; f < this->Opposite.size(); ++f)
   {
     const auto found = before.find(std::array<Id, 4>{
@@ -521,7 +591,7 @@ SurfaceContact::PairUpdate SurfaceContact::ComparePrevious() const
     if (found != before.end())
     {
       update.Face[found->second] = static_cast<Id>(f);
-      update.IsNew[f] = 0;
+      update.Changed[f] = 0;
     }
   }
   update.Slot.assign(n, -1);
@@ -587,11 +657,24 @@ SurfaceContact::PairUpdate SurfaceContact::ComparePrevious() const
       update.Slot[p] = -1; // searches everything
     }
   }
+  // The points that moved far search everything, and their triangles count as new.
+  for (const Id p : this->Points)
+  {
+    const V3 d = Load(x, p) - Load(this->Reference, p);
+    if (this->Referenced[p] && Dot(d, d) > far * far)
+    {
+      this->Referenced[p] = 0;
+      update.Slot[p] = -1;
+    }
+  }
   // The triangles the kept points add: new ones, and those of a broken piece's smaller parts.
   update.Added.assign(this->Opposite.size(), 0);
   for (std::size_t f = 0; f < this->Opposite.size(); ++f)
   {
-    update.Added[f] = update.IsNew[f] || update.BigSibling[this->FaceFragment[f]] >= 0;
+    const Id* v = &this->Faces[3 * f];
+    update.Changed[f] = update.Changed[f] ||
+      !(this->Referenced[v[0]] && this->Referenced[v[1]] && this->Referenced[v[2]]);
+    update.Added[f] = update.Changed[f] || update.BigSibling[this->FaceFragment[f]] >= 0;
   }
   return update;
 }
@@ -600,32 +683,53 @@ SurfaceContact::PairUpdate SurfaceContact::ComparePrevious() const
 // listed. A new surface updates the pairs of the last one while no point has moved by more than
 // the slack since: only the points and triangles that changed are searched, with the boxes and
 // planes grown by twice that motion, so that every pair a full search would find is there.
+static double dbgFactor()
+{
+  const char* e = getenv("SLACK");
+  return e ? atof(e) : 0.1;
+}
+static bool dbgMedian()
+{
+  return getenv("SLACKMED") != nullptr;
+}
+double SurfaceContact::SlackOf() const
+{
+  return dbgFactor() * (dbgMedian() ? this->MedianEdge : this->SmallEdge);
+}
 void SurfaceContact::BuildPairs(const std::vector<double>& x)
 {
   if (!(this->SmallEdge > 0.0))
   {
     return;
   }
-  const double moved = this->Moved(x);
-  if (this->Listed && moved <= this->Slack)
+  if (this->Listed && this->Moved(x) <= this->Slack)
   {
     return; // every triangle is still inside the boxes it was filed under
   }
-  // (An update keeps the tracked depths it listed for: the median edge has not grown.)
-  const bool update = !this->Listed && this->Previous.Valid && this->IncrementalPairs &&
-    moved <= std::min(this->Slack, 0.1 * this->SmallEdge) &&
-    this->MedianEdge <= this->ListedMedianEdge;
-  double grow = 0.0;
+  if (this->Listed)
+  {
+    this->KeepListing(true); // the same surface, its points moved
+  }
+  // (An update keeps the tracked depths it listed for: the median edge has not grown past
+  // what the listings allowed for.)
+  const bool update =
+    this->Previous.Valid && this->IncrementalPairs && this->MedianEdge <= this->MedianCeiling;
   ++(update ? this->PairUpdates : this->PairSearches);
+  PairUpdate changes;
+  double grow = 0.0;
   if (update)
   {
-    this->Slack = std::min(this->Slack, 0.1 * this->SmallEdge);
-    grow = 2.0 * (this->Slack + moved);
+    // The points that moved by more than half the slack are listed again; the others keep
+    // their listing and may move by the slack from there.
+    this->Slack = std::min(this->Slack, this->SlackOf());
+    this->MedianCeiling = std::min(this->MedianCeiling, MedianHeadroom * this->MedianEdge);
+    changes = this->ComparePrevious(x, 0.5 * this->Slack);
+    grow = 2.0 * (this->Slack + this->Moved(x));
   }
   else
   {
-    this->Slack = 0.1 * this->SmallEdge;
-    this->ListedMedianEdge = this->MedianEdge;
+    this->Slack = this->SlackOf();
+    this->MedianCeiling = MedianHeadroom * this->MedianEdge;
     grow = 2.0 * this->Slack;
     std::fill(this->Referenced.begin(), this->Referenced.end(), 0);
   }
@@ -637,7 +741,6 @@ void SurfaceContact::BuildPairs(const std::vector<double>& x)
       std::copy(&x[3 * p], &x[3 * p] + 3, &this->Reference[3 * p]);
     }
   }
-  const PairUpdate changes = update ? this->ComparePrevious() : PairUpdate();
   // A hierarchy of the triangles' grown boxes, and one of the triangles the kept points add.
   this->Tree.Build(this->GrownBoxes(x, grow, nullptr));
   this->Additions.Build(

@@ -90,6 +90,7 @@ public:
 
 private:
   void BuildPairs(const std::vector<double>& x);
+  double SlackOf() const;
   // How deep behind a triangle (longest edge squared given) a vertex is still pushed out: 30 %
   // of its longest edge, but of the median edge at most, so that the large faces of an
   // unbroken part do not list every small chip near them as a candidate.
@@ -143,15 +144,16 @@ private:
     std::vector<Id> Ends, Faces; // per point, the end of its pairs in Faces
   };
   // What the last listing tells about the surface now: per old triangle its new index (-1:
-  // gone), per triangle whether it is new and whether kept points search it, per point id its
-  // old slot (-1: not listed, or to search everything), per piece the largest part of the piece
-  // it broke from (-1: none).
+  // gone), per triangle whether it is new (or moved) and whether kept points search it, per point
+  // id its old slot (-1: not listed, or to search everything), per piece the largest part of the
+  // piece it broke from (-1: none).
   struct PairUpdate
   {
     std::vector<Id> Face, Slot, BigSibling;
-    std::vector<char> IsNew, Added;
+    std::vector<char> Changed, Added;
   };
-  PairUpdate ComparePrevious() const;
+  void KeepListing(bool staying);
+  PairUpdate ComparePrevious(const std::vector<double>& x, double far);
   template <typename Accept>
   void NearFaces(const BoxTree& tree, const std::vector<double>& x, Id p, double grow,
     Accept&& accept, std::vector<Id>& pairs) const;
@@ -170,10 +172,13 @@ private:
   bool IncrementalPairs = true;
   long PairSearches = 0, PairUpdates = 0;
   // The points' positions when their pairs were listed (per point id), how far they may move
-  // from there, and the median edge the tracked depths were listed with.
+  // from there, and how far the median edge may grow (the tracked depths with it). The pairs
+  // are listed for tracked depths a quarter deeper than the median edge gives, so that its
+  // small changes with the surface do not force a whole search.
   std::vector<double> Reference;
   std::vector<char> Referenced;
-  double Slack = 0.0, ListedMedianEdge = 0.0;
+  double Slack = 0.0, MedianCeiling = 0.0;
+  static constexpr double MedianHeadroom = 1.25;
   // The surface the pairs were last listed for, while a new one waits for its pairs.
   struct Listing
   {

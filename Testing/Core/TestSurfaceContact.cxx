@@ -267,6 +267,31 @@ void TestBrokenPieceMeetsItsParts()
   }
 }
 
+// A piece that moved far since the pairs were listed meets one that stayed, with the pairs
+// updated (the moved points' triangles searched again) as with them searched whole.
+void TestMovedPieceMeetsAStillOne()
+{
+  const Id apart[2] = { 0, 1 };
+  std::vector<double> lifted = PokedTets; // tet 1 a metre higher: nothing near tet 0's apex
+  for (std::size_t i = 3 * 4 + 2; i < lifted.size(); i += 3)
+  {
+    lifted[i] += 1.0;
+  }
+  for (const bool incremental : { false, true })
+  {
+    fracture::SurfaceContact contact;
+    contact.SetIncrementalPairs(incremental);
+    TwoTetSurface(0, apart).SetOn(contact);
+    FRACTURE_CHECK(contact.DeepestPenetration(lifted) == 0.0);
+    const double depth = contact.DeepestPenetration(PokedTets); // tet 1 came down onto the apex
+    std::cout << "moved piece, pairs " << (incremental ? "updated" : "searched whole")
+              << ": deepest " << depth << " m, " << contact.GetNumberOfPairUpdates() << " updates"
+              << std::endl;
+    FRACTURE_CHECK(std::abs(depth - 0.05) < 1e-12);
+    FRACTURE_CHECK(contact.GetNumberOfPairUpdates() == (incremental ? 1 : 0));
+  }
+}
+
 // The two sides of a crack within one piece (not yet through) meet, as those of two pieces
 // do; a piece's own outer triangles are never searched for its own points.
 void TestCrackSidesMeet()
@@ -351,6 +376,7 @@ int main()
   TestContactInRangesIsTheSame();
   TestEveryPieceIsSearched();
   TestBrokenPieceMeetsItsParts();
+  TestMovedPieceMeetsAStillOne();
   TestCrackSidesMeet();
   TestUpdatedPairsAreTheSame();
   return FRACTURE_TEST_RESULT();
