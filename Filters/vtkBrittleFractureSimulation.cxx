@@ -212,6 +212,18 @@ vtkIdType vtkBrittleFractureSimulation::GetNumberOfDampingIterations() const
   return sim ? static_cast<vtkIdType>(sim->GetDampingIterations()) : 0;
 }
 
+vtkIdType vtkBrittleFractureSimulation::GetNumberOfContactPairSearches() const
+{
+  const auto& sim = this->Internal->Simulation;
+  return sim ? static_cast<vtkIdType>(sim->GetContact().GetNumberOfPairSearches()) : 0;
+}
+
+vtkIdType vtkBrittleFractureSimulation::GetNumberOfContactPairUpdates() const
+{
+  const auto& sim = this->Internal->Simulation;
+  return sim ? static_cast<vtkIdType>(sim->GetContact().GetNumberOfPairUpdates()) : 0;
+}
+
 int vtkBrittleFractureSimulation::GetNumberOfPhases()
 {
   return fracture::FractureSimulation::NumberOfPhases;

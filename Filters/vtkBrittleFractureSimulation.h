@@ -301,12 +301,15 @@ public:
   ///@{
   /**
    * The stable steps of the initial mesh's tets (before the Courant factor; tets whose
-   * nodes are all fixed do not count): the median and the smallest. And the conjugate-
-   * gradient iterations of the implicit damping over the run so far.
+   * nodes are all fixed do not count): the median and the smallest. The conjugate-
+   * gradient iterations of the implicit damping over the run so far, and how often the
+   * contact's pair lists were searched whole and updated (after splits, or points moved).
    */
   double GetMedianTetStep() const;
   double GetMinimumTetStep() const;
   vtkIdType GetNumberOfDampingIterations() const;
+  vtkIdType GetNumberOfContactPairSearches() const;
+  vtkIdType GetNumberOfContactPairUpdates() const;
   ///@}
 
   ///@{

@@ -413,6 +413,8 @@ def cmd_simulate(args):
         "median_tet_step": sim.GetMedianTetStep(), "min_tet_step": sim.GetMinimumTetStep(),
         "implicit_damping": bool(sim.GetImplicitDamping()),
         "damping_iterations": sim.GetNumberOfDampingIterations(),
+        "contact_pair_searches": sim.GetNumberOfContactPairSearches(),
+        "contact_pair_updates": sim.GetNumberOfContactPairUpdates(),
         "step_seconds": {sim.GetPhaseName(i): round(sim.GetPhaseSeconds(i), 3)
                          for i in range(sim.GetNumberOfPhases())},
         "softened_tets": sim.GetNumberOfSoftenedTets(),

@@ -25,6 +25,9 @@ def test_glass_scene_short_run(tmp_path, display, baseline_dir, image_check):
     summary = json.loads((out / "summary.json").read_text())
     assert summary["fracture_events"] > 0
     assert summary["tets_final"] > summary["tets_initial"]
+    # The cracks' contact: its pair lists searched whole at first, then updated after splits.
+    assert summary["contact_pair_searches"] >= 1
+    assert summary["contact_pair_updates"] > summary["contact_pair_searches"]
     assert abs(summary["simulated_time"] - 0.002) < 1e-5
     for name in ("glass.pvd", "glass.png", "glass_below.png", "glass.ogv", "glass.vdb"):
         assert (out / name).stat().st_size > 0
