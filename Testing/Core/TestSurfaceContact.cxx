@@ -246,50 +246,50 @@ void TestEveryPieceIsSearched()
   }
 }
 
-// A piece that breaks in two: its parts meet where the last listing skipped them as one
-// piece's own surface, with the pairs updated as with them searched whole.
-void TestBrokenPieceMeetsItsParts()
+// Listed first for surface `before` at positions x0, where nothing meets, then at x1 (for
+// surface `after`, if given): tet 0's apex 5 cm inside tet 1, with the pairs updated as with
+// them searched whole.
+void CheckSecondListing(const char* what, const TwoTetSurface& before,
+  const std::vector<double>& x0, const TwoTetSurface* after, const std::vector<double>& x1)
 {
-  const Id whole[2] = { 0, 0 }, broken[2] = { 1, 0 };
   for (const bool incremental : { false, true })
   {
     fracture::SurfaceContact contact;
     contact.SetIncrementalPairs(incremental);
-    TwoTetSurface(0, whole).SetOn(contact);
-    FRACTURE_CHECK(contact.DeepestPenetration(PokedTets) == 0.0); // one piece: its own
-    TwoTetSurface(0, broken).SetOn(contact);                      // tet 0 (the apex's) broke off
-    const double depth = contact.DeepestPenetration(PokedTets);
-    std::cout << "broken piece, pairs " << (incremental ? "updated" : "searched whole")
-              << ": deepest " << depth << " m, " << contact.GetNumberOfPairUpdates() << " updates"
-              << std::endl;
+    before.SetOn(contact);
+    FRACTURE_CHECK(contact.DeepestPenetration(x0) == 0.0);
+    if (after)
+    {
+      after->SetOn(contact);
+    }
+    const double depth = contact.DeepestPenetration(x1);
+    std::cout << what << ", pairs " << (incremental ? "updated" : "searched whole") << ": deepest "
+              << depth << " m, " << contact.GetNumberOfPairUpdates() << " updates" << std::endl;
     FRACTURE_CHECK(std::abs(depth - 0.05) < 1e-12);
     FRACTURE_CHECK(contact.GetNumberOfPairUpdates() == (incremental ? 1 : 0));
   }
 }
 
-// A piece that moved far since the pairs were listed meets one that stayed, with the pairs
-// updated (the moved points' triangles searched again) as with them searched whole.
+// A piece that breaks in two (tet 0, the apex's, breaks off): its parts meet where the last
+// listing skipped them as one piece's own surface.
+void TestBrokenPieceMeetsItsParts()
+{
+  const Id whole[2] = { 0, 0 }, broken[2] = { 1, 0 };
+  const TwoTetSurface after(0, broken);
+  CheckSecondListing("broken piece", TwoTetSurface(0, whole), PokedTets, &after, PokedTets);
+}
+
+// A piece that moved far since the pairs were listed (tet 1 comes down a metre onto tet 0's
+// apex) meets one that stayed: the moved points' triangles are searched again.
 void TestMovedPieceMeetsAStillOne()
 {
   const Id apart[2] = { 0, 1 };
-  std::vector<double> lifted = PokedTets; // tet 1 a metre higher: nothing near tet 0's apex
+  std::vector<double> lifted = PokedTets;
   for (std::size_t i = 3 * 4 + 2; i < lifted.size(); i += 3)
   {
     lifted[i] += 1.0;
   }
-  for (const bool incremental : { false, true })
-  {
-    fracture::SurfaceContact contact;
-    contact.SetIncrementalPairs(incremental);
-    TwoTetSurface(0, apart).SetOn(contact);
-    FRACTURE_CHECK(contact.DeepestPenetration(lifted) == 0.0);
-    const double depth = contact.DeepestPenetration(PokedTets); // tet 1 came down onto the apex
-    std::cout << "moved piece, pairs " << (incremental ? "updated" : "searched whole")
-              << ": deepest " << depth << " m, " << contact.GetNumberOfPairUpdates() << " updates"
-              << std::endl;
-    FRACTURE_CHECK(std::abs(depth - 0.05) < 1e-12);
-    FRACTURE_CHECK(contact.GetNumberOfPairUpdates() == (incremental ? 1 : 0));
-  }
+  CheckSecondListing("moved piece", TwoTetSurface(0, apart), lifted, nullptr, PokedTets);
 }
 
 // The two sides of a crack within one piece (not yet through) meet, as those of two pieces
