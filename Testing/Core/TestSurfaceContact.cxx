@@ -30,6 +30,20 @@ SimulationSettings Stiff()
   return s;
 }
 
+// A ball centred at (x, y, z) falling at speed.
+fracture::RigidSphere FallingBall(
+  double x, double y, double z, double radius, double mass, double speed)
+{
+  fracture::RigidSphere ball;
+  ball.Center[0] = x;
+  ball.Center[1] = y;
+  ball.Center[2] = z;
+  ball.Velocity[2] = -speed;
+  ball.Radius = radius;
+  ball.Mass = mass;
+  return ball;
+}
+
 // Two copies of a box side by side along x (the second moved by offset), closing at speed
 // each: points, tets and velocities.
 struct TwoBlocks
@@ -116,13 +130,7 @@ void TestBallBetweenVertices()
     -0.2 };
   const std::vector<Id> tets = { 0, 2, 1, 3 };
   SimulationSettings s = Stiff();
-  fracture::RigidSphere ball;
-  ball.Center[0] = 0.02;
-  ball.Center[1] = 0.01;
-  ball.Center[2] = 0.1 + 0.05 + 0.001;
-  ball.Velocity[2] = -1.0;
-  ball.Radius = 0.05;
-  ball.Mass = 0.1;
+  const fracture::RigidSphere ball = FallingBall(0.02, 0.01, 0.1 + 0.05 + 0.001, 0.05, 0.1, 1.0);
   s.Spheres.push_back(ball);
   s.SphereGravity = false;
   FractureSimulation sim(points, tets, s);
@@ -339,14 +347,7 @@ void TestUpdatedPairsAreTheSame()
     s.Toughness = 20.0;
     s.Ground = true;
     s.IncrementalContactPairs = incremental == 1;
-    fracture::RigidSphere ball;
-    ball.Center[0] = 0.061;
-    ball.Center[1] = 0.058;
-    ball.Center[2] = 0.06 + 0.04 + 0.001;
-    ball.Velocity[2] = -10.0;
-    ball.Radius = 0.04;
-    ball.Mass = 2.0;
-    s.Spheres.push_back(ball);
+    s.Spheres.push_back(FallingBall(0.061, 0.058, 0.06 + 0.04 + 0.001, 0.04, 2.0, 10.0));
     FractureSimulation sim(box.Points, box.Tets, s);
     for (int step = 0; step < 300; ++step)
     {
