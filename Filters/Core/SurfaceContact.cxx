@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <numeric>
 #include <unordered_map>
 #include <utility>
 
@@ -324,6 +325,46 @@ void SurfaceContact::BoxTree::Build(std::vector<BoxedFace> boxed)
   this->Split(0, this->Leaves.size());
 }
 
+void SurfaceContact::BoxTree::Refit(const std::vector<BoxedFace>& boxed)
+{
+  for (BoxedFace& leaf : this->Leaves)
+  {
+    leaf = boxed[leaf.Face];
+  }
+  // Children come after their parents: the boxes grow from the leaves up.
+  for (std::size_t k = this->Nodes.size(); k-- > 0;)
+  {
+    Node& node = this->Nodes[k];
+    const auto grow = [&node](const double lo[3], const double hi[3])
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        node.Lo[i] = std::min(node.Lo[i], lo[i]);
+        node.Hi[i] = std::max(node.Hi[i], hi[i]);
+      }
+    };
+    for (int i = 0; i < 3; ++i)
+    {
+      node.Lo[i] = std::numeric_limits<double>::infinity();
+      node.Hi[i] = -node.Lo[i];
+    }
+    if (node.Left == 0)
+    {
+      for (std::size_t j = node.Begin; j < node.End; ++j)
+      {
+        grow(this->Leaves[j].Lo, this->Leaves[j].Hi);
+      }
+    }
+    else
+    {
+      for (const std::size_t child : { node.Left, node.Right })
+      {
+        grow(this->Nodes[child].Lo, this->Nodes[child].Hi);
+      }
+    }
+  }
+}
+
 std::size_t SurfaceContact::BoxTree::Split(std::size_t begin, std::size_t end)
 {
   const std::size_t index = this->Nodes.size();
@@ -549,19 +590,23 @@ void SurfaceContact::ListPairs(const std::vector<double>& x, double grow, const 
   }
 }
 
-// The pairs listed for this surface become the base of the next build's update: moved
-// along when a new surface replaces this one, copied when this one stays (points moved).
+// The pairs listed for this surface become the base of the next build's update, with the
+// surface they were listed for when a new one replaces it (when it stays, it is this one).
 void SurfaceContact::KeepListing(bool staying)
 {
   Listing& old = this->Previous;
-  old.Faces = staying ? this->Faces : std::move(this->Faces);
-  old.Opposite = staying ? this->Opposite : std::move(this->Opposite);
-  old.Points = staying ? this->Points : std::move(this->Points);
-  old.PointFragment = staying ? this->PointFragment : std::move(this->PointFragment);
-  old.FaceFragment = staying ? this->FaceFragment : std::move(this->FaceFragment);
+  if (!staying)
+  {
+    old.Faces = std::move(this->Faces);
+    old.Opposite = std::move(this->Opposite);
+    old.Points = std::move(this->Points);
+    old.PointFragment = std::move(this->PointFragment);
+    old.FaceFragment = std::move(this->FaceFragment);
+  }
   old.PairStart = std::move(this->PairStart);
   old.PairFaces = std::move(this->PairFaces);
   old.Valid = true;
+  old.Staying = staying;
   this->Listed = false;
 }
 
@@ -573,6 +618,25 @@ SurfaceContact::PairUpdate SurfaceContact::ComparePrevious(const std::vector<dou
   PairUpdate update;
   const Listing& old = this->Previous;
   const Id n = static_cast<Id>(this->Canonical.size());
+  if (old.Staying) // the same triangles, points and pieces
+  {
+    update.Face.resize(this->Opposite.size());
+    std::iota(update.Face.begin(), update.Face.end(), 0);
+    update.Changed.assign(this->Opposite.size(), 0);
+    update.Slot.assign(n, -1);
+    for (std::size_t i = 0; i < this->Points.size(); ++i)
+    {
+      update.Slot[this->Points[i]] = static_cast<Id>(i);
+    }
+    Id pieces = 0;
+    for (const Id f : this->FaceFragment)
+    {
+      pieces = std::max(pieces, f + 1);
+    }
+    update.BigSibling.assign(pieces, -1);
+    this->MarkMoved(x, far, update);
+    return update;
+  }
   // The triangles of both surfaces, by their points and the vertex behind.
   std::unordered_map<std::array<Id, 4>, Id, FaceHash> before;
   before.reserve(old.Opposite.size());
@@ -657,7 +721,14 @@ SurfaceContact::PairUpdate SurfaceContact::ComparePrevious(const std::vector<dou
       update.Slot[p] = -1; // searches everything
     }
   }
-  // The points that moved far search everything, and their triangles count as new.
+  this->MarkMoved(x, far, update);
+  return update;
+}
+
+// The points that moved by more than far search everything, and their triangles count as new;
+// the kept points add the new triangles and those of a broken piece's smaller parts.
+void SurfaceContact::MarkMoved(const std::vector<double>& x, double far, PairUpdate& update)
+{
   for (const Id p : this->Points)
   {
     const V3 d = Load(x, p) - Load(this->Reference, p);
@@ -667,7 +738,6 @@ SurfaceContact::PairUpdate SurfaceContact::ComparePrevious(const std::vector<dou
       update.Slot[p] = -1;
     }
   }
-  // The triangles the kept points add: new ones, and those of a broken piece's smaller parts.
   update.Added.assign(this->Opposite.size(), 0);
   for (std::size_t f = 0; f < this->Opposite.size(); ++f)
   {
@@ -676,7 +746,6 @@ SurfaceContact::PairUpdate SurfaceContact::ComparePrevious(const std::vector<dou
       !(this->Referenced[v[0]] && this->Referenced[v[1]] && this->Referenced[v[2]]);
     update.Added[f] = update.Changed[f] || update.BigSibling[this->FaceFragment[f]] >= 0;
   }
-  return update;
 }
 
 // The pairs to test until a point moves by more than the slack from where its pairs were
@@ -742,7 +811,15 @@ void SurfaceContact::BuildPairs(const std::vector<double>& x)
     }
   }
   // A hierarchy of the triangles' grown boxes, and one of the triangles the kept points add.
-  this->Tree.Build(this->GrownBoxes(x, grow, nullptr));
+  // (For the same surface the hierarchy keeps its shape; only its boxes are grown anew.)
+  if (update && this->Previous.Staying)
+  {
+    this->Tree.Refit(this->GrownBoxes(x, grow, nullptr));
+  }
+  else
+  {
+    this->Tree.Build(this->GrownBoxes(x, grow, nullptr));
+  }
   this->Additions.Build(
     update ? this->GrownBoxes(x, grow, &changes.Added) : std::vector<BoxedFace>());
   // Each range of points lists its pairs apart; the ranges are then joined in order.

@@ -118,6 +118,8 @@ private:
   {
   public:
     void Build(std::vector<BoxedFace> boxed);
+    // The same hierarchy over boxed (one box per triangle, by its index), its nodes' boxes anew.
+    void Refit(const std::vector<BoxedFace>& boxed);
     // Calls f(face) for every box holding q, but the outer surface of skipFragment (>= 0).
     template <typename F>
     void Visit(const double q[3], Id skipFragment, F&& f) const;
@@ -154,6 +156,7 @@ private:
   };
   void KeepListing(bool staying);
   PairUpdate ComparePrevious(const std::vector<double>& x, double far);
+  void MarkMoved(const std::vector<double>& x, double far, PairUpdate& update);
   template <typename Accept>
   void NearFaces(const BoxTree& tree, const std::vector<double>& x, Id p, double grow,
     Accept&& accept, std::vector<Id>& pairs) const;
@@ -184,6 +187,7 @@ private:
   {
     std::vector<Id> Faces, Opposite, Points, PointFragment, FaceFragment, PairStart, PairFaces;
     bool Valid = false;
+    bool Staying = false; // the surface is the same (only the pairs are kept here)
   };
   Listing Previous;
   BoxTree Additions; // the triangles the kept points search in an update
