@@ -752,19 +752,6 @@ void SurfaceContact::MarkMoved(const std::vector<double>& x, double far, PairUpd
 // listed. A new surface updates the pairs of the last one while no point has moved by more than
 // the slack since: only the points and triangles that changed are searched, with the boxes and
 // planes grown by twice that motion, so that every pair a full search would find is there.
-static double dbgFactor()
-{
-  const char* e = getenv("SLACK");
-  return e ? atof(e) : 0.1;
-}
-static bool dbgMedian()
-{
-  return getenv("SLACKMED") != nullptr;
-}
-double SurfaceContact::SlackOf() const
-{
-  return dbgFactor() * (dbgMedian() ? this->MedianEdge : this->SmallEdge);
-}
 void SurfaceContact::BuildPairs(const std::vector<double>& x)
 {
   if (!(this->SmallEdge > 0.0))
@@ -790,14 +777,14 @@ void SurfaceContact::BuildPairs(const std::vector<double>& x)
   {
     // The points that moved by more than half the slack are listed again; the others keep
     // their listing and may move by the slack from there.
-    this->Slack = std::min(this->Slack, this->SlackOf());
+    this->Slack = std::min(this->Slack, this->ListingSlack());
     this->MedianCeiling = std::min(this->MedianCeiling, MedianHeadroom * this->MedianEdge);
     changes = this->ComparePrevious(x, 0.5 * this->Slack);
     grow = 2.0 * (this->Slack + this->Moved(x));
   }
   else
   {
-    this->Slack = this->SlackOf();
+    this->Slack = this->ListingSlack();
     this->MedianCeiling = MedianHeadroom * this->MedianEdge;
     grow = 2.0 * this->Slack;
     std::fill(this->Referenced.begin(), this->Referenced.end(), 0);

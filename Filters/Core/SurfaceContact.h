@@ -90,7 +90,9 @@ public:
 
 private:
   void BuildPairs(const std::vector<double>& x);
-  double SlackOf() const;
+  // How far a point may move from where its pairs were listed: a tenth of a small surface
+  // edge (the tenth percentile: the cracks' small faces).
+  double ListingSlack() const { return 0.1 * this->SmallEdge; }
   // How deep behind a triangle (longest edge squared given) a vertex is still pushed out: 30 %
   // of its longest edge, but of the median edge at most, so that the large faces of an
   // unbroken part do not list every small chip near them as a candidate.
