@@ -14,15 +14,16 @@
 //
 // Broad phase: a bounding-volume hierarchy of the triangles' boxes grown by the deepest
 // penetration tracked (TrackedDepth) plus a slack. It lists, per surface vertex, the triangles
-// whose box holds it and near whose planes it lies (in triangle order); every step tests only
-// those, until a surface point has moved by more than the slack since its pairs were listed:
-// then every point is searched again, at O(surface log surface). A new surface (after splits)
-// only updates the lists: the triangles are matched to the last surface's by their points, and
-// only the new triangles, the points new to the surface and the parts of pieces that broke are
-// searched, so that a split costs about what it changed; the pairs are those a whole search
-// would test, and so are the forces, to the bit. Both the search and each step's test run over
-// ranges of points (SetParallelFor); the forces are then applied in point order, so threads
-// change no bit.
+// within reach of it (in triangle order); every step tests only those. A new surface (after
+// splits), or a surface point that has moved by more than the slack since its pairs were
+// listed, updates the lists: the triangles are matched to the last listing's by their points,
+// and only the new triangles, the points new to the surface, the points that moved by more than
+// half the slack (and their triangles) and the parts of pieces that broke are searched, so
+// that a split or a flying chip costs about what it changed. The pairs are those a whole
+// search (O(surface log surface), done first and when the median edge grows by more than a
+// quarter) would test, and so are the forces, to the bit. Both the search and each step's test
+// run over ranges of points (SetParallelFor); the forces are then applied in point order, so
+// threads change no bit.
 #ifndef fracture_SurfaceContact_h
 #define fracture_SurfaceContact_h
 
@@ -81,10 +82,10 @@ public:
   double DeepestPenetration(const std::vector<double>& x);
   double GetMedianEdge() const { return this->MedianEdge; }
 
-  // On (the default), a new surface updates the pairs listed for the last one where they still
-  // hold; off, every new surface is searched whole. Both give the same forces, to the bit.
+  // On (the default), a new surface or moved points update the pairs listed before where they
+  // still hold; off, they are searched whole. Both give the same forces, to the bit.
   void SetIncrementalPairs(bool incremental) { this->IncrementalPairs = incremental; }
-  // How often the pairs were searched whole, and updated for a new surface.
+  // How often the pairs were searched whole, and updated.
   long GetNumberOfPairSearches() const { return this->PairSearches; }
   long GetNumberOfPairUpdates() const { return this->PairUpdates; }
 
