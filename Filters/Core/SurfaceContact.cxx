@@ -466,20 +466,16 @@ double SurfaceContact::Moved(const std::vector<double>& x) const
   return std::sqrt(moved);
 }
 
-// The boxes of the triangles chosen (all if none are), grown by the deepest tracked
-// penetration and by how far a point and a triangle may move together before the next build.
+// The triangles' boxes, grown by the deepest tracked penetration and by how far a point and a
+// triangle may move together before the next build.
 std::vector<SurfaceContact::BoxedFace> SurfaceContact::GrownBoxes(
-  const std::vector<double>& x, double grow, const std::vector<char>* chosen) const
+  const std::vector<double>& x, double grow) const
 {
   const std::size_t faces = this->Opposite.size();
   std::vector<BoxedFace> boxed;
-  boxed.reserve(chosen ? 0 : faces);
+  boxed.reserve(faces);
   for (std::size_t f = 0; f < faces; ++f)
   {
-    if (chosen && !(*chosen)[f])
-    {
-      continue;
-    }
     double longest = 0.0;
     for (int k = 0; k < 3; ++k)
     {
@@ -799,16 +795,23 @@ void SurfaceContact::BuildPairs(const std::vector<double>& x)
   }
   // A hierarchy of the triangles' grown boxes, and one of the triangles the kept points add.
   // (For the same surface the hierarchy keeps its shape; only its boxes are grown anew.)
+  std::vector<BoxedFace> boxes = this->GrownBoxes(x, grow), added;
+  for (const BoxedFace& b : boxes)
+  {
+    if (update && changes.Added[b.Face])
+    {
+      added.push_back(b);
+    }
+  }
+  this->Additions.Build(std::move(added));
   if (update && this->Previous.Staying)
   {
-    this->Tree.Refit(this->GrownBoxes(x, grow, nullptr));
+    this->Tree.Refit(boxes);
   }
   else
   {
-    this->Tree.Build(this->GrownBoxes(x, grow, nullptr));
+    this->Tree.Build(std::move(boxes));
   }
-  this->Additions.Build(
-    update ? this->GrownBoxes(x, grow, &changes.Added) : std::vector<BoxedFace>());
   // Each range of points lists its pairs apart; the ranges are then joined in order.
   std::vector<Id> start(1, 0), pairs;
   CollectInRanges<PairList>(

@@ -142,8 +142,7 @@ private:
   BoxTree Tree;
   // The steps of BuildPairs (see there).
   double Moved(const std::vector<double>& x) const;
-  std::vector<BoxedFace> GrownBoxes(
-    const std::vector<double>& x, double grow, const std::vector<char>* chosen) const;
+  std::vector<BoxedFace> GrownBoxes(const std::vector<double>& x, double grow) const;
   struct PairList
   {
     std::vector<Id> Ends, Faces; // per point, the end of its pairs in Faces
