@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <mutex>
 #include <numeric>
@@ -53,31 +54,45 @@ inline void Add(std::vector<double>& a, Id p, const V3& f)
   a[3 * p + 2] += f.Z;
 }
 
-// Barycentric weights of the projection of q onto triangle (a, b, c); false for a
-// degenerate triangle.
-bool Barycentric(const V3& q, const V3& a, const V3& b, const V3& c, double w[3])
+// A triangle's corner a, edges b - a and c - a, their dot products and Gram determinant: what
+// the barycentric weights of any point need of it (computed once per pass, not per pair).
+struct TriangleFrame
 {
-  const V3 e0 = b - a, e1 = c - a, r = q - a;
-  const double d00 = Dot(e0, e0), d01 = Dot(e0, e1), d11 = Dot(e1, e1);
-  const double d20 = Dot(r, e0), d21 = Dot(r, e1);
-  const double det = d00 * d11 - d01 * d01;
-  if (!(det > 0.0))
+  V3 A, E0, E1;
+  double D00, D01, D11, Det;
+};
+TriangleFrame Frame(const V3& a, const V3& b, const V3& c)
+{
+  TriangleFrame t{ a, b - a, c - a, 0.0, 0.0, 0.0, 0.0 };
+  t.D00 = Dot(t.E0, t.E0);
+  t.D01 = Dot(t.E0, t.E1);
+  t.D11 = Dot(t.E1, t.E1);
+  t.Det = t.D00 * t.D11 - t.D01 * t.D01;
+  return t;
+}
+
+// Barycentric weights of the projection of q onto the triangle; false for a degenerate one.
+bool Barycentric(const V3& q, const TriangleFrame& t, double w[3])
+{
+  if (!(t.Det > 0.0))
   {
     return false;
   }
-  w[1] = (d11 * d20 - d01 * d21) / det;
-  w[2] = (d00 * d21 - d01 * d20) / det;
+  const V3 r = q - t.A;
+  const double d20 = Dot(r, t.E0), d21 = Dot(r, t.E1);
+  w[1] = (t.D11 * d20 - t.D01 * d21) / t.Det;
+  w[2] = (t.D00 * d21 - t.D01 * d20) / t.Det;
   w[0] = 1.0 - w[1] - w[2];
   return true;
 }
 
-// Whether q lies over triangle (a, b, c), its edges included (a vertex may meet one
-// exactly), with w its barycentric weights there, clamped to the triangle and of sum one.
-bool OverTriangle(const V3& q, const V3& a, const V3& b, const V3& c, double w[3])
+// Whether q lies over the triangle, its edges included (a vertex may meet one exactly), with
+// w its barycentric weights there, clamped to the triangle and of sum one.
+bool OverTriangle(const V3& q, const TriangleFrame& t, double w[3])
 {
   // In barycentric units: a vertex at a (bent) edge meets both sides.
   const double edge = -1e-3;
-  if (!Barycentric(q, a, b, c, w) || w[0] < edge || w[1] < edge || w[2] < edge)
+  if (!Barycentric(q, t, w) || w[0] < edge || w[1] < edge || w[2] < edge)
   {
     return false;
   }
@@ -516,7 +531,7 @@ void SurfaceContact::NearFaces(const BoxTree& tree, const std::vector<double>& x
   tree.Visit(q, this->PointFragment[p],
     [&](Id face)
     {
-      const double* plane = &this->Normals[5 * face];
+      const double* plane = &this->Normals[PlaneSize * face];
       const double d = Dot(xp, V3{ plane[0], plane[1], plane[2] }) - plane[3];
       if (!(d < grow && -d < MedianHeadroom * plane[4] + grow) || !accept(face))
       {
@@ -844,10 +859,10 @@ struct SurfaceContact::Candidate
 };
 
 // Every triangle's unit outward normal and offset (a degenerate one is never in front of a
-// point), and its TrackedDepth: the planes of this pass.
+// point), its TrackedDepth and its TriangleFrame: the planes of this pass.
 void SurfaceContact::ComputePlanes(const std::vector<double>& x)
 {
-  this->Normals.resize(5 * this->Opposite.size());
+  this->Normals.resize(PlaneSize * this->Opposite.size());
   for (std::size_t f = 0; f < this->Opposite.size(); ++f)
   {
     const Id* v = &this->Faces[3 * f];
@@ -855,13 +870,16 @@ void SurfaceContact::ComputePlanes(const std::vector<double>& x)
     V3 n = Cross(b - a, cc - a);
     const double length = std::sqrt(Dot(n, n));
     n = length > 0.0 ? (1.0 / length) * n : V3{ 0, 0, 0 }; // degenerate: never behind it
-    double* plane = &this->Normals[5 * f];
+    double* plane = &this->Normals[PlaneSize * f];
     plane[0] = n.X;
     plane[1] = n.Y;
     plane[2] = n.Z;
     plane[3] = length > 0.0 ? Dot(a, n) : -std::numeric_limits<double>::infinity();
     plane[4] =
       this->TrackedDepth(std::max({ Dot(b - a, b - a), Dot(cc - b, cc - b), Dot(a - cc, a - cc) }));
+    static_assert(sizeof(TriangleFrame) == 13 * sizeof(double), "a frame is 13 doubles");
+    const TriangleFrame frame = Frame(a, b, cc);
+    std::memcpy(plane + 5, &frame, sizeof(frame));
   }
 }
 
@@ -872,35 +890,32 @@ void SurfaceContact::FindCandidates(
 {
   const Id p = this->Points[i];
   const V3 xp = Load(x, p);
-  const Id c = this->Canonical[p];
   candidates.clear();
+  // The listing left out the triangles of p's own tets and of the tet of its other side
+  // across a crack (NearFaces): every pair is one to test.
   for (Id k = this->PairStart[i]; k < this->PairStart[i + 1]; ++k)
   {
     const Id face = this->PairFaces[k];
-    const double* plane = &this->Normals[5 * face];
+    const double* plane = &this->Normals[PlaneSize * face];
     const V3 n{ plane[0], plane[1], plane[2] };
     const double d = Dot(xp, n) - plane[3];
     if (!(d < -touching && -d < plane[4])) // coincident (a fresh crack) is not inside
     {
       continue;
     }
-    const Id* v = &this->Faces[3 * face];
-    const Id o = this->Opposite[face];
-    if (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c || this->Canonical[v[2]] == c ||
-      this->Canonical[o] == c)
-    {
-      continue; // one of its own tets, or the tet of its other side across a crack
-    }
-    const V3 a = Load(x, v[0]), b = Load(x, v[1]), cc = Load(x, v[2]);
+    TriangleFrame frame;
+    std::memcpy(&frame, plane + 5, sizeof(frame));
     Candidate candidate;
-    if (!OverTriangle(xp, a, b, cc, candidate.W))
+    if (!OverTriangle(xp, frame, candidate.W))
     {
       continue;
     }
+    const Id* v = &this->Faces[3 * face];
     candidate.Face = face;
     candidate.Depth = -d;
     candidate.Normal = n;
-    candidate.Holds = InsideTet(xp, a, b, cc, Load(x, o), this->SmallEdge);
+    candidate.Holds = InsideTet(
+      xp, frame.A, Load(x, v[1]), Load(x, v[2]), Load(x, this->Opposite[face]), this->SmallEdge);
     candidates.push_back(candidate);
   }
 }
@@ -1188,7 +1203,7 @@ public:
       }
       const V3 a = Load(x, ids[0]), b = Load(x, ids[1]), c = Load(x, ids[2]);
       double w[3];
-      if (!Barycentric(centre, a, b, c, w) || w[0] <= 0.0 || w[1] <= 0.0 || w[2] <= 0.0)
+      if (!Barycentric(centre, Frame(a, b, c), w) || w[0] <= 0.0 || w[1] <= 0.0 || w[2] <= 0.0)
       {
         continue;
       }

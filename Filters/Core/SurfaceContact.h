@@ -105,8 +105,11 @@ private:
   void ForEachPenetration(const std::vector<double>& x, F&& f);
 
   std::vector<Id> Faces, Opposite, FaceFragment, PointFragment, Points, Canonical, Edges;
-  std::vector<Id> SkippedBy;   // per triangle: the fragment whose points skip it, or -1
-  std::vector<double> Normals; // unit normal and offset of every triangle, per pass
+  std::vector<Id> SkippedBy; // per triangle: the fragment whose points skip it, or -1
+  // Per triangle, per pass: unit normal, offset, tracked depth and the frame its barycentric
+  // weights need (corner, two edges, their dot products and Gram determinant).
+  static constexpr std::size_t PlaneSize = 18;
+  std::vector<double> Normals;
   double MedianEdge = 0.0, SmallEdge = 0.0;
   // A triangle's grown box, and the fragment whose points skip it (SkippedBy).
   struct BoxedFace
