@@ -212,6 +212,12 @@ vtkIdType vtkBrittleFractureSimulation::GetNumberOfDampingIterations() const
   return sim ? static_cast<vtkIdType>(sim->GetDampingIterations()) : 0;
 }
 
+vtkIdType vtkBrittleFractureSimulation::GetMaxStiffTets() const
+{
+  const auto& sim = this->Internal->Simulation;
+  return sim ? static_cast<vtkIdType>(sim->GetMaxStiffTets()) : 0;
+}
+
 vtkIdType vtkBrittleFractureSimulation::GetNumberOfContactPairSearches() const
 {
   const auto& sim = this->Internal->Simulation;
@@ -512,6 +518,7 @@ bool vtkBrittleFractureSimulation::MakeSettings(
   settings.CourantNumber = this->CourantNumber;
   settings.MinimumStepFraction = this->MinimumStepFraction;
   settings.ImplicitDamping = this->ImplicitDamping;
+  settings.ImplicitStiffTets = this->ImplicitStiffTets;
   settings.DampingTolerance = this->DampingTolerance;
   settings.Ground = this->Ground;
   settings.GroundHeight = this->GroundHeight;
@@ -862,6 +869,8 @@ void vtkBrittleFractureSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CourantNumber: " << this->CourantNumber << "\n";
   os << indent << "MinimumStepFraction: " << this->MinimumStepFraction << "\n";
   os << indent << "ImplicitDamping: " << this->ImplicitDamping << "\n";
+  os << indent << "ImplicitStiffTets: " << this->ImplicitStiffTets << "\n";
+
   os << indent << "FragmentContact: " << this->FragmentContact << "\n";
   os << indent << "MaximumStretch: " << this->MaximumStretch << "\n";
   os << indent << "DampingTolerance: " << this->DampingTolerance << "\n";

@@ -165,6 +165,22 @@ public:
 
   ///@{
   /**
+   * With the damping implicit, integrate stiff tets implicitly too (default on): a tet whose
+   * own stable step, with the damping's credit, is below the step the other tets allow (the
+   * median tet's elastic step, or the penalty spring's) has its elastic force linearised in
+   * the damping solve (its material stiffness, and its geometric stiffness under tension), so
+   * that no small or stretched tet left by splits sets the step of the whole mesh. Off: every
+   * tet's elasticity is explicit and the smallest sets the step.
+   * GetMaxStiffTets() is the most tets integrated so in one step.
+   */
+  vtkSetMacro(ImplicitStiffTets, bool);
+  vtkGetMacro(ImplicitStiffTets, bool);
+  vtkBooleanMacro(ImplicitStiffTets, bool);
+  vtkIdType GetMaxStiffTets() const;
+  ///@}
+
+  ///@{
+  /**
    * Tets whose stable step is under this fraction of the median tet's (bad tets of the
    * input, slivers left by splits) are softened, their moduli and damping scaled by
    * (step / floor)^2, so that they do not set the step of the whole mesh (and further when
@@ -379,6 +395,7 @@ protected:
   double TimeStep = 0.0;
   double CourantNumber = 0.8;
   bool ImplicitDamping = true;
+  bool ImplicitStiffTets = true;
   double DampingTolerance = 1e-4;
   double MinimumStepFraction = 0.0;
   bool Ground = true;

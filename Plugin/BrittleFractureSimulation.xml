@@ -138,6 +138,20 @@
           hundred to 450 times smaller on the paper's damped scenes).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ImplicitStiffTets" command="SetImplicitStiffTets"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+                                   property="ImplicitDamping" value="1" />
+        </Hints>
+        <Documentation>
+          With the damping implicit, also integrate stiff tets implicitly: a tet that could not
+          keep the step the other tets allow (small or stretched tets left by splits) has its
+          elastic force linearised in the damping solve, so that it no longer sets the time
+          step of the whole mesh. Off: the smallest tet sets the step.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="DampingTolerance" command="SetDampingTolerance"
                             number_of_elements="1" default_values="1e-4"
                             panel_visibility="advanced">
@@ -365,6 +379,7 @@
         <Property name="TimeStep" />
         <Property name="CourantNumber" />
         <Property name="ImplicitDamping" />
+        <Property name="ImplicitStiffTets" />
         <Property name="DampingTolerance" />
         <Property name="MinimumStepFraction" />
         <Property name="Gravity" />

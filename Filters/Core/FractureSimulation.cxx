@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -322,7 +323,9 @@ void FractureSimulation::InitializeStep()
   // the damping runs explicit the spring is set at that same step, so that the contact is the
   // same whichever way the damping is integrated.
   this->ContactStiffness = 0.0;
+  this->StiffTetsAllowed = false; // the spring as every tet's own step sets it
   this->AutomaticStep();
+  this->StiffTetsAllowed = true;
   const double reference = s.TimeStep > 0.0 ? s.TimeStep
                                             : s.CourantNumber *
       std::max({ this->MinimumTetStep, this->StepFloor, this->ImplicitlyDampedStepLimit });
@@ -1173,6 +1176,28 @@ void FractureSimulation::DampTrialVelocities()
   {
     this->DampingRhs[i] = this->Mass[i / 3] * (this->Trial[i] - this->Velocity[i]);
   }
+  // Stiff tets: their elastic force at the new positions, linearised, f(x + dt v+) ~ f(x) -
+  // dt K v+: (M + dt C + dt^2 K) dv = dt f - dt^2 K v (K their material stiffness and the
+  // tensile part of their geometric one).
+  this->UpdateStiffTets();
+  const double dt2 = this->Dt * this->Dt;
+  for (std::size_t i = 0; i < this->StiffTets.size(); ++i)
+  {
+    const Id t = this->StiffTets[i];
+    ElasticMaterial form = this->MaterialOf(t);
+    form.Phi = form.Lambda;
+    form.Psi = form.Mu;
+    double columns[12];
+    StoreNodalColumns(this->ImplicitColumns(t, this->Velocity, form, 1.0), columns);
+    const Id* ids = &this->Mesh.GetTets()[4 * t];
+    for (int k = 0; k < 4; ++k)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        this->DampingRhs[3 * ids[k] + c] -= dt2 * columns[3 * k + c];
+      }
+    }
+  }
   this->EndPhase(UpdatePhase);
   // Start the solve from the last two steps' dv extrapolated: the accelerations change
   // smoothly, and this guess saves 40 % of the iterations where nothing breaks (bowl-1).
@@ -1284,16 +1309,66 @@ void FractureSimulation::ApplyDamping(const std::vector<double>& w, std::vector<
     {
       for (Id t = begin; t < end; ++t)
       {
-        Matrix3 DmInv;
-        const Matrix3 F = this->DampingDeformation(t, DmInv);
-        const Matrix3 R =
-          F.transpose() * (EdgeMatrix(w.data(), &this->Mesh.GetTets()[4 * t]) * DmInv);
-        const Matrix3 S = StrainRateStress(R, this->MaterialOf(t));
-        const Matrix3 H = (this->Volume[t] * this->StepSoftening[t]) * F * S * DmInv.transpose();
+        const std::int32_t stiff = this->StiffSlot[t];
+        const Matrix3 H = stiff < 0
+          ? this->ImplicitColumns(t, w, this->MaterialOf(t), 0.0)
+          : this->ImplicitColumns(t, w, this->StiffOperator[stiff], this->Dt);
         StoreNodalColumns(H, &this->TetForces[16 * t]);
       }
     });
   this->GatherColumns(out);
+}
+
+Matrix3 FractureSimulation::ImplicitColumns(
+  Id t, const std::vector<double>& w, const ElasticMaterial& form, double geometric) const
+{
+  // The strain-rate form phi tr(R) I + psi (R + R^T), R = Fd^T dF (dF = W Dm^-1 for the nodal
+  // vectors w), is the damping's with (phi, psi) and StVK's material stiffness with
+  // (lambda, mu); a stiff tet adds its geometric stiffness dF S+ (S+: the tensile part of its
+  // stress).
+  Matrix3 DmInv;
+  const Matrix3 F = this->DampingDeformation(t, DmInv);
+  const Matrix3 dF = EdgeMatrix(w.data(), &this->Mesh.GetTets()[4 * t]) * DmInv;
+  const double scale = this->Volume[t] * this->StepSoftening[t];
+  const Matrix3 S = StrainRateStress(F.transpose() * dF, form);
+  Matrix3 H = scale * F * S * DmInv.transpose();
+  if (geometric != 0.0)
+  {
+    H += (scale * geometric) * dF * LoadSymmetric(&this->StiffStress[6 * this->StiffSlot[t]]) *
+      DmInv.transpose();
+  }
+  return H;
+}
+
+void FractureSimulation::UpdateStiffTets()
+{
+  // Per stiff tet: the form of C + dt K_material (phi + dt lambda, psi + dt mu) and the
+  // tensile part of its second Piola-Kirchhoff stress, for the geometric stiffness (its
+  // compressive part stays explicit: a negative stiffness limits no step).
+  const double dt = this->Dt;
+  this->StiffOperator.resize(this->StiffTets.size());
+  this->StiffStress.resize(6 * this->StiffTets.size());
+  for (std::size_t i = 0; i < this->StiffTets.size(); ++i)
+  {
+    const Id t = this->StiffTets[i];
+    const ElasticMaterial& m = this->MaterialOf(t);
+    ElasticMaterial& form = this->StiffOperator[i];
+    form = m;
+    form.Phi = m.Phi + dt * m.Lambda;
+    form.Psi = m.Psi + dt * m.Mu;
+    Matrix3 tensile = Matrix3::Zero();
+    if (this->Settings.Law == MaterialLaw::StVenantKirchhoff)
+    {
+      const Id* ids = &this->Mesh.GetTets()[4 * t];
+      const Matrix3 F =
+        EdgeMatrix(this->Mesh.GetWorldPoints().data(), ids) * LoadRowMajor(&this->DmInverse[9 * t]);
+      Vector3 values;
+      Matrix3 vectors;
+      SymmetricEigen(StVenantKirchhoffPK2(F, nullptr, m), values, vectors);
+      tensile = vectors * values.cwiseMax(0.0).asDiagonal() * vectors.transpose();
+    }
+    StoreSymmetric(tensile, &this->StiffStress[6 * i]);
+  }
 }
 
 void FractureSimulation::UpdateDampingPreconditioner()
@@ -1309,10 +1384,13 @@ void FractureSimulation::UpdateDampingPreconditioner()
       {
         Matrix3 DmInv;
         const Matrix3 F = this->DampingDeformation(t, DmInv);
-        const ElasticMaterial& m = this->MaterialOf(t);
+        const std::int32_t stiff = this->StiffSlot[t];
+        const ElasticMaterial& m = stiff < 0 ? this->MaterialOf(t) : this->StiffOperator[stiff];
         const double scale = dt * this->Volume[t] * this->StepSoftening[t];
         const double rank = std::sqrt(scale * (m.Phi + m.Psi));
         const double isotropic = scale * m.Psi * F.squaredNorm() / 3.0;
+        const Matrix3 tensile =
+          stiff < 0 ? Matrix3::Zero() : Matrix3(LoadSymmetric(&this->StiffStress[6 * stiff]));
         double* slots = &this->TetForces[16 * t];
         Vector3 g0 = Vector3::Zero();
         for (int k = 0; k < 4; ++k)
@@ -1331,6 +1409,10 @@ void FractureSimulation::UpdateDampingPreconditioner()
           const Vector3 a = rank * (F * g);
           std::copy(a.data(), a.data() + 3, slots + 3 * vertex);
           slots[12 + vertex] = isotropic * g.squaredNorm();
+          if (stiff >= 0)
+          {
+            slots[12 + vertex] += scale * dt * g.dot(tensile * g); // dt^2 V g^T S+ g I
+          }
         }
       }
     });
@@ -1380,12 +1462,13 @@ void FractureSimulation::SolveDamping(const std::vector<double>& rhs, std::vecto
   // The preconditioner only steers convergence: it is refreshed every few steps, after splits
   // and when the step changed, not every step (it costs about two products with C).
   if (this->BlockInverse.size() != 6 * static_cast<std::size_t>(n) || // splits add points
-    this->Steps >= this->PreconditionerStep + 8 ||
+    this->Steps >= this->PreconditionerStep + 8 || this->StiffTets != this->PreconditionerStiff ||
     std::abs(dt - this->PreconditionerDt) > 0.1 * this->PreconditionerDt)
   {
     this->UpdateDampingPreconditioner();
     this->PreconditionerStep = this->Steps;
     this->PreconditionerDt = dt;
+    this->PreconditionerStiff = this->StiffTets;
   }
   auto precondition = [this](const std::vector<double>& in, std::vector<double>& out)
   { return this->PreconditionDamping(in, out); };
@@ -1606,7 +1689,10 @@ double FractureSimulation::AutomaticStep()
   const bool uniform = s.TetMaterials.empty();
   const double ratio = DampingRatio(s.Material);
   double stiffest = 0.0;
-  for (Id t = 0; t < this->Mesh.GetNumberOfTets(); ++t)
+  // Each tet's own step with the damping implicit, and with it explicit.
+  const Id tets = this->Mesh.GetNumberOfTets();
+  std::vector<double> own(tets, inf);
+  for (Id t = 0; t < tets; ++t)
   {
     const double omega2 = this->StepLimit[t];
     if (!(omega2 > 0.0))
@@ -1618,9 +1704,8 @@ double FractureSimulation::AutomaticStep()
     const double material = std::min(
       omega2, this->Frequency[t] * std::max(1.0, (omega2 / this->Frequency[t] + 0.5) / 1.5));
     const double credit = this->Credit[t];
-    implicit = std::min(implicit,
-      credit > 0.0 ? ImplicitlyDampedStep(material, omega2 - material + k, credit)
-                   : ImplicitlyDampedStep(0.0, omega2 + k, 0.0));
+    own[t] = credit > 0.0 ? ImplicitlyDampedStep(material, omega2 - material + k, credit)
+                          : ImplicitlyDampedStep(0.0, omega2 + k, 0.0);
     if (uniform)
     {
       stiffest = std::max(stiffest, omega2); // one material: the stiffest tet decides
@@ -1629,6 +1714,38 @@ double FractureSimulation::AutomaticStep()
     {
       damped =
         std::min(damped, this->ExplicitlyDampedStep(omega2, k, DampingRatio(this->MaterialOf(t))));
+    }
+  }
+  // Stiff tets: those (with a credit) whose own step is below half the median tet's of the
+  // mesh now, or below the step's caps (the initial median tet's elastic step, the penalty
+  // spring's), are integrated implicitly (StiffTets) and do not bound the step: the small and
+  // stretched tets that splits leave, not the mesh's typical ones, whose waves stay explicit.
+  double threshold = 0.0;
+  if (this->StiffTetsAllowed && s.ImplicitStiffTets && s.ImplicitDamping)
+  {
+    std::vector<double> moving;
+    moving.reserve(own.size());
+    std::copy_if(own.begin(), own.end(), std::back_inserter(moving),
+      [](double o) { return std::isfinite(o); });
+    if (!moving.empty())
+    {
+      std::nth_element(moving.begin(), moving.begin() + moving.size() / 2, moving.end());
+      threshold = std::min({ StiffStepFraction * moving[moving.size() / 2], this->MedianElasticStep,
+        k > 0.0 ? this->ContactStepLimit : inf });
+    }
+  }
+  this->StiffSlot.assign(tets, -1);
+  this->StiffTets.clear();
+  for (Id t = 0; t < tets; ++t)
+  {
+    if (this->Credit[t] > 0.0 && own[t] < threshold)
+    {
+      this->StiffSlot[t] = static_cast<std::int32_t>(this->StiffTets.size());
+      this->StiffTets.push_back(t);
+    }
+    else
+    {
+      implicit = std::min(implicit, own[t]);
     }
   }
   if (uniform && stiffest > 0.0)
@@ -1654,6 +1771,12 @@ double FractureSimulation::AutomaticStep()
   const bool implicitPays = this->Damped && implicit > 2.0 * damped;
   this->ImplicitlyDampedStepLimit = implicitPays && std::isfinite(implicit) ? implicit : 0.0;
   this->ImplicitNow = implicitPays && s.ImplicitDamping;
+  if (!this->ImplicitNow)
+  {
+    this->StiffSlot.assign(this->StiffSlot.size(), -1); // explicit: every tet in the step
+    this->StiffTets.clear();
+  }
+  this->MaxStiffTets = std::max(this->MaxStiffTets, static_cast<long>(this->StiffTets.size()));
   const double step = this->ImplicitNow ? implicit : damped;
   return std::isfinite(step) ? step : this->MinimumTetStep; // else every tet is fixed
 }
@@ -1680,8 +1803,9 @@ void FractureSimulation::NodalSteps(double k, double& damped, double& implicit)
       for (Id p = begin; p < end; ++p)
       {
         // Gershgorin's bound of the node's row, split into the credited material part, the
-        // rest, and the smallest credit of the node's tets.
-        double material = 0.0, other = 0.0, credit = inf;
+        // rest, and the smallest credit of the node's tets; with the damping implicit, the
+        // stiff tets (integrated implicitly) are left out.
+        double material = 0.0, other = 0.0, credit = inf, implicitTets = 0.0;
         for (Id i = this->IncidenceStart[p]; i < this->IncidenceStart[p + 1]; ++i)
         {
           const Id offset = this->Incidence[i]; // 16 t + k
@@ -1699,7 +1823,11 @@ void FractureSimulation::NodalSteps(double k, double& damped, double& implicit)
           const double stretch = (stiffening + 0.5) / 1.5;
           const double unit = this->Frequency[t] * this->CornerWeight[4 * t + (offset & 15)];
           const double geometric = unit * 0.5 * this->NodalStretchRatio * (stretch - 1.0);
-          if (this->Credit[t] > 0.0)
+          if (this->StiffSlot[t] >= 0)
+          {
+            implicitTets += unit * stretch + geometric;
+          }
+          else if (this->Credit[t] > 0.0)
           {
             material += unit * stretch;
             other += geometric;
@@ -1712,14 +1840,16 @@ void FractureSimulation::NodalSteps(double k, double& damped, double& implicit)
         }
         const double m = this->Mass[p];
         double* steps = &this->NodeSteps[2 * p];
-        if (this->Fixed[p] || !(m > 0.0) || !(material + other > 0.0))
+        if (this->Fixed[p] || !(m > 0.0) || !(material + other + implicitTets > 0.0))
         {
           steps[0] = steps[1] = inf;
           continue;
         }
-        steps[0] = this->ExplicitlyDampedStep((material + other) / m, k, this->NodalDampingRatio);
-        steps[1] = material > 0.0 ? ImplicitlyDampedStep(material / m, other / m + k, credit)
-                                  : ImplicitlyDampedStep(0.0, other / m + k, 0.0);
+        steps[0] = this->ExplicitlyDampedStep(
+          (material + other + implicitTets) / m, k, this->NodalDampingRatio);
+        steps[1] = !(material + other > 0.0) ? inf
+          : material > 0.0 ? ImplicitlyDampedStep(material / m, other / m + k, credit)
+                           : ImplicitlyDampedStep(0.0, other / m + k, 0.0);
       }
     });
   damped = implicit = std::numeric_limits<double>::infinity();

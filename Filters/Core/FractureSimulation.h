@@ -26,7 +26,12 @@
 //     dt <= (2 / omega)(zeta + sqrt(1 + zeta^2)), zeta = theta omega / 2, beyond the undamped
 //     2 / omega: a small tet whose own frequency is high is held by its damping instead of
 //     setting the step (AutomaticStep; the geometric stiffness and the penalty springs get
-//     no credit).
+//     no credit). A tet that still could not keep the step (its own step below half the median
+//     tet's, or below the step's caps: a small or stretched tet left by splits) is stiff: its
+//     elastic force is linearised in the same solve, (M + dt C + dt^2 K) dv = dt f - dt^2 K v
+//     with K its material stiffness (the damping's form with lambda and mu) and its geometric
+//     stiffness under the tensile part of its stress: backward Euler for its modes, stable at
+//     any step, so it no longer bounds the step (SimulationSettings::ImplicitStiffTets).
 //
 // The separation tensor's largest eigenvalue at a node is at most sum |f+| + |f| / 2 over its
 // tets (f the node's elastic force), and |f+| <= V0 max(0, lambda_max(sigma)) |cof(F) grad N_k|:
@@ -77,6 +82,10 @@ struct SimulationSettings
   // on the paper's scenes). With the automatic step, a step whose damping would not halve the
   // explicit limit is integrated explicitly all the same (the solve would cost more than it saves).
   bool ImplicitDamping = true;
+  // With the damping implicit: a tet whose own stable step (with the damping's credit) is below
+  // the step the others allow is integrated implicitly as well (its elastic force linearised
+  // in the damping solve), so that no small or stretched tet sets the step.
+  bool ImplicitStiffTets = true;
   // The damping solve stops when its residual, in the preconditioner's norm, falls below this
   // fraction of the right-hand side's (or after MaxDampingIterations, counted in
   // GetDampingIterations).
@@ -180,6 +189,8 @@ public:
   double GetContactStiffness() const { return this->ContactStiffness; }
   // Conjugate-gradient iterations of the implicit damping over all steps.
   long GetDampingIterations() const { return this->DampingIterations; }
+  // The most tets integrated implicitly in one step (SimulationSettings::ImplicitStiffTets).
+  long GetMaxStiffTets() const { return this->MaxStiffTets; }
   // Where the time of all steps so far went, in seconds of wall time per phase: the force
   // pass (broken tets removed first), the fracture test, the splits (with the forces of the
   // tets they made), the surface and fragments rebuilt after splits, contact, the damping
@@ -320,8 +331,16 @@ private:
   // The tet's Dm^-1 and the deformation its damping sees, Fd = F (the identity for the linear
   // law), shared by the damping's product and its preconditioner.
   Matrix3 DampingDeformation(Id tet, Matrix3& DmInv) const;
-  // out = C w (3 per point), C the damping matrix at the current positions.
+  // out = (C + dt K_stiff) w (3 per point), C the damping matrix at the current positions and
+  // K_stiff the stiffness of the stiff tets (see StiffTets).
   void ApplyDamping(const std::vector<double>& w, std::vector<double>& out);
+  // One tet's columns (StoreNodalColumns' H) of the strain-rate form `form` (phi, psi) applied
+  // to the nodal vectors w, plus `geometric` times its geometric stiffness with the tensile
+  // stress (stiff tets only).
+  Matrix3 ImplicitColumns(
+    Id tet, const std::vector<double>& w, const ElasticMaterial& form, double geometric) const;
+  // StiffOperator and StiffStress for this step's stiff tets.
+  void UpdateStiffTets();
   // Inverses of the 3x3 diagonal blocks of M + dt C (6 per point, symmetric storage), C's
   // blocks with F F^T replaced by its mean eigenvalue (exact for rotations).
   void UpdateDampingPreconditioner();
@@ -396,6 +415,19 @@ private:
   // Per tet: this step's damping credit (CreditOf, 0 where crushed into the invertible
   // extension, whose stiffness the damping does not match).
   std::vector<double> Credit;
+  // Stiff tets: with the damping implicit, a tet (with a credit) whose own stable step is
+  // below the step the rest allows (the median tet's elastic step, the penalty spring's) has
+  // its elasticity in the implicit solve too, linearised (SimulationSettings::
+  // ImplicitStiffTets). Per tet its index among them (-1: explicit); per stiff tet its form
+  // of C + dt K_material and its tensile stress (6).
+  std::vector<std::int32_t> StiffSlot;
+  std::vector<Id> StiffTets, PreconditionerStiff;
+  std::vector<ElasticMaterial> StiffOperator;
+  std::vector<double> StiffStress;
+  bool StiffTetsAllowed = true; // off while the first step sets the penalty spring
+  // A tet whose own step is below this fraction of the median tet's is stiff.
+  static constexpr double StiffStepFraction = 0.5;
+  long MaxStiffTets = 0;
   // Per point.
   std::vector<double> Velocity, Force, Bound, Mass, CrackTime;
   // Step 4's trial velocities, and the damping solve's unknown, right-hand side, work vectors

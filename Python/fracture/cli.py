@@ -383,6 +383,8 @@ def cmd_simulate(args):
         sim.SetCourantNumber(args.courant)
     if args.explicit_damping:
         sim.ImplicitDampingOff()
+    if args.explicit_stiff_tets:
+        sim.ImplicitStiffTetsOff()
     if args.no_fragment_contact:
         sim.FragmentContactOff()
     for value, setter in ((args.snap_distance, sim.SetSnapDistance), (args.snap_angle, sim.SetSnapAngle),
@@ -412,6 +414,8 @@ def cmd_simulate(args):
         "simulated_time": sim.GetSimulatedTime(), "time_step": sim.GetCurrentTimeStep(),
         "median_tet_step": sim.GetMedianTetStep(), "min_tet_step": sim.GetMinimumTetStep(),
         "implicit_damping": bool(sim.GetImplicitDamping()),
+        "implicit_stiff_tets": bool(sim.GetImplicitStiffTets()),
+        "stiff_tets_max": sim.GetMaxStiffTets(),
         "damping_iterations": sim.GetNumberOfDampingIterations(),
         "contact_pair_searches": sim.GetNumberOfContactPairSearches(),
         "contact_pair_updates": sim.GetNumberOfContactPairUpdates(),
@@ -580,6 +584,9 @@ def build_parser():
                    help="no contact between fragments and across cracks")
     m.add_argument("--explicit-damping", action="store_true",
                    help="integrate the damping explicitly (its own, much smaller, step limit)")
+    m.add_argument("--explicit-stiff-tets", action="store_true",
+                   help="keep every tet's elasticity explicit (the smallest tet then sets the "
+                        "step; by default tets that cannot keep it are integrated implicitly)")
     m.add_argument("--snap-distance", type=float,
                    help="cuts closer to a vertex than this fraction of the local edge length "
                         "snap to it (default 0.05)")

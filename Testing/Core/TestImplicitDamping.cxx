@@ -2,7 +2,8 @@
 // first mode decays at the analytic rate at steps 10 and 50 times the explicit viscous limit,
 // halving the solve's tolerance changes nothing visible, the energy never grows, rigid motion
 // is not damped (a stretching motion is), undamped runs are symplectic Euler bit for bit, and
-// the contact's spring is the same whichever way the damping is integrated.
+// the contact's spring is the same whichever way the damping is integrated; stiff tets
+// integrated implicitly follow backward Euler.
 #include "FractureSimulation.h"
 #include "KernelTest.h"
 #include "KuhnBox.h"
@@ -415,6 +416,7 @@ void TestImplicitDampingSteadiesTheStep()
   // then lies above the credited step, so that the credit itself is tested.)
   const fracture_test::KuhnBox box = ThinLayer(0.04);
   SimulationSettings s = ThinLayerSettings();
+  s.ImplicitStiffTets = false; // the credit alone (stiff tets: TestStiffTetsAreImplicit)
   const double undamped = FractureSimulation(box.Points, box.Tets, s).GetStableTimeStep();
   s.Material.Psi = 1000.0;
   FractureSimulation sim(box.Points, box.Tets, s);
@@ -506,6 +508,7 @@ void TestImplicitDampingSteadiesStretchedTets()
   const fracture_test::KuhnBox box = ThinLayer();
   SimulationSettings s = ThinLayerSettings();
   s.Material.Psi = 1000.0;
+  s.ImplicitStiffTets = false; // every tet explicit, each with its credit
   FractureSimulation sim(box.Points, box.Tets, s);
   const int n = static_cast<int>(box.Points.size());
   Eigen::VectorXd x(n), zero = Eigen::VectorXd::Zero(n);
@@ -601,6 +604,146 @@ void TestContactIsTheSameEitherWay()
   FRACTURE_CHECK(stiffness[0] > 0.0 && stiffness[0] == stiffness[1]);
 }
 
+// Stiff tets integrated implicitly (SimulationSettings::ImplicitStiffTets): a tet that cannot
+// keep the step the others allow has its elasticity in the damping solve, linearised, which is
+// backward Euler for its modes: (M + dt C + dt^2 K) v+ = M v + dt f(x) - ... per unit mass of a
+// mode, v+ = (v - dt w^2 x) / (1 + dt c + dt^2 w^2), x+ = x + dt v+.
+void TestStiffTetsAreImplicit()
+{
+  // A regular tet of 1 cm beside one of 10 cm (apart): the median tet, the large one, sets the
+  // step, 16 times the small one's undamped limit. The small one's dilation is a mode of its
+  // stiffness and damping alike (phi / lambda = psi / mu = theta), with w^2 = 3 (3 lambda +
+  // 2 mu) / (rho R^2) (R the distance of a vertex from the centre) and c = theta w^2; theta is
+  // chosen for a damping ratio of 1/2, so that the mode still rings.
+  const double lambda = 2e6, mu = 1e6, rho = 1000.0, small = 0.01;
+  std::vector<double> points;
+  const double corners[4][3] = { { 1, 1, 1 }, { 1, -1, -1 }, { -1, 1, -1 }, { -1, -1, 1 } };
+  for (double size : { 0.1, small })
+  {
+    const double offset = size == small ? 1.0 : 0.0; // a metre apart
+    for (const auto& c : corners)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        points.push_back(offset + c[i] * size / std::sqrt(8.0)); // edge = size
+      }
+    }
+  }
+  const std::vector<FractureSimulation::Id> tets = { 0, 2, 1, 3, 4, 6, 5, 7 };
+  const double R2 = 3.0 * small * small / 8.0;
+  const double w2 = 3.0 * (3.0 * lambda + 2.0 * mu) / (rho * R2), theta = 1.0 / std::sqrt(w2);
+  auto settings = [&](bool stiff)
+  {
+    SimulationSettings s;
+    s.Material.Lambda = lambda;
+    s.Material.Mu = mu;
+    s.Material.Phi = theta * lambda;
+    s.Material.Psi = theta * mu;
+    s.Density = rho;
+    s.Gravity[2] = 0.0;
+    s.FragmentContact = false;
+    s.DampingTolerance = 1e-12;
+    s.ImplicitStiffTets = stiff;
+    return s;
+  };
+  const double epsilon0 = 1e-6;
+  std::vector<double> x = points;
+  for (int k = 4; k < 8; ++k)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      x[3 * k + i] = 1.0 + (1.0 + epsilon0) * (points[3 * k + i] - 1.0);
+    }
+  }
+  auto dilation = [&](const FractureSimulation& sim)
+  {
+    const std::vector<double>& now = sim.GetWorldPoints();
+    double projection = 0.0;
+    for (int k = 4; k < 8; ++k)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        projection += (now[3 * k + i] - 1.0) * (points[3 * k + i] - 1.0);
+      }
+    }
+    return projection / (4.0 * R2) - 1.0;
+  };
+  FractureSimulation explicitTets(points, tets, settings(false));
+  FractureSimulation sim(points, tets, settings(true));
+  sim.SetWorldPoints(x);
+  // Backward Euler takes the mode down by about (1 + dt c + dt^2 w^2) per step: three steps.
+  double mode = epsilon0, rate = 0.0, worst = 0.0;
+  for (int n = 0; n < 3; ++n)
+  {
+    FRACTURE_CHECK(sim.Step().empty());
+    const double dt = sim.GetTimeStep();
+    rate = (rate - dt * w2 * mode) / (1.0 + dt * theta * w2 + dt * dt * w2);
+    mode += dt * rate;
+    worst = std::max(worst, std::abs(dilation(sim) - mode) / std::abs(mode));
+  }
+  const double ratio = sim.GetTimeStep() * std::sqrt(w2);
+  std::cout << "stiff tet: step " << sim.GetTimeStep() << " s (" << ratio
+            << " / omega; every tet explicit: " << explicitTets.GetTimeStep()
+            << " s), its mode after 3 steps " << dilation(sim) << " (backward Euler " << mode
+            << ", the largest relative difference " << worst << ")" << std::endl;
+  FRACTURE_CHECK(sim.GetMaxStiffTets() == 1 && ratio > 8.0);
+  FRACTURE_CHECK(explicitTets.GetTimeStep() < 0.3 * sim.GetTimeStep());
+  FRACTURE_CHECK(worst < 1e-3);
+
+  // The damped layer between cubes stretched 2.5 times along x and held there by its ends (the
+  // geometric stiffness of its tets, the stress's, far above what the step allows them
+  // explicitly), shaken: its tets are integrated implicitly, the cubes' explicitly, the step
+  // is several times what every tet explicit allows, and the motion rings down.
+  const fracture_test::KuhnBox box = ThinLayer();
+  SimulationSettings layer = ThinLayerSettings();
+  layer.Material.Psi = 1000.0;
+  std::vector<double> pulled = box.Points, shake(box.Points.size());
+  std::vector<char> ends(box.Points.size() / 3);
+  const double last = *std::max_element(box.Points.begin(), box.Points.end());
+  for (std::size_t p = 0; p < ends.size(); ++p)
+  {
+    const double x = box.Points[3 * p];
+    ends[p] = x < 1e-9 || x > 0.999 * last;
+    pulled[3 * p] *= 2.5;
+    for (int i = 0; i < 3; ++i)
+    {
+      shake[3 * p + i] = ends[p] ? 0.0 : 1e-3 * std::sin(12.9898 * static_cast<double>(3 * p + i));
+    }
+  }
+  struct Run
+  {
+    double FirstStep = 0.0, Peak = 0.0, Late = 0.0;
+    long Stiff = 0;
+  };
+  auto shaken = [&](bool stiff)
+  {
+    layer.ImplicitStiffTets = stiff;
+    FractureSimulation run(box.Points, box.Tets, layer);
+    run.SetWorldPoints(pulled);
+    run.SetFixed(ends);
+    run.SetVelocities(shake);
+    Run r;
+    for (int n = 0; n < 600; ++n)
+    {
+      FRACTURE_CHECK(run.Step().empty());
+      r.FirstStep = n == 0 ? run.GetTimeStep() : r.FirstStep;
+      const double kinetic = run.ComputeEnergies().Kinetic;
+      (n < 500 ? r.Peak : r.Late) = std::max(n < 500 ? r.Peak : r.Late, kinetic);
+    }
+    r.Stiff = run.GetMaxStiffTets();
+    return r;
+  };
+  const Run implicitRun = shaken(true), explicitRun = shaken(false);
+  std::cout << "stretched layer, stiff tets implicit: first step " << implicitRun.FirstStep
+            << " s (every tet explicit " << explicitRun.FirstStep << " s), " << implicitRun.Stiff
+            << " stiff tets at most; kinetic energy at most " << implicitRun.Peak
+            << " J, in steps 500-600 at most " << implicitRun.Late << " J" << std::endl;
+  // The layer's 24 tets at most: the cubes' are the mesh's typical ones.
+  FRACTURE_CHECK(implicitRun.Stiff > 0 && implicitRun.Stiff <= 24);
+  FRACTURE_CHECK(implicitRun.FirstStep > 2.0 * explicitRun.FirstStep);
+  FRACTURE_CHECK(implicitRun.Late < 1e-3 * implicitRun.Peak);
+}
+
 int main()
 {
   TestDampedBarDecaysAtTheAnalyticRate();
@@ -611,5 +754,6 @@ int main()
   TestImplicitDampingSteadiesTheStep();
   TestImplicitDampingSteadiesStretchedTets();
   TestContactIsTheSameEitherWay();
+  TestStiffTetsAreImplicit();
   return FRACTURE_TEST_RESULT();
 }

@@ -28,7 +28,8 @@ def test_glass_scene_short_run(tmp_path, display, baseline_dir, image_check):
     # The cracks' contact: its pair lists searched whole at first, then updated after splits.
     assert summary["contact_pair_searches"] >= 1
     assert summary["contact_pair_updates"] > summary["contact_pair_searches"]
-    assert abs(summary["simulated_time"] - 0.002) < 1e-5
+    # The run stops at the first step past the end time.
+    assert 0.002 <= summary["simulated_time"] < 0.002 + summary["time_step"]
     for name in ("glass.pvd", "glass.png", "glass_below.png", "glass.ogv", "glass.vdb"):
         assert (out / name).stat().st_size > 0
     # The view from below shows the slab (the ground once hid it: one flat grey picture).
