@@ -519,6 +519,7 @@ bool vtkBrittleFractureSimulation::MakeSettings(
   settings.MinimumStepFraction = this->MinimumStepFraction;
   settings.ImplicitDamping = this->ImplicitDamping;
   settings.ImplicitStiffTets = this->ImplicitStiffTets;
+  settings.StiffStepFraction = this->StiffStepFraction;
   settings.DampingTolerance = this->DampingTolerance;
   settings.Ground = this->Ground;
   settings.GroundHeight = this->GroundHeight;
@@ -870,6 +871,7 @@ void vtkBrittleFractureSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumStepFraction: " << this->MinimumStepFraction << "\n";
   os << indent << "ImplicitDamping: " << this->ImplicitDamping << "\n";
   os << indent << "ImplicitStiffTets: " << this->ImplicitStiffTets << "\n";
+  os << indent << "StiffStepFraction: " << this->StiffStepFraction << "\n";
 
   os << indent << "FragmentContact: " << this->FragmentContact << "\n";
   os << indent << "MaximumStretch: " << this->MaximumStretch << "\n";

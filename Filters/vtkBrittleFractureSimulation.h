@@ -171,11 +171,16 @@ public:
    * the damping solve (its material stiffness, and its geometric stiffness under tension), so
    * that no small or stretched tet left by splits sets the step of the whole mesh. Off: every
    * tet's elasticity is explicit and the smallest sets the step.
-   * GetMaxStiffTets() is the most tets integrated so in one step.
+   * GetMaxStiffTets() is the most tets integrated so in one step. StiffStepFraction (default
+   * 0.5): a tet is stiff when its own step is below this fraction of the median tet's (or
+   * below the step's caps); larger values integrate more tets implicitly, for a larger step,
+   * and damp more of their fastest waves.
    */
   vtkSetMacro(ImplicitStiffTets, bool);
   vtkGetMacro(ImplicitStiffTets, bool);
   vtkBooleanMacro(ImplicitStiffTets, bool);
+  vtkSetClampMacro(StiffStepFraction, double, 0.0, 1.0);
+  vtkGetMacro(StiffStepFraction, double);
   vtkIdType GetMaxStiffTets() const;
   ///@}
 
@@ -396,6 +401,7 @@ protected:
   double CourantNumber = 0.8;
   bool ImplicitDamping = true;
   bool ImplicitStiffTets = true;
+  double StiffStepFraction = 0.5;
   double DampingTolerance = 1e-4;
   double MinimumStepFraction = 0.0;
   bool Ground = true;

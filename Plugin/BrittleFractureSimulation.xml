@@ -152,6 +152,16 @@
           step of the whole mesh. Off: the smallest tet sets the step.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="StiffStepFraction" command="SetStiffStepFraction"
+                            number_of_elements="1" default_values="0.5"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          A tet is integrated implicitly (see ImplicitStiffTets) when its own stable step is
+          below this fraction of the median tet's. Larger: more tets implicit, a larger step,
+          and more of their fastest waves damped.
+        </Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="DampingTolerance" command="SetDampingTolerance"
                             number_of_elements="1" default_values="1e-4"
                             panel_visibility="advanced">
@@ -380,6 +390,7 @@
         <Property name="CourantNumber" />
         <Property name="ImplicitDamping" />
         <Property name="ImplicitStiffTets" />
+        <Property name="StiffStepFraction" />
         <Property name="DampingTolerance" />
         <Property name="MinimumStepFraction" />
         <Property name="Gravity" />

@@ -1730,8 +1730,8 @@ double FractureSimulation::AutomaticStep()
     if (!moving.empty())
     {
       std::nth_element(moving.begin(), moving.begin() + moving.size() / 2, moving.end());
-      threshold = std::min({ StiffStepFraction * moving[moving.size() / 2], this->MedianElasticStep,
-        k > 0.0 ? this->ContactStepLimit : inf });
+      threshold = std::min({ s.StiffStepFraction * moving[moving.size() / 2],
+        this->MedianElasticStep, k > 0.0 ? this->ContactStepLimit : inf });
     }
   }
   this->StiffSlot.assign(tets, -1);

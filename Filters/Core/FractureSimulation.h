@@ -86,6 +86,9 @@ struct SimulationSettings
   // the step the others allow is integrated implicitly as well (its elastic force linearised
   // in the damping solve), so that no small or stretched tet sets the step.
   bool ImplicitStiffTets = true;
+  // Stiff: a tet whose own step is below this fraction of the median tet's (or below the
+  // step's caps). Larger: more tets implicit and a larger step, their fastest waves damped.
+  double StiffStepFraction = 0.5;
   // The damping solve stops when its residual, in the preconditioner's norm, falls below this
   // fraction of the right-hand side's (or after MaxDampingIterations, counted in
   // GetDampingIterations).
@@ -425,8 +428,6 @@ private:
   std::vector<ElasticMaterial> StiffOperator;
   std::vector<double> StiffStress;
   bool StiffTetsAllowed = true; // off while the first step sets the penalty spring
-  // A tet whose own step is below this fraction of the median tet's is stiff.
-  static constexpr double StiffStepFraction = 0.5;
   long MaxStiffTets = 0;
   // Per point.
   std::vector<double> Velocity, Force, Bound, Mass, CrackTime;

@@ -389,7 +389,8 @@ def cmd_simulate(args):
         sim.FragmentContactOff()
     for value, setter in ((args.snap_distance, sim.SetSnapDistance), (args.snap_angle, sim.SetSnapAngle),
                           (args.min_step_fraction, sim.SetMinimumStepFraction),
-                          (args.crack_speed, sim.SetMaximumCrackSpeed)):
+                          (args.crack_speed, sim.SetMaximumCrackSpeed),
+                          (args.stiff_step_fraction, sim.SetStiffStepFraction)):
         if value is not None:
             setter(value)
     set_split_quality(sim, args)
@@ -416,6 +417,7 @@ def cmd_simulate(args):
         "implicit_damping": bool(sim.GetImplicitDamping()),
         "implicit_stiff_tets": bool(sim.GetImplicitStiffTets()),
         "stiff_tets_max": sim.GetMaxStiffTets(),
+        "stiff_step_fraction": sim.GetStiffStepFraction(),
         "damping_iterations": sim.GetNumberOfDampingIterations(),
         "contact_pair_searches": sim.GetNumberOfContactPairSearches(),
         "contact_pair_updates": sim.GetNumberOfContactPairUpdates(),
@@ -587,6 +589,9 @@ def build_parser():
     m.add_argument("--explicit-stiff-tets", action="store_true",
                    help="keep every tet's elasticity explicit (the smallest tet then sets the "
                         "step; by default tets that cannot keep it are integrated implicitly)")
+    m.add_argument("--stiff-step-fraction", type=float,
+                   help="a tet whose own stable step is below this fraction of the median "
+                        "tet's is integrated implicitly (default 0.5)")
     m.add_argument("--snap-distance", type=float,
                    help="cuts closer to a vertex than this fraction of the local edge length "
                         "snap to it (default 0.05)")
