@@ -77,9 +77,9 @@ BOWL = dict(lam=2.65e6, mu=3.97e6, phi=264.0, psi=397.0, rho=1013.0)
 WALL_CAMERA = dict(position=(4.0, -4.5, 2.2), focal_point=(1.0, 0.0, 0.5), view_up=(0, 0, 1))
 BOWL_CAMERA = dict(position=(0.35, -0.45, 0.35), focal_point=(0.0, 0.0, 0.04), view_up=(0, 0, 1))
 
-def _wall_scene(name, description, material, ball_mass, paper_minutes):
+def _wall_scene(name, description, material, ball_mass, paper_minutes, end_time):
     """The wall standing on its ground slab (fixed), a ball swung into it at mid-height."""
-    return Scene(name, description, _wall, max_volume=4e-3, **material, end_time=0.3,
+    return Scene(name, description, _wall, max_volume=4e-3, **material, end_time=end_time,
                  frame_interval=0.01, paper_minutes_per_second=paper_minutes,
                  ball=dict(center=(1.0, -0.36, 0.7), radius=0.25, mass=ball_mass,
                            velocity=(0.0, 10.0, 0.0)),
@@ -101,11 +101,13 @@ SCENES = {
         # The underside, where the radial cracks run.
         views={"below": dict(position=(0.3, -0.5, -0.6), focal_point=(0.0, 0.0, 0.3),
                              view_up=(0, 0, 1))}),
+    # 0.6 s: the pieces the ball knocks loose from the wall's top (at about 1 m) take about half
+    # a second to fall to the ground.
     "wall": _wall_scene("wall", "an adobe wall fixed to the ground, hit by a wrecking ball (Fig. 7)",
-                        ADOBE, ball_mass=400.0, paper_minutes=399.0),
+                        ADOBE, ball_mass=400.0, paper_minutes=399.0, end_time=0.6),
     "wall-heavy": _wall_scene("wall-heavy",
                               "the same wall hit by a wrecking ball of 50 times the mass (Fig. 8)",
-                              ADOBE_HEAVY, ball_mass=20000.0, paper_minutes=1098.0),
+                              ADOBE_HEAVY, ball_mass=20000.0, paper_minutes=1098.0, end_time=0.3),
 }
 for _k, (_tau, _minutes) in enumerate(zip((52.9, 39.6, 33.1, 13.2), (109.0, 115.0, 127.0, 156.0)), 1):
     SCENES[f"bowl-{_k}"] = Scene(
