@@ -1721,7 +1721,7 @@ double FractureSimulation::AutomaticStep()
   // spring's), are integrated implicitly (StiffTets) and do not bound the step: the small and
   // stretched tets that splits leave, not the mesh's typical ones, whose waves stay explicit.
   double threshold = 0.0;
-  if (this->StiffTetsAllowed && s.ImplicitStiffTets && s.ImplicitDamping)
+  if (this->StiffTetsAllowed && s.ImplicitStiffTets && s.ImplicitDamping && !(s.TimeStep > 0.0))
   {
     std::vector<double> moving;
     moving.reserve(own.size());
@@ -1890,6 +1890,13 @@ std::string FractureSimulation::Step()
     {
       this->Dt = wanted;
     }
+  }
+  else
+  {
+    // A step the caller fixed: every tet explicit (stiff tets come with the automatic step),
+    // the marks sized for this step's tets.
+    this->StiffSlot.assign(this->Mesh.GetNumberOfTets(), -1);
+    this->StiffTets.clear();
   }
   return this->Integrate();
 }

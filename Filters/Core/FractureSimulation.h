@@ -82,9 +82,10 @@ struct SimulationSettings
   // on the paper's scenes). With the automatic step, a step whose damping would not halve the
   // explicit limit is integrated explicitly all the same (the solve would cost more than it saves).
   bool ImplicitDamping = true;
-  // With the damping implicit: a tet whose own stable step (with the damping's credit) is below
-  // the step the others allow is integrated implicitly as well (its elastic force linearised
-  // in the damping solve), so that no small or stretched tet sets the step.
+  // With the damping implicit and the automatic step: a tet whose own stable step (with the
+  // damping's credit) is below the step the others allow is integrated implicitly as well (its
+  // elastic force linearised in the damping solve), so that no small or stretched tet sets the
+  // step. A fixed TimeStep integrates every tet's elasticity explicitly.
   bool ImplicitStiffTets = true;
   // Stiff: a tet whose own step is below this fraction of the median tet's (or below the
   // step's caps). Larger: more tets implicit and a larger step, their fastest waves damped.

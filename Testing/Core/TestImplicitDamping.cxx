@@ -689,6 +689,16 @@ void TestStiffTetsAreImplicit()
   FRACTURE_CHECK(sim.GetMaxStiffTets() == 1 && ratio > 8.0);
   FRACTURE_CHECK(explicitTets.GetTimeStep() < 0.3 * sim.GetTimeStep());
   FRACTURE_CHECK(worst < 1e-3);
+  // A step the caller fixes keeps every tet explicit.
+  SimulationSettings fixedStep = settings(true);
+  fixedStep.TimeStep = 0.5 * explicitTets.GetTimeStep();
+  FractureSimulation fixedRun(points, tets, fixedStep);
+  fixedRun.SetWorldPoints(x);
+  for (int n = 0; n < 3; ++n)
+  {
+    FRACTURE_CHECK(fixedRun.Step().empty());
+  }
+  FRACTURE_CHECK(fixedRun.GetMaxStiffTets() == 0);
 
   // The damped layer between cubes stretched 2.5 times along x and held there by its ends (the
   // geometric stiffness of its tets, the stress's, far above what the step allows them
