@@ -101,10 +101,8 @@ SCENES = {
         # The underside, where the radial cracks run.
         views={"below": dict(position=(0.3, -0.5, -0.6), focal_point=(0.0, 0.0, 0.3),
                              view_up=(0, 0, 1))}),
-    # 0.6 s: the pieces the ball knocks loose from the wall's top (at about 1 m) take about half
-    # a second to fall to the ground.
     "wall": _wall_scene("wall", "an adobe wall fixed to the ground, hit by a wrecking ball (Fig. 7)",
-                        ADOBE, ball_mass=400.0, paper_minutes=399.0, end_time=0.6),
+                        ADOBE, ball_mass=400.0, paper_minutes=399.0, end_time=0.3),
     "wall-heavy": _wall_scene("wall-heavy",
                               "the same wall hit by a wrecking ball of 50 times the mass (Fig. 8)",
                               ADOBE_HEAVY, ball_mass=20000.0, paper_minutes=1098.0, end_time=0.3),
