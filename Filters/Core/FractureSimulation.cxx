@@ -1255,13 +1255,32 @@ void FractureSimulation::MoveSpheres(const std::vector<Vector3>& sphereForce)
 {
   const SimulationSettings& s = this->Settings;
   const double dt = this->Dt;
+  const double k = this->ContactStiffness;
   for (std::size_t i = 0; i < s.Spheres.size(); ++i)
   {
     RigidSphere& sphere = this->Settings.Spheres[i];
+    const double vz = sphere.Velocity[2];
     for (int c = 0; c < 3; ++c)
     {
       sphere.Velocity[c] +=
         dt * (sphereForce[i](c) / sphere.Mass + (s.SphereGravity ? s.Gravity[c] : 0.0));
+    }
+    // The ground holds the sphere as it holds the nodes: a penalty spring and damper per unit
+    // mass along z, Coulomb friction on its sliding (a ball dropped behind a wall no longer
+    // sinks into the ground).
+    const double depth = s.GroundHeight - (sphere.Center[2] - sphere.Radius);
+    if (s.Ground && depth > 0.0)
+    {
+      const double push = std::max(0.0, k * depth - 2.0 * s.ContactDamping * std::sqrt(k) * vz);
+      sphere.Velocity[2] += dt * push;
+      const double tangential = std::hypot(sphere.Velocity[0], sphere.Velocity[1]);
+      const double slowdown = s.Friction * push * dt;
+      const double keep = tangential > slowdown ? 1.0 - slowdown / tangential : 0.0;
+      sphere.Velocity[0] *= keep;
+      sphere.Velocity[1] *= keep;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
       sphere.Center[c] += dt * sphere.Velocity[c];
     }
   }

@@ -95,7 +95,7 @@ struct SimulationSettings
   // GetDampingIterations).
   double DampingTolerance = 1e-4;
   int MaxDampingIterations = 200;
-  bool Ground = false; // a ground plane z = GroundHeight
+  bool Ground = false; // a ground plane z = GroundHeight (for the nodes and the spheres)
   double GroundHeight = 0.0;
   double Friction = 0.5; // Coulomb friction coefficient with the ground
   // Penalty contact stiffness per unit nodal mass (1/s^2). 0: (0.5 / dt)^2 with dt the

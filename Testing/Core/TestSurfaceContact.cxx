@@ -122,6 +122,33 @@ void TestBlocksCollide()
   }
 }
 
+void TestBallRestsOnTheGround()
+{
+  // A 5 cm ball dropped from 10 cm beside a clamped tet lands on the ground and stays on it
+  // (it once fell through: the ground held only the body's nodes).
+  const std::vector<double> points = { 1, 0, 0, 1.1, 0, 0, 1, 0.1, 0, 1, 0, 0.1 };
+  const std::vector<Id> tets = { 0, 1, 2, 3 };
+  SimulationSettings s = Stiff();
+  s.Gravity[2] = -9.81;
+  s.Ground = true;
+  s.Spheres.push_back(FallingBall(0.0, 0.0, 0.15, 0.05, 1.0, 0.0));
+  FractureSimulation sim(points, tets, s);
+  sim.SetFixed({ 1, 1, 1, 1 });
+  double lowest = 1.0;
+  while (sim.GetTime() < 0.5)
+  {
+    FRACTURE_CHECK(sim.Step().empty());
+    lowest = std::min(lowest, sim.GetSpheres()[0].Center[2]);
+  }
+  const double g = -s.Gravity[2], k = sim.GetContactStiffness();
+  std::cout << "ball on the ground: lowest centre " << lowest << " m, at rest "
+            << sim.GetSpheres()[0].Center[2] << " m (static " << 0.05 - g / k << " m), speed "
+            << sim.GetSpheres()[0].Velocity[2] << " m/s" << std::endl;
+  FRACTURE_CHECK(lowest > 0.9 * 0.05);
+  FRACTURE_CHECK(std::abs(sim.GetSpheres()[0].Center[2] - (0.05 - g / k)) < 1e-3 * 0.05);
+  FRACTURE_CHECK(std::abs(sim.GetSpheres()[0].Velocity[2]) < 1e-3);
+}
+
 void TestBallBetweenVertices()
 {
   // One flat tet with a 1 m wide top face at z = 0.1, clamped; a 5 cm ball falls onto the
@@ -373,6 +400,7 @@ void TestUpdatedPairsAreTheSame()
 int main()
 {
   TestBlocksCollide();
+  TestBallRestsOnTheGround();
   TestBallBetweenVertices();
   TestContactInRangesIsTheSame();
   TestEveryPieceIsSearched();
