@@ -89,6 +89,21 @@ double ImplicitlyDampedStep(double material, double other, double credit)
   return other > 0.0 ? std::min(root, 2.0 / std::sqrt(other)) : root;
 }
 
+// The ground's penalty spring and damper along z (k and damping per unit mass) on a velocity v
+// (3) whose z was vz at the step's start, then Coulomb friction: the tangential speed loses
+// at most friction times the normal impulse.
+void PushOffGround(
+  double k, double damping, double friction, double dt, double depth, double vz, double* v)
+{
+  const double push = std::max(0.0, k * depth - damping * vz);
+  v[2] += dt * push;
+  const double tangential = std::hypot(v[0], v[1]);
+  const double slowdown = friction * push * dt;
+  const double keep = tangential > slowdown ? 1.0 - slowdown / tangential : 0.0;
+  v[0] *= keep;
+  v[1] *= keep;
+}
+
 // A tet's per-vertex vectors into its first 12 TetForces slots: H's columns for vertices
 // 1..3, minus their sum for vertex 0.
 void StoreNodalColumns(const Matrix3& H, double* out)
@@ -1151,15 +1166,7 @@ void FractureSimulation::ComputeTrialVelocities(std::vector<Vector3>& sphereForc
     const double depth = s.GroundHeight - xp[2];
     if (s.Ground && depth > 0.0)
     {
-      // Penalty spring and damper along z; Coulomb friction takes tangential speed away
-      // by at most Friction times the normal impulse.
-      const double push = std::max(0.0, k * depth - damping * vp[2]);
-      velocity(2) += dt * push;
-      const double tangential = std::hypot(velocity(0), velocity(1));
-      const double slowdown = s.Friction * push * dt;
-      const double keep = tangential > slowdown ? 1.0 - slowdown / tangential : 0.0;
-      velocity(0) *= keep;
-      velocity(1) *= keep;
+      PushOffGround(k, damping, s.Friction, dt, depth, vp[2], velocity.data());
     }
     trial[0] = velocity(0);
     trial[1] = velocity(1);
@@ -1265,19 +1272,13 @@ void FractureSimulation::MoveSpheres(const std::vector<Vector3>& sphereForce)
       sphere.Velocity[c] +=
         dt * (sphereForce[i](c) / sphere.Mass + (s.SphereGravity ? s.Gravity[c] : 0.0));
     }
-    // The ground holds the sphere as it holds the nodes: a penalty spring and damper per unit
-    // mass along z, Coulomb friction on its sliding (a ball dropped behind a wall no longer
-    // sinks into the ground).
+    // The ground holds the sphere as it holds the nodes (a ball dropped behind a wall no
+    // longer sinks into it).
     const double depth = s.GroundHeight - (sphere.Center[2] - sphere.Radius);
     if (s.Ground && depth > 0.0)
     {
-      const double push = std::max(0.0, k * depth - 2.0 * s.ContactDamping * std::sqrt(k) * vz);
-      sphere.Velocity[2] += dt * push;
-      const double tangential = std::hypot(sphere.Velocity[0], sphere.Velocity[1]);
-      const double slowdown = s.Friction * push * dt;
-      const double keep = tangential > slowdown ? 1.0 - slowdown / tangential : 0.0;
-      sphere.Velocity[0] *= keep;
-      sphere.Velocity[1] *= keep;
+      PushOffGround(
+        k, 2.0 * s.ContactDamping * std::sqrt(k), s.Friction, dt, depth, vz, sphere.Velocity);
     }
     for (int c = 0; c < 3; ++c)
     {
