@@ -189,6 +189,8 @@ void FractureSimulation::ValidateSettings(const SimulationSettings& settings)
   Require(settings.DampingTolerance > 0.0 && settings.DampingTolerance < 1.0 &&
       settings.MaxDampingIterations >= 1,
     "the damping solve needs a tolerance in (0, 1) and at least one iteration");
+  Require(settings.StiffStepFraction >= 0.0 && settings.StiffStepFraction <= 1.0,
+    "the stiff step fraction must lie in [0, 1] (0: no tet is integrated implicitly)");
   Require(settings.InversionStretch >= 0.0 && settings.InversionStretch < 1.0,
     "the inversion stretch must lie in [0, 1) (0 turns the invertible extension off)");
   Require(settings.MaximumStretch == 0.0 || settings.MaximumStretch > 1.0,

@@ -1191,6 +1191,9 @@ void TestBadSettings()
   s = Glass();
   s.DampingTolerance = 0.0;
   FRACTURE_CHECK(throwsWith(s, box.Tets, "damping solve"));
+  s = Glass();
+  s.StiffStepFraction = std::numeric_limits<double>::quiet_NaN();
+  FRACTURE_CHECK(throwsWith(s, box.Tets, "stiff step fraction"));
   std::vector<Id> inverted = box.Tets;
   std::swap(inverted[0], inverted[1]);
   FRACTURE_CHECK(throwsWith(Glass(), inverted, "tet 0 has negative volume"));
