@@ -938,6 +938,52 @@ int FractureSimulation::Fracture()
   return splits;
 }
 
+void FractureSimulation::SeparatePinchedNodes()
+{
+  // Pieces that splits left joined only at a node, or along an edge, come apart there
+  // (FractureSplit::SeparatePinchedNodes): a single node would otherwise hold them together
+  // for good, as a hinge no crack can open. Where they can be: the points of the split nodes'
+  // tets before and of the tets the splits made, and every copy of those points (the other
+  // sides of older cracks through them); a node comes apart once a crack could have reached
+  // it (MaximumCrackSpeed), until then it waits.
+  if (this->SplitNeighbourhood.empty() && this->PendingPinches.empty())
+  {
+    return;
+  }
+  std::vector<Id> nodes, ready;
+  nodes.swap(this->PendingPinches);
+  for (Id p : this->SplitNeighbourhood)
+  {
+    const std::vector<Id>& copies = this->Mesh.GetCopies(this->Mesh.GetCanonical(p));
+    nodes.insert(nodes.end(), copies.begin(), copies.end());
+  }
+  this->SplitNeighbourhood.clear();
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  for (Id p : nodes)
+  {
+    (this->Time < this->ReadyTime[p] ? this->PendingPinches : ready).push_back(p);
+  }
+  const Id before = this->Mesh.GetNumberOfPoints();
+  const std::vector<Id> copies = this->Mesh.SeparatePinchedNodes(ready);
+  if (copies.empty())
+  {
+    return;
+  }
+  std::vector<Id> affected;
+  for (Id copy : copies)
+  {
+    affected.push_back(this->Mesh.GetOrigins()[copy].A);
+  }
+  this->InheritNewPoints(before, affected); // the copies join affected
+  std::sort(affected.begin(), affected.end());
+  affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
+  this->UpdateMasses(affected); // each copy takes its tets' mass: momentum stays exact
+  this->PinchedNodes += static_cast<long>(copies.size());
+  this->IncidenceStale = true;
+  this->SurfaceStale = true;
+}
+
 bool FractureSimulation::SplitNode(const Candidate& c, std::vector<char>& touched)
 {
   // The node's neighbours before the split: a crack from it reaches them no sooner than
@@ -974,6 +1020,7 @@ bool FractureSimulation::SplitNode(const Candidate& c, std::vector<char>& touche
   std::sort(affected.begin(), affected.end());
   affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
   this->UpdateMasses(affected);
+  this->SplitNeighbourhood.insert(this->SplitNeighbourhood.end(), affected.begin(), affected.end());
   const double* X = this->Mesh.GetMaterialPoints().data();
   const double* origin = X + 3 * c.Node;
   for (Id p : affected)
@@ -982,7 +1029,12 @@ bool FractureSimulation::SplitNode(const Candidate& c, std::vector<char>& touche
     const double* Xp = X + 3 * p;
     const double distance = std::sqrt((Xp[0] - origin[0]) * (Xp[0] - origin[0]) +
       (Xp[1] - origin[1]) * (Xp[1] - origin[1]) + (Xp[2] - origin[2]) * (Xp[2] - origin[2]));
-    this->ReadyTime[p] = std::max(this->ReadyTime[p], this->Time + distance / this->CrackSpeed);
+    // Its copies across older cracks too: a pinched one comes apart no sooner (see
+    // SeparatePinchedNodes).
+    for (Id q : this->Mesh.GetCopies(this->Mesh.GetCanonical(p)))
+    {
+      this->ReadyTime[q] = std::max(this->ReadyTime[q], this->Time + distance / this->CrackSpeed);
+    }
   }
   return true;
 }
@@ -1901,6 +1953,7 @@ std::string FractureSimulation::Step()
     this->ComputeForces(&this->Reshaped);
     this->EndPhase(SplitPhase);
   }
+  this->SeparatePinchedNodes();
   this->Reshaped.clear();
   if (!(this->Settings.TimeStep > 0.0))
   {

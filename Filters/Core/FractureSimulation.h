@@ -179,6 +179,8 @@ public:
   double GetTime() const { return this->Time; }
   long GetNumberOfSteps() const { return this->Steps; }
   long GetNumberOfFractureEvents() const { return this->FractureEvents; }
+  // Nodes copied because the splits had left pieces joined only there (or along an edge).
+  long GetNumberOfPinchedNodes() const { return this->PinchedNodes; }
   double GetTimeStep() const { return this->Dt; }
   // The stable limit of the explicit scheme for the mesh at its reference shape (before the
   // Courant factor); each step also accounts for the stiffening of stretched tets. It is the
@@ -282,7 +284,10 @@ private:
   static void ValidateSettings(const SimulationSettings& settings);
   void ScanMaterials();
   void InitializeState();
-  int Fracture(); // step 3; returns the number of splits
+  int Fracture();                     // step 3; returns the number of splits
+  void SeparatePinchedNodes();        // after the splits of a step (see there)
+  std::vector<Id> SplitNeighbourhood; // the points this step's splits touched
+  std::vector<Id> PendingPinches;     // points to check once a crack could have reached them
   // A node whose separation tensor passes its toughness: by how much, and the crack's normal.
   struct Candidate
   {
@@ -460,7 +465,7 @@ private:
   std::vector<Id> IncidenceStart, Incidence; // per point: offsets 16 t + k into TetForces
   bool IncidenceStale = true;
   double WaveSpeed = 0.0, CrackSpeed = 0.0, Dt = 0.0, Time = 0.0, ContactStiffness = 0.0;
-  long Steps = 0, FractureEvents = 0;
+  long Steps = 0, FractureEvents = 0, PinchedNodes = 0;
   // Tets evaluated in full during this step's fracture test.
   std::vector<TetSplit> StressCache;
   std::vector<Id> StressCacheSlot; // per tet: index into StressCache, or -1

@@ -873,6 +873,69 @@ std::vector<FractureSplit::TetFace> FractureSplit::SortedFaces() const
   return faces;
 }
 
+std::vector<Id> FractureSplit::SeparatePinchedNodes(const std::vector<Id>& nodes)
+{
+  std::vector<Id> copies;
+  std::vector<std::pair<std::array<Id, 2>, std::size_t>> faces; // the faces through the node
+  for (const Id node : nodes)
+  {
+    std::vector<Id> star = this->PointTets[node];
+    if (star.size() < 2)
+    {
+      continue;
+    }
+    std::sort(star.begin(), star.end());
+    // Tets of the star joined through a face with the node: by that face's other two points.
+    faces.clear();
+    for (std::size_t i = 0; i < star.size(); ++i)
+    {
+      const Id* v = &this->Connectivity[4 * star[i]];
+      Id others[3];
+      int n = 0;
+      for (int k = 0; k < 4; ++k)
+      {
+        if (v[k] != node)
+        {
+          others[n++] = v[k];
+        }
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        std::array<Id, 2> edge = { others[k], others[(k + 1) % 3] };
+        std::sort(edge.begin(), edge.end());
+        faces.emplace_back(edge, i);
+      }
+    }
+    std::sort(faces.begin(), faces.end());
+    std::vector<Id> parent(star.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    for (std::size_t f = 0; f + 1 < faces.size(); ++f)
+    {
+      if (faces[f].first == faces[f + 1].first)
+      {
+        const Id a = FindRoot(parent, static_cast<Id>(faces[f].second));
+        const Id b = FindRoot(parent, static_cast<Id>(faces[f + 1].second));
+        parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
+    std::vector<Id> group;
+    const Id groups = NumberComponents(parent, group); // in order of the lowest tet
+    for (Id g = 1; g < groups; ++g)
+    {
+      const Id copy = this->AddPoint({ node, -1, 0.0 }, this->Canonical[node]);
+      for (std::size_t i = 0; i < star.size(); ++i)
+      {
+        if (group[i] == g)
+        {
+          this->ReplaceVertex(star[i], node, copy);
+        }
+      }
+      copies.push_back(copy);
+    }
+  }
+  return copies;
+}
+
 Id FractureSplit::ComputeFragments(std::vector<Id>& fragmentOfTet) const
 {
   return this->ComputeSurface(nullptr, nullptr, nullptr, &fragmentOfTet);

@@ -104,6 +104,8 @@ public:
   // The point a duplicate stands for (itself if not a duplicate): the two sides of a crack
   // have the same canonical points.
   Id GetCanonical(Id p) const { return this->Canonical[p]; }
+  // The points that stand for a canonical point (itself first).
+  const std::vector<Id>& GetCopies(Id canonical) const { return this->Copies[canonical]; }
   const std::vector<Id>& GetPointTets(Id p) const { return this->PointTets[p]; }
   // The tets whose material shape the last successful Split changed or created, so that a
   // caller recomputes reference shapes and masses for them only.
@@ -120,6 +122,14 @@ public:
   // tets.
   double GetTetSize(Id tet) const;
   double GetReferenceSize() const { return this->ReferenceSize; }
+
+  // Pinched nodes: a node whose tets fall into groups that share no face through it (pieces
+  // that a crack has cut apart all around the node, still joined at that one point or along
+  // an edge through it) gets a copy for every group but the first (the one with the lowest
+  // tet), so the pieces come apart. Same positions, same canonical point (the copies face
+  // each other across the crack). Returns the copies made (point ids, in order); O(star) per
+  // node.
+  std::vector<Id> SeparatePinchedNodes(const std::vector<Id>& nodes);
 
   // Removes a tet (a sliver, or a broken bridge: the caller decides): the last tet takes its
   // id. Returns the old id of the tet that moved (-1 when the removed one was the last). Its

@@ -2,7 +2,8 @@
 // two fragments of the right volumes, a single node makes a crack face inside one fragment,
 // a tilted plane at the surface gives surface edges two points, snapping avoids slivers,
 // separate cracks are separate crack sheets (both sides of one crack sharing its sheet),
-// and random splits keep every invariant, the side-of-plane one of each split included.
+// random splits keep every invariant, the side-of-plane one of each split included, and pieces
+// that touch only at a node or along an edge come apart there.
 #include "FractureSplit.h"
 #include "KernelTest.h"
 #include "KuhnBox.h"
@@ -11,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <numeric>
 #include <random>
 #include <set>
 #include <string>
@@ -289,6 +291,98 @@ int main()
               << ", size " << worstSize << "\n";
     FRACTURE_CHECK(splits > 100);
     FRACTURE_CHECK(worstQuality >= 0.05 && worstSize >= 0.075);
+  }
+
+  // Pinched nodes: two tets touching at one point, or along one edge, come apart there (one
+  // copy per point they share, the lower tet keeping the original); tets sharing a face do not.
+  {
+    auto oriented = [](std::vector<double> X, std::vector<Id> tets)
+    {
+      for (std::size_t t = 0; t < tets.size() / 4; ++t)
+      {
+        double e[3][3];
+        for (int c = 0; c < 3; ++c)
+        {
+          for (int i = 0; i < 3; ++i)
+          {
+            e[c][i] = X[3 * tets[4 * t + c + 1] + i] - X[3 * tets[4 * t] + i];
+          }
+        }
+        const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+          e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+          e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+        if (det < 0.0)
+        {
+          std::swap(tets[4 * t + 1], tets[4 * t + 2]);
+        }
+      }
+      return FractureSplit(X, X, tets);
+    };
+    auto shared = [](const FractureSplit& mesh)
+    {
+      std::set<Id> a(mesh.GetTets().begin(), mesh.GetTets().begin() + 4);
+      return std::count_if(mesh.GetTets().begin() + 4, mesh.GetTets().begin() + 8,
+        [&](Id p) { return a.count(p) > 0; });
+    };
+    const std::vector<double> X = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, -1, 0, 0, 0, -1, 0, 0, 0,
+      -1 };
+    FractureSplit point = oriented(X, { 0, 1, 2, 3, 0, 4, 5, 6 }); // at point 0
+    FRACTURE_CHECK(point.SeparatePinchedNodes({ 0, 1, 2, 3, 4, 5, 6 }).size() == 1);
+    FRACTURE_CHECK(shared(point) == 0 && point.GetNumberOfPoints() == 8);
+    FRACTURE_CHECK(point.GetCanonical(7) == 0 && point.GetTets()[0] == 0);
+    FractureSplit edge = oriented(X, { 0, 3, 1, 2, 0, 3, 4, 5 }); // along the edge 0-3
+    FRACTURE_CHECK(edge.SeparatePinchedNodes({ 0, 3 }).size() == 2 && shared(edge) == 0);
+    FractureSplit face = oriented(X, { 0, 1, 2, 3, 0, 1, 2, 6 }); // the face 0-1-2
+    FRACTURE_CHECK(face.SeparatePinchedNodes({ 0, 1, 2, 3, 6 }).empty() && shared(face) == 3);
+    std::vector<Id> fragment;
+    FRACTURE_CHECK(point.ComputeFragments(fragment) == 2 && face.ComputeFragments(fragment) == 1);
+    // Random splits, each followed by the separation of the pinched nodes among its tets'
+    // points: every invariant holds, and no node joins pieces only at itself afterwards.
+    FractureSplit mesh = Box(n);
+    std::mt19937 random(99);
+    std::size_t pinched = 0;
+    int splits = 0;
+    for (int trial = 0; trial < 300; ++trial)
+    {
+      double normal[3];
+      const Id node = RandomSplit(mesh, random, normal);
+      std::vector<Id> around; // the points of the node's tets before, of the tets reshaped
+      for (Id t : mesh.GetPointTets(node))
+      {
+        around.insert(around.end(), &mesh.GetTets()[4 * t], &mesh.GetTets()[4 * t] + 4);
+      }
+      if (!mesh.Split(node, normal))
+      {
+        continue;
+      }
+      ++splits;
+      for (Id t : mesh.GetReshapedTets())
+      {
+        around.insert(around.end(), &mesh.GetTets()[4 * t], &mesh.GetTets()[4 * t] + 4);
+      }
+      std::vector<Id> copies; // and every copy of those points (across older cracks)
+      for (Id p : around)
+      {
+        const std::vector<Id>& c = mesh.GetCopies(mesh.GetCanonical(p));
+        copies.insert(copies.end(), c.begin(), c.end());
+      }
+      around.insert(around.end(), copies.begin(), copies.end());
+      std::sort(around.begin(), around.end());
+      around.erase(std::unique(around.begin(), around.end()), around.end());
+      pinched += mesh.SeparatePinchedNodes(around).size();
+      if (!Valid(mesh, volume, area, 1e-9 * tetVolume))
+      {
+        std::cerr << "after split " << trial << " and its pinched nodes\n";
+        ++fracture_test::Failures();
+        break;
+      }
+    }
+    std::vector<Id> all(mesh.GetNumberOfPoints());
+    std::iota(all.begin(), all.end(), Id{ 0 });
+    const std::size_t left = mesh.SeparatePinchedNodes(all).size();
+    std::cout << splits << " random splits: " << pinched << " pinched nodes separated, " << left
+              << " left" << std::endl;
+    FRACTURE_CHECK(left == 0);
   }
 
   // Random splits, invariants after every one.
