@@ -950,7 +950,7 @@ void FractureSimulation::SeparatePinchedNodes()
   {
     return;
   }
-  std::vector<Id> nodes, ready;
+  std::vector<Id> nodes;
   nodes.swap(this->PendingPinches);
   for (Id p : this->SplitNeighbourhood)
   {
@@ -960,26 +960,44 @@ void FractureSimulation::SeparatePinchedNodes()
   this->SplitNeighbourhood.clear();
   std::sort(nodes.begin(), nodes.end());
   nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-  for (Id p : nodes)
+  // One node after the other, each like a split at it: its neighbours may come apart (or
+  // split) only once a crack from it could have reached them.
+  bool separated = false;
+  for (Id node : nodes)
   {
-    (this->Time < this->ReadyTime[p] ? this->PendingPinches : ready).push_back(p);
+    if (this->Time < this->ReadyTime[node])
+    {
+      this->PendingPinches.push_back(node);
+      continue;
+    }
+    const Id before = this->Mesh.GetNumberOfPoints();
+    const std::vector<Id> copies = this->Mesh.SeparatePinchedNodes({ node });
+    if (copies.empty())
+    {
+      continue;
+    }
+    separated = true;
+    this->PinchedNodes += static_cast<long>(copies.size());
+    std::vector<Id> affected(1, node);
+    this->InheritNewPoints(before, affected); // the copies join affected
+    const std::size_t copiesEnd = affected.size();
+    for (std::size_t i = 0; i < copiesEnd; ++i)
+    {
+      for (Id t : this->Mesh.GetPointTets(affected[i]))
+      {
+        const Id* v = &this->Mesh.GetTets()[4 * t];
+        affected.insert(affected.end(), v, v + 4);
+      }
+    }
+    std::sort(affected.begin(), affected.end());
+    affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
+    this->UpdateMasses(affected); // each copy takes its tets' mass: momentum stays exact
+    this->DelayNeighbours(node, affected);
   }
-  const Id before = this->Mesh.GetNumberOfPoints();
-  const std::vector<Id> copies = this->Mesh.SeparatePinchedNodes(ready);
-  if (copies.empty())
+  if (!separated)
   {
     return;
   }
-  std::vector<Id> affected;
-  for (Id copy : copies)
-  {
-    affected.push_back(this->Mesh.GetOrigins()[copy].A);
-  }
-  this->InheritNewPoints(before, affected); // the copies join affected
-  std::sort(affected.begin(), affected.end());
-  affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
-  this->UpdateMasses(affected); // each copy takes its tets' mass: momentum stays exact
-  this->PinchedNodes += static_cast<long>(copies.size());
   this->IncidenceStale = true;
   this->SurfaceStale = true;
 }
@@ -1021,22 +1039,31 @@ bool FractureSimulation::SplitNode(const Candidate& c, std::vector<char>& touche
   affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
   this->UpdateMasses(affected);
   this->SplitNeighbourhood.insert(this->SplitNeighbourhood.end(), affected.begin(), affected.end());
-  const double* X = this->Mesh.GetMaterialPoints().data();
-  const double* origin = X + 3 * c.Node;
   for (Id p : affected)
   {
     touched[p] = 1;
+  }
+  this->DelayNeighbours(c.Node, affected);
+  return true;
+}
+
+void FractureSimulation::DelayNeighbours(Id node, const std::vector<Id>& neighbours)
+{
+  // A crack from node reaches each neighbour, and its copies across older cracks (a pinched
+  // one comes apart no sooner, see SeparatePinchedNodes), no sooner than their distance allows
+  // at the crack speed.
+  const double* X = this->Mesh.GetMaterialPoints().data();
+  const double* origin = X + 3 * node;
+  for (Id p : neighbours)
+  {
     const double* Xp = X + 3 * p;
     const double distance = std::sqrt((Xp[0] - origin[0]) * (Xp[0] - origin[0]) +
       (Xp[1] - origin[1]) * (Xp[1] - origin[1]) + (Xp[2] - origin[2]) * (Xp[2] - origin[2]));
-    // Its copies across older cracks too: a pinched one comes apart no sooner (see
-    // SeparatePinchedNodes).
     for (Id q : this->Mesh.GetCopies(this->Mesh.GetCanonical(p)))
     {
       this->ReadyTime[q] = std::max(this->ReadyTime[q], this->Time + distance / this->CrackSpeed);
     }
   }
-  return true;
 }
 
 void FractureSimulation::InheritNewPoints(Id before, std::vector<Id>& affected)

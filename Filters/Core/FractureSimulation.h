@@ -300,6 +300,9 @@ private:
   // Splits at one candidate and updates what depends on the mesh near it; touched marks the
   // nodes whose tets changed (to be tested again). False where the remesher refused.
   bool SplitNode(const Candidate& c, std::vector<char>& touched);
+  // A crack from node reaches these points (and their copies) no sooner than the crack speed
+  // allows (ReadyTime).
+  void DelayNeighbours(Id node, const std::vector<Id>& neighbours);
   // The points the last split added (from index before on): their state from where they came
   // from; they join affected.
   void InheritNewPoints(Id before, std::vector<Id>& affected);
