@@ -820,8 +820,9 @@ bool vtkBrittleFractureSimulation::AdvanceTo(std::size_t target, vtkUnstructured
       vtkErrorMacro("The simulation failed before this frame: " << in.Failure);
       return false;
     }
+    // A frame is the first state at or after its time (so the last one reaches the end time).
     const double next = in.FrameTimes[in.Frames.size()];
-    while (sim.GetTime() < next - 0.5 * sim.GetTimeStep())
+    while (sim.GetTime() < next - 1e-9 * this->FrameInterval)
     {
       const std::string failure = sim.Step();
       if (!failure.empty())

@@ -979,7 +979,9 @@ void FractureSimulation::SeparatePinchedNodes()
     separated = true;
     this->PinchedNodes += static_cast<long>(copies.size());
     std::vector<Id> affected(1, node);
-    this->InheritNewPoints(before, affected); // the copies join affected
+    // The copies join affected; the crack reached the node when the faces around it opened,
+    // so its crack time stays that of the splits (a copy here is topology, not a new crack).
+    this->InheritNewPoints(before, affected, false);
     const std::size_t copiesEnd = affected.size();
     for (std::size_t i = 0; i < copiesEnd; ++i)
     {
@@ -1066,7 +1068,7 @@ void FractureSimulation::DelayNeighbours(Id node, const std::vector<Id>& neighbo
   }
 }
 
-void FractureSimulation::InheritNewPoints(Id before, std::vector<Id>& affected)
+void FractureSimulation::InheritNewPoints(Id before, std::vector<Id>& affected, bool cracked)
 {
   // New points: velocity and fixedness by where they came from (a copy, or a point on an
   // edge, interpolated like its position); cracked canonical points get the time.
@@ -1090,7 +1092,7 @@ void FractureSimulation::InheritNewPoints(Id before, std::vector<Id>& affected)
       this->Velocity[3 * p + i] = o.B < 0 ? a : a + o.T * (this->Velocity[3 * o.B + i] - a);
     }
     this->Fixed[p] = this->Fixed[o.A] && (o.B < 0 || this->Fixed[o.B]);
-    if (o.B < 0)
+    if (o.B < 0 && cracked)
     {
       double& when = this->CrackTime[this->Mesh.GetCanonical(p)];
       when = std::min(when, this->Time);

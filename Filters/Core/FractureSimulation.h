@@ -304,8 +304,9 @@ private:
   // allows (ReadyTime).
   void DelayNeighbours(Id node, const std::vector<Id>& neighbours);
   // The points the last split added (from index before on): their state from where they came
-  // from; they join affected.
-  void InheritNewPoints(Id before, std::vector<Id>& affected);
+  // from; they join affected. With cracked, the canonical points of new copies get the time
+  // as their crack time.
+  void InheritNewPoints(Id before, std::vector<Id>& affected, bool cracked = true);
   // Exact separation tensor of a node: its largest eigenvalue and unit eigenvector, or -inf
   // when that eigenvalue is below `threshold` (decided without the eigen-decomposition).
   double SeparationEigen(Id node, double threshold, double direction[3]);

@@ -736,13 +736,14 @@ void TestCrackRunsBelowRayleighSpeed()
   // its static state, the stress concentrated at the notch root. Fracture then turns on with a
   // toughness halfway between the largest separation away from the notch and the one at its
   // root: a crack starts at the root and the stored energy drives it down through the bar.
-  // Measured from the crack times of the nodes it opens: for every pair of cracked nodes,
-  // |X_a - X_b| <= c_R (|t_a - t_b| + dt), c_R the Rayleigh speed (Viktorov's closed form for
-  // nu = 0.25, computed here). The dt: crack times are known only to the step they fall in, so
-  // a crack tip at c_R may appear to have run one step's travel, c_R dt (0.7 mm, an eighth of
-  // an edge), further. (Every pair holds here because one crack runs from one nucleus; two
-  // nodes of a wide front, cracked one step apart, would not need to.) Without a limit the
-  // same crack runs several times faster than c_R: the check can fail.
+  // Measured from the crack times of the nodes it opens: the crack reached every node it
+  // opened after the first step's from a node it had opened before, at most at c_R, the
+  // Rayleigh speed (Viktorov's closed form for nu = 0.25, computed here): some cracked b with
+  // t_b < t_a and |X_a - X_b| <= c_R (t_a - t_b + dt). The dt: crack times are known only to
+  // the step they fall in, so a crack tip at c_R may appear to have run one step's travel,
+  // c_R dt (0.7 mm, an eighth of an edge), further. (Not every pair: the front across the bar's
+  // two cells of thickness runs obliquely, its nodes 1.1 cm apart may open in one step.)
+  // Without a limit the same crack runs several times faster than c_R: the check can fail.
   const int nx = 16, ny = 2, nz = 8;
   const double h = 0.005, length = nx * h, stretch = 0.003;
   const fracture_test::KuhnBox box(nx, ny, nz, h);
@@ -816,31 +817,39 @@ void TestCrackRunsBelowRayleighSpeed()
     }
     std::sort(times.begin(), times.end());
     const long distinct = std::unique(times.begin(), times.end()) - times.begin();
-    // The fastest pair, and how far below the root the crack ran.
+    // Per node the slowest way the crack could have come (the fastest is the speed it needed),
+    // and how far below the root the crack ran.
     double fastest = 0.0, depth = 0.0;
     long violations = 0;
     for (Id a : cracked)
     {
       depth = std::max(depth, (nz - 2) * h - X[3 * a + 2]);
+      if (sim.GetCrackTime(a) == times.front())
+      {
+        continue; // where the crack started
+      }
+      double slowest = std::numeric_limits<double>::infinity();
+      bool reached = false;
       for (Id b : cracked)
       {
-        const double dt = std::abs(sim.GetCrackTime(a) - sim.GetCrackTime(b));
+        const double dt = sim.GetCrackTime(a) - sim.GetCrackTime(b);
         const double distance = std::sqrt((X[3 * a] - X[3 * b]) * (X[3 * a] - X[3 * b]) +
           (X[3 * a + 1] - X[3 * b + 1]) * (X[3 * a + 1] - X[3 * b + 1]) +
           (X[3 * a + 2] - X[3 * b + 2]) * (X[3 * a + 2] - X[3 * b + 2]));
-        if (a < b && distance > 0.0)
+        if (dt > 0.0)
         {
-          fastest =
-            std::max(fastest, dt > 0.0 ? distance / dt : std::numeric_limits<double>::infinity());
-          violations += distance > rayleigh * (dt + step) * (1.0 + 1e-12);
+          slowest = std::min(slowest, distance / dt);
+          reached = reached || distance <= rayleigh * (dt + step) * (1.0 + 1e-12);
         }
       }
+      fastest = std::max(fastest, slowest);
+      violations += !reached;
     }
     std::cout << "crack from a notch, crack speed limit " << (limit > 0.0 ? "none" : "default")
               << " (" << sim.GetCrackSpeed() << " m/s): " << cracked.size() << " nodes cracked at "
-              << distinct << " times, " << depth << " m below the root; the fastest pair "
+              << distinct << " times, " << depth << " m below the root; the fastest node "
               << fastest << " m/s, Rayleigh speed " << rayleigh << " m/s, " << violations
-              << " pairs faster (with one step's travel)" << std::endl;
+              << " nodes reached faster (with one step's travel)" << std::endl;
     if (limit == 0.0)
     {
       FRACTURE_CHECK_NEAR(sim.GetCrackSpeed() / rayleigh, 1.0, 1e-12);
