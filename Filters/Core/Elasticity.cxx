@@ -183,11 +183,11 @@ Matrix3 InvertibleStVenantKirchhoffP(const Matrix3& F, const ElasticMaterial& m,
   for (int i = 0; i < 3; ++i)
   {
     const double s = clamped(i);
-    // StVK in principal stretches: P_i = s (lambda (sum s_j^2 - 3) / 2 + mu (s^2 - 1)), and
-    // its slope dP_i / ds_i below the floor.
+    // StVK in principal stretches: P_i = s (lambda (sum s_j^2 - 3) / 2 + mu (s^2 - 1)); below
+    // the floor its slope dP_i / ds_i there, or the rest modulus where that is stiffer.
     const double stress = s * (trace + m.Mu * (s * s - 1.0));
     const double slope = trace + m.Lambda * s * s + m.Mu * (3.0 * s * s - 1.0);
-    diagonal(i) = stress + slope * (sigma(i) - s);
+    diagonal(i) = stress + std::max(slope, m.Lambda + 2.0 * m.Mu) * (sigma(i) - s);
   }
   return U * diagonal.asDiagonal() * V.transpose();
 }

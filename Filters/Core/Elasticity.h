@@ -156,9 +156,11 @@ inline Matrix3 StVenantKirchhoffPK2(const Matrix3& F, const Matrix3* Fdot, const
 // compression peaks at a principal stretch of 1/sqrt(3) and vanishes at 0, so a crushed tet
 // flattens and inverts. With F = U Sigma V^T (U, V rotations, the smallest singular value
 // negative when F is inverted), every singular value below `floor` is clamped to it and the
-// diagonal stress continued linearly below it with its slope there: the same P as StVK
-// wherever all stretches are at least `floor`, continuous everywhere, and pushing an inverted
-// tet back. Without damping.
+// diagonal stress continued linearly below it, with the stiffer of its slope there and the
+// rest modulus lambda + 2 mu (StVK's slope at 0.7 is under a quarter of it: so weak a push
+// let a crushed tet's neighbours hold it inverted for milliseconds). The same P as StVK
+// wherever all stretches are at least `floor`, continuous everywhere, pushing an inverted tet
+// back at least as hard as the material resists at rest. Without damping.
 Matrix3 InvertibleStVenantKirchhoffP(
   const Matrix3& F, const ElasticMaterial& m, double floor = 0.7);
 

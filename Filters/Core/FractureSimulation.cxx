@@ -944,14 +944,14 @@ void FractureSimulation::SeparatePinchedNodes()
   // (FractureSplit::SeparatePinchedNodes): a single node would otherwise hold them together
   // for good, as a hinge no crack can open. Where they can be: the points of the split nodes'
   // tets before and of the tets the splits made, and every copy of those points (the other
-  // sides of older cracks through them); a node comes apart once a crack could have reached
-  // it (MaximumCrackSpeed), until then it waits.
-  if (this->SplitNeighbourhood.empty() && this->PendingPinches.empty())
+  // sides of older cracks through them). No wait for the crack speed: the crack faces around
+  // such a node are there already, made by splits that delayed their own neighbours; coming
+  // apart is topology, not a new crack (so the crack time stays the splits').
+  if (this->SplitNeighbourhood.empty())
   {
     return;
   }
   std::vector<Id> nodes;
-  nodes.swap(this->PendingPinches);
   for (Id p : this->SplitNeighbourhood)
   {
     const std::vector<Id>& copies = this->Mesh.GetCopies(this->Mesh.GetCanonical(p));
@@ -960,46 +960,31 @@ void FractureSimulation::SeparatePinchedNodes()
   this->SplitNeighbourhood.clear();
   std::sort(nodes.begin(), nodes.end());
   nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-  // One node after the other, each like a split at it: its neighbours may come apart (or
-  // split) only once a crack from it could have reached them.
-  bool separated = false;
-  for (Id node : nodes)
-  {
-    if (this->Time < this->ReadyTime[node])
-    {
-      this->PendingPinches.push_back(node);
-      continue;
-    }
-    const Id before = this->Mesh.GetNumberOfPoints();
-    const std::vector<Id> copies = this->Mesh.SeparatePinchedNodes({ node });
-    if (copies.empty())
-    {
-      continue;
-    }
-    separated = true;
-    this->PinchedNodes += static_cast<long>(copies.size());
-    std::vector<Id> affected(1, node);
-    // The copies join affected; the crack reached the node when the faces around it opened,
-    // so its crack time stays that of the splits (a copy here is topology, not a new crack).
-    this->InheritNewPoints(before, affected, false);
-    const std::size_t copiesEnd = affected.size();
-    for (std::size_t i = 0; i < copiesEnd; ++i)
-    {
-      for (Id t : this->Mesh.GetPointTets(affected[i]))
-      {
-        const Id* v = &this->Mesh.GetTets()[4 * t];
-        affected.insert(affected.end(), v, v + 4);
-      }
-    }
-    std::sort(affected.begin(), affected.end());
-    affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
-    this->UpdateMasses(affected); // each copy takes its tets' mass: momentum stays exact
-    this->DelayNeighbours(node, affected);
-  }
-  if (!separated)
+  const Id before = this->Mesh.GetNumberOfPoints();
+  const std::vector<Id> copies = this->Mesh.SeparatePinchedNodes(nodes);
+  if (copies.empty())
   {
     return;
   }
+  this->PinchedNodes += static_cast<long>(copies.size());
+  std::vector<Id> affected;
+  this->InheritNewPoints(before, affected, false); // the copies
+  for (Id copy : copies)
+  {
+    affected.push_back(this->Mesh.GetOrigins()[copy].A); // and the nodes they came from
+  }
+  const std::size_t copiesEnd = affected.size();
+  for (std::size_t i = 0; i < copiesEnd; ++i)
+  {
+    for (Id t : this->Mesh.GetPointTets(affected[i]))
+    {
+      const Id* v = &this->Mesh.GetTets()[4 * t];
+      affected.insert(affected.end(), v, v + 4);
+    }
+  }
+  std::sort(affected.begin(), affected.end());
+  affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
+  this->UpdateMasses(affected); // each copy takes its tets' mass: momentum stays exact
   this->IncidenceStale = true;
   this->SurfaceStale = true;
 }
@@ -1041,31 +1026,17 @@ bool FractureSimulation::SplitNode(const Candidate& c, std::vector<char>& touche
   affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
   this->UpdateMasses(affected);
   this->SplitNeighbourhood.insert(this->SplitNeighbourhood.end(), affected.begin(), affected.end());
+  const double* X = this->Mesh.GetMaterialPoints().data();
+  const double* origin = X + 3 * c.Node;
   for (Id p : affected)
   {
     touched[p] = 1;
-  }
-  this->DelayNeighbours(c.Node, affected);
-  return true;
-}
-
-void FractureSimulation::DelayNeighbours(Id node, const std::vector<Id>& neighbours)
-{
-  // A crack from node reaches each neighbour, and its copies across older cracks (a pinched
-  // one comes apart no sooner, see SeparatePinchedNodes), no sooner than their distance allows
-  // at the crack speed.
-  const double* X = this->Mesh.GetMaterialPoints().data();
-  const double* origin = X + 3 * node;
-  for (Id p : neighbours)
-  {
     const double* Xp = X + 3 * p;
     const double distance = std::sqrt((Xp[0] - origin[0]) * (Xp[0] - origin[0]) +
       (Xp[1] - origin[1]) * (Xp[1] - origin[1]) + (Xp[2] - origin[2]) * (Xp[2] - origin[2]));
-    for (Id q : this->Mesh.GetCopies(this->Mesh.GetCanonical(p)))
-    {
-      this->ReadyTime[q] = std::max(this->ReadyTime[q], this->Time + distance / this->CrackSpeed);
-    }
+    this->ReadyTime[p] = std::max(this->ReadyTime[p], this->Time + distance / this->CrackSpeed);
   }
+  return true;
 }
 
 void FractureSimulation::InheritNewPoints(Id before, std::vector<Id>& affected, bool cracked)

@@ -287,7 +287,6 @@ private:
   int Fracture();                     // step 3; returns the number of splits
   void SeparatePinchedNodes();        // after the splits of a step (see there)
   std::vector<Id> SplitNeighbourhood; // the points this step's splits touched
-  std::vector<Id> PendingPinches;     // points to check once a crack could have reached them
   // A node whose separation tensor passes its toughness: by how much, and the crack's normal.
   struct Candidate
   {
@@ -300,9 +299,6 @@ private:
   // Splits at one candidate and updates what depends on the mesh near it; touched marks the
   // nodes whose tets changed (to be tested again). False where the remesher refused.
   bool SplitNode(const Candidate& c, std::vector<char>& touched);
-  // A crack from node reaches these points (and their copies) no sooner than the crack speed
-  // allows (ReadyTime).
-  void DelayNeighbours(Id node, const std::vector<Id>& neighbours);
   // The points the last split added (from index before on): their state from where they came
   // from; they join affected. With cracked, the canonical points of new copies get the time
   // as their crack time.

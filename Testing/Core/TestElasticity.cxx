@@ -145,11 +145,13 @@ int main()
       R * Vector3(1.1, 0.9, 0.7 + eps).asDiagonal() * Q, m, 0.7);
     FRACTURE_CHECK_NEAR(RelativeError(below, above), 0.0, 1e-6);
     // Uniaxial, crushed to 0.2 and inverted to -0.2: P_11 must resist (negative), with the
-    // slope at the floor, (lambda / 2 + mu)(3 s^2 - 1) + lambda s^2 at s = 0.7 for a uniaxial
-    // state (trace term (lambda / 2)(s^2 - 1)).
+    // rest modulus lambda + 2 mu as its slope below the floor: StVK's own slope there,
+    // (lambda / 2 + mu)(3 s^2 - 1) + lambda s^2 at s = 0.7 for a uniaxial state (trace term
+    // (lambda / 2)(s^2 - 1)), is under a quarter of it.
     const double s0 = 0.7, trace = 0.5 * lambda * (s0 * s0 - 1.0);
     const double atFloor = s0 * (trace + mu * (s0 * s0 - 1.0));
-    const double slope = trace + lambda * s0 * s0 + mu * (3.0 * s0 * s0 - 1.0);
+    const double slope = lambda + 2.0 * mu;
+    FRACTURE_CHECK(trace + lambda * s0 * s0 + mu * (3.0 * s0 * s0 - 1.0) < 0.25 * slope);
     for (const double stretch : { 0.2, -0.2 })
     {
       const Matrix3 crushed = Vector3(stretch, 1.0, 1.0).asDiagonal();

@@ -16,6 +16,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <numeric>
 #include <random>
 
 using fracture::FractureSimulation;
@@ -1002,6 +1003,16 @@ void TestSplitsConserve()
     std::cerr << "torn bar: " << problem << std::endl;
   }
   FRACTURE_CHECK(problem.empty());
+  // Pieces the splits left joined at a node or along an edge came apart there: no node of
+  // the mesh is pinched any more (a copy of it has none to separate).
+  fracture::FractureSplit copy = sim.GetMesh();
+  std::vector<Id> all(copy.GetNumberOfPoints());
+  std::iota(all.begin(), all.end(), Id{ 0 });
+  const std::size_t left = copy.SeparatePinchedNodes(all).size();
+  std::cout << "torn bar: " << sim.GetNumberOfPinchedNodes() << " pinched nodes separated, " << left
+            << " left" << std::endl;
+  FRACTURE_CHECK(sim.GetNumberOfPinchedNodes() > 0);
+  FRACTURE_CHECK(left == 0);
 }
 
 void TestBrokenBridgesAreRemoved()
