@@ -161,12 +161,16 @@ bool StretchesAtLeast(const Matrix3& C, double floor)
   return eigen.eigenvalues().minCoeff() >= f2;
 }
 
-Matrix3 InvertibleStVenantKirchhoffP(const Matrix3& F, const ElasticMaterial& m, double floor)
+namespace
+{
+// F = U diag(sigma) V^T with U, V rotations: a reflection goes into the smallest singular
+// value's sign (negative when F is inverted).
+void RotationSVD(const Matrix3& F, Matrix3& U, Vector3& sigma, Matrix3& V)
 {
   Eigen::JacobiSVD<Matrix3> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Matrix3 U = svd.matrixU(), V = svd.matrixV();
-  Vector3 sigma = svd.singularValues(); // descending, >= 0
-  // Rotations only: a reflection goes into the smallest singular value's sign.
+  U = svd.matrixU();
+  V = svd.matrixV();
+  sigma = svd.singularValues(); // descending, >= 0
   if (U.determinant() < 0.0)
   {
     U.col(2) = -U.col(2);
@@ -177,6 +181,26 @@ Matrix3 InvertibleStVenantKirchhoffP(const Matrix3& F, const ElasticMaterial& m,
     V.col(2) = -V.col(2);
     sigma(2) = -sigma(2);
   }
+}
+}
+
+Matrix3 RaiseCrushedStretches(const Matrix3& F, double floor)
+{
+  Matrix3 U, V;
+  Vector3 sigma;
+  RotationSVD(F, U, sigma, V);
+  for (int i = 0; i < 3; ++i)
+  {
+    sigma(i) = sigma(i) < floor ? 1.0 : sigma(i);
+  }
+  return U * sigma.asDiagonal() * V.transpose();
+}
+
+Matrix3 InvertibleStVenantKirchhoffP(const Matrix3& F, const ElasticMaterial& m, double floor)
+{
+  Matrix3 U, V;
+  Vector3 sigma;
+  RotationSVD(F, U, sigma, V);
   const Vector3 clamped = sigma.cwiseMax(floor);
   const double trace = 0.5 * m.Lambda * (clamped.squaredNorm() - 3.0);
   Vector3 diagonal;

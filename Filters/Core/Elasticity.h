@@ -164,6 +164,12 @@ inline Matrix3 StVenantKirchhoffPK2(const Matrix3& F, const Matrix3* Fdot, const
 Matrix3 InvertibleStVenantKirchhoffP(
   const Matrix3& F, const ElasticMaterial& m, double floor = 0.7);
 
+// F with every principal stretch under `floor` (negative where F is inverted) raised to 1:
+// where StVK's material stiffness at F (about stretch^2 (lambda + 2 mu) along a crushed
+// direction) is far softer than the invertible extension's (lambda + 2 mu below the floor),
+// its stiffness at this F is about the extension's, for an implicit step that linearises it.
+Matrix3 RaiseCrushedStretches(const Matrix3& F, double floor);
+
 // Whether every principal stretch of F (C = F^T F) is at least `floor`, so that the
 // invertible form equals plain StVK: Gershgorin's bound first, the eigenvalues of C only when
 // it cannot tell.

@@ -1367,6 +1367,11 @@ void FractureSimulation::GatherColumns(std::vector<double>& out)
 Matrix3 FractureSimulation::DampingDeformation(Id tet, Matrix3& DmInv) const
 {
   DmInv = LoadRowMajor(&this->DmInverse[9 * tet]);
+  const std::int32_t stiff = this->StiffSlot.empty() ? -1 : this->StiffSlot[tet];
+  if (stiff >= 0)
+  {
+    return LoadRowMajor(&this->StiffDeformation[9 * stiff]);
+  }
   return this->Settings.Law == MaterialLaw::Linear
     ? Matrix3::Identity()
     : Matrix3(
@@ -1419,10 +1424,20 @@ void FractureSimulation::UpdateStiffTets()
   // Per stiff tet: the form of C + dt K_material (phi + dt lambda, psi + dt mu) and the
   // tensile part of its second Piola-Kirchhoff stress, for the geometric stiffness (its
   // compressive part stays explicit: a negative stiffness limits no step).
+  // The form's F is the tet's, but a crushed one (a stretch under the inversion floor) takes
+  // its stretches there raised to 1 (RaiseCrushedStretches): StVK's form at its own F would be
+  // almost no stiffness along the crushed direction, where the invertible extension pushes
+  // with lambda + 2 mu, and the linearised step would not hold it (a glass tet inverted in a
+  // step). Its damping is then taken at that F too.
   const double dt = this->Dt;
-  this->StiffOperator.resize(this->StiffTets.size());
-  this->StiffStress.resize(6 * this->StiffTets.size());
-  for (std::size_t i = 0; i < this->StiffTets.size(); ++i)
+  const double floor = this->Settings.InversionStretch;
+  const Id* connectivity = this->Mesh.GetTets().data();
+  const double* x = this->Mesh.GetWorldPoints().data();
+  const std::size_t count = this->StiffTets.size();
+  this->StiffOperator.resize(count);
+  this->StiffStress.resize(6 * count);
+  this->StiffDeformation.resize(9 * count);
+  for (std::size_t i = 0; i < count; ++i)
   {
     const Id t = this->StiffTets[i];
     const ElasticMaterial& m = this->MaterialOf(t);
@@ -1430,18 +1445,23 @@ void FractureSimulation::UpdateStiffTets()
     form = m;
     form.Phi = m.Phi + dt * m.Lambda;
     form.Psi = m.Psi + dt * m.Mu;
+    const Matrix3 F = EdgeMatrix(x, connectivity + 4 * t) * LoadRowMajor(&this->DmInverse[9 * t]);
+    Matrix3 formF = this->Settings.Law == MaterialLaw::Linear ? Matrix3::Identity() : F;
     Matrix3 tensile = Matrix3::Zero();
     if (this->Settings.Law == MaterialLaw::StVenantKirchhoff)
     {
-      const Id* ids = &this->Mesh.GetTets()[4 * t];
-      const Matrix3 F =
-        EdgeMatrix(this->Mesh.GetWorldPoints().data(), ids) * LoadRowMajor(&this->DmInverse[9 * t]);
+      if (floor > 0.0 && !StretchesAtLeast(F.transpose() * F, floor))
+      {
+        formF = RaiseCrushedStretches(F, floor);
+      }
       Vector3 values;
       Matrix3 vectors;
       SymmetricEigen(StVenantKirchhoffPK2(F, nullptr, m), values, vectors);
       tensile = vectors * values.cwiseMax(0.0).asDiagonal() * vectors.transpose();
     }
     StoreSymmetric(tensile, &this->StiffStress[6 * i]);
+    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&this->StiffDeformation[9 * i]) =
+      formF;
   }
 }
 
@@ -1812,7 +1832,7 @@ double FractureSimulation::AutomaticStep()
   this->StiffTets.clear();
   for (Id t = 0; t < tets; ++t)
   {
-    if (this->Credit[t] > 0.0 && own[t] < threshold)
+    if (this->CreditOf(t) > 0.0 && own[t] < threshold)
     {
       this->StiffSlot[t] = static_cast<std::int32_t>(this->StiffTets.size());
       this->StiffTets.push_back(t);
@@ -1946,6 +1966,8 @@ std::string FractureSimulation::Step()
   this->EndPhase(ForcePhase);
   if (this->Fracture() > 0)
   {
+    // Pinched nodes apart before the gather, so that each copy gathers its own tets' forces.
+    this->SeparatePinchedNodes();
     // Only the tets the splits made or reshaped have new forces (nothing moved meanwhile).
     std::sort(this->Reshaped.begin(), this->Reshaped.end());
     this->Reshaped.erase(
@@ -1953,7 +1975,6 @@ std::string FractureSimulation::Step()
     this->ComputeForces(&this->Reshaped);
     this->EndPhase(SplitPhase);
   }
-  this->SeparatePinchedNodes();
   this->Reshaped.clear();
   if (!(this->Settings.TimeStep > 0.0))
   {

@@ -433,7 +433,8 @@ private:
   std::vector<Id> StiffTets, PreconditionerStiff;
   std::vector<ElasticMaterial> StiffOperator;
   std::vector<double> StiffStress;
-  bool StiffTetsAllowed = true; // off while the first step sets the penalty spring
+  std::vector<double> StiffDeformation; // 9 per stiff tet: its operator's F (see there)
+  bool StiffTetsAllowed = true;         // off while the first step sets the penalty spring
   long MaxStiffTets = 0;
   // Per point.
   std::vector<double> Velocity, Force, Bound, Mass, CrackTime;

@@ -700,6 +700,64 @@ void TestStiffTetsAreImplicit()
   }
   FRACTURE_CHECK(fixedRun.GetMaxStiffTets() == 0);
 
+  // The small tet crushed to 0.4 along z (under the invertible extension's floor, 0.7) and
+  // released at the same step: stiff, its operator taken with that stretch raised to 1 (StVK's
+  // form at 0.4 would be 0.16 of the extension's push along z, too soft to hold the step), it
+  // comes back without inverting or blowing up, and its energy rings down.
+  std::vector<double> crushed = points;
+  for (int k = 4; k < 8; ++k)
+  {
+    crushed[3 * k + 2] = 1.0 + 0.4 * (points[3 * k + 2] - 1.0);
+  }
+  FractureSimulation crushedRun(points, tets, settings(true));
+  crushedRun.SetWorldPoints(crushed);
+  auto smallVolumeRatio = [&](const FractureSimulation& run)
+  {
+    const std::vector<double>& now = run.GetWorldPoints();
+    double e[2][3][3];
+    for (int which = 0; which < 2; ++which)
+    {
+      const std::vector<double>& at = which == 0 ? points : now;
+      for (int c = 0; c < 3; ++c)
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          e[which][c][i] = at[3 * tets[4 + c + 1] + i] - at[3 * tets[4] + i];
+        }
+      }
+    }
+    auto det = [](const double(&a)[3][3])
+    {
+      return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+        a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+        a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    };
+    return det(e[1]) / det(e[0]);
+  };
+  auto energy = [](const FractureSimulation& run)
+  {
+    const FractureSimulation::Energies e = run.ComputeEnergies();
+    return e.Elastic + e.Kinetic;
+  };
+  const double initial = energy(crushedRun);
+  double smallest = 1.0, largest = 0.0;
+  for (int n = 0; n < 40; ++n)
+  {
+    FRACTURE_CHECK(crushedRun.Step().empty());
+    smallest = std::min(smallest, smallVolumeRatio(crushedRun));
+    largest = std::max(largest, energy(crushedRun));
+  }
+  std::cout << "crushed stiff tet: step " << crushedRun.GetTimeStep() << " s, volume ratio "
+            << smallVolumeRatio(crushedRun) << " after 40 steps (the smallest " << smallest
+            << "), energy " << initial << " J crushed, at most " << largest << " J after, "
+            << energy(crushedRun) << " J after 40 steps" << std::endl;
+  FRACTURE_CHECK(crushedRun.GetMaxStiffTets() == 1);
+  FRACTURE_CHECK(crushedRun.GetTimeStep() * std::sqrt(w2) > 8.0);
+  FRACTURE_CHECK(smallest > 0.3);
+  FRACTURE_CHECK(largest < initial); // never gains energy
+  FRACTURE_CHECK(std::abs(smallVolumeRatio(crushedRun) - 1.0) < 1e-2);
+  FRACTURE_CHECK(energy(crushedRun) < 1e-6 * initial);
+
   // The damped layer between cubes stretched 2.5 times along x and held there by its ends (the
   // geometric stiffness of its tets, the stress's, far above what the step allows them
   // explicitly), shaken: its tets are integrated implicitly, the cubes' explicitly, the step
