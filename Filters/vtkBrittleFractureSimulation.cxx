@@ -525,6 +525,7 @@ bool vtkBrittleFractureSimulation::MakeSettings(
   settings.GroundHeight = this->GroundHeight;
   settings.Friction = this->Friction;
   settings.FragmentContact = this->FragmentContact;
+  settings.ContactSeparationSpeed = this->ContactSeparationSpeed;
   settings.MaximumStretch = this->MaximumStretch;
   if (this->Obstacle)
   {
@@ -875,6 +876,7 @@ void vtkBrittleFractureSimulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StiffStepFraction: " << this->StiffStepFraction << "\n";
 
   os << indent << "FragmentContact: " << this->FragmentContact << "\n";
+  os << indent << "ContactSeparationSpeed: " << this->ContactSeparationSpeed << "\n";
   os << indent << "MaximumStretch: " << this->MaximumStretch << "\n";
   os << indent << "DampingTolerance: " << this->DampingTolerance << "\n";
   os << indent << "Ground: " << this->Ground << " at " << this->GroundHeight << ", friction "

@@ -214,11 +214,16 @@ public:
   /**
    * Contact between fragments and across cracks (penalty springs with friction, on the
    * surface's vertices against other pieces' triangles). Default on; the obstacle always acts
-   * on the whole surface.
+   * on the whole surface. ContactSeparationSpeed (m/s, default 1; 0: no limit) is the fastest
+   * that contact pushes two pieces apart: the spring is as stiff as the step allows, and a
+   * vertex found deep inside another piece at once (after a split) would otherwise fly out at
+   * about depth / (2 dt), with energy from nowhere.
    */
   vtkSetMacro(FragmentContact, bool);
   vtkGetMacro(FragmentContact, bool);
   vtkBooleanMacro(FragmentContact, bool);
+  vtkSetClampMacro(ContactSeparationSpeed, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ContactSeparationSpeed, double);
   ///@}
 
   ///@{
@@ -408,6 +413,7 @@ protected:
   double GroundHeight = 0.0;
   double Friction = 0.5;
   bool FragmentContact = true;
+  double ContactSeparationSpeed = 1.0;
   double MaximumStretch = 3.0;
   bool FixNodesBelow = false;
   double FixedHeight = 0.0;

@@ -217,6 +217,16 @@
           between the surface vertices of one piece and the surface triangles of another.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="ContactSeparationSpeed" command="SetContactSeparationSpeed"
+                            number_of_elements="1" default_values="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          The fastest (m/s) that contact pushes two pieces apart; 0: no limit. The penalty spring
+          is as stiff as the time step allows, so a vertex found deep inside another piece at
+          once, after a split, would otherwise fly out far faster than anything hit it.
+        </Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumStretch" command="SetMaximumStretch"
                             number_of_elements="1" default_values="3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" />
@@ -400,6 +410,7 @@
         <Property name="GroundHeight" />
         <Property name="Friction" />
         <Property name="FragmentContact" />
+        <Property name="ContactSeparationSpeed" />
         <Property name="MaximumStretch" />
         <Property name="FixNodesBelow" />
         <Property name="FixedHeight" />

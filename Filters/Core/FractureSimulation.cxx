@@ -184,6 +184,8 @@ void FractureSimulation::ValidateSettings(const SimulationSettings& settings)
   Require(
     settings.ContactStiffness >= 0.0 && settings.ContactDamping >= 0.0 && settings.Friction >= 0.0,
     "contact stiffness, contact damping and friction must be non-negative");
+  Require(settings.ContactSeparationSpeed >= 0.0 && !std::isnan(settings.ContactSeparationSpeed),
+    "the contact separation speed must be non-negative (0: no limit)");
   Require(settings.MinimumStepFraction >= 0.0 && settings.MinimumStepFraction <= 1.0,
     "the minimum step fraction must lie in [0, 1]");
   Require(settings.DampingTolerance > 0.0 && settings.DampingTolerance < 1.0 &&
@@ -1135,6 +1137,7 @@ void FractureSimulation::ComputeContact(std::vector<Vector3>& sphereForce)
   parameters.Stiffness = this->ContactStiffness;
   parameters.Damping = 2.0 * s.ContactDamping * std::sqrt(this->ContactStiffness);
   parameters.Friction = s.Friction;
+  parameters.SeparationSpeed = s.ContactSeparationSpeed;
   parameters.TimeStep = this->Dt;
   this->SphereForce.assign(3 * s.Spheres.size(), 0.0);
   this->Contact.AddForces(this->Mesh.GetWorldPoints(), this->Velocity, this->Mass, this->Fixed,

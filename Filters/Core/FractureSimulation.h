@@ -104,6 +104,12 @@ struct SimulationSettings
   // ContactDamping is the fraction of critical damping of that spring.
   double ContactStiffness = 0.0;
   double ContactDamping = 0.5;
+  // Between fragments, the fastest the contact pushes two sides apart (m/s; 0: no limit). The
+  // spring is as stiff as the step allows, so a vertex found deep inside another piece at once
+  // (after a split or a separation changed the pieces) would fly out at about depth / (2 dt):
+  // a chip of one tet at 100 m/s, energy from nowhere. The limit stops any approach and lets
+  // pieces part at this speed at most.
+  double ContactSeparationSpeed = 1.0;
   // Contact between fragments and across cracks (penalty, friction as the ground's; see
   // SurfaceContact). Spheres always act on the whole surface.
   bool FragmentContact = true;

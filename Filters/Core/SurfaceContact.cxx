@@ -1075,12 +1075,18 @@ public:
   // Penalty spring, damper and Coulomb friction between two bodies at one contact: mass is
   // the reduced mass there, depth > 0, n from the second body to the first, relative the
   // first's velocity minus the second's. Returns the force on the first.
-  V3 Penalty(double m, double depth, const V3& n, const V3& relative, bool damped) const
+  V3 Penalty(double m, double depth, const V3& n, const V3& relative, bool damped,
+    double separationSpeed = 0.0) const
   {
     const SurfaceContact::Parameters& prm = this->Prm;
     const double normalSpeed = Dot(relative, n);
-    const double push =
+    double push =
       m * std::max(0.0, prm.Stiffness * depth - (damped ? prm.Damping * normalSpeed : 0.0));
+    if (separationSpeed > 0.0 && prm.TimeStep > 0.0)
+    {
+      // At most what brings the sides' normal speed to separationSpeed within the step.
+      push = std::min(push, m * std::max(0.0, separationSpeed - normalSpeed) / prm.TimeStep);
+    }
     V3 f = push * n;
     const V3 tangential = relative - normalSpeed * n;
     const double speed = std::sqrt(Dot(tangential, tangential));
@@ -1093,17 +1099,21 @@ public:
   }
 
   // Between pieces and across cracks: vertex p at depth behind the triangle `ids` (weights w,
-  // outward normal n) and the triangle's nodes take a force and its opposite.
-  void BetweenPieces(Id p, const Id* ids, double depth, const V3& n, const double* w)
+  // outward normal n) and the triangle's nodes take a force and its opposite; the spring,
+  // damper and friction of a share of the reduced mass (see AddForces).
+  void BetweenPieces(
+    Id p, const Id* ids, double depth, const V3& n, const double* w, double share = 1.0)
   {
     const V3 faceVelocity = this->Velocity(ids, w, 3);
     const double one = 1.0;
-    const double m = ReducedMass(this->InverseMass(&p, &one, 1), this->InverseMass(ids, w, 3));
+    const double m =
+      share * ReducedMass(this->InverseMass(&p, &one, 1), this->InverseMass(ids, w, 3));
     if (!(m > 0.0))
     {
       return;
     }
-    const V3 f = this->Penalty(m, depth, n, Load(this->V, p) - faceVelocity, true);
+    const V3 f =
+      this->Penalty(m, depth, n, Load(this->V, p) - faceVelocity, true, this->Prm.SeparationSpeed);
     if (this->Movable(p))
     {
       Add(this->Force, p, f);
@@ -1299,12 +1309,46 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
   std::vector<double>& sphereForce)
 {
   ContactForces forces(v, mass, fixed, prm, force);
-  // Between pieces and across cracks.
+  // Between pieces and across cracks. Each contact's spring is set for the step on its own,
+  // but a node may take part in several (a small piece's node under the vertices of a large
+  // one, or inside several triangles), and their springs and friction add up past the step's
+  // limit: a loose chip then gains energy from every step. So a contact takes the share
+  // 1 / (the most contacts any of its nodes takes part in) of its reduced mass.
   if (prm.BetweenPieces)
   {
+    struct Hit
+    {
+      Id Point, Face;
+      double Depth;
+      V3 Normal;
+      double W[3];
+    };
+    std::vector<Hit> hits;
     this->ForEachPenetration(x,
-      [&](Id p, Id face, double depth, const V3& n, const double* w)
-      { forces.BetweenPieces(p, &this->Faces[3 * face], depth, n, w); });
+      [&](Id p, Id face, double depth, const V3& n, const double* w) {
+        hits.push_back({ p, face, depth, n, { w[0], w[1], w[2] } });
+      });
+    std::vector<int>& contacts = this->ContactsPerNode;
+    contacts.assign(mass.size(), 0);
+    for (const Hit& h : hits)
+    {
+      const Id* ids = &this->Faces[3 * h.Face];
+      ++contacts[h.Point];
+      for (int k = 0; k < 3; ++k)
+      {
+        contacts[ids[k]] += h.W[k] > 0.0;
+      }
+    }
+    for (const Hit& h : hits)
+    {
+      const Id* ids = &this->Faces[3 * h.Face];
+      int most = contacts[h.Point];
+      for (int k = 0; k < 3; ++k)
+      {
+        most = h.W[k] > 0.0 ? std::max(most, contacts[ids[k]]) : most;
+      }
+      forces.BetweenPieces(h.Point, ids, h.Depth, h.Normal, h.W, 1.0 / most);
+    }
   }
   // Spheres: every surface vertex inside; then the part of an edge or a triangle that sinks
   // deeper than its corners (the penalty grows with the depth beyond the corners' own).

@@ -58,6 +58,8 @@ public:
     double Friction = 0.5;     // Coulomb coefficient
     double TimeStep = 0.0;     // friction takes at most the relative tangential speed
     bool BetweenPieces = true; // off: the spheres only
+    // Between pieces: the push never makes two sides part faster than this (0: no limit).
+    double SeparationSpeed = 0.0;
   };
 
   // The surface: boundary triangles (3 ids each, outward), the fourth vertex of the tet behind
@@ -105,7 +107,8 @@ private:
   void ForEachPenetration(const std::vector<double>& x, F&& f);
 
   std::vector<Id> Faces, Opposite, FaceFragment, PointFragment, Points, Canonical, Edges;
-  std::vector<Id> SkippedBy; // per triangle: the fragment whose points skip it, or -1
+  std::vector<Id> SkippedBy;        // per triangle: the fragment whose points skip it, or -1
+  std::vector<int> ContactsPerNode; // AddForces' count, kept to spare the allocation
   // Per triangle, per pass: unit normal, offset, tracked depth and the frame its barycentric
   // weights need (corner, two edges, their dot products and Gram determinant).
   static constexpr std::size_t PlaneSize = 18;

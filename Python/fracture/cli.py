@@ -390,7 +390,8 @@ def cmd_simulate(args):
     for value, setter in ((args.snap_distance, sim.SetSnapDistance), (args.snap_angle, sim.SetSnapAngle),
                           (args.min_step_fraction, sim.SetMinimumStepFraction),
                           (args.crack_speed, sim.SetMaximumCrackSpeed),
-                          (args.stiff_step_fraction, sim.SetStiffStepFraction)):
+                          (args.stiff_step_fraction, sim.SetStiffStepFraction),
+                          (args.contact_separation_speed, sim.SetContactSeparationSpeed)):
         if value is not None:
             setter(value)
     set_split_quality(sim, args)
@@ -418,6 +419,7 @@ def cmd_simulate(args):
         "implicit_stiff_tets": bool(sim.GetImplicitStiffTets()),
         "stiff_tets_max": sim.GetMaxStiffTets(),
         "stiff_step_fraction": sim.GetStiffStepFraction(),
+        "contact_separation_speed": sim.GetContactSeparationSpeed(),
         "damping_iterations": sim.GetNumberOfDampingIterations(),
         "contact_pair_searches": sim.GetNumberOfContactPairSearches(),
         "contact_pair_updates": sim.GetNumberOfContactPairUpdates(),
@@ -602,6 +604,9 @@ def build_parser():
                         "softened, a last resort for bad input meshes (default 0: off)")
     m.add_argument("--crack-speed", type=float,
                    help="the fastest a crack runs, m/s (default 0: the Rayleigh wave speed)")
+    m.add_argument("--contact-separation-speed", type=float,
+                   help="the fastest contact pushes two pieces apart, m/s (default 1; 0: no "
+                        "limit)")
     m.add_argument("--no-pictures", action="store_true", help="skip PNG, animation and .vdb")
     u = m.add_argument_group(
         "material and set-up: replace a scene's own; a user's file starts from Table 1's glass "

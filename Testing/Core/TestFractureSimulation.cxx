@@ -1214,6 +1214,9 @@ void TestBadSettings()
   s = Glass();
   s.StiffStepFraction = std::numeric_limits<double>::quiet_NaN();
   FRACTURE_CHECK(throwsWith(s, box.Tets, "stiff step fraction"));
+  s = Glass();
+  s.ContactSeparationSpeed = -1.0;
+  FRACTURE_CHECK(throwsWith(s, box.Tets, "contact separation speed"));
   std::vector<Id> inverted = box.Tets;
   std::swap(inverted[0], inverted[1]);
   FRACTURE_CHECK(throwsWith(Glass(), inverted, "tet 0 has negative volume"));

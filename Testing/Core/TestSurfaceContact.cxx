@@ -4,7 +4,8 @@
 // its vertices, bounces off it instead of sinking in; the contact search in ranges, run in any
 // order (as threads do), gives the same bits as one loop; a vertex of one piece inside
 // another is found whichever piece's triangles come first, and once a piece breaks, by its
-// parts; pairs updated after splits give the same bits as pairs searched whole.
+// parts; pairs updated after splits give the same bits as pairs searched whole; blocks that
+// overlap from the start part no faster than the contact's separation speed.
 #include "FractureSimulation.h"
 #include "KernelTest.h"
 #include "KuhnBox.h"
@@ -120,6 +121,41 @@ void TestBlocksCollide()
       FRACTURE_CHECK(leftSpeed > 1.5); // without contact they pass through each other
     }
   }
+}
+
+void TestDeepOverlapPartsGently()
+{
+  // Two 4 cm cubes at rest, overlapping by 3 mm (15 % of an edge) from the start, as a split
+  // or a separation can leave two pieces: the contact parts them no faster than
+  // ContactSeparationSpeed (the stiff spring alone throws them apart several times faster,
+  // with energy from nowhere).
+  const fracture_test::KuhnBox box(2, 2, 2, 0.02);
+  const double offset[3] = { 0.037, 0.007, 0.007 };
+  const TwoBlocks blocks(box, offset, 0.0);
+  const Id n = blocks.PerBlock;
+  double parting[2] = { 0.0, 0.0 };
+  for (const double limit : { 1.0, 0.0 })
+  {
+    SimulationSettings s = Stiff();
+    s.ContactSeparationSpeed = limit;
+    FractureSimulation sim(blocks.Points, blocks.Tets, s);
+    while (sim.GetTime() < 0.005)
+    {
+      FRACTURE_CHECK(sim.Step().empty());
+    }
+    double speed = 0.0; // the right block's mean x speed minus the left's
+    for (Id p = 0; p < 2 * n; ++p)
+    {
+      speed += (p < n ? -1.0 : 1.0) * sim.GetVelocities()[3 * p] / n;
+    }
+    parting[limit > 0.0 ? 0 : 1] = speed;
+    std::cout << "overlapping blocks, separation limit " << limit << " m/s: parting at " << speed
+              << " m/s, kinetic energy " << sim.ComputeEnergies().Kinetic << " J" << std::endl;
+  }
+  // The limit holds at the contacts; the blocks' mean speeds also carry their own spring-back
+  // (compressed by the push), hence the margin.
+  FRACTURE_CHECK(parting[0] > 0.1 && parting[0] < 1.25);
+  FRACTURE_CHECK(parting[1] > 4.0 * parting[0]);
 }
 
 void TestBallRestsOnTheGround()
@@ -400,6 +436,7 @@ void TestUpdatedPairsAreTheSame()
 int main()
 {
   TestBlocksCollide();
+  TestDeepOverlapPartsGently();
   TestBallRestsOnTheGround();
   TestBallBetweenVertices();
   TestContactInRangesIsTheSame();
