@@ -230,6 +230,12 @@ vtkIdType vtkBrittleFractureSimulation::GetNumberOfContactPairUpdates() const
   return sim ? static_cast<vtkIdType>(sim->GetContact().GetNumberOfPairUpdates()) : 0;
 }
 
+vtkIdType vtkBrittleFractureSimulation::GetNumberOfPinchedNodes() const
+{
+  const auto& sim = this->Internal->Simulation;
+  return sim ? static_cast<vtkIdType>(sim->GetNumberOfPinchedNodes()) : 0;
+}
+
 int vtkBrittleFractureSimulation::GetNumberOfPhases()
 {
   return fracture::FractureSimulation::NumberOfPhases;

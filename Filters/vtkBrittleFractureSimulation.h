@@ -330,12 +330,14 @@ public:
    * nodes are all fixed do not count): the median and the smallest. The conjugate-
    * gradient iterations of the implicit damping over the run so far, and how often the
    * contact's pair lists were searched whole and updated (after splits, or points moved).
+   * The nodes copied where splits had left pieces joined only at a node or along an edge.
    */
   double GetMedianTetStep() const;
   double GetMinimumTetStep() const;
   vtkIdType GetNumberOfDampingIterations() const;
   vtkIdType GetNumberOfContactPairSearches() const;
   vtkIdType GetNumberOfContactPairUpdates() const;
+  vtkIdType GetNumberOfPinchedNodes() const;
   ///@}
 
   ///@{

@@ -423,6 +423,7 @@ def cmd_simulate(args):
         "damping_iterations": sim.GetNumberOfDampingIterations(),
         "contact_pair_searches": sim.GetNumberOfContactPairSearches(),
         "contact_pair_updates": sim.GetNumberOfContactPairUpdates(),
+        "pinched_nodes": sim.GetNumberOfPinchedNodes(),
         "step_seconds": {sim.GetPhaseName(i): round(sim.GetPhaseSeconds(i), 3)
                          for i in range(sim.GetNumberOfPhases())},
         "softened_tets": sim.GetNumberOfSoftenedTets(),

@@ -28,6 +28,8 @@ def test_glass_scene_short_run(tmp_path, display, baseline_dir, image_check):
     # The cracks' contact: its pair lists searched whole at first, then updated after splits.
     assert summary["contact_pair_searches"] >= 1
     assert summary["contact_pair_updates"] > summary["contact_pair_searches"]
+    # The cracks under the ball leave pieces joined at single nodes, which come apart.
+    assert summary["pinched_nodes"] > 0
     # The run stops at the first step past the end time.
     assert 0.002 <= summary["simulated_time"] < 0.002 + summary["time_step"]
     for name in ("glass.pvd", "glass.png", "glass_below.png", "glass.ogv", "glass.vdb"):
