@@ -942,13 +942,14 @@ int FractureSimulation::Fracture()
 
 void FractureSimulation::SeparatePinchedNodes()
 {
-  // Pieces that splits left joined only at a node, or along an edge, come apart there
-  // (FractureSplit::SeparatePinchedNodes): a single node would otherwise hold them together
-  // for good, as a hinge no crack can open. Where they can be: the points of the split nodes'
-  // tets before and of the tets the splits made, and every copy of those points (the other
-  // sides of older cracks through them). No wait for the crack speed: the crack faces around
-  // such a node are there already, made by splits that delayed their own neighbours; coming
-  // apart is topology, not a new crack (so the crack time stays the splits').
+  // Pieces that splits or removed tets left joined only at a node, or along an edge, come
+  // apart there (FractureSplit::SeparatePinchedNodes): a single node would otherwise hold them
+  // together for good, as a hinge no crack can open. Where they can be: the points of the split
+  // nodes' tets before and of the tets the splits made, those of the removed tets, and every
+  // copy of those points (the other sides of older cracks through them). No wait for the crack
+  // speed: the crack faces around such a node are there already, made by splits that delayed their
+  // own neighbours; coming apart is topology, not a new crack (so the crack time stays the
+  // splits').
   if (this->SplitNeighbourhood.empty())
   {
     return;
@@ -1740,6 +1741,8 @@ void FractureSimulation::RemoveBrokenTets()
   this->UpdateMasses(points);
   this->IncidenceStale = true;
   this->SurfaceStale = true;
+  // A removed bridge can leave a piece hanging on a node: those points are checked too.
+  this->SplitNeighbourhood.insert(this->SplitNeighbourhood.end(), points.begin(), points.end());
 }
 
 const char* FractureSimulation::GetPhaseName(int phase)
@@ -1965,6 +1968,7 @@ std::string FractureSimulation::Step()
 {
   this->PhaseStart = std::chrono::steady_clock::now();
   this->RemoveBrokenTets();
+  this->SeparatePinchedNodes(); // before the forces are gathered
   this->ComputeForces();
   this->EndPhase(ForcePhase);
   if (this->Fracture() > 0)

@@ -292,7 +292,7 @@ private:
   void InitializeState();
   int Fracture();                     // step 3; returns the number of splits
   void SeparatePinchedNodes();        // after the splits of a step (see there)
-  std::vector<Id> SplitNeighbourhood; // the points this step's splits touched
+  std::vector<Id> SplitNeighbourhood; // points the splits or removed tets touched (to check)
   // A node whose separation tensor passes its toughness: by how much, and the crack's normal.
   struct Candidate
   {
