@@ -1309,11 +1309,12 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
   std::vector<double>& sphereForce)
 {
   ContactForces forces(v, mass, fixed, prm, force);
-  // Between pieces and across cracks. Each contact's spring is set for the step on its own,
-  // but a node may take part in several (a small piece's node under the vertices of a large
-  // one, or inside several triangles), and their springs and friction add up past the step's
-  // limit: a loose chip then gains energy from every step. So a contact takes the share
-  // 1 / (the most contacts any of its nodes takes part in) of its reduced mass.
+  // Between pieces and across cracks. Each contact's spring, and its limit on the parting
+  // speed, is set for one contact, but a node may take part in several (a small piece's node
+  // under the vertices of a large one, or inside several triangles), where they add up: two
+  // blocks overlapping from the start then part half again faster than the limit. So a
+  // contact takes the share 1 / (the most contacts any of its nodes takes part in) of its
+  // reduced mass.
   if (prm.BetweenPieces)
   {
     struct Hit
