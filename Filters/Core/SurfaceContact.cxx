@@ -519,8 +519,8 @@ std::vector<SurfaceContact::BoxedFace> SurfaceContact::GrownBoxes(
 }
 
 // Appends to pairs the triangles of tree whose box holds point p, that accept takes, that are
-// not p's own piece's to skip (SkippedBy) nor hold its canonical point, and whose plane it is
-// near (it and they may move by grow together before the next build).
+// not p's own piece's to skip (SkippedBy) nor, in its own piece, hold its canonical point, and
+// whose plane it is near (it and they may move by grow together before the next build).
 template <typename Accept>
 void SurfaceContact::NearFaces(const BoxTree& tree, const std::vector<double>& x, Id p, double grow,
   Accept&& accept, std::vector<Id>& pairs) const
@@ -537,9 +537,13 @@ void SurfaceContact::NearFaces(const BoxTree& tree, const std::vector<double>& x
       {
         return;
       }
+      // A tet holding p's canonical point (p's own, or its twin's across a crack) is skipped
+      // while the crack has not cut the two sides apart (one piece: the faces around the
+      // crack's front touch); once it has, twins meet like any other points.
       const Id* v = &this->Faces[3 * face];
-      if (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c || this->Canonical[v[2]] == c ||
-        this->Canonical[this->Opposite[face]] == c)
+      if (this->FaceFragment[face] == this->PointFragment[p] &&
+        (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c || this->Canonical[v[2]] == c ||
+          this->Canonical[this->Opposite[face]] == c))
       {
         return;
       }
@@ -891,8 +895,8 @@ void SurfaceContact::FindCandidates(
   const Id p = this->Points[i];
   const V3 xp = Load(x, p);
   candidates.clear();
-  // The listing left out the triangles of p's own tets and of the tet of its other side
-  // across a crack (NearFaces): every pair is one to test.
+  // The listing left out the triangles of p's own tets and, within its piece, of the tet of
+  // its other side across a crack (NearFaces): every pair is one to test.
   for (Id k = this->PairStart[i]; k < this->PairStart[i + 1]; ++k)
   {
     const Id face = this->PairFaces[k];

@@ -64,7 +64,8 @@ public:
 
   // The surface: boundary triangles (3 ids each, outward), the fourth vertex of the tet behind
   // each, and the canonical point of every point (the two sides of a crack share theirs: a
-  // vertex never pushes a tet that holds its own canonical point).
+  // vertex does not push a tet of its own piece that holds its canonical point, but meets
+  // those of other pieces).
   // faceFragment: the fragment of each triangle's tet; pointFragment: of each point; isCrack:
   // whether a triangle is a crack face. A piece's vertices meet no triangle of their own piece
   // but a crack face whose other side is that piece too (a crack not yet through).

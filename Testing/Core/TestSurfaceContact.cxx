@@ -393,6 +393,32 @@ void TestCrackSidesMeet()
   FRACTURE_CHECK(outer.DeepestPenetration(x) == 0.0);
 }
 
+void TestTwinsMeetAcrossPieces()
+{
+  // The same two tets across a crack, A's vertex 0 (the twin of B's 4) pushed 5 cm up into B:
+  // while the crack has not cut them apart (one piece) a vertex skips the tets holding its
+  // twin, since the faces around a crack's front touch; once A and B are two pieces, it meets
+  // them like any other (else cut pieces pass into each other around their former shared
+  // points: the walls' frames had vertices an edge deep there).
+  const std::vector<double> x = { 0.3, 0.3, 0.05, 1, 0, 0, 0, 1, 0, 0.2, 0.2, -1.0, //
+    0, 0, 0, 1, 0, 0, 0, 1, 0, 0.2, 0.2, 1.0 };
+  const std::vector<Id> faces = { 0, 1, 2, 0, 2, 3, 2, 1, 3, 0, 3, 1, //
+    4, 6, 5, 4, 5, 7, 5, 6, 7, 4, 7, 6 };
+  const std::vector<Id> opposite = { 3, 1, 0, 2, 7, 6, 4, 5 };
+  const std::vector<char> isCrack = { 1, 0, 0, 0, 1, 0, 0, 0 };
+  const std::vector<Id> canonical = { 0, 1, 2, 3, 0, 1, 2, 7 };
+  for (const Id pieceOfB : { 0, 1 })
+  {
+    fracture::SurfaceContact contact;
+    contact.SetSurface(faces, opposite, { 0, 0, 0, 0, pieceOfB, pieceOfB, pieceOfB, pieceOfB },
+      isCrack, { 0, 0, 0, 0, pieceOfB, pieceOfB, pieceOfB, pieceOfB }, canonical, x);
+    const double depth = contact.DeepestPenetration(x);
+    std::cout << "twins, " << (pieceOfB ? "two pieces" : "one piece") << ": deepest " << depth
+              << " m" << std::endl;
+    FRACTURE_CHECK(pieceOfB ? std::abs(depth - 0.05) < 1e-12 : depth == 0.0);
+  }
+}
+
 // The contact's pairs updated where splits changed the surface give the same bits as pairs
 // searched whole after every split.
 void TestUpdatedPairsAreTheSame()
@@ -437,6 +463,7 @@ int main()
 {
   TestBlocksCollide();
   TestDeepOverlapPartsGently();
+  TestTwinsMeetAcrossPieces();
   TestBallRestsOnTheGround();
   TestBallBetweenVertices();
   TestContactInRangesIsTheSame();
