@@ -363,56 +363,52 @@ void TestMovedPieceMeetsAStillOne()
   CheckSecondListing("moved piece", TwoTetSurface(0, apart), lifted, nullptr, PokedTets);
 }
 
+// Tet A (0, 2, 1, 3) under the triangle z = 0 and tet B (4, 5, 6, 7) over it, across a crack
+// (4, 5, 6 are the other side of 0, 1, 2), at the positions x, B in A's piece (0) or in
+// another (1): the deepest penetration.
+double CrackPairDepth(const std::vector<double>& x, Id pieceOfB, bool crack = true)
+{
+  const std::vector<Id> faces = { 0, 1, 2, 0, 2, 3, 2, 1, 3, 0, 3, 1, //
+    4, 6, 5, 4, 5, 7, 5, 6, 7, 4, 7, 6 };
+  const std::vector<Id> opposite = { 3, 1, 0, 2, 7, 6, 4, 5 };
+  const std::vector<char> isCrack = { crack, 0, 0, 0, crack, 0, 0, 0 };
+  const std::vector<Id> canonical = { 0, 1, 2, 3, 0, 1, 2, 7 };
+  const std::vector<Id> pieces = { 0, 0, 0, 0, pieceOfB, pieceOfB, pieceOfB, pieceOfB };
+  fracture::SurfaceContact contact;
+  contact.SetSurface(faces, opposite, pieces, isCrack, pieces, canonical, x);
+  return contact.DeepestPenetration(x);
+}
+
 // The two sides of a crack within one piece (not yet through) meet, as those of two pieces
 // do; a piece's own outer triangles are never searched for its own points.
 void TestCrackSidesMeet()
 {
-  // Tet A (0, 2, 1, 3) under the triangle z = 0, tet B (4, 5, 6, 7) over it; 4, 5, 6 are the
-  // other side of the crack at 0, 1, 2. A's apex has been pushed 5 cm up into B.
+  // A's apex pushed 5 cm up into B.
   const std::vector<double> x = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0.2, 0.2, 0.05, //
     0, 0, 0, 1, 0, 0, 0, 1, 0, 0.2, 0.2, 1.0 };
-  const std::vector<Id> faces = { 0, 1, 2, 0, 2, 3, 2, 1, 3, 0, 3, 1, //
-    4, 6, 5, 4, 5, 7, 5, 6, 7, 4, 7, 6 };
-  const std::vector<Id> opposite = { 3, 1, 0, 2, 7, 6, 4, 5 };
-  const std::vector<char> isCrack = { 1, 0, 0, 0, 1, 0, 0, 0 };
-  const std::vector<Id> canonical = { 0, 1, 2, 3, 0, 1, 2, 7 };
   for (const Id pieceOfB : { 0, 1 })
   {
-    fracture::SurfaceContact contact;
-    contact.SetSurface(faces, opposite, { 0, 0, 0, 0, pieceOfB, pieceOfB, pieceOfB, pieceOfB },
-      isCrack, { 0, 0, 0, 0, pieceOfB, pieceOfB, pieceOfB, pieceOfB }, canonical, x);
-    const double depth = contact.DeepestPenetration(x);
+    const double depth = CrackPairDepth(x, pieceOfB);
     std::cout << "crack sides, " << (pieceOfB ? "two pieces" : "one piece") << ": deepest " << depth
               << " m" << std::endl;
     FRACTURE_CHECK(std::abs(depth - 0.05) < 1e-12);
   }
   // Without the crack (the same triangles as one piece's outer surface), nothing to meet.
-  fracture::SurfaceContact outer;
-  outer.SetSurface(faces, opposite, std::vector<Id>(8, 0), std::vector<char>(8, 0),
-    std::vector<Id>(8, 0), canonical, x);
-  FRACTURE_CHECK(outer.DeepestPenetration(x) == 0.0);
+  FRACTURE_CHECK(CrackPairDepth(x, 0, false) == 0.0);
 }
 
 void TestTwinsMeetAcrossPieces()
 {
-  // The same two tets across a crack, A's vertex 0 (the twin of B's 4) pushed 5 cm up into B:
-  // while the crack has not cut them apart (one piece) a vertex skips the tets holding its
-  // twin, since the faces around a crack's front touch; once A and B are two pieces, it meets
-  // them like any other (else cut pieces pass into each other around their former shared
-  // points: the walls' frames had vertices an edge deep there).
+  // The same two tets, A's vertex 0 (the twin of B's 4) pushed 5 cm up into B: while the crack
+  // has not cut them apart (one piece) a vertex skips the tets holding its twin, since the
+  // faces around a crack's front touch; once A and B are two pieces, it meets them like any
+  // other (else cut pieces pass into each other around their former shared points: the walls'
+  // frames had vertices an edge deep there).
   const std::vector<double> x = { 0.3, 0.3, 0.05, 1, 0, 0, 0, 1, 0, 0.2, 0.2, -1.0, //
     0, 0, 0, 1, 0, 0, 0, 1, 0, 0.2, 0.2, 1.0 };
-  const std::vector<Id> faces = { 0, 1, 2, 0, 2, 3, 2, 1, 3, 0, 3, 1, //
-    4, 6, 5, 4, 5, 7, 5, 6, 7, 4, 7, 6 };
-  const std::vector<Id> opposite = { 3, 1, 0, 2, 7, 6, 4, 5 };
-  const std::vector<char> isCrack = { 1, 0, 0, 0, 1, 0, 0, 0 };
-  const std::vector<Id> canonical = { 0, 1, 2, 3, 0, 1, 2, 7 };
   for (const Id pieceOfB : { 0, 1 })
   {
-    fracture::SurfaceContact contact;
-    contact.SetSurface(faces, opposite, { 0, 0, 0, 0, pieceOfB, pieceOfB, pieceOfB, pieceOfB },
-      isCrack, { 0, 0, 0, 0, pieceOfB, pieceOfB, pieceOfB, pieceOfB }, canonical, x);
-    const double depth = contact.DeepestPenetration(x);
+    const double depth = CrackPairDepth(x, pieceOfB);
     std::cout << "twins, " << (pieceOfB ? "two pieces" : "one piece") << ": deepest " << depth
               << " m" << std::endl;
     FRACTURE_CHECK(pieceOfB ? std::abs(depth - 0.05) < 1e-12 : depth == 0.0);
