@@ -950,17 +950,17 @@ void FractureSimulation::SeparatePinchedNodes()
   // speed: the crack faces around such a node are there already, made by splits that delayed their
   // own neighbours; coming apart is topology, not a new crack (so the crack time stays the
   // splits').
-  if (this->SplitNeighbourhood.empty())
+  if (this->PinchCandidates.empty())
   {
     return;
   }
   std::vector<Id> nodes;
-  for (Id p : this->SplitNeighbourhood)
+  for (Id p : this->PinchCandidates)
   {
     const std::vector<Id>& copies = this->Mesh.GetCopies(this->Mesh.GetCanonical(p));
     nodes.insert(nodes.end(), copies.begin(), copies.end());
   }
-  this->SplitNeighbourhood.clear();
+  this->PinchCandidates.clear();
   std::sort(nodes.begin(), nodes.end());
   nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
   const Id before = this->Mesh.GetNumberOfPoints();
@@ -1028,7 +1028,7 @@ bool FractureSimulation::SplitNode(const Candidate& c, std::vector<char>& touche
   std::sort(affected.begin(), affected.end());
   affected.erase(std::unique(affected.begin(), affected.end()), affected.end());
   this->UpdateMasses(affected);
-  this->SplitNeighbourhood.insert(this->SplitNeighbourhood.end(), affected.begin(), affected.end());
+  this->PinchCandidates.insert(this->PinchCandidates.end(), affected.begin(), affected.end());
   const double* X = this->Mesh.GetMaterialPoints().data();
   const double* origin = X + 3 * c.Node;
   for (Id p : affected)
@@ -1742,7 +1742,7 @@ void FractureSimulation::RemoveBrokenTets()
   this->IncidenceStale = true;
   this->SurfaceStale = true;
   // A removed bridge can leave a piece hanging on a node: those points are checked too.
-  this->SplitNeighbourhood.insert(this->SplitNeighbourhood.end(), points.begin(), points.end());
+  this->PinchCandidates.insert(this->PinchCandidates.end(), points.begin(), points.end());
 }
 
 const char* FractureSimulation::GetPhaseName(int phase)

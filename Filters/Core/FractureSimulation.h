@@ -290,9 +290,9 @@ private:
   static void ValidateSettings(const SimulationSettings& settings);
   void ScanMaterials();
   void InitializeState();
-  int Fracture();                     // step 3; returns the number of splits
-  void SeparatePinchedNodes();        // after the splits of a step (see there)
-  std::vector<Id> SplitNeighbourhood; // points the splits or removed tets touched (to check)
+  int Fracture();                  // step 3; returns the number of splits
+  void SeparatePinchedNodes();     // after removed tets and after splits (see there)
+  std::vector<Id> PinchCandidates; // points the splits or removed tets touched (to check)
   // A node whose separation tensor passes its toughness: by how much, and the crack's normal.
   struct Candidate
   {
