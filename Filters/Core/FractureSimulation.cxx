@@ -1114,7 +1114,7 @@ void FractureSimulation::RefreshSurface()
     canonical[p] = this->Mesh.GetCanonical(p);
   }
   this->Contact.SetSurface(std::move(faces), std::move(opposite), std::move(faceFragment), isCrack,
-    std::move(pointFragment), canonical, this->Mesh.GetWorldPoints());
+    std::move(pointFragment), canonical, this->Mesh.GetTets(), this->Mesh.GetWorldPoints());
   this->SurfaceStale = false;
 }
 
@@ -1142,7 +1142,7 @@ void FractureSimulation::ComputeContact(std::vector<Vector3>& sphereForce)
   parameters.TimeStep = this->Dt;
   this->SphereForce.assign(3 * s.Spheres.size(), 0.0);
   this->Contact.AddForces(this->Mesh.GetWorldPoints(), this->Velocity, this->Mass, this->Fixed,
-    s.Spheres, parameters, this->ContactForce, this->SphereForce);
+    this->Force, s.Spheres, parameters, this->ContactForce, this->SphereForce);
   for (std::size_t i = 0; i < s.Spheres.size(); ++i)
   {
     sphereForce[i] = Vector3(&this->SphereForce[3 * i]);

@@ -177,6 +177,20 @@ bool InsideTet(const V3& q, const V3& a, const V3& b, const V3& c, const V3& o, 
   return inside;
 }
 
+// Whether q is inside the tet (a, b, c, o) of either orientation: barycentric weights of at
+// least -1e-9.
+bool InsideWholeTet(const V3& q, const V3& a, const V3& b, const V3& c, const V3& o)
+{
+  const auto volume = [](const V3& p0, const V3& p1, const V3& p2, const V3& p3)
+  { return Dot(Cross(p1 - p0, p2 - p0), p3 - p0); };
+  const double whole = volume(a, b, c, o);
+  const double tolerance = -1e-9 * std::abs(whole);
+  const double sign = whole >= 0.0 ? 1.0 : -1.0;
+  return whole != 0.0 && sign * volume(q, b, c, o) >= tolerance &&
+    sign * volume(a, q, c, o) >= tolerance && sign * volume(a, b, q, o) >= tolerance &&
+    sign * volume(a, b, c, q) >= tolerance;
+}
+
 // Runs collect(begin, end, result) over the ranges of [0, count) that parallelFor makes,
 // each range into a result of its own, then visit(result) for every range in the order of
 // their beginnings: whatever the threads and the order they ran in, visit sees the same
@@ -265,7 +279,7 @@ std::vector<Id> SkippingFragments(const std::vector<Id>& faces, const std::vecto
 
 void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
   std::vector<Id> faceFragment, const std::vector<char>& isCrack, std::vector<Id> pointFragment,
-  const std::vector<Id>& canonical, const std::vector<double>& x)
+  const std::vector<Id>& canonical, const std::vector<Id>& tets, const std::vector<double>& x)
 {
   if (this->Listed)
   {
@@ -326,6 +340,23 @@ void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
   }
   this->Referenced.resize(n, 0);
   this->Reference.resize(3 * n, 0.0);
+  // The tets around every surface point (CSR).
+  this->Tets = tets;
+  this->StarStart.assign(n + 1, 0);
+  for (const Id p : tets)
+  {
+    this->StarStart[p + 1] += onSurface[p];
+  }
+  std::partial_sum(this->StarStart.begin(), this->StarStart.end(), this->StarStart.begin());
+  this->StarTets.resize(this->StarStart[n]);
+  std::vector<Id> filled(this->StarStart.begin(), this->StarStart.end() - 1);
+  for (std::size_t k = 0; k < tets.size(); ++k)
+  {
+    if (onSurface[tets[k]])
+    {
+      this->StarTets[filled[tets[k]]++] = static_cast<Id>(k / 4);
+    }
+  }
 }
 
 void SurfaceContact::BoxTree::Build(std::vector<BoxedFace> boxed)
@@ -526,7 +557,6 @@ void SurfaceContact::NearFaces(const BoxTree& tree, const std::vector<double>& x
   Accept&& accept, std::vector<Id>& pairs) const
 {
   const V3 xp = Load(x, p);
-  const Id c = this->Canonical[p];
   const double q[3] = { xp.X, xp.Y, xp.Z };
   tree.Visit(q, this->PointFragment[p],
     [&](Id face)
@@ -537,13 +567,9 @@ void SurfaceContact::NearFaces(const BoxTree& tree, const std::vector<double>& x
       {
         return;
       }
-      // A tet holding p's canonical point (p's own, or its twin's across a crack) is skipped
-      // while the crack has not cut the two sides apart (one piece: the faces around the
-      // crack's front touch); once it has, twins meet like any other points.
       const Id* v = &this->Faces[3 * face];
-      if (this->FaceFragment[face] == this->PointFragment[p] &&
-        (this->Canonical[v[0]] == c || this->Canonical[v[1]] == c || this->Canonical[v[2]] == c ||
-          this->Canonical[this->Opposite[face]] == c))
+      const Id tet[4] = { v[0], v[1], v[2], this->Opposite[face] };
+      if (this->Skips(p, tet, this->FaceFragment[face]))
       {
         return;
       }
@@ -889,8 +915,8 @@ void SurfaceContact::ComputePlanes(const std::vector<double>& x)
 
 // The candidates of surface point i (in the order of its pairs): the pairs the last build
 // found, the point behind (not too deep, touching excluded) and over the triangle.
-void SurfaceContact::FindCandidates(
-  const std::vector<double>& x, Id i, double touching, std::vector<Candidate>& candidates) const
+void SurfaceContact::FindCandidates(const std::vector<double>& x, Id i, double touching,
+  std::vector<Candidate>& candidates, std::vector<Id>& corners) const
 {
   const Id p = this->Points[i];
   const V3 xp = Load(x, p);
@@ -921,6 +947,40 @@ void SurfaceContact::FindCandidates(
     candidate.Holds = InsideTet(
       xp, frame.A, Load(x, v[1]), Load(x, v[2]), Load(x, this->Opposite[face]), this->SmallEdge);
     candidates.push_back(candidate);
+  }
+  // A point may enter another piece through a tet that touches that piece's surface only at a
+  // corner or an edge (a chip's apex slipping past its twin into the tets around it), which no
+  // triangle has behind it: then the tets around the corners of the triangles it is behind and
+  // over decide.
+  if (std::any_of(candidates.begin(), candidates.end(), [](const Candidate& k) { return k.Holds; }))
+  {
+    return;
+  }
+  // The shallowest candidate first (equals keep their order); each corner's tets once.
+  std::stable_sort(candidates.begin(), candidates.end(),
+    [](const Candidate& a, const Candidate& b) { return a.Depth < b.Depth; });
+  corners.clear();
+  for (Candidate* k = candidates.data(); k != candidates.data() + candidates.size(); ++k)
+  {
+    for (int corner = 0; corner < 3; ++corner)
+    {
+      const Id v = this->Faces[3 * k->Face + corner];
+      if (std::find(corners.begin(), corners.end(), v) != corners.end())
+      {
+        continue;
+      }
+      corners.push_back(v);
+      for (Id j = this->StarStart[v]; j < this->StarStart[v + 1]; ++j)
+      {
+        const Id* t = &this->Tets[4 * this->StarTets[j]];
+        if (!this->Skips(p, t, this->FaceFragment[k->Face]) &&
+          InsideWholeTet(xp, Load(x, t[0]), Load(x, t[1]), Load(x, t[2]), Load(x, t[3])))
+        {
+          k->Holds = true;
+          return;
+        }
+      }
+    }
   }
 }
 
@@ -981,11 +1041,12 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
     [&](Id first, Id last, Hits& hits)
     {
       std::vector<Candidate> candidates;
+      std::vector<Id> corners;
       for (Id i = first; i < last; ++i)
       {
         // Candidates: the pairs the last build found, p behind (not too deep) and over the
         // triangle; the gate: one whose tet holds p.
-        this->FindCandidates(x, i, touching, candidates);
+        this->FindCandidates(x, i, touching, candidates, corners);
         const Candidate* gate = Gate(candidates);
         if (!gate)
         {
@@ -1021,9 +1082,10 @@ class ContactForces
 {
 public:
   ContactForces(const std::vector<double>& v, const std::vector<double>& mass,
-    const std::vector<char>& fixed, const SurfaceContact::Parameters& prm,
-    std::vector<double>& force)
+    const std::vector<char>& fixed, const std::vector<double>& otherForce,
+    const SurfaceContact::Parameters& prm, std::vector<double>& force)
     : V(v)
+    , OtherForce(otherForce)
     , Mass(mass)
     , Fixed(fixed)
     , Prm(prm)
@@ -1063,6 +1125,20 @@ public:
     return velocity;
   }
 
+  // The velocity there at the step's end under the other forces alone.
+  V3 VelocityAfter(const Id* ids, const double* w, int count, double dt) const
+  {
+    V3 velocity = this->Velocity(ids, w, count);
+    for (int k = 0; k < count; ++k)
+    {
+      if (this->Movable(ids[k]))
+      {
+        velocity = velocity + (w[k] * dt / this->Mass[ids[k]]) * Load(this->OtherForce, ids[k]);
+      }
+    }
+    return velocity;
+  }
+
   // A force f at the point with weights w over `ids` (count of them), f's opposite on the
   // other body: the shares of fixed or massless points are dropped.
   void Spread(const Id* ids, const double* w, int count, const V3& f)
@@ -1078,9 +1154,12 @@ public:
 
   // Penalty spring, damper and Coulomb friction between two bodies at one contact: mass is
   // the reduced mass there, depth > 0, n from the second body to the first, relative the
-  // first's velocity minus the second's. Returns the force on the first.
+  // first's velocity minus the second's. Returns the force on the first. With a separation
+  // speed, the push is at most what brings the sides' normal speed to it within the step, from
+  // the normal speed (relativeAfter) that the other forces alone would give them then: a
+  // piece driving a vertex into another by its own elastic force is held.
   V3 Penalty(double m, double depth, const V3& n, const V3& relative, bool damped,
-    double separationSpeed = 0.0) const
+    double separationSpeed = 0.0, const V3& relativeAfter = V3{ 0, 0, 0 }) const
   {
     const SurfaceContact::Parameters& prm = this->Prm;
     const double normalSpeed = Dot(relative, n);
@@ -1088,8 +1167,8 @@ public:
       m * std::max(0.0, prm.Stiffness * depth - (damped ? prm.Damping * normalSpeed : 0.0));
     if (separationSpeed > 0.0 && prm.TimeStep > 0.0)
     {
-      // At most what brings the sides' normal speed to separationSpeed within the step.
-      push = std::min(push, m * std::max(0.0, separationSpeed - normalSpeed) / prm.TimeStep);
+      push =
+        std::min(push, m * std::max(0.0, separationSpeed - Dot(relativeAfter, n)) / prm.TimeStep);
     }
     V3 f = push * n;
     const V3 tangential = relative - normalSpeed * n;
@@ -1116,8 +1195,10 @@ public:
     {
       return;
     }
-    const V3 f =
-      this->Penalty(m, depth, n, Load(this->V, p) - faceVelocity, true, this->Prm.SeparationSpeed);
+    const double dt = this->Prm.TimeStep;
+    const V3 after = this->VelocityAfter(&p, &one, 1, dt) - this->VelocityAfter(ids, w, 3, dt);
+    const V3 f = this->Penalty(
+      m, depth, n, Load(this->V, p) - faceVelocity, true, this->Prm.SeparationSpeed, after);
     if (this->Movable(p))
     {
       Add(this->Force, p, f);
@@ -1127,6 +1208,7 @@ public:
 
 private:
   const std::vector<double>& V;
+  const std::vector<double>& OtherForce;
   const std::vector<double>& Mass;
   const std::vector<char>& Fixed;
   const SurfaceContact::Parameters& Prm;
@@ -1309,10 +1391,10 @@ private:
 
 void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<double>& v,
   const std::vector<double>& mass, const std::vector<char>& fixed,
-  const std::vector<RigidSphere>& spheres, const Parameters& prm, std::vector<double>& force,
-  std::vector<double>& sphereForce)
+  const std::vector<double>& otherForce, const std::vector<RigidSphere>& spheres,
+  const Parameters& prm, std::vector<double>& force, std::vector<double>& sphereForce)
 {
-  ContactForces forces(v, mass, fixed, prm, force);
+  ContactForces forces(v, mass, fixed, otherForce, prm, force);
   // Between pieces and across cracks. Each contact's spring, and its limit on the parting
   // speed, is set for one contact, but a node may take part in several (a small piece's node
   // under the vertices of a large one, or inside several triangles), where they add up: two

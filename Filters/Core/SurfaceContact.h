@@ -58,7 +58,8 @@ public:
     double Friction = 0.5;     // Coulomb coefficient
     double TimeStep = 0.0;     // friction takes at most the relative tangential speed
     bool BetweenPieces = true; // off: the spheres only
-    // Between pieces: the push never makes two sides part faster than this (0: no limit).
+    // Between pieces: the push never makes two sides part faster than this (0: no limit),
+    // with the other forces on their nodes.
     double SeparationSpeed = 0.0;
   };
 
@@ -68,17 +69,21 @@ public:
   // those of other pieces).
   // faceFragment: the fragment of each triangle's tet; pointFragment: of each point; isCrack:
   // whether a triangle is a crack face. A piece's vertices meet no triangle of their own piece
-  // but a crack face whose other side is that piece too (a crack not yet through).
+  // but a crack face whose other side is that piece too (a crack not yet through). tets: the
+  // mesh's tets (4 ids each), whose stars around the surface points tell whether a vertex has
+  // entered another piece where no triangle has the tet it is in behind it.
   void SetSurface(std::vector<Id> faces, std::vector<Id> opposite, std::vector<Id> faceFragment,
     const std::vector<char>& isCrack, std::vector<Id> pointFragment,
-    const std::vector<Id>& canonical, const std::vector<double>& x);
+    const std::vector<Id>& canonical, const std::vector<Id>& tets, const std::vector<double>& x);
 
   // Adds the contact forces to force (3 per point) and, per sphere, the force on it to
   // sphereForce (3 each). Points that are fixed or massless take no force themselves.
+  // otherForce: the other forces on the points this step (elastic; 3 per point), which the
+  // limit on the parting speed takes into account.
   void AddForces(const std::vector<double>& x, const std::vector<double>& v,
     const std::vector<double>& mass, const std::vector<char>& fixed,
-    const std::vector<RigidSphere>& spheres, const Parameters& p, std::vector<double>& force,
-    std::vector<double>& sphereForce);
+    const std::vector<double>& otherForce, const std::vector<RigidSphere>& spheres,
+    const Parameters& p, std::vector<double>& force, std::vector<double>& sphereForce);
 
   // The deepest penetration of a surface vertex into another fragment's triangle right now
   // (0 if none; within the tracked depth), for the frames' checks.
@@ -106,8 +111,20 @@ private:
   }
   template <typename F>
   void ForEachPenetration(const std::vector<double>& x, F&& f);
+  // Whether point p skips the tet (4 ids) of piece `piece`: its own tets, and within its piece
+  // those holding its canonical point (its twin's across a crack not yet through, whose faces
+  // around the front touch); once the crack has cut the two sides apart, twins meet like any
+  // other points.
+  bool Skips(Id p, const Id* tet, Id piece) const
+  {
+    const Id c = this->Canonical[p];
+    return piece == this->PointFragment[p] &&
+      (this->Canonical[tet[0]] == c || this->Canonical[tet[1]] == c ||
+        this->Canonical[tet[2]] == c || this->Canonical[tet[3]] == c);
+  }
 
   std::vector<Id> Faces, Opposite, FaceFragment, PointFragment, Points, Canonical, Edges;
+  std::vector<Id> Tets, StarStart, StarTets; // the mesh's tets; per surface point, its tets
   std::vector<Id> SkippedBy;        // per triangle: the fragment whose points skip it, or -1
   std::vector<int> ContactsPerNode; // AddForces' count, kept to spare the allocation
   // Per triangle, per pass: unit normal, offset, tracked depth and the frame its barycentric
@@ -174,8 +191,8 @@ private:
   // The steps of ForEachPenetration (see there); a Candidate is defined in the .cxx.
   struct Candidate;
   void ComputePlanes(const std::vector<double>& x);
-  void FindCandidates(
-    const std::vector<double>& x, Id i, double touching, std::vector<Candidate>& candidates) const;
+  void FindCandidates(const std::vector<double>& x, Id i, double touching,
+    std::vector<Candidate>& candidates, std::vector<Id>& corners) const;
   static const Candidate* Gate(const std::vector<Candidate>& candidates);
   const Candidate* NearestOfPiece(
     Id p, const Candidate* gate, const std::vector<Candidate>& candidates) const;

@@ -4,8 +4,9 @@
 // its vertices, bounces off it instead of sinking in; the contact search in ranges, run in any
 // order (as threads do), gives the same bits as one loop; a vertex of one piece inside
 // another is found whichever piece's triangles come first, and once a piece breaks, by its
-// parts; pairs updated after splits give the same bits as pairs searched whole; blocks that
-// overlap from the start part no faster than the contact's separation speed.
+// parts, and also where it entered through a tet with no face on the surface; pairs updated
+// after splits give the same bits as pairs searched whole; blocks that overlap from the start
+// part no faster than the contact's separation speed.
 #include "FractureSimulation.h"
 #include "KernelTest.h"
 #include "KuhnBox.h"
@@ -153,8 +154,9 @@ void TestDeepOverlapPartsGently()
               << " m/s, kinetic energy " << sim.ComputeEnergies().Kinetic << " J" << std::endl;
   }
   // The limit holds at the contacts; the blocks' mean speeds also carry their own spring-back
-  // (compressed by the push), hence the margin.
-  FRACTURE_CHECK(parting[0] > 0.1 && parting[0] < 1.25);
+  // (compressed by the push, which the limit lets hold what that compression drives into the
+  // contact), hence the margin.
+  FRACTURE_CHECK(parting[0] > 0.1 && parting[0] < 1.5);
   FRACTURE_CHECK(parting[1] > 4.0 * parting[0]);
 }
 
@@ -283,7 +285,8 @@ struct TwoTetSurface
   void SetOn(fracture::SurfaceContact& contact) const
   {
     contact.SetSurface(this->Faces, this->Opposite, this->FaceFragment,
-      std::vector<char>(this->Opposite.size(), 0), this->PointFragment, PokedCanonical, PokedTets);
+      std::vector<char>(this->Opposite.size(), 0), this->PointFragment, PokedCanonical,
+      { 0, 1, 2, 3, 4, 5, 6, 7 }, PokedTets);
   }
 };
 
@@ -303,7 +306,7 @@ void TestEveryPieceIsSearched()
     p.Stiffness = 1.0;
     std::vector<double> force(x.size(), 0.0), sphereForce;
     contact.AddForces(x, std::vector<double>(x.size(), 0.0), std::vector<double>(8, 1.0),
-      std::vector<char>(8, 0), {}, p, force, sphereForce);
+      std::vector<char>(8, 0), std::vector<double>(x.size(), 0.0), {}, p, force, sphereForce);
     std::cout << "piece " << first << "'s triangles first: deepest " << depth
               << " m, force on the apex " << force[3 * 3 + 2] << std::endl;
     FRACTURE_CHECK(std::abs(depth - 0.05) < 1e-12);
@@ -315,6 +318,34 @@ void TestEveryPieceIsSearched()
     }
     FRACTURE_CHECK(std::abs(total) < 1e-12 * std::abs(force[3 * 3 + 2]));
   }
+}
+
+// The limit on the parting speed counts the other forces on the nodes: a vertex that its own
+// piece drives into another (the glass's sectors springing back into the rim, through a few
+// vertices) is held by as much more push as that force gives in a step; capped at the contact
+// alone, such vertices sank a third of an edge deep.
+void TestPartingLimitHoldsADrivenVertex()
+{
+  const std::vector<double>& x = PokedTets;
+  const Id apart[2] = { 0, 1 };
+  fracture::SurfaceContact contact;
+  TwoTetSurface(0, apart).SetOn(contact);
+  fracture::SurfaceContact::Parameters p;
+  p.Stiffness = 1e12; // the limit, not the spring, sets the push
+  p.SeparationSpeed = 1.0;
+  p.TimeStep = 1e-3;
+  double push[2];
+  for (const int driven : { 0, 1 })
+  {
+    std::vector<double> other(x.size(), 0.0), force(x.size(), 0.0), sphereForce;
+    other[3 * 3 + 2] = driven ? 1000.0 : 0.0; // up into tet 1: 1 m/s more per step
+    contact.AddForces(x, std::vector<double>(x.size(), 0.0), std::vector<double>(8, 1.0),
+      std::vector<char>(8, 0), other, {}, p, force, sphereForce);
+    push[driven] = -force[3 * 3 + 2];
+  }
+  std::cout << "parting limit: push on the apex " << push[0] << " N, driven in by 1 kN " << push[1]
+            << " N" << std::endl;
+  FRACTURE_CHECK(push[0] > 0.0 && std::abs(push[1] / push[0] - 2.0) < 1e-12);
 }
 
 // Listed first for surface `before` at positions x0, where nothing meets, then at x1 (for
@@ -375,7 +406,8 @@ double CrackPairDepth(const std::vector<double>& x, Id pieceOfB, bool crack = tr
   const std::vector<Id> canonical = { 0, 1, 2, 3, 0, 1, 2, 7 };
   const std::vector<Id> pieces = { 0, 0, 0, 0, pieceOfB, pieceOfB, pieceOfB, pieceOfB };
   fracture::SurfaceContact contact;
-  contact.SetSurface(faces, opposite, pieces, isCrack, pieces, canonical, x);
+  contact.SetSurface(
+    faces, opposite, pieces, isCrack, pieces, canonical, { 0, 2, 1, 3, 4, 5, 6, 7 }, x);
   return contact.DeepestPenetration(x);
 }
 
@@ -413,6 +445,39 @@ void TestTwinsMeetAcrossPieces()
               << " m" << std::endl;
     FRACTURE_CHECK(pieceOfB ? std::abs(depth - 0.05) < 1e-12 : depth == 0.0);
   }
+}
+
+// A vertex may enter another piece through a tet that has no face on that piece's surface: a
+// chip's apex 1 cm inside the corner of a cube cut into five tets lies in the middle tet, which
+// touches the cube's surface only at its corners and edges (as a chip's apex slips past its
+// twin into the tets around it: the glass's chips sank into the slab at 7 m/s, unseen). It is
+// found, and pushed out.
+void TestVertexEntersAtACorner()
+{
+  const double inside = 0.01;
+  std::vector<double> x;
+  for (int k = 0; k < 8; ++k)
+  {
+    x.insert(x.end(), { double(k & 1), double((k >> 1) & 1), double((k >> 2) & 1) });
+  }
+  // The chip reaches in from x < 0 (no corner of the cube inside it).
+  x.insert(x.end(), { inside, inside, inside, -1, 0.05, 0.3, -1, 0.3, 0.05, -1, 0.3, 0.3 });
+  const std::vector<Id> tets = { 0, 5, 3, 6, 1, 3, 0, 5, 2, 6, 0, 3, 4, 5, 0, 6, 7, 6, 3, 5, //
+    8, 9, 11, 10 };
+  FractureSimulation sim(x, tets, Stiff());
+  const double depth = sim.GetDeepestPenetration() * sim.GetContact().GetMedianEdge();
+  while (sim.GetTime() < 0.02)
+  {
+    FRACTURE_CHECK(sim.Step().empty());
+  }
+  // Out of the cube: the apex beyond one of the faces at the corner (which has moved, too).
+  const double* apex = &sim.GetWorldPoints()[3 * 8];
+  const double* corner = &sim.GetWorldPoints()[0];
+  const double out = std::min({ apex[0] - corner[0], apex[1] - corner[1], apex[2] - corner[2] });
+  std::cout << "apex in a cube's corner: deepest " << depth << " m; after 20 ms "
+            << (out < 0.0 ? "out" : "still in") << " (" << out << " m)" << std::endl;
+  FRACTURE_CHECK(std::abs(depth - inside) < 1e-12);
+  FRACTURE_CHECK(out < 0.0 && sim.GetDeepestPenetration() == 0.0);
 }
 
 // The contact's pairs updated where splits changed the surface give the same bits as pairs
@@ -467,6 +532,8 @@ int main()
   TestBrokenPieceMeetsItsParts();
   TestMovedPieceMeetsAStillOne();
   TestCrackSidesMeet();
+  TestVertexEntersAtACorner();
+  TestPartingLimitHoldsADrivenVertex();
   TestUpdatedPairsAreTheSame();
   return FRACTURE_TEST_RESULT();
 }
