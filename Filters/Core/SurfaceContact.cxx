@@ -950,8 +950,8 @@ void SurfaceContact::FindCandidates(const std::vector<double>& x, Id i, double t
   }
   // A point may enter another piece through a tet that touches that piece's surface only at a
   // corner or an edge (a chip's apex slipping past its twin into the tets around it), which no
-  // triangle has behind it: then the tets around the corners of the triangles it is behind and
-  // over decide.
+  // triangle has behind it: then the tets around the nearest corner of each triangle it is
+  // behind and over decide.
   if (std::any_of(candidates.begin(), candidates.end(), [](const Candidate& k) { return k.Holds; }))
   {
     return;
@@ -960,25 +960,23 @@ void SurfaceContact::FindCandidates(const std::vector<double>& x, Id i, double t
   std::stable_sort(candidates.begin(), candidates.end(),
     [](const Candidate& a, const Candidate& b) { return a.Depth < b.Depth; });
   corners.clear();
-  for (Candidate* k = candidates.data(); k != candidates.data() + candidates.size(); ++k)
+  for (Candidate& k : candidates)
   {
-    for (int corner = 0; corner < 3; ++corner)
+    const int nearest = static_cast<int>(std::max_element(k.W, k.W + 3) - k.W);
+    const Id v = this->Faces[3 * k.Face + nearest];
+    if (std::find(corners.begin(), corners.end(), v) != corners.end())
     {
-      const Id v = this->Faces[3 * k->Face + corner];
-      if (std::find(corners.begin(), corners.end(), v) != corners.end())
+      continue;
+    }
+    corners.push_back(v);
+    for (Id j = this->StarStart[v]; j < this->StarStart[v + 1]; ++j)
+    {
+      const Id* t = &this->Tets[4 * this->StarTets[j]];
+      if (!this->Skips(p, t, this->FaceFragment[k.Face]) &&
+        InsideWholeTet(xp, Load(x, t[0]), Load(x, t[1]), Load(x, t[2]), Load(x, t[3])))
       {
-        continue;
-      }
-      corners.push_back(v);
-      for (Id j = this->StarStart[v]; j < this->StarStart[v + 1]; ++j)
-      {
-        const Id* t = &this->Tets[4 * this->StarTets[j]];
-        if (!this->Skips(p, t, this->FaceFragment[k->Face]) &&
-          InsideWholeTet(xp, Load(x, t[0]), Load(x, t[1]), Load(x, t[2]), Load(x, t[3])))
-        {
-          k->Holds = true;
-          return;
-        }
+        k.Holds = true;
+        return;
       }
     }
   }

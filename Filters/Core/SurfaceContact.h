@@ -4,13 +4,15 @@
 // VTK.
 //
 // A vertex penetrates another piece when it lies inside the tet behind one of that piece's
-// surface triangles (an exact inside test, so concave corners give no false contacts). It is
-// then pushed out through that piece's nearest surface triangle (depth: the distance to its
-// plane), or, across a crack within one piece, through the triangle whose tet holds it.
+// surface triangles, or in a tet around one of their corners (a tet that touches the surface
+// only at a corner or an edge); exact inside tests, so concave corners give no false contacts.
+// It is then pushed out through that piece's nearest surface triangle (depth: the distance to
+// its plane), or, across a crack within one piece, through the triangle whose tet holds it.
 //
 // Forces are penalty springs with dampers, k per unit (effective) mass as the ground's, and
-// Coulomb friction on the tangential relative velocity. Every force between two pieces is
-// applied with its opposite, spread by barycentric weights, so momentum is exact.
+// Coulomb friction on the tangential relative velocity; the push parts two sides no faster
+// than a separation speed, counting the other forces on their nodes. Every force between two
+// pieces is applied with its opposite, spread by barycentric weights, so momentum is exact.
 //
 // Broad phase: a bounding-volume hierarchy of the triangles' boxes grown by the deepest
 // penetration tracked (TrackedDepth) plus a slack. It lists, per surface vertex, the triangles
