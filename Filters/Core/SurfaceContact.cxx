@@ -913,8 +913,9 @@ void SurfaceContact::ComputePlanes(const std::vector<double>& x)
   }
 }
 
-// The candidates of surface point i (in the order of its pairs): the pairs the last build
-// found, the point behind (not too deep, touching excluded) and over the triangle.
+// The candidates of surface point i (in the order of its pairs, or of their depths once the
+// corner search below has run): the pairs the last build found, the point behind (not too
+// deep, touching excluded) and over the triangle.
 void SurfaceContact::FindCandidates(const std::vector<double>& x, Id i, double touching,
   std::vector<Candidate>& candidates, std::vector<Id>& corners) const
 {
