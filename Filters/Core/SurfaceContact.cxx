@@ -957,9 +957,15 @@ void SurfaceContact::FindCandidates(const std::vector<double>& x, Id i, double t
   {
     return;
   }
-  // The shallowest candidate first (equals keep their order); each corner's tets once.
-  std::stable_sort(candidates.begin(), candidates.end(),
-    [](const Candidate& a, const Candidate& b) { return a.Depth < b.Depth; });
+  // The shallowest candidate first (equals keep their order: an insertion sort of the few,
+  // which unlike std::stable_sort allocates nothing); each corner's tets once.
+  for (std::size_t i = 1; i < candidates.size(); ++i)
+  {
+    for (std::size_t j = i; j > 0 && candidates[j].Depth < candidates[j - 1].Depth; --j)
+    {
+      std::swap(candidates[j], candidates[j - 1]);
+    }
+  }
   corners.clear();
   for (Candidate& k : candidates)
   {
