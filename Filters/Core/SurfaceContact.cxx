@@ -158,27 +158,8 @@ double SquaredDistanceToTriangle(const V3& q, const V3& a, const V3& b, const V3
   return at(a + (vb / sum) * ab + (vc / sum) * ac);
 }
 
-// Whether q, known to be behind face (a, b, c) of the tet (a, b, c, o), is inside that tet:
-// on the inner side of its three other faces too (within 1e-9 smallEdge).
-bool InsideTet(const V3& q, const V3& a, const V3& b, const V3& c, const V3& o, double smallEdge)
-{
-  const V3 corners[3] = { a, b, c };
-  bool inside = true;
-  for (int k = 0; k < 3 && inside; ++k)
-  {
-    const V3& e0 = corners[k];
-    const V3& e1 = corners[(k + 1) % 3];
-    const V3 side = Cross(e1 - e0, o - e0); // a face (e0, e1, o)
-    const V3& other = corners[(k + 2) % 3];
-    const double scale = std::sqrt(Dot(side, side));
-    inside = Dot(side, other - e0) >= 0.0 ? Dot(side, q - e0) >= -1e-9 * smallEdge * scale
-                                          : Dot(side, q - e0) <= 1e-9 * smallEdge * scale;
-  }
-  return inside;
-}
-
 // Whether q is inside the tet (a, b, c, o) of either orientation: barycentric weights of at
-// least -1e-9.
+// least -1e-9 (exact for the points the contact meets; concave corners give no false hits).
 bool InsideWholeTet(const V3& q, const V3& a, const V3& b, const V3& c, const V3& o)
 {
   const auto volume = [](const V3& p0, const V3& p1, const V3& p2, const V3& p3)
@@ -945,8 +926,8 @@ void SurfaceContact::FindCandidates(const std::vector<double>& x, Id i, double t
     candidate.Face = face;
     candidate.Depth = -d;
     candidate.Normal = n;
-    candidate.Holds = InsideTet(
-      xp, frame.A, Load(x, v[1]), Load(x, v[2]), Load(x, this->Opposite[face]), this->SmallEdge);
+    candidate.Holds =
+      InsideWholeTet(xp, frame.A, Load(x, v[1]), Load(x, v[2]), Load(x, this->Opposite[face]));
     candidates.push_back(candidate);
   }
   // A point may enter another piece through a tet that touches that piece's surface only at a
