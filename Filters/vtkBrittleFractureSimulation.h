@@ -282,7 +282,8 @@ public:
    * edge, then with the plane turned by SnapAngle). When even the best option leaves a tet
    * under RefuseScore times either bound, the node is not split (it may split later, when
    * its plane has turned): such a tet would be a sliver, or would set the time step.
-   * Defaults 0.2, 0.3, 0.5 and 0.25; 0 turns a check off.
+   * Defaults 0.2, 0.5, 0.5 and 0.5 (no new tet under a tenth of a regular one's quality nor
+   * under a quarter of the median input tet's size); 0 turns a check off.
    */
   vtkSetClampMacro(MinimumQuality, double, 0.0, 1.0);
   vtkGetMacro(MinimumQuality, double);
@@ -427,9 +428,9 @@ protected:
   double SnapDistance = 0.05;
   double SnapAngle = 0.1;
   double MinimumQuality = 0.2;
-  double MinimumSize = 0.3;
+  double MinimumSize = 0.5;
   double MaximumSnapDistance = 0.5;
-  double RefuseScore = 0.25;
+  double RefuseScore = 0.5;
   int MaxSplitsPerStep = 32;
   double MaximumCrackSpeed = 0.0;
   char* FileName = nullptr;

@@ -324,7 +324,7 @@
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MinimumSize" command="SetMinimumSize"
-                            number_of_elements="1" default_values="0.3"
+                            number_of_elements="1" default_values="0.5"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>
@@ -343,7 +343,7 @@
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RefuseScore" command="SetRefuseScore"
-                            number_of_elements="1" default_values="0.25"
+                            number_of_elements="1" default_values="0.5"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>

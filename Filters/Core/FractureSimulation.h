@@ -63,6 +63,18 @@ struct RigidSphere
   double Mass = 0.0;
 };
 
+// The remesher's bounds in time, stricter than a single split's (FractureSplit.h): no split
+// leaves a tet under a tenth of a regular one's quality or a quarter of the median input tet's
+// size (the standalone floor is 7.5 %), since in time a small tet sets the step of the whole
+// mesh (the cracked wall's fell to an eighth of its median tet's with the standalone floor).
+inline SplitOptions SimulationSplitOptions()
+{
+  SplitOptions options;
+  options.MinimumSize = 0.5;
+  options.RefuseScore = 0.5;
+  return options;
+}
+
 struct SimulationSettings
 {
   ElasticMaterial Material; // Lame constants and damping, Green strain E = (F^T F - I) / 2
@@ -122,8 +134,8 @@ struct SimulationSettings
   std::vector<ElasticMaterial> TetMaterials;
   std::vector<double> TetDensities, TetToughnesses;
   std::vector<RigidSphere> Spheres;
-  bool SphereGravity = true; // the spheres fall too
-  SplitOptions Split;
+  bool SphereGravity = true;                     // the spheres fall too
+  SplitOptions Split = SimulationSplitOptions(); // a node refused now may split later
   int MaxSplitsPerStep = 32;
   // The fastest a crack runs (m/s): after a split, the nodes of the tets it changed may split
   // only once a crack at this speed could have reached them. Brittle cracks run at most at

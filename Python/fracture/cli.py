@@ -204,12 +204,13 @@ def add_split_quality_arguments(parser):
                              "default 0.2)")
     parser.add_argument("--min-size", type=float,
                         help="no cut leaves a tet under this fraction of the median input tet's "
-                             "size (default 0.3)")
+                             "size (default 0.3; the simulation 0.5)")
     parser.add_argument("--max-snap-distance", type=float,
                         help="the farthest a cut snaps, a fraction of its edge (default 0.5)")
     parser.add_argument("--refuse-score", type=float,
                         help="a node is not split when every snap leaves a tet under this "
-                             "fraction of either bound (default 0.25; 0: always split)")
+                             "fraction of either bound (default 0.25; the simulation 0.5; 0: always "
+                             "split)")
 
 
 def set_split_quality(algorithm, args):
