@@ -83,7 +83,10 @@ def _wall_scene(name, description, material, ball_mass, paper_minutes, end_time)
                  frame_interval=0.01, paper_minutes_per_second=paper_minutes,
                  ball=dict(center=(1.0, -0.36, 0.7), radius=0.25, mass=ball_mass,
                            velocity=(0.0, 10.0, 0.0)),
-                 fixed_below=0.0, ground_height=-0.1, camera=WALL_CAMERA)
+                 fixed_below=0.0, ground_height=-0.1, camera=WALL_CAMERA,
+                 # Behind the wall, where the knocked-out pieces land.
+                 views={"behind": dict(position=(-1.6, 6.6, 3.4), focal_point=(1.0, 1.0, 0.3),
+                                       view_up=(0, 0, 1))})
 
 
 SCENES = {
