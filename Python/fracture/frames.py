@@ -9,7 +9,12 @@ For every frame of a run (`python3 -m fracture simulate ... --out DIR`):
   grid of the tets' boxes, then barycentric coordinates), with no exception for the vertex's
   twin across the crack it came from. The depth of such a vertex is its distance to the
   surface of the piece it is in, in median surface edges, the unit of the simulation's own
-  measure (`FragmentPenetration`).
+  measure (`FragmentPenetration`);
+- the remesher's invariants (DESIGN.md, "Splitting"), in material coordinates: no face in
+  more than two tets, every tet's material volume positive, the two sides of every crack
+  coincident faces of opposite orientation (a boundary face with no such twin is outer
+  surface, whose area no split changes), the material volume and the outer surface's area as
+  in the first frame, and cell `FragmentId` equal to the face-connected components.
 
     python3 -m fracture check DIR/SCENE.pvd [--every K]
 
@@ -23,7 +28,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 
 
-def read_frame(path):
+def read_frame(path, fragment_id=False):
     reader = vtkXMLUnstructuredGridReader()
     reader.SetFileName(path)
     reader.Update()
@@ -31,7 +36,10 @@ def read_frame(path):
     x = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
     reference = vtk_to_numpy(grid.GetPointData().GetArray("ReferencePosition")).astype(float)
     tets = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
-    return x, reference, tets
+    if not fragment_id:
+        return x, reference, tets
+    ids = grid.GetCellData().GetArray("FragmentId")
+    return x, reference, tets, None if ids is None else vtk_to_numpy(ids).astype(np.int64)
 
 
 def signed_volumes(x, tets):
@@ -156,9 +164,57 @@ def point_triangles_distance(q, a, b, c):
     return float(np.where(inside, np.abs(height), edge).min())
 
 
+# The faces of a tet (0, 1, 2, 3) opposite each vertex, outward when its volume is positive.
+OUTWARD_FACES = np.array([[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]])
+
+
+def mesh_invariants(reference, tets, piece, fragment_id=None):
+    """The remesher's invariants on one frame, in material coordinates: faces in more than two
+    tets, the smallest tet's material volume over the median's, the material volume, crack
+    faces whose coincident twin is missing its opposite orientation (a boundary face without
+    any coincident face is outer surface: its area is returned), and whether FragmentId (when
+    given) numbers the face-connected components `piece`."""
+    faces = tets[:, OUTWARD_FACES].reshape(-1, 3)
+    _, inverse, counts = np.unique(np.sort(faces, axis=1), axis=0, return_inverse=True,
+                                   return_counts=True)
+    inverse = inverse.ravel()
+    volume = signed_volumes(reference, tets)
+    boundary = faces[counts[inverse] == 1]
+    a, b, c = (reference[boundary[:, k]] for k in range(3))
+    normal = 0.5 * np.cross(b - a, c - a)  # outward, area-weighted
+    # Coincident faces: the same three material points (duplicated nodes copy theirs, and
+    # both sides of a cut edge take the same parameter), on a grid of 1e-9 of the body.
+    scale = 1e-9 * max(float(np.ptp(reference, axis=0).max()), 1e-300)
+    _, material_point = np.unique(np.round(reference / scale).astype(np.int64), axis=0,
+                                  return_inverse=True)
+    keys = np.sort(material_point.ravel()[boundary], axis=1)
+    _, group, sizes = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
+    group = group.ravel()
+    twinned = sizes[group] == 2
+    # Twins face opposite ways: the sum of their outward normals vanishes.
+    total = np.zeros((len(sizes), 3))
+    np.add.at(total, group[twinned], normal[twinned])
+    area = np.linalg.norm(normal, axis=1)
+    largest = np.zeros(len(sizes))
+    np.maximum.at(largest, group, area)
+    misoriented = int(np.count_nonzero((sizes == 2) & (np.linalg.norm(total, axis=1) >
+                                                       1e-6 * largest)))
+    fragments_ok = True
+    if fragment_id is not None:
+        pairs = np.unique(np.column_stack([piece, fragment_id]), axis=0)
+        fragments_ok = len(pairs) == len(np.unique(piece)) == len(np.unique(fragment_id))
+    return dict(faces_over_two=int(np.count_nonzero(counts > 2)),
+                smallest_volume=float(volume.min() / np.median(volume)),
+                material_volume=float(volume.sum()),
+                outer_area=float(area[sizes[group] == 1].sum()),
+                misoriented_twins=misoriented + int(np.count_nonzero(sizes > 2)),
+                fragments_ok=bool(fragments_ok))
+
+
 def check(path):
-    x, reference, tets = read_frame(path)
+    x, reference, tets, fragment_id = read_frame(path, fragment_id=True)
     boundary, face_owner, piece = faces_and_pieces(tets)
+    invariants = mesh_invariants(reference, tets, piece, fragment_id)
     volume = signed_volumes(reference, tets)
     _, piece = np.unique(piece, return_inverse=True)
     shares = np.bincount(piece, weights=volume) / volume.sum()
@@ -167,7 +223,25 @@ def check(path):
     median_edge = float(np.median(np.linalg.norm(x[edges[:, 0]] - x[edges[:, 1]], axis=1)))
     inside, deepest = interpenetration(x, tets, piece, boundary, face_owner, median_edge)
     return dict(tets=len(tets), pieces=int(np.count_nonzero(shares >= 0.01)),
-                largest=float(shares.max()), inverted=inverted, inside=inside, deepest=deepest)
+                largest=float(shares.max()), inverted=inverted, inside=inside, deepest=deepest,
+                **invariants)
+
+
+def broken_invariants(r, first):
+    """What of the remesher's invariants frame r breaks (first: the first frame's check)."""
+    broken = []
+    if r["faces_over_two"]:
+        broken.append(f"{r['faces_over_two']} faces in more than two tets")
+    if not r["smallest_volume"] > 0.0:
+        broken.append("a tet of no material volume")
+    if r["misoriented_twins"]:
+        broken.append(f"{r['misoriented_twins']} crack faces not paired opposite")
+    if not r["fragments_ok"]:
+        broken.append("FragmentId is not the face-connected components")
+    for key, what in (("material_volume", "material volume"), ("outer_area", "outer surface")):
+        if abs(r[key] - first[key]) > 1e-9 * first[key]:
+            broken.append(f"{what} {r[key] / first[key] - 1:+.2e}")
+    return broken
 
 
 def check_run(pvd, every=1):
@@ -179,14 +253,23 @@ def check_run(pvd, every=1):
               if d.get("part", "0") == "0"]
     frames = frames[::every] + ([frames[-1]] if (len(frames) - 1) % every else [])
     print(f"{'time (s)':>9} {'tets':>7} {'pieces>=1%':>10} {'largest':>8} {'inverted':>8} "
-          f"{'vertices inside others':>22} {'deepest (edges)':>15}")
-    worst = dict(inverted=0, inside=0, deepest=0.0)
+          f"{'vertices inside others':>22} {'deepest (edges)':>15} {'smallest tet':>12}  "
+          f"invariants")
+    worst = dict(inverted=0, inside=0, deepest=0.0, broken_frames=0, smallest_volume=np.inf)
+    first = None
     for time, path in frames:
         r = check(path)
+        first = first or r
+        broken = broken_invariants(r, first)
         print(f"{time:9.4f} {r['tets']:7d} {r['pieces']:10d} {r['largest']:8.3f} "
-              f"{r['inverted']:8d} {r['inside']:22d} {r['deepest']:15.3f}")
-        for key in worst:
+              f"{r['inverted']:8d} {r['inside']:22d} {r['deepest']:15.3f} "
+              f"{r['smallest_volume']:12.3g}  {'; '.join(broken) or 'held'}")
+        for key in ("inverted", "inside", "deepest"):
             worst[key] = max(worst[key], r[key])
+        worst["smallest_volume"] = min(worst["smallest_volume"], r["smallest_volume"])
+        worst["broken_frames"] += bool(broken)
     print(f"worst: {worst['inverted']} inverted tets, {worst['inside']} vertices inside other "
-          f"pieces, the deepest {worst['deepest']:.3f} median surface edges")
+          f"pieces, the deepest {worst['deepest']:.3f} median surface edges; the smallest tet "
+          f"{worst['smallest_volume']:.3g} of the median's material volume; the remesher's "
+          f"invariants broken in {worst['broken_frames']} of {len(frames)} frames")
     return worst

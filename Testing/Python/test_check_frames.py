@@ -72,3 +72,80 @@ def test_bad_input_gives_a_clear_error(tmp_path):
                              capture_output=True, text=True)
         assert run.returncode == 1
         assert "fracture check failed" in run.stderr and "Traceback" not in run.stderr
+
+
+def cracked_box(fragment_ids=True):
+    """A 2 x 1 x 1 box of 24 tets cut along x = 1 into two pieces: the points of the interface
+    copied for the second block, so that its faces there are a crack's two sides (coincident,
+    opposite orientations). Returns the grid and its arrays (points, tets)."""
+    source = vtkCellTypeSource()
+    source.SetCellType(10)
+    source.SetBlocksDimensions(2, 1, 1)
+    source.SetOutputPrecision(1)
+    source.Update()
+    box = source.GetOutput()
+    X = vtk_to_numpy(box.GetPoints().GetData()).astype(float)
+    tets = vtk_to_numpy(box.GetCells().GetConnectivityArray()).reshape(-1, 4).copy()
+    right = X[tets].mean(axis=1)[:, 0] > 1.0
+    interface = np.nonzero(np.isclose(X[:, 0], 1.0))[0]
+    copies = {int(p): len(X) + k for k, p in enumerate(interface)}
+    points = np.vstack([X, X[interface]])
+    for t in np.nonzero(right)[0]:
+        tets[t] = [copies.get(int(p), int(p)) for p in tets[t]]
+    return points, tets, right.astype(np.int64) if fragment_ids else None
+
+
+def write_frame(path, points, tets, fragment_id, reference=None):
+    grid = vtkUnstructuredGrid()
+    pts = vtkPoints()
+    pts.SetData(numpy_to_vtk(points, deep=1))
+    grid.SetPoints(pts)
+    for cell in tets:
+        grid.InsertNextCell(10, 4, [int(i) for i in cell])
+    array = numpy_to_vtk(points if reference is None else reference, deep=1)
+    array.SetName("ReferencePosition")
+    grid.GetPointData().AddArray(array)
+    if fragment_id is not None:
+        ids = numpy_to_vtk(fragment_id, deep=1)
+        ids.SetName("FragmentId")
+        grid.GetCellData().AddArray(ids)
+    write_data(grid, path)
+    return check_frames.check(path)
+
+
+def test_remesher_invariants_hold_on_a_clean_crack(tmp_path):
+    points, tets, ids = cracked_box()
+    r = write_frame(str(tmp_path / "f.vtu"), points, tets, ids)
+    assert r["pieces"] == 2 and r["faces_over_two"] == 0 and r["misoriented_twins"] == 0
+    assert r["fragments_ok"] and r["smallest_volume"] > 0.0
+    # The box's outer surface (10) without the crack's two sides, and its volume.
+    assert r["outer_area"] == pytest.approx(10.0) and r["material_volume"] == pytest.approx(2.0)
+    assert check_frames.broken_invariants(r, r) == []
+
+
+def test_remesher_invariants_catch_what_breaks_them(tmp_path):
+    points, tets, ids = cracked_box()
+    path = str(tmp_path / "f.vtu")
+    first = write_frame(path, points, tets, ids)
+    # A tet twice: its faces in three tets, the volume grown.
+    r = write_frame(path, points, np.vstack([tets, tets[:1]]), np.append(ids, ids[0]))
+    broken = check_frames.broken_invariants(r, first)
+    assert r["faces_over_two"] >= 1 and any("more than two tets" in b for b in broken)
+    assert any("material volume" in b for b in broken)
+    # FragmentId one number for two pieces.
+    r = write_frame(path, points, tets, np.zeros_like(ids))
+    assert not r["fragments_ok"]
+    assert any("FragmentId" in b for b in check_frames.broken_invariants(r, first))
+    # One copy of the crack's points moved in material space: its faces lose their twins, the
+    # outer surface grows.
+    reference = points.copy()
+    reference[-1] += (0.05, 0.0, 0.0)
+    r = write_frame(path, points, tets, ids, reference)
+    assert r["outer_area"] > first["outer_area"] + 1e-3
+    assert any("outer surface" in b for b in check_frames.broken_invariants(r, first))
+    # A crack's side turned inside out (both twins facing the same way): misoriented.
+    flipped = tets.copy()
+    right = np.nonzero(ids == 1)[0]
+    flipped[right] = flipped[right][:, [1, 0, 2, 3]]
+    r = write_frame(path, points, flipped, ids)
+    assert r["smallest_volume"] < 0.0 and r["misoriented_twins"] > 0
