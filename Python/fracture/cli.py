@@ -399,8 +399,9 @@ def cmd_simulate(args):
     pvd = os.path.join(args.out, scene.name + ".pvd")
     sim.SetFileName(pvd)
 
-    seconds = run_filter(sim, f"simulate {scene.name}")
-    failed = seconds is None
+    start = time.perf_counter()
+    failed = run_filter(sim, f"simulate {scene.name}") is None
+    seconds = time.perf_counter() - start  # a failed run's too: its steps' phases are timed
     tets = sim.GetOutput().GetNumberOfCells()
     summary = {
         "scene": scene.name, "description": scene.description, "pvd": pvd,
@@ -431,13 +432,13 @@ def cmd_simulate(args):
         "removed_tets": sim.GetNumberOfRemovedTets(),
         "removed_volume_fraction": sim.GetRemovedVolumeFraction(),
         "softened_volume_fraction": sim.GetSoftenedVolumeFraction(),
-        "wall_time": round(seconds or 0.0, 3), "failed": failed,
+        "wall_time": round(seconds, 3), "failed": failed,
         "material": {"lambda": scene.lam, "mu": scene.mu, "phi": scene.phi, "psi": scene.psi,
                      "rho": scene.rho, "tau": scene.tau},
     }
     # The rest of the filter's time: frames (fragments, checks, field data) and their files.
     summary["frames_and_output_seconds"] = round(
-        (seconds or 0.0) - sum(summary["step_seconds"].values()), 3)
+        seconds - sum(summary["step_seconds"].values()), 3)
     if not failed and sim.GetSimulatedTime() > 0:
         summary["minutes_per_simulated_second"] = seconds / 60 / sim.GetSimulatedTime()
         summary["paper_minutes_per_simulated_second"] = scene.paper_minutes_per_second

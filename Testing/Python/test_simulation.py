@@ -286,6 +286,27 @@ def test_command_line_simulates_a_user_mesh(tmp_path):
     assert (out / "cube.pvd").exists()
 
 
+def test_command_line_reports_a_failed_run(tmp_path):
+    """A run the filter refuses (an inverted tet) exits with 1 and still writes its summary,
+    with the time it took (the output's share of it never negative)."""
+    grid = block()
+    cell = grid.GetCell(0).GetPointIds()
+    a, b = cell.GetId(0), cell.GetId(1)
+    cells = vtk_to_numpy(grid.GetCells().GetConnectivityArray())
+    cells[0], cells[1] = b, a  # the first tet turned inside out
+    grid.GetCells().Modified()
+    mesh = tmp_path / "inverted.vtu"
+    write_data(grid, str(mesh))
+    out = tmp_path / "run"
+    result = subprocess.run(
+        [sys.executable, "-m", "fracture", "simulate", str(mesh), "--out", str(out),
+         "--end-time", "0.001", "--no-pictures"], capture_output=True, text=True)
+    assert result.returncode == 1 and "inverted" in result.stderr, result.stderr
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["failed"] and summary["steps"] == 0
+    assert summary["wall_time"] > 0.0 and summary["frames_and_output_seconds"] >= 0.0
+
+
 def test_command_line_options_replace_a_scenes_own(tmp_path):
     out = tmp_path / "bowl"
     result = subprocess.run(
