@@ -14,31 +14,44 @@ from fracture import frames as check_frames
 from fracture.cli import write_data
 
 
-def two_cubes(shift, flip_one=False):
+def unit_blocks(nx):
+    """vtkCellTypeSource's tets of nx x 1 x 1 unit blocks, 12 a block: points, tets."""
     source = vtkCellTypeSource()
-    source.SetCellType(10)  # VTK_TETRA: one block of 12 tets
-    source.SetBlocksDimensions(1, 1, 1)
+    source.SetCellType(10)  # VTK_TETRA
+    source.SetBlocksDimensions(nx, 1, 1)
     source.SetOutputPrecision(1)
     source.Update()
-    cube = source.GetOutput()
-    X = vtk_to_numpy(cube.GetPoints().GetData()).astype(float)
-    tets = vtk_to_numpy(cube.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    blocks = source.GetOutput()
+    return (vtk_to_numpy(blocks.GetPoints().GetData()).astype(float),
+            vtk_to_numpy(blocks.GetCells().GetConnectivityArray()).reshape(-1, 4).copy())
+
+
+def tet_grid(world, tets, reference, fragment_id=None):
+    grid = vtkUnstructuredGrid()
+    pts = vtkPoints()
+    pts.SetData(numpy_to_vtk(world, deep=1))
+    grid.SetPoints(pts)
+    for cell in tets:
+        grid.InsertNextCell(10, 4, [int(i) for i in cell])
+    array = numpy_to_vtk(reference, deep=1)
+    array.SetName("ReferencePosition")
+    grid.GetPointData().AddArray(array)
+    if fragment_id is not None:
+        ids = numpy_to_vtk(fragment_id, deep=1)
+        ids.SetName("FragmentId")
+        grid.GetCellData().AddArray(ids)
+    return grid
+
+
+def two_cubes(shift, flip_one=False):
+    X, tets = unit_blocks(1)
     points = np.vstack([X, X + np.asarray(shift)])
     cells = np.vstack([tets, tets + len(X)])
     world = points.copy()
     if flip_one:  # a vertex of one tet mirrored through its opposite face's centroid
         a, b, c, d = cells[0]
         world[a] = 2.0 * (world[b] + world[c] + world[d]) / 3.0 - world[a]
-    grid = vtkUnstructuredGrid()
-    pts = vtkPoints()
-    pts.SetData(numpy_to_vtk(world, deep=1))
-    grid.SetPoints(pts)
-    for cell in cells:
-        grid.InsertNextCell(10, 4, [int(i) for i in cell])
-    reference = numpy_to_vtk(points, deep=1)
-    reference.SetName("ReferencePosition")
-    grid.GetPointData().AddArray(reference)
-    return grid
+    return tet_grid(world, cells, points)
 
 
 def test_overlapping_cubes(tmp_path):
@@ -74,42 +87,23 @@ def test_bad_input_gives_a_clear_error(tmp_path):
         assert "fracture check failed" in run.stderr and "Traceback" not in run.stderr
 
 
-def cracked_box(fragment_ids=True):
+def cracked_box():
     """A 2 x 1 x 1 box of 24 tets cut along x = 1 into two pieces: the points of the interface
     copied for the second block, so that its faces there are a crack's two sides (coincident,
-    opposite orientations). Returns the grid and its arrays (points, tets)."""
-    source = vtkCellTypeSource()
-    source.SetCellType(10)
-    source.SetBlocksDimensions(2, 1, 1)
-    source.SetOutputPrecision(1)
-    source.Update()
-    box = source.GetOutput()
-    X = vtk_to_numpy(box.GetPoints().GetData()).astype(float)
-    tets = vtk_to_numpy(box.GetCells().GetConnectivityArray()).reshape(-1, 4).copy()
+    opposite orientations). Returns its points, tets and fragment ids."""
+    X, tets = unit_blocks(2)
     right = X[tets].mean(axis=1)[:, 0] > 1.0
     interface = np.nonzero(np.isclose(X[:, 0], 1.0))[0]
     copies = {int(p): len(X) + k for k, p in enumerate(interface)}
     points = np.vstack([X, X[interface]])
     for t in np.nonzero(right)[0]:
         tets[t] = [copies.get(int(p), int(p)) for p in tets[t]]
-    return points, tets, right.astype(np.int64) if fragment_ids else None
+    return points, tets, right.astype(np.int64)
 
 
 def write_frame(path, points, tets, fragment_id, reference=None):
-    grid = vtkUnstructuredGrid()
-    pts = vtkPoints()
-    pts.SetData(numpy_to_vtk(points, deep=1))
-    grid.SetPoints(pts)
-    for cell in tets:
-        grid.InsertNextCell(10, 4, [int(i) for i in cell])
-    array = numpy_to_vtk(points if reference is None else reference, deep=1)
-    array.SetName("ReferencePosition")
-    grid.GetPointData().AddArray(array)
-    if fragment_id is not None:
-        ids = numpy_to_vtk(fragment_id, deep=1)
-        ids.SetName("FragmentId")
-        grid.GetCellData().AddArray(ids)
-    write_data(grid, path)
+    write_data(tet_grid(points, tets, points if reference is None else reference, fragment_id),
+               path)
     return check_frames.check(path)
 
 
