@@ -18,7 +18,7 @@ import xml.etree.ElementTree as ET
 
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 
-from fracture import vtkBrittleFractureSimulation
+from fracture import surfaces, vtkBrittleFractureSimulation, vtkTetGenTetrahedralize
 from fracture.cli import write_data
 
 
@@ -155,10 +155,14 @@ def with_cell_array(grid, name, values):
     return grid
 
 
-def pulled_bar(toughness_of_x=None):
-    """A bar 20 x 2 x 2 blocks, its ends fixed and pulled apart (Fixed + Velocity arrays);
-    with toughness_of_x, a per-cell Toughness array from the cells' centres."""
-    grid, X = tet_blocks(20, 2, 2, 0.01)
+def pulled_bar(toughness_of_x=None, grid=None, **properties):
+    """A bar 20 x 2 x 2 blocks (or grid, a mesh of the same 20 x 2 x 2 cm bar), its ends fixed
+    and pulled apart (Fixed + Velocity arrays); with toughness_of_x, a per-cell Toughness array
+    from the cells' centres; properties: the filter's, by name (e.g. MinimumSize=0.0)."""
+    if grid is None:
+        grid, X = tet_blocks(20, 2, 2, 0.01)
+    else:
+        X = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
     ends = (X[:, 0] < 1e-9) | (X[:, 0] > 0.2 - 1e-9)
     fixed = numpy_to_vtk(ends.astype(float), deep=1)
     fixed.SetName("Fixed")
@@ -179,6 +183,8 @@ def pulled_bar(toughness_of_x=None):
     sim.SetGravity(0, 0, 0)
     sim.SetEndTime(0.012)
     sim.SetFrameInterval(0.004)
+    for name, value in properties.items():
+        getattr(sim, "Set" + name)(value)
     sim.Update()
     return sim, grid
 
@@ -201,6 +207,31 @@ def test_stretched_bar_breaks_and_conserves_mass():
     assert cracks.GetNumberOfCells() > 0
     opening = vtk_to_numpy(cracks.GetCellData().GetArray("OpeningTime"))
     assert opening.min() > 0.0 and opening.max() <= sim.GetSimulatedTime()
+
+
+def test_splits_in_time_keep_every_tet_above_a_quarter_of_the_median():
+    """The simulation's remesher bounds (MinimumSize 0.5 and RefuseScore 0.5 by default,
+    stricter than vtkFractureSplit's, since in time a small tet sets the step): no tet a split
+    makes is under a quarter of the median input tet's size; with the bounds off the same pull
+    cuts smaller ones."""
+    from test_fracture_split import tet_sizes
+    defaults = vtkBrittleFractureSimulation()
+    assert (defaults.GetMinimumSize(), defaults.GetRefuseScore()) == (0.5, 0.5)
+    # TetGen's bar, whose cracks cut tets (the block lattice's run along its faces).
+    tetgen = vtkTetGenTetrahedralize()
+    tetgen.SetInputData(surfaces.box((0.0, 0.0, 0.0), (0.2, 0.02, 0.02)))
+    tetgen.SetRelativeMaxVolume(2e-3)
+    tetgen.Update()
+    sim, grid = pulled_bar(grid=tetgen.GetOutput())
+    before = tet_sizes(grid)
+    floor = min(0.25 * np.median(before), before.min())
+    smallest = tet_sizes(sim.GetOutput()).min()
+    loose, _ = pulled_bar(grid=tetgen.GetOutput(), MinimumSize=0.0, MinimumQuality=0.0)
+    loose_smallest = tet_sizes(loose.GetOutput()).min()
+    print(f"smallest tet over the median input tet: {smallest / np.median(before):.3f} with the "
+          f"bounds, {loose_smallest / np.median(before):.3f} without")
+    assert sim.GetNumberOfFractureEvents() > 0 and smallest >= floor * (1 - 1e-9)
+    assert loose.GetNumberOfFractureEvents() > 0 and loose_smallest < floor
 
 
 def crack_points_x(sim):
