@@ -28,7 +28,8 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 
 
-def read_frame(path, fragment_id=False):
+def read_frame(path):
+    """World points, ReferencePosition, tets and cell FragmentId (None without it)."""
     reader = vtkXMLUnstructuredGridReader()
     reader.SetFileName(path)
     reader.Update()
@@ -36,8 +37,6 @@ def read_frame(path, fragment_id=False):
     x = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
     reference = vtk_to_numpy(grid.GetPointData().GetArray("ReferencePosition")).astype(float)
     tets = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
-    if not fragment_id:
-        return x, reference, tets
     ids = grid.GetCellData().GetArray("FragmentId")
     return x, reference, tets, None if ids is None else vtk_to_numpy(ids).astype(np.int64)
 
@@ -48,12 +47,17 @@ def signed_volumes(x, tets):
                      x[tets[:, 3]] - a) / 6.0
 
 
+# The faces of a tet (0, 1, 2, 3) opposite each vertex, outward when its volume is positive.
+OUTWARD_FACES = np.array([[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]])
+
+
 def faces_and_pieces(tets):
-    """Boundary faces (tet, local face) and the piece of every tet (face-connected)."""
-    local = np.array([[1, 2, 3], [0, 2, 3], [0, 1, 3], [0, 1, 2]])
-    faces = np.sort(tets[:, local].reshape(-1, 3), axis=1)
+    """Boundary faces (outward for positive tets), their tets, the piece of every tet
+    (face-connected), and how many faces more than two tets share."""
+    oriented = tets[:, OUTWARD_FACES].reshape(-1, 3)
     owner = np.repeat(np.arange(len(tets)), 4)
-    _, inverse, counts = np.unique(faces, axis=0, return_inverse=True, return_counts=True)
+    _, inverse, counts = np.unique(np.sort(oriented, axis=1), axis=0, return_inverse=True,
+                                   return_counts=True)
     inverse = inverse.ravel()
     boundary = counts[inverse] == 1
     # Union-find over interior faces: the two tets sharing one.
@@ -73,7 +77,7 @@ def faces_and_pieces(tets):
         if a != b:
             parent[max(a, b)] = min(a, b)
     piece = np.array([root(i) for i in range(len(tets))])
-    return faces[boundary], owner[boundary], piece
+    return oriented[boundary], owner[boundary], piece, int(np.count_nonzero(counts > 2))
 
 
 def interpenetration(x, tets, piece, boundary_faces, face_owner, median_edge):
@@ -164,22 +168,12 @@ def point_triangles_distance(q, a, b, c):
     return float(np.where(inside, np.abs(height), edge).min())
 
 
-# The faces of a tet (0, 1, 2, 3) opposite each vertex, outward when its volume is positive.
-OUTWARD_FACES = np.array([[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]])
-
-
-def mesh_invariants(reference, tets, piece, fragment_id=None):
-    """The remesher's invariants on one frame, in material coordinates: faces in more than two
-    tets, the smallest tet's material volume over the median's, the material volume, crack
-    faces whose coincident twin is missing its opposite orientation (a boundary face without
-    any coincident face is outer surface: its area is returned), and whether FragmentId (when
-    given) numbers the face-connected components `piece`."""
-    faces = tets[:, OUTWARD_FACES].reshape(-1, 3)
-    _, inverse, counts = np.unique(np.sort(faces, axis=1), axis=0, return_inverse=True,
-                                   return_counts=True)
-    inverse = inverse.ravel()
-    volume = signed_volumes(reference, tets)
-    boundary = faces[counts[inverse] == 1]
+def mesh_invariants(reference, volume, boundary, piece, fragment_id=None):
+    """The remesher's invariants on one frame, in material coordinates (volume: the tets'
+    material volumes; boundary: the outward boundary faces): the smallest tet's volume over
+    the median's, the material volume, crack faces whose coincident twin is missing or not of
+    the opposite orientation (a boundary face without any coincident face is outer surface: its
+    area is returned), and whether FragmentId (when given) numbers the pieces `piece`."""
     a, b, c = (reference[boundary[:, k]] for k in range(3))
     normal = 0.5 * np.cross(b - a, c - a)  # outward, area-weighted
     # Coincident faces: the same three material points (duplicated nodes copy theirs, and
@@ -203,8 +197,7 @@ def mesh_invariants(reference, tets, piece, fragment_id=None):
     if fragment_id is not None:
         pairs = np.unique(np.column_stack([piece, fragment_id]), axis=0)
         fragments_ok = len(pairs) == len(np.unique(piece)) == len(np.unique(fragment_id))
-    return dict(faces_over_two=int(np.count_nonzero(counts > 2)),
-                smallest_volume=float(volume.min() / np.median(volume)),
+    return dict(smallest_volume=float(volume.min() / np.median(volume)),
                 material_volume=float(volume.sum()),
                 outer_area=float(area[sizes[group] == 1].sum()),
                 misoriented_twins=misoriented + int(np.count_nonzero(sizes > 2)),
@@ -212,10 +205,10 @@ def mesh_invariants(reference, tets, piece, fragment_id=None):
 
 
 def check(path):
-    x, reference, tets, fragment_id = read_frame(path, fragment_id=True)
-    boundary, face_owner, piece = faces_and_pieces(tets)
-    invariants = mesh_invariants(reference, tets, piece, fragment_id)
+    x, reference, tets, fragment_id = read_frame(path)
+    boundary, face_owner, piece, faces_over_two = faces_and_pieces(tets)
     volume = signed_volumes(reference, tets)
+    invariants = mesh_invariants(reference, volume, boundary, piece, fragment_id)
     _, piece = np.unique(piece, return_inverse=True)
     shares = np.bincount(piece, weights=volume) / volume.sum()
     inverted = int(np.count_nonzero(signed_volumes(x, tets) <= 0.0))
@@ -224,7 +217,7 @@ def check(path):
     inside, deepest = interpenetration(x, tets, piece, boundary, face_owner, median_edge)
     return dict(tets=len(tets), pieces=int(np.count_nonzero(shares >= 0.01)),
                 largest=float(shares.max()), inverted=inverted, inside=inside, deepest=deepest,
-                **invariants)
+                faces_over_two=faces_over_two, **invariants)
 
 
 def broken_invariants(r, first):

@@ -321,10 +321,8 @@ def test_command_line_reports_a_failed_run(tmp_path):
     """A run the filter refuses (an inverted tet) exits with 1 and still writes its summary,
     with the time it took (the output's share of it never negative)."""
     grid = block()
-    cell = grid.GetCell(0).GetPointIds()
-    a, b = cell.GetId(0), cell.GetId(1)
     cells = vtk_to_numpy(grid.GetCells().GetConnectivityArray())
-    cells[0], cells[1] = b, a  # the first tet turned inside out
+    cells[[0, 1]] = cells[[1, 0]]  # the first tet turned inside out
     grid.GetCells().Modified()
     mesh = tmp_path / "inverted.vtu"
     write_data(grid, str(mesh))
