@@ -1182,6 +1182,10 @@ std::string FractureSimulation::Integrate()
   {
     this->DampTrialVelocities();
   }
+  if (this->Settings.FragmentContact && this->Settings.ContactSeparationSpeed > 0.0)
+  {
+    this->Contact.StopClosing(this->Trial, this->Mass, this->Fixed);
+  }
   const std::string error = this->MovePoints();
   if (!error.empty())
   {

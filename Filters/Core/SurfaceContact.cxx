@@ -86,76 +86,62 @@ bool Barycentric(const V3& q, const TriangleFrame& t, double w[3])
   return true;
 }
 
-// Whether q lies over the triangle, its edges included (a vertex may meet one exactly), with
-// w its barycentric weights there, clamped to the triangle and of sum one.
-bool OverTriangle(const V3& q, const TriangleFrame& t, double w[3])
+// The point of the triangle nearest q, its edges and corners included (Ericson, Real-Time
+// Collision Detection, 5.1.5, on the frame's dot products): its barycentric weights w and the
+// squared distance to it.
+double ClosestOnTriangle(const V3& q, const TriangleFrame& t, double w[3])
 {
-  // In barycentric units: a vertex at a (bent) edge meets both sides.
-  const double edge = -1e-3;
-  if (!Barycentric(q, t, w) || w[0] < edge || w[1] < edge || w[2] < edge)
+  const auto set = [w](double w0, double w1, double w2)
   {
-    return false;
-  }
-  double sum = 0.0;
-  for (int k = 0; k < 3; ++k)
-  {
-    sum += (w[k] = std::max(w[k], 0.0));
-  }
-  for (int k = 0; k < 3; ++k)
-  {
-    w[k] /= sum; // weights of one, so that the two sides' forces cancel exactly
-  }
-  return true;
-}
-
-// The squared distance from q to triangle (a, b, c), its edges and corners included (Ericson,
-// Real-Time Collision Detection, 5.1.5).
-double SquaredDistanceToTriangle(const V3& q, const V3& a, const V3& b, const V3& c)
-{
-  const V3 ab = b - a, ac = c - a, ap = q - a;
-  const auto at = [&](const V3& point)
-  {
-    const V3 d = q - point;
-    return Dot(d, d);
+    w[0] = w0;
+    w[1] = w1;
+    w[2] = w2;
   };
-  const double d1 = Dot(ab, ap), d2 = Dot(ac, ap);
+  const V3 ap = q - t.A;
+  const double d1 = Dot(t.E0, ap), d2 = Dot(t.E1, ap); // from a
+  const double d3 = d1 - t.D00, d4 = d2 - t.D01;       // from b
+  const double d5 = d1 - t.D01, d6 = d2 - t.D11;       // from c
+  const double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
   if (d1 <= 0.0 && d2 <= 0.0)
   {
-    return at(a);
+    set(1.0, 0.0, 0.0);
   }
-  const V3 bp = q - b;
-  const double d3 = Dot(ab, bp), d4 = Dot(ac, bp);
-  if (d3 >= 0.0 && d4 <= d3)
+  else if (d3 >= 0.0 && d4 <= d3)
   {
-    return at(b);
+    set(0.0, 1.0, 0.0);
   }
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+  else if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
   {
-    return at(a + (d1 / (d1 - d3)) * ab);
+    const double s = d1 / (d1 - d3);
+    set(1.0 - s, s, 0.0);
   }
-  const V3 cp = q - c;
-  const double d5 = Dot(ab, cp), d6 = Dot(ac, cp);
-  if (d6 >= 0.0 && d5 <= d6)
+  else if (d6 >= 0.0 && d5 <= d6)
   {
-    return at(c);
+    set(0.0, 0.0, 1.0);
   }
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+  else if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
   {
-    return at(a + (d2 / (d2 - d6)) * ac);
+    const double s = d2 / (d2 - d6);
+    set(1.0 - s, 0.0, s);
   }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
+  else if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
   {
-    return at(b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b));
+    const double s = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    set(0.0, 1.0 - s, s);
   }
-  const double sum = va + vb + vc;
-  if (!(sum > 0.0))
+  else if (va + vb + vc > 0.0)
   {
-    return std::min({ at(a), at(b), at(c) }); // degenerate: its corners
+    const double sum = va + vb + vc;
+    set(1.0 - (vb + vc) / sum, vb / sum, vc / sum);
   }
-  return at(a + (vb / sum) * ab + (vc / sum) * ac);
+  else // degenerate: its nearest corner
+  {
+    const double corner[3] = { Dot(ap, ap), Dot(ap - t.E0, ap - t.E0), Dot(ap - t.E1, ap - t.E1) };
+    const int k = static_cast<int>(std::min_element(corner, corner + 3) - corner);
+    set(k == 0, k == 1, k == 2);
+  }
+  const V3 d = ap - (w[1] * t.E0 + w[2] * t.E1);
+  return Dot(d, d);
 }
 
 // Whether q is inside the tet (a, b, c, o) of either orientation: barycentric weights of at
@@ -266,6 +252,7 @@ void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
   {
     this->KeepListing(false);
   }
+  this->Hits.clear(); // they name the old surface's triangles
   this->Faces = std::move(faces);
   this->Opposite = std::move(opposite);
   this->FaceFragment = std::move(faceFragment);
@@ -531,8 +518,8 @@ std::vector<SurfaceContact::BoxedFace> SurfaceContact::GrownBoxes(
 }
 
 // Appends to pairs the triangles of tree whose box holds point p, that accept takes, that are
-// not p's own piece's to skip (SkippedBy) nor, in its own piece, hold its canonical point, and
-// whose plane it is near (it and they may move by grow together before the next build).
+// not p's own piece's to skip (SkippedBy) nor of its own tets, and whose plane it is near (it and
+// they may move by grow together before the next build).
 template <typename Accept>
 void SurfaceContact::NearFaces(const BoxTree& tree, const std::vector<double>& x, Id p, double grow,
   Accept&& accept, std::vector<Id>& pairs) const
@@ -550,17 +537,16 @@ void SurfaceContact::NearFaces(const BoxTree& tree, const std::vector<double>& x
       }
       const Id* v = &this->Faces[3 * face];
       const Id tet[4] = { v[0], v[1], v[2], this->Opposite[face] };
-      if (this->Skips(p, tet, this->FaceFragment[face]))
+      if (Skips(p, tet))
       {
         return;
       }
-      // Near enough to come over the triangle (OverTriangle's edge allowance included) within
-      // its tracked depth.
-      const V3 a = Load(x, v[0]), b = Load(x, v[1]), cc = Load(x, v[2]);
-      const double longest =
-        std::sqrt(std::max({ Dot(b - a, b - a), Dot(cc - b, cc - b), Dot(a - cc, a - cc) }));
-      const double reach = MedianHeadroom * plane[4] + grow + 1e-3 * longest;
-      if (SquaredDistanceToTriangle(xp, a, b, cc) <= reach * reach)
+      // Near enough to come within its tracked depth of the triangle.
+      TriangleFrame frame;
+      std::memcpy(&frame, plane + 5, sizeof(frame));
+      double w[3];
+      const double reach = MedianHeadroom * plane[4] + grow;
+      if (ClosestOnTriangle(xp, frame, w) <= reach * reach)
       {
         pairs.push_back(face);
       }
@@ -895,16 +881,15 @@ void SurfaceContact::ComputePlanes(const std::vector<double>& x)
 }
 
 // The candidates of surface point i (in the order of its pairs, or of their depths once the
-// corner search below has run): the pairs the last build found, the point behind (not too
-// deep, touching excluded) and over the triangle.
+// corner search below has run): the pairs the last build found whose plane the point is behind
+// (touching excluded) and whose nearest point is within the triangle's tracked depth.
 void SurfaceContact::FindCandidates(const std::vector<double>& x, Id i, double touching,
   std::vector<Candidate>& candidates, std::vector<Id>& corners) const
 {
   const Id p = this->Points[i];
   const V3 xp = Load(x, p);
   candidates.clear();
-  // The listing left out the triangles of p's own tets and, within its piece, of the tet of
-  // its other side across a crack (NearFaces): every pair is one to test.
+  // The listing left out the triangles of p's own tets (NearFaces): every pair is one to test.
   for (Id k = this->PairStart[i]; k < this->PairStart[i + 1]; ++k)
   {
     const Id face = this->PairFaces[k];
@@ -918,22 +903,26 @@ void SurfaceContact::FindCandidates(const std::vector<double>& x, Id i, double t
     TriangleFrame frame;
     std::memcpy(&frame, plane + 5, sizeof(frame));
     Candidate candidate;
-    if (!OverTriangle(xp, frame, candidate.W))
+    const double squared = ClosestOnTriangle(xp, frame, candidate.W);
+    if (!(squared < plane[4] * plane[4]))
     {
       continue;
     }
     const Id* v = &this->Faces[3 * face];
     candidate.Face = face;
-    candidate.Depth = -d;
-    candidate.Normal = n;
+    candidate.Depth = std::sqrt(squared);
+    // Out through the nearest point of the triangle: its normal over it, towards its nearest
+    // edge or corner elsewhere (a vertex in the groove at a crack's tip).
+    candidate.Normal = (1.0 / candidate.Depth) *
+      (frame.A + candidate.W[1] * frame.E0 + candidate.W[2] * frame.E1 - xp);
     candidate.Holds =
       InsideWholeTet(xp, frame.A, Load(x, v[1]), Load(x, v[2]), Load(x, this->Opposite[face]));
     candidates.push_back(candidate);
   }
   // A point may enter another piece through a tet that touches that piece's surface only at a
   // corner or an edge (a chip's apex slipping past its twin into the tets around it), which no
-  // triangle has behind it: then the tets around the nearest corner of each triangle it is
-  // behind and over decide.
+  // triangle has behind it: then the tets around the corner nearest to it of each candidate
+  // decide.
   if (std::any_of(candidates.begin(), candidates.end(), [](const Candidate& k) { return k.Holds; }))
   {
     return;
@@ -960,7 +949,7 @@ void SurfaceContact::FindCandidates(const std::vector<double>& x, Id i, double t
     for (Id j = this->StarStart[v]; j < this->StarStart[v + 1]; ++j)
     {
       const Id* t = &this->Tets[4 * this->StarTets[j]];
-      if (!this->Skips(p, t, this->FaceFragment[k.Face]) &&
+      if (!Skips(p, t) &&
         InsideWholeTet(xp, Load(x, t[0]), Load(x, t[1]), Load(x, t[2]), Load(x, t[3])))
       {
         k.Holds = true;
@@ -985,30 +974,53 @@ const SurfaceContact::Candidate* SurfaceContact::Gate(const std::vector<Candidat
   return gate;
 }
 
-// The contact of point p through the gate: out through the nearest triangle (the first of
-// equals, the gate before them) of the gate's piece if that is another piece than p's, else
-// (across a crack within one piece) through the gate itself.
-const SurfaceContact::Candidate* SurfaceContact::NearestOfPiece(
-  Id p, const Candidate* gate, const std::vector<Candidate>& candidates) const
+// The contact of surface point i through the gate: out through the nearest point of the
+// gate's piece's surface (of the triangles listed for i that it is behind or on, within their
+// tracked depths; the first of equals), touching ones included, so that a vertex beside its
+// twin across a crack is as deep as its distance to the twin's faces, not to the far face of
+// the twin's tet that holds it. False if that is touching.
+bool SurfaceContact::NearestOfPiece(
+  const std::vector<double>& x, Id i, const Candidate& gate, double touching, Candidate& best) const
 {
-  const Id piece = this->FaceFragment[gate->Face];
-  const Candidate* best = gate;
-  if (piece != this->PointFragment[p])
+  const Id piece = this->FaceFragment[gate.Face];
+  const V3 xp = Load(x, this->Points[i]);
+  double nearest = std::numeric_limits<double>::infinity();
+  for (Id k = this->PairStart[i]; k < this->PairStart[i + 1]; ++k)
   {
-    for (const Candidate& k : candidates) // out through that piece's nearest triangle
+    const Id face = this->PairFaces[k];
+    if (this->FaceFragment[face] != piece)
     {
-      if (this->FaceFragment[k.Face] == piece && k.Depth < best->Depth)
-      {
-        best = &k;
-      }
+      continue;
+    }
+    const double* plane = &this->Normals[PlaneSize * face];
+    if (Dot(xp, V3{ plane[0], plane[1], plane[2] }) > plane[3]) // in front of it
+    {
+      continue;
+    }
+    TriangleFrame frame;
+    std::memcpy(&frame, plane + 5, sizeof(frame));
+    double w[3];
+    const double squared = ClosestOnTriangle(xp, frame, w);
+    if (squared < nearest && squared < plane[4] * plane[4]) // within its tracked depth
+    {
+      nearest = squared;
+      best.Face = face;
+      std::copy(w, w + 3, best.W);
+      best.Normal = frame.A + w[1] * frame.E0 + w[2] * frame.E1 - xp;
     }
   }
-  return best;
+  best.Depth = std::sqrt(nearest);
+  if (!(best.Depth > touching))
+  {
+    return false;
+  }
+  best.Normal = (1.0 / best.Depth) * best.Normal;
+  return true;
 }
 
-// Calls f(point, face, depth, unit outward normal of the face, barycentric weights) for each
-// surface vertex inside another piece's surface triangle (behind it by less than its
-// TrackedDepth, its projection inside the triangle): the nearest such triangle per vertex.
+// Calls f(point, face, depth, unit normal out of the face's piece, barycentric weights of the
+// face's point nearest the vertex) for each surface vertex inside another piece (or across a
+// crack within its own): the nearest point of that piece's surface per vertex.
 template <typename F>
 void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
 {
@@ -1030,16 +1042,19 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
       std::vector<Id> corners;
       for (Id i = first; i < last; ++i)
       {
-        // Candidates: the pairs the last build found, p behind (not too deep) and over the
-        // triangle; the gate: one whose tet holds p.
+        // Candidates: the pairs the last build found, p behind the triangle and near it; the
+        // gate: one whose tet (or the tets around its corner) holds p.
         this->FindCandidates(x, i, touching, candidates, corners);
         const Candidate* gate = Gate(candidates);
         if (!gate)
         {
           continue;
         }
-        const Id p = this->Points[i];
-        hits.emplace_back(p, *this->NearestOfPiece(p, gate, candidates));
+        Candidate contact;
+        if (this->NearestOfPiece(x, i, *gate, touching, contact))
+        {
+          hits.emplace_back(this->Points[i], contact);
+        }
       }
     },
     [&](const Hits& hits)
@@ -1153,8 +1168,12 @@ public:
       m * std::max(0.0, prm.Stiffness * depth - (damped ? prm.Damping * normalSpeed : 0.0));
     if (separationSpeed > 0.0 && prm.TimeStep > 0.0)
     {
-      push =
-        std::min(push, m * std::max(0.0, separationSpeed - Dot(relativeAfter, n)) / prm.TimeStep);
+      // At least what stops the sides closing within the step (else a piece pressed against
+      // another sinks in until the spring holds its weight: an edge's tenth in the glass), at
+      // most what parts them at the separation speed.
+      const double closing = -Dot(relativeAfter, n);
+      push = std::max(push, m * std::max(0.0, closing) / prm.TimeStep);
+      push = std::min(push, m * std::max(0.0, separationSpeed + closing) / prm.TimeStep);
     }
     V3 f = push * n;
     const V3 tangential = relative - normalSpeed * n;
@@ -1381,46 +1400,49 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
   const Parameters& prm, std::vector<double>& force, std::vector<double>& sphereForce)
 {
   ContactForces forces(v, mass, fixed, otherForce, prm, force);
+  this->Hits.clear();
   // Between pieces and across cracks. Each contact's spring, and its limit on the parting
   // speed, is set for one contact, but a node may take part in several (a small piece's node
   // under the vertices of a large one, or inside several triangles), where they add up: two
   // blocks overlapping from the start then part half again faster than the limit. So a
-  // contact takes the share 1 / (the most contacts any of its nodes takes part in) of its
-  // reduced mass.
+  // contact takes the share 1 / (the largest load of its nodes, at least 1) of its reduced
+  // mass: a heavy node under many light vertices holds them all at full stiffness, which
+  // counting contacts alone (1 / their number) had cut, letting a sector sink into the glass's
+  // frame.
   if (prm.BetweenPieces)
   {
-    struct Hit
-    {
-      Id Point, Face;
-      double Depth;
-      V3 Normal;
-      double W[3];
-    };
-    std::vector<Hit> hits;
+    std::vector<Hit>& hits = this->Hits;
     this->ForEachPenetration(x,
       [&](Id p, Id face, double depth, const V3& n, const double* w) {
-        hits.push_back({ p, face, depth, n, { w[0], w[1], w[2] } });
+        hits.push_back({ p, face, depth, { n.X, n.Y, n.Z }, { w[0], w[1], w[2] } });
       });
-    std::vector<int>& contacts = this->ContactsPerNode;
-    contacts.assign(mass.size(), 0);
+    // How much the contacts move each other: per node, the sum of its weights in all
+    // contacts over its mass; a contact's row is its reduced mass times the sum of those over
+    // its nodes, weighted as the contact weighs them (1 alone). Its share is one over that.
+    std::vector<double>& load = this->NodeLoad;
+    load.assign(mass.size(), 0.0);
+    const double one = 1.0;
     for (const Hit& h : hits)
     {
       const Id* ids = &this->Faces[3 * h.Face];
-      ++contacts[h.Point];
+      load[h.Point] += forces.Movable(h.Point) ? 1.0 / mass[h.Point] : 0.0;
       for (int k = 0; k < 3; ++k)
       {
-        contacts[ids[k]] += h.W[k] > 0.0;
+        load[ids[k]] += forces.Movable(ids[k]) ? h.W[k] / mass[ids[k]] : 0.0;
       }
     }
     for (const Hit& h : hits)
     {
       const Id* ids = &this->Faces[3 * h.Face];
-      int most = contacts[h.Point];
+      const double m = ContactForces::ReducedMass(
+        forces.InverseMass(&h.Point, &one, 1), forces.InverseMass(ids, h.W, 3));
+      double row = load[h.Point];
       for (int k = 0; k < 3; ++k)
       {
-        most = h.W[k] > 0.0 ? std::max(most, contacts[ids[k]]) : most;
+        row += h.W[k] * load[ids[k]];
       }
-      forces.BetweenPieces(h.Point, ids, h.Depth, h.Normal, h.W, 1.0 / most);
+      forces.BetweenPieces(h.Point, ids, h.Depth, V3{ h.Normal[0], h.Normal[1], h.Normal[2] }, h.W,
+        1.0 / std::max(1.0, m * row));
     }
   }
   // Spheres: every surface vertex inside; then the part of an edge or a triangle that sinks
@@ -1435,6 +1457,41 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
     for (int i = 0; i < 3; ++i)
     {
       sphereForce[3 * s + i] += i == 0 ? onBall.X : i == 1 ? onBall.Y : onBall.Z;
+    }
+  }
+}
+
+void SurfaceContact::StopClosing(
+  std::vector<double>& v, const std::vector<double>& mass, const std::vector<char>& fixed) const
+{
+  const auto movable = [&](Id p) { return !fixed[p] && mass[p] > 0.0; };
+  for (const Hit& h : this->Hits)
+  {
+    const Id* ids = &this->Faces[3 * h.Face];
+    const V3 n{ h.Normal[0], h.Normal[1], h.Normal[2] };
+    double inverse = movable(h.Point) ? 1.0 / mass[h.Point] : 0.0;
+    V3 face{ 0, 0, 0 };
+    for (int k = 0; k < 3; ++k)
+    {
+      face = face + h.W[k] * Load(v, ids[k]);
+      inverse += movable(ids[k]) ? h.W[k] * h.W[k] / mass[ids[k]] : 0.0;
+    }
+    const double closing = -Dot(Load(v, h.Point) - face, n);
+    if (!(closing > 0.0 && inverse > 0.0))
+    {
+      continue;
+    }
+    const double impulse = closing / inverse; // on the point, along n
+    if (movable(h.Point))
+    {
+      Add(v, h.Point, (impulse / mass[h.Point]) * n);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      if (movable(ids[k]))
+      {
+        Add(v, ids[k], (-impulse * h.W[k] / mass[ids[k]]) * n);
+      }
     }
   }
 }

@@ -6,13 +6,18 @@
 // A vertex penetrates another piece when it lies inside the tet behind one of that piece's
 // surface triangles, or in a tet around one of their corners (a tet that touches the surface
 // only at a corner or an edge); exact inside tests, so concave corners give no false contacts.
-// It is then pushed out through that piece's nearest surface triangle (depth: the distance to
-// its plane), or, across a crack within one piece, through the triangle whose tet holds it.
+// A vertex ignores only its own tets: it meets its twin's across a crack, within one piece as
+// across two. It is then pushed out through the nearest point of that piece's surface (a
+// triangle's inside, edge or corner; depth: the distance to it), so that a vertex beside its
+// twin is as deep as its distance to the twin's faces.
 //
 // Forces are penalty springs with dampers, k per unit (effective) mass as the ground's, and
-// Coulomb friction on the tangential relative velocity; the push parts two sides no faster
-// than a separation speed, counting the other forces on their nodes. Every force between two
-// pieces is applied with its opposite, spread by barycentric weights, so momentum is exact.
+// Coulomb friction on the tangential relative velocity. With a separation speed the contact
+// also acts on velocities: the push at least stops the two sides closing within the step and
+// parts them no faster than that speed, counting the other forces on their nodes, and once the
+// step's velocities are solved (the implicit damping spreads a push over the piece)
+// StopClosing stops them again. Every force between two pieces is applied with its opposite,
+// spread by barycentric weights, so momentum is exact.
 //
 // Broad phase: a bounding-volume hierarchy of the triangles' boxes grown by the deepest
 // penetration tracked (TrackedDepth) plus a slack. It lists, per surface vertex, the triangles
@@ -66,9 +71,7 @@ public:
   };
 
   // The surface: boundary triangles (3 ids each, outward), the fourth vertex of the tet behind
-  // each, and the canonical point of every point (the two sides of a crack share theirs: a
-  // vertex does not push a tet of its own piece that holds its canonical point, but meets
-  // those of other pieces).
+  // each, and the canonical point of every point (the two sides of a crack share theirs).
   // faceFragment: the fragment of each triangle's tet; pointFragment: of each point; isCrack:
   // whether a triangle is a crack face. A piece's vertices meet no triangle of their own piece
   // but a crack face whose other side is that piece too (a crack not yet through). tets: the
@@ -86,6 +89,15 @@ public:
     const std::vector<double>& mass, const std::vector<char>& fixed,
     const std::vector<double>& otherForce, const std::vector<RigidSphere>& spheres,
     const Parameters& p, std::vector<double>& force, std::vector<double>& sphereForce);
+
+  // Once the step's new velocities are solved, stops each contact between pieces of the last
+  // AddForces from closing: an impulse along its normal, applied in point order, that brings
+  // the two sides' normal speed there to zero if they approach, momentum exact (fixed or
+  // massless points take none). The implicit damping spreads a contact's push over the
+  // vertex's whole piece, which then carried the vertex on into the other (the glass's sectors
+  // sank 1 cm in 7 ms, held at each step by a push the solve undid).
+  void StopClosing(
+    std::vector<double>& v, const std::vector<double>& mass, const std::vector<char>& fixed) const;
 
   // The deepest penetration of a surface vertex into another fragment's triangle right now
   // (0 if none; within the tracked depth), for the frames' checks.
@@ -113,22 +125,24 @@ private:
   }
   template <typename F>
   void ForEachPenetration(const std::vector<double>& x, F&& f);
-  // Whether point p skips the tet (4 ids) of piece `piece`: its own tets, and within its piece
-  // those holding its canonical point (its twin's across a crack not yet through, whose faces
-  // around the front touch); once the crack has cut the two sides apart, twins meet like any
-  // other points.
-  bool Skips(Id p, const Id* tet, Id piece) const
+  // Whether point p skips the tet (4 ids): one of its own.
+  static bool Skips(Id p, const Id* tet)
   {
-    const Id c = this->Canonical[p];
-    return piece == this->PointFragment[p] &&
-      (this->Canonical[tet[0]] == c || this->Canonical[tet[1]] == c ||
-        this->Canonical[tet[2]] == c || this->Canonical[tet[3]] == c);
+    return tet[0] == p || tet[1] == p || tet[2] == p || tet[3] == p;
   }
 
   std::vector<Id> Faces, Opposite, FaceFragment, PointFragment, Points, Canonical, Edges;
   std::vector<Id> Tets, StarStart, StarTets; // the mesh's tets; per surface point, its tets
-  std::vector<Id> SkippedBy;        // per triangle: the fragment whose points skip it, or -1
-  std::vector<int> ContactsPerNode; // AddForces' count, kept to spare the allocation
+  std::vector<Id> SkippedBy;    // per triangle: the fragment whose points skip it, or -1
+  std::vector<double> NodeLoad; // AddForces' loads, kept to spare the allocation
+  // AddForces' contacts between pieces: the point, the triangle, the depth, the unit normal
+  // out of the triangle's piece and the weights of the triangle's point nearest the vertex.
+  struct Hit
+  {
+    Id Point, Face;
+    double Depth, Normal[3], W[3];
+  };
+  std::vector<Hit> Hits;
   // Per triangle, per pass: unit normal, offset, tracked depth and the frame its barycentric
   // weights need (corner, two edges, their dot products and Gram determinant).
   static constexpr std::size_t PlaneSize = 18;
@@ -196,8 +210,8 @@ private:
   void FindCandidates(const std::vector<double>& x, Id i, double touching,
     std::vector<Candidate>& candidates, std::vector<Id>& corners) const;
   static const Candidate* Gate(const std::vector<Candidate>& candidates);
-  const Candidate* NearestOfPiece(
-    Id p, const Candidate* gate, const std::vector<Candidate>& candidates) const;
+  bool NearestOfPiece(const std::vector<double>& x, Id i, const Candidate& gate, double touching,
+    Candidate& contact) const;
   std::vector<Id> PairStart, PairFaces; // per surface point (CSR): the triangles to test
   bool Listed = false;                  // the pairs are this surface's
   bool IncrementalPairs = true;
