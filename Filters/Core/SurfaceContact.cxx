@@ -1168,12 +1168,14 @@ public:
       m * std::max(0.0, prm.Stiffness * depth - (damped ? prm.Damping * normalSpeed : 0.0));
     if (separationSpeed > 0.0 && prm.TimeStep > 0.0)
     {
-      // At least what stops the sides closing within the step (else a piece pressed against
-      // another sinks in until the spring holds its weight: an edge's tenth in the glass), at
-      // most what parts them at the separation speed.
-      const double closing = -Dot(relativeAfter, n);
-      push = std::max(push, m * std::max(0.0, closing) / prm.TimeStep);
-      push = std::min(push, m * std::max(0.0, separationSpeed + closing) / prm.TimeStep);
+      // At least what stops the sides closing now within the step (else a piece pressed
+      // against another sinks in until the spring holds its weight: an edge's tenth in the
+      // glass; what the other forces add is stopped after the solve, StopClosing: their
+      // explicit share over a long step, where stiff tets are solved implicitly, is far too
+      // large), at most what parts them at the separation speed.
+      push = std::max(push, m * std::max(0.0, -normalSpeed) / prm.TimeStep);
+      push =
+        std::min(push, m * std::max(0.0, separationSpeed - Dot(relativeAfter, n)) / prm.TimeStep);
     }
     V3 f = push * n;
     const V3 tangential = relative - normalSpeed * n;
