@@ -853,6 +853,7 @@ struct SurfaceContact::Candidate
   double Depth, W[3];
   V3 Normal;
   bool Holds;
+  Id Host[4]; // the tet that holds the vertex, if one does
 };
 
 // Every triangle's unit outward normal and offset (a degenerate one is never in front of a
@@ -917,6 +918,10 @@ void SurfaceContact::FindCandidates(const std::vector<double>& x, Id i, double t
       (frame.A + candidate.W[1] * frame.E0 + candidate.W[2] * frame.E1 - xp);
     candidate.Holds =
       InsideWholeTet(xp, frame.A, Load(x, v[1]), Load(x, v[2]), Load(x, this->Opposite[face]));
+    candidate.Host[0] = v[0];
+    candidate.Host[1] = v[1];
+    candidate.Host[2] = v[2];
+    candidate.Host[3] = this->Opposite[face];
     candidates.push_back(candidate);
   }
   // A point may enter another piece through a tet that touches that piece's surface only at a
@@ -953,6 +958,7 @@ void SurfaceContact::FindCandidates(const std::vector<double>& x, Id i, double t
         InsideWholeTet(xp, Load(x, t[0]), Load(x, t[1]), Load(x, t[2]), Load(x, t[3])))
       {
         k.Holds = true;
+        std::copy(t, t + 4, k.Host);
         return;
       }
     }
@@ -975,20 +981,28 @@ const SurfaceContact::Candidate* SurfaceContact::Gate(const std::vector<Candidat
 }
 
 // The contact of surface point i through the gate: out through the nearest point of the
-// gate's piece's surface (of the triangles listed for i that it is behind or on, within their
-// tracked depths; the first of equals), touching ones included, so that a vertex beside its
-// twin across a crack is as deep as its distance to the twin's faces, not to the far face of
-// the twin's tet that holds it. False if that is touching.
+// gate's piece's surface around the tet that holds i (the triangles listed for i that touch
+// that tet and that it is behind or on, within their tracked depths; the first of equals),
+// touching ones included, so that a vertex beside its twin across a crack is as deep as its
+// distance to the twin's faces, not to the far face of the twin's tet that holds it. Within
+// one piece the nearest triangle elsewhere may be on the vertex's own side of the crack (a
+// glass vertex was pushed towards one 0.8 mm away while it sank 6 mm into the other side).
+// False if that is touching.
 bool SurfaceContact::NearestOfPiece(
   const std::vector<double>& x, Id i, const Candidate& gate, double touching, Candidate& best) const
 {
   const Id piece = this->FaceFragment[gate.Face];
   const V3 xp = Load(x, this->Points[i]);
+  const Id* host = gate.Host;
+  const auto touchesHost = [host](const Id* v)
+  {
+    return std::any_of(v, v + 3, [host](Id q) { return std::find(host, host + 4, q) != host + 4; });
+  };
   double nearest = std::numeric_limits<double>::infinity();
   for (Id k = this->PairStart[i]; k < this->PairStart[i + 1]; ++k)
   {
     const Id face = this->PairFaces[k];
-    if (this->FaceFragment[face] != piece)
+    if (this->FaceFragment[face] != piece || !touchesHost(&this->Faces[3 * face]))
     {
       continue;
     }

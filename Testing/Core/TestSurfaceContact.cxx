@@ -531,6 +531,58 @@ void TestTwinsMeet()
   }
 }
 
+// Within one piece a vertex is pushed out of the side of the crack it entered, through the
+// surface around the tet that holds it, not through a nearer face of its own side: A's vertex
+// 0, 5 cm up into B across their crack, lies 1 cm under a crack face of its own side (tet C,
+// whose other side D is the same piece too, and which has sunk into B as well), which it would
+// be pushed towards, deeper into B.
+void TestPushedOutOfTheSideItEntered()
+{
+  const std::vector<double> x = { 0.3, 0.3, 0.05, 1, 0, 0, 0, 1, 0, 0.2, 0.2, -1.0, // A
+    0, 0, 0, 1, 0, 0, 0, 1, 0, 0.2, 0.2, 1.0,                                       // B
+    0.1, 0.1, 0.06, 0.6, 0.1, 0.06, 0.1, 0.6, 0.06, 0.25, 0.25, 0.055,              // C
+    0.1, 0.1, 0.06, 0.6, 0.1, 0.06, 0.1, 0.6, 0.06, 0.25, 0.25, 0.5 };              // D
+  std::vector<Id> faces, opposite;
+  std::vector<char> isCrack;
+  for (const Id first : { 0, 8 }) // A and C: their crack face on top
+  {
+    const Id local[4][4] = { { 0, 1, 2, 3 }, { 0, 2, 3, 1 }, { 2, 1, 3, 0 }, { 0, 3, 1, 2 } };
+    for (const auto& f : local)
+    {
+      faces.insert(faces.end(), { first + f[0], first + f[1], first + f[2] });
+      opposite.push_back(first + f[3]);
+      isCrack.push_back(&f == &local[0]);
+    }
+  }
+  for (const Id first : { 4, 12 }) // B and D: their crack face below
+  {
+    const Id local[4][4] = { { 0, 2, 1, 3 }, { 0, 1, 3, 2 }, { 1, 2, 3, 0 }, { 0, 3, 2, 1 } };
+    for (const auto& f : local)
+    {
+      faces.insert(faces.end(), { first + f[0], first + f[1], first + f[2] });
+      opposite.push_back(first + f[3]);
+      isCrack.push_back(&f == &local[0]);
+    }
+  }
+  const std::vector<Id> canonical = { 0, 1, 2, 3, 0, 1, 2, 7, 8, 9, 10, 11, 8, 9, 10, 15 };
+  const std::vector<Id> pieces(16, 0);
+  fracture::SurfaceContact contact;
+  contact.SetSurface(faces, opposite, std::vector<Id>(opposite.size(), 0), isCrack, pieces,
+    canonical, { 0, 2, 1, 3, 4, 5, 6, 7, 8, 10, 9, 11, 12, 13, 14, 15 }, x);
+  fracture::SurfaceContact::Parameters prm;
+  prm.Stiffness = 1e6;
+  prm.TimeStep = 1e-4;
+  std::vector<double> force(x.size(), 0.0), sphereForce;
+  contact.AddForces(x, std::vector<double>(x.size(), 0.0), std::vector<double>(16, 1.0),
+    std::vector<char>(16, 0), std::vector<double>(x.size(), 0.0), {}, prm, force, sphereForce);
+  std::cout
+    << "vertex 5 cm into the crack's other side, 1 cm under its own side's face: pushed by ("
+    << force[0] << ", " << force[1] << ", " << force[2] << ") N" << std::endl;
+  // Down, out of B through its bottom (the spring k m 5 cm of a unit mass against B's three
+  // nodes, 5e4 / (1 + 1/3) at most): not up towards C.
+  FRACTURE_CHECK(force[2] < -1e4 && std::abs(force[0]) < 1e-9 && std::abs(force[1]) < 1e-9);
+}
+
 // A heavy node under many light vertices holds each of them as it holds one: four light tets'
 // apexes 1 mm inside a heavy tet's top face take the push one alone takes (a share counted by
 // contacts, 1/4 at the face's nodes, let the glass's sectors sink into its frame).
@@ -683,6 +735,7 @@ int main()
   TestDampedBlocksStayOut();
   TestDeepOverlapPartsGently();
   TestTwinsMeet();
+  TestPushedOutOfTheSideItEntered();
   TestHeavyNodeHoldsManyVertices();
   TestBallRestsOnTheGround();
   TestBallBetweenVertices();
