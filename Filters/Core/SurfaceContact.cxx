@@ -1481,33 +1481,45 @@ void SurfaceContact::StopClosing(
   std::vector<double>& v, const std::vector<double>& mass, const std::vector<char>& fixed) const
 {
   const auto movable = [&](Id p) { return !fixed[p] && mass[p] > 0.0; };
-  for (const Hit& h : this->Hits)
+  // Passes over the contacts (Gauss-Seidel) until none closes: one pass left a chip wedged
+  // between two pieces closing at a third of its speed, each contact's stop undone by the
+  // next sharing its nodes.
+  for (int pass = 0; pass < MaximumStopPasses; ++pass)
   {
-    const Id* ids = &this->Faces[3 * h.Face];
-    const V3 n{ h.Normal[0], h.Normal[1], h.Normal[2] };
-    double inverse = movable(h.Point) ? 1.0 / mass[h.Point] : 0.0;
-    V3 face{ 0, 0, 0 };
-    for (int k = 0; k < 3; ++k)
+    bool stopped = false;
+    for (const Hit& h : this->Hits)
     {
-      face = face + h.W[k] * Load(v, ids[k]);
-      inverse += movable(ids[k]) ? h.W[k] * h.W[k] / mass[ids[k]] : 0.0;
-    }
-    const double closing = -Dot(Load(v, h.Point) - face, n);
-    if (!(closing > 0.0 && inverse > 0.0))
-    {
-      continue;
-    }
-    const double impulse = closing / inverse; // on the point, along n
-    if (movable(h.Point))
-    {
-      Add(v, h.Point, (impulse / mass[h.Point]) * n);
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      if (movable(ids[k]))
+      const Id* ids = &this->Faces[3 * h.Face];
+      const V3 n{ h.Normal[0], h.Normal[1], h.Normal[2] };
+      double inverse = movable(h.Point) ? 1.0 / mass[h.Point] : 0.0;
+      V3 face{ 0, 0, 0 };
+      for (int k = 0; k < 3; ++k)
       {
-        Add(v, ids[k], (-impulse * h.W[k] / mass[ids[k]]) * n);
+        face = face + h.W[k] * Load(v, ids[k]);
+        inverse += movable(ids[k]) ? h.W[k] * h.W[k] / mass[ids[k]] : 0.0;
       }
+      const double closing = -Dot(Load(v, h.Point) - face, n);
+      if (!(closing > StopTolerance && inverse > 0.0))
+      {
+        continue;
+      }
+      stopped = true;
+      const double impulse = closing / inverse; // on the point, along n
+      if (movable(h.Point))
+      {
+        Add(v, h.Point, (impulse / mass[h.Point]) * n);
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        if (movable(ids[k]))
+        {
+          Add(v, ids[k], (-impulse * h.W[k] / mass[ids[k]]) * n);
+        }
+      }
+    }
+    if (!stopped)
+    {
+      return;
     }
   }
 }

@@ -91,10 +91,10 @@ public:
     const Parameters& p, std::vector<double>& force, std::vector<double>& sphereForce);
 
   // Once the step's new velocities are solved, stops each contact between pieces of the last
-  // AddForces from closing: an impulse along its normal, applied in point order, that brings
-  // the two sides' normal speed there to zero if they approach, momentum exact (fixed or
-  // massless points take none). The implicit damping spreads a contact's push over the
-  // vertex's whole piece, which then carried the vertex on into the other (the glass's sectors
+  // AddForces from closing: impulses along its normal, in point order and passes until none
+  // closes, that bring the two sides' normal speed there to zero if they approach, momentum
+  // exact (fixed or massless points take none). The implicit damping spreads a contact's push over
+  // the vertex's whole piece, which then carried the vertex on into the other (the glass's sectors
   // sank 1 cm in 7 ms, held at each step by a push the solve undid).
   void StopClosing(
     std::vector<double>& v, const std::vector<double>& mass, const std::vector<char>& fixed) const;
@@ -143,6 +143,9 @@ private:
     double Depth, Normal[3], W[3];
   };
   std::vector<Hit> Hits;
+  // StopClosing's passes at most, and the closing speed (m/s) it leaves.
+  static constexpr int MaximumStopPasses = 20;
+  static constexpr double StopTolerance = 1e-6;
   // Per triangle, per pass: unit normal, offset, tracked depth and the frame its barycentric
   // weights need (corner, two edges, their dot products and Gram determinant).
   static constexpr std::size_t PlaneSize = 18;

@@ -15,6 +15,7 @@
 #include "SurfaceContact.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <vector>
@@ -583,34 +584,38 @@ void TestPushedOutOfTheSideItEntered()
   FRACTURE_CHECK(force[2] < -1e4 && std::abs(force[0]) < 1e-9 && std::abs(force[1]) < 1e-9);
 }
 
-// A heavy node under many light vertices holds each of them as it holds one: four light tets'
-// apexes 1 mm inside a heavy tet's top face take the push one alone takes (a share counted by
-// contacts, 1/4 at the face's nodes, let the glass's sectors sink into its frame).
-void TestHeavyNodeHoldsManyVertices()
+// A base tet (its top face z = 0, its apex below, mass `baseMass` per node) and light tets
+// (unit masses, given by their corners), each tet its own piece.
+struct TetsOnABase
 {
-  const double apexes[4][2] = { { 0.2, 0.2 }, { 0.7, 0.2 }, { 0.2, 0.7 }, { 0.5, 0.5 } };
-  double push[2] = { 0.0, 0.0 };
-  for (const int count : { 1, 4 })
+  std::vector<double> X, Mass;
+  std::vector<Id> Tets;
+  fracture::SurfaceContact Contact;
+
+  // A light tet whose apex is 1 mm under the base's top face at (x, y), its top 2 dm above.
+  static std::array<double, 12> ApexAt(double x, double y)
   {
-    // The heavy tet's top face z = 0, its apex below; each light tet's apex 1 mm under z = 0.
-    std::vector<double> x = { -1, -1, 0, 3, -1, 0, -1, 3, 0, 0, 0, -2 };
-    std::vector<Id> tets = { 0, 2, 1, 3 };
-    std::vector<double> mass(4, 1000.0);
-    for (int c = 0; c < count; ++c)
+    return { x, y, -0.001, x - 0.1, y - 0.1, 0.2, x + 0.1, y - 0.1, 0.2, x, y + 0.1, 0.2 };
+  }
+
+  TetsOnABase(const std::vector<std::array<double, 12>>& lightTets, double baseMass)
+    : X({ -1, -1, 0, 3, -1, 0, -1, 3, 0, 0, 0, -2 })
+    , Mass(4, baseMass)
+    , Tets({ 0, 2, 1, 3 })
+  {
+    for (const auto& corners : lightTets)
     {
-      const double ax = apexes[c][0], ay = apexes[c][1];
-      const Id first = static_cast<Id>(x.size() / 3);
-      x.insert(x.end(),
-        { ax, ay, -0.001, ax - 0.1, ay - 0.1, 0.2, ax + 0.1, ay - 0.1, 0.2, //
-          ax, ay + 0.1, 0.2 });
-      tets.insert(tets.end(), { first, first + 1, first + 2, first + 3 });
-      mass.insert(mass.end(), 4, 1.0);
+      const Id first = static_cast<Id>(this->X.size() / 3);
+      this->X.insert(this->X.end(), corners.begin(), corners.end());
+      this->Tets.insert(this->Tets.end(), { first, first + 1, first + 2, first + 3 });
+      this->Mass.insert(this->Mass.end(), 4, 1.0);
     }
     std::vector<Id> faces, opposite, faceFragment, pointFragment, canonical;
-    for (std::size_t t = 0; 4 * t < tets.size(); ++t)
+    const int local[4][4] = { { 0, 2, 1, 3 }, { 0, 1, 3, 2 }, { 1, 2, 3, 0 }, { 0, 3, 2, 1 } };
+    for (std::size_t t = 0; 4 * t < this->Tets.size(); ++t)
     {
-      Id* v = &tets[4 * t];
-      const auto at = [&](int k, int i) { return x[3 * v[k] + i] - x[3 * v[0] + i]; };
+      Id* v = &this->Tets[4 * t];
+      const auto at = [&](int k, int i) { return this->X[3 * v[k] + i] - this->X[3 * v[0] + i]; };
       const double volume = at(1, 0) * (at(2, 1) * at(3, 2) - at(2, 2) * at(3, 1)) -
         at(1, 1) * (at(2, 0) * at(3, 2) - at(2, 2) * at(3, 0)) +
         at(1, 2) * (at(2, 0) * at(3, 1) - at(2, 1) * at(3, 0));
@@ -618,7 +623,6 @@ void TestHeavyNodeHoldsManyVertices()
       {
         std::swap(v[1], v[2]);
       }
-      const int local[4][4] = { { 0, 2, 1, 3 }, { 0, 1, 3, 2 }, { 1, 2, 3, 0 }, { 0, 3, 2, 1 } };
       for (const auto& f : local)
       {
         faces.insert(faces.end(), { v[f[0]], v[f[1]], v[f[2]] });
@@ -627,20 +631,41 @@ void TestHeavyNodeHoldsManyVertices()
       }
       pointFragment.insert(pointFragment.end(), 4, static_cast<Id>(t));
     }
-    for (Id p = 0; p < static_cast<Id>(mass.size()); ++p)
+    for (Id p = 0; p < static_cast<Id>(this->Mass.size()); ++p)
     {
       canonical.push_back(p);
     }
-    fracture::SurfaceContact contact;
-    contact.SetSurface(faces, opposite, faceFragment, std::vector<char>(opposite.size(), 0),
-      pointFragment, canonical, tets, x);
+    this->Contact.SetSurface(faces, opposite, faceFragment, std::vector<char>(opposite.size(), 0),
+      pointFragment, canonical, this->Tets, this->X);
+  }
+
+  // The forces (stiffness 1e6, time step 1e-4 s) at velocities v (at rest if empty).
+  std::vector<double> Forces(std::vector<double> v = {})
+  {
     fracture::SurfaceContact::Parameters prm;
     prm.Stiffness = 1e6;
     prm.TimeStep = 1e-4;
-    std::vector<double> force(x.size(), 0.0), sphereForce;
-    contact.AddForces(x, std::vector<double>(x.size(), 0.0), mass,
-      std::vector<char>(mass.size(), 0), std::vector<double>(x.size(), 0.0), {}, prm, force,
-      sphereForce);
+    prm.SeparationSpeed = 1.0;
+    v.resize(this->X.size(), 0.0);
+    std::vector<double> force(this->X.size(), 0.0), sphereForce;
+    this->Contact.AddForces(this->X, v, this->Mass, std::vector<char>(this->Mass.size(), 0),
+      std::vector<double>(this->X.size(), 0.0), {}, prm, force, sphereForce);
+    return force;
+  }
+};
+
+// A heavy node under many light vertices holds each of them as it holds one: four light tets'
+// apexes 1 mm inside a heavy tet's top face take the push one alone takes (a share counted by
+// contacts, 1/4 at the face's nodes, let the glass's sectors sink into its frame).
+void TestHeavyNodeHoldsManyVertices()
+{
+  const std::vector<std::array<double, 12>> apexes = { TetsOnABase::ApexAt(0.2, 0.2),
+    TetsOnABase::ApexAt(0.7, 0.2), TetsOnABase::ApexAt(0.2, 0.7), TetsOnABase::ApexAt(0.5, 0.5) };
+  double push[2] = { 0.0, 0.0 };
+  for (const std::size_t count : { 1, 4 })
+  {
+    TetsOnABase surface({ apexes.begin(), apexes.begin() + count }, 1000.0);
+    const std::vector<double> force = surface.Forces();
     push[count == 4] = force[3 * 4 + 2]; // on the first apex (point 4), upwards
     double total = 0.0;
     for (std::size_t i = 2; i < force.size(); i += 3)
@@ -654,6 +679,52 @@ void TestHeavyNodeHoldsManyVertices()
   // One light apex on a heavy face: the spring k m d of about the apex's mass.
   FRACTURE_CHECK(std::abs(push[0] - 1e6 * 0.001) < 0.01 * 1e6 * 0.001);
   FRACTURE_CHECK(push[1] > 0.99 * push[0]);
+}
+
+// A chip resting 1 mm deep in the base's top face while a third piece drives into the base's
+// side face (0, 1, 3) at 2 m/s: stopping that contact lifts the top face into the chip, so
+// StopClosing must pass again (one pass left a glass chip wedged between two pieces closing).
+void TestWedgedContactsStop()
+{
+  const double s5 = std::sqrt(5.0);
+  const double inward[3] = { 0.0, 2.0 / s5, 1.0 / s5 }; // the face (0, 1, 3)'s, into the base
+  const double along[3] = { 0.0, 1.0 / s5, -2.0 / s5 }; // in that face, across its x edge
+  double q[3] = { 2.0 / 3.0, -2.0 / 3.0, -2.0 / 3.0 };  // the face's centroid, then 1 mm in
+  std::array<double, 12> driver;
+  const double spread[3][2] = { { -1, -1 }, { 1, -1 }, { 0, 1 } };
+  for (int i = 0; i < 3; ++i)
+  {
+    q[i] += 0.001 * inward[i];
+    driver[i] = q[i];
+    for (int c = 0; c < 3; ++c)
+    {
+      driver[3 + 3 * c + i] =
+        q[i] - 0.2 * inward[i] + 0.1 * (spread[c][0] * (i == 0) + spread[c][1] * along[i]);
+    }
+  }
+  TetsOnABase surface({ TetsOnABase::ApexAt(0.2, 0.2), driver }, 1.0);
+  std::vector<double> v(surface.X.size(), 0.0);
+  for (Id p = 8; p < 12; ++p)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      v[3 * p + i] = 2.0 * inward[i];
+    }
+  }
+  surface.Forces(v);
+  surface.Contact.StopClosing(v, surface.Mass, std::vector<char>(surface.Mass.size(), 0));
+  // The chip's apex (point 4) against the top face under it (weights 0.4, 0.3, 0.3 at nodes
+  // 0, 1, 2), and the driver's apex (point 8) against the side face's centroid.
+  const double chip = 0.4 * v[2] + 0.3 * v[5] + 0.3 * v[8] - v[3 * 4 + 2];
+  double driven = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    driven += (v[3 * 8 + i] - (v[i] + v[3 + i] + v[9 + i]) / 3.0) * inward[i];
+  }
+  std::cout << "wedged contacts: the chip closing at " << chip << " m/s, the driver at " << driven
+            << " m/s after StopClosing" << std::endl;
+  FRACTURE_CHECK(chip < 1e-5 && driven < 1e-5);
+  FRACTURE_CHECK(std::abs(v[3 * 8 + 1] - 2.0 * inward[1]) > 0.1); // the driver was stopped
 }
 
 // A vertex may enter another piece through a tet that has no face on that piece's surface: a
@@ -737,6 +808,7 @@ int main()
   TestTwinsMeet();
   TestPushedOutOfTheSideItEntered();
   TestHeavyNodeHoldsManyVertices();
+  TestWedgedContactsStop();
   TestBallRestsOnTheGround();
   TestBallBetweenVertices();
   TestContactInRangesIsTheSame();
