@@ -1191,6 +1191,11 @@ std::string FractureSimulation::Integrate()
   {
     return error;
   }
+  if (this->Settings.FragmentContact && this->Settings.ContactSeparationSpeed > 0.0)
+  {
+    this->Contact.PushOut(this->Mesh.GetWorldPoints(), this->Velocity, this->Mass, this->Fixed,
+      this->Settings.ContactSeparationSpeed, this->Dt);
+  }
   this->MoveSpheres(sphereForce);
   this->Time += this->Dt;
   ++this->Steps;

@@ -965,14 +965,15 @@ void SurfaceContact::FindCandidates(const std::vector<double>& x, Id i, double t
   }
 }
 
-// The gate: the shallowest candidate whose tet holds the point (the first of equals), or
-// none.
-const SurfaceContact::Candidate* SurfaceContact::Gate(const std::vector<Candidate>& candidates)
+// The gate into a piece: the shallowest candidate of that piece whose tet holds the point (the
+// first of equals), or none.
+const SurfaceContact::Candidate* SurfaceContact::Gate(
+  const std::vector<Candidate>& candidates, Id piece) const
 {
   const Candidate* gate = nullptr;
   for (const Candidate& k : candidates)
   {
-    if (k.Holds && (!gate || k.Depth < gate->Depth))
+    if (k.Holds && this->FaceFragment[k.Face] == piece && (!gate || k.Depth < gate->Depth))
     {
       gate = &k;
     }
@@ -1059,15 +1060,23 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
         // Candidates: the pairs the last build found, p behind the triangle and near it; the
         // gate: one whose tet (or the tets around its corner) holds p.
         this->FindCandidates(x, i, touching, candidates, corners);
-        const Candidate* gate = Gate(candidates);
-        if (!gate)
+        // A contact with each piece that holds p: a chip squeezed between two pieces, held by
+        // the shallower alone, was driven 9 mm into the other in 1 ms.
+        for (std::size_t k = 0; k < candidates.size(); ++k)
         {
-          continue;
-        }
-        Candidate contact;
-        if (this->NearestOfPiece(x, i, *gate, touching, contact))
-        {
-          hits.emplace_back(this->Points[i], contact);
+          const Id piece = this->FaceFragment[candidates[k].Face];
+          const auto samePiece = [&](const Candidate& c)
+          { return c.Holds && this->FaceFragment[c.Face] == piece; };
+          if (!candidates[k].Holds ||
+            std::any_of(candidates.begin(), candidates.begin() + k, samePiece))
+          {
+            continue; // not a gate, or its piece's gate was taken before
+          }
+          Candidate contact;
+          if (this->NearestOfPiece(x, i, *this->Gate(candidates, piece), touching, contact))
+          {
+            hits.emplace_back(this->Points[i], contact);
+          }
         }
       }
     },
@@ -1477,10 +1486,49 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
   }
 }
 
+double SurfaceContact::Approach(const Hit& h, const std::vector<double>& u) const
+{
+  const Id* ids = &this->Faces[3 * h.Face];
+  V3 face{ 0, 0, 0 };
+  for (int k = 0; k < 3; ++k)
+  {
+    face = face + h.W[k] * Load(u, ids[k]);
+  }
+  return Dot(face - Load(u, h.Point), V3{ h.Normal[0], h.Normal[1], h.Normal[2] });
+}
+
+void SurfaceContact::Part(const Hit& h, double amount, std::vector<double>& u,
+  const std::vector<double>& mass, const std::vector<char>& fixed) const
+{
+  const auto movable = [&](Id p) { return !fixed[p] && mass[p] > 0.0; };
+  const Id* ids = &this->Faces[3 * h.Face];
+  double inverse = movable(h.Point) ? 1.0 / mass[h.Point] : 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    inverse += movable(ids[k]) ? h.W[k] * h.W[k] / mass[ids[k]] : 0.0;
+  }
+  if (!(inverse > 0.0))
+  {
+    return;
+  }
+  const V3 n{ h.Normal[0], h.Normal[1], h.Normal[2] };
+  const double impulse = amount / inverse; // on the point, along n
+  if (movable(h.Point))
+  {
+    Add(u, h.Point, (impulse / mass[h.Point]) * n);
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    if (movable(ids[k]))
+    {
+      Add(u, ids[k], (-impulse * h.W[k] / mass[ids[k]]) * n);
+    }
+  }
+}
+
 void SurfaceContact::StopClosing(
   std::vector<double>& v, const std::vector<double>& mass, const std::vector<char>& fixed) const
 {
-  const auto movable = [&](Id p) { return !fixed[p] && mass[p] > 0.0; };
   // Passes over the contacts (Gauss-Seidel) until none closes: one pass left a chip wedged
   // between two pieces closing at a third of its speed, each contact's stop undone by the
   // next sharing its nodes.
@@ -1489,37 +1537,35 @@ void SurfaceContact::StopClosing(
     bool stopped = false;
     for (const Hit& h : this->Hits)
     {
-      const Id* ids = &this->Faces[3 * h.Face];
-      const V3 n{ h.Normal[0], h.Normal[1], h.Normal[2] };
-      double inverse = movable(h.Point) ? 1.0 / mass[h.Point] : 0.0;
-      V3 face{ 0, 0, 0 };
-      for (int k = 0; k < 3; ++k)
+      const double closing = this->Approach(h, v);
+      if (closing > StopTolerance)
       {
-        face = face + h.W[k] * Load(v, ids[k]);
-        inverse += movable(ids[k]) ? h.W[k] * h.W[k] / mass[ids[k]] : 0.0;
-      }
-      const double closing = -Dot(Load(v, h.Point) - face, n);
-      if (!(closing > StopTolerance && inverse > 0.0))
-      {
-        continue;
-      }
-      stopped = true;
-      const double impulse = closing / inverse; // on the point, along n
-      if (movable(h.Point))
-      {
-        Add(v, h.Point, (impulse / mass[h.Point]) * n);
-      }
-      for (int k = 0; k < 3; ++k)
-      {
-        if (movable(ids[k]))
-        {
-          Add(v, ids[k], (-impulse * h.W[k] / mass[ids[k]]) * n);
-        }
+        this->Part(h, closing, v, mass, fixed);
+        stopped = true;
       }
     }
     if (!stopped)
     {
       return;
+    }
+  }
+}
+
+void SurfaceContact::PushOut(std::vector<double>& x, const std::vector<double>& v,
+  const std::vector<double>& mass, const std::vector<char>& fixed, double separationSpeed,
+  double dt) const
+{
+  for (const Hit& h : this->Hits)
+  {
+    const double tracked = this->Normals[PlaneSize * h.Face + 4];
+    const double excess = this->Approach(h, x) - PushOutFrom * tracked;
+    // What the sides' own parting speed leaves of the separation speed (more threw two
+    // overlapping blocks apart at 3.9 m/s: a moved surface springs back).
+    const double topUp = dt * (separationSpeed + this->Approach(h, v));
+    const double move = std::min({ excess, topUp, PushOutPerStep * tracked });
+    if (move > 0.0)
+    {
+      this->Part(h, move, x, mass, fixed);
     }
   }
 }

@@ -99,6 +99,18 @@ public:
   void StopClosing(
     std::vector<double>& v, const std::vector<double>& mass, const std::vector<char>& fixed) const;
 
+  // Once the points have moved (to x, at velocities v), moves the two sides of each of those
+  // contacts that is still deeper than a tenth of its tracked depth (3 % of its triangle's
+  // edge) apart along its normal, as far as parting at the separation speed (less their own
+  // parting speed) would take them in the step dt, and by a thirtieth of the tracked depth at
+  // most, weighted by their inverse masses (the centre of mass stays; velocities are kept).
+  // The forces and StopClosing keep the sides from closing, not from staying where they are:
+  // a glass vertex that had slid in along a crack of the other piece stayed 8 mm (a fifth of
+  // an edge) deep, pushed out at the 0.3 m/s that the damping left of its push.
+  void PushOut(std::vector<double>& x, const std::vector<double>& v,
+    const std::vector<double>& mass, const std::vector<char>& fixed, double separationSpeed,
+    double dt) const;
+
   // The deepest penetration of a surface vertex into another fragment's triangle right now
   // (0 if none; within the tracked depth), for the frames' checks.
   double DeepestPenetration(const std::vector<double>& x);
@@ -143,9 +155,17 @@ private:
     double Depth, Normal[3], W[3];
   };
   std::vector<Hit> Hits;
-  // StopClosing's passes at most, and the closing speed (m/s) it leaves.
+  // How far the hit's two sides approach each other in u (velocities: the closing speed;
+  // positions: the depth) along its normal, and a change of u that lowers that by `amount`,
+  // spread over both sides by their inverse masses (fixed or massless points take none).
+  double Approach(const Hit& h, const std::vector<double>& u) const;
+  void Part(const Hit& h, double amount, std::vector<double>& u, const std::vector<double>& mass,
+    const std::vector<char>& fixed) const;
+  // StopClosing's passes at most, and the closing speed (m/s) it leaves; PushOut's depth left
+  // and its largest move per step, in tracked depths.
   static constexpr int MaximumStopPasses = 20;
   static constexpr double StopTolerance = 1e-6;
+  static constexpr double PushOutFrom = 0.1, PushOutPerStep = 1.0 / 30.0;
   // Per triangle, per pass: unit normal, offset, tracked depth and the frame its barycentric
   // weights need (corner, two edges, their dot products and Gram determinant).
   static constexpr std::size_t PlaneSize = 18;
@@ -212,7 +232,7 @@ private:
   void ComputePlanes(const std::vector<double>& x);
   void FindCandidates(const std::vector<double>& x, Id i, double touching,
     std::vector<Candidate>& candidates, std::vector<Id>& corners) const;
-  static const Candidate* Gate(const std::vector<Candidate>& candidates);
+  const Candidate* Gate(const std::vector<Candidate>& candidates, Id piece) const;
   bool NearestOfPiece(const std::vector<double>& x, Id i, const Candidate& gate, double touching,
     Candidate& contact) const;
   std::vector<Id> PairStart, PairFaces; // per surface point (CSR): the triangles to test

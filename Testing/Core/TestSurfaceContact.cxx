@@ -592,10 +592,17 @@ struct TetsOnABase
   std::vector<Id> Tets;
   fracture::SurfaceContact Contact;
 
-  // A light tet whose apex is 1 mm under the base's top face at (x, y), its top 2 dm above.
-  static std::array<double, 12> ApexAt(double x, double y)
+  // A light tet whose apex is `depth` under the base's top face at (x, y), its top 2 dm above.
+  static std::array<double, 12> ApexAt(double x, double y, double depth = 0.001)
   {
-    return { x, y, -0.001, x - 0.1, y - 0.1, 0.2, x + 0.1, y - 0.1, 0.2, x, y + 0.1, 0.2 };
+    return { x, y, -depth, x - 0.1, y - 0.1, 0.2, x + 0.1, y - 0.1, 0.2, x, y + 0.1, 0.2 };
+  }
+
+  // The depth of the first light tet's apex (point 4) at (0.2, 0.2) under the base's top face
+  // (weights 0.4, 0.3, 0.3 at nodes 0, 1, 2) in u, positions or velocities.
+  static double ApexDepth(const std::vector<double>& u)
+  {
+    return 0.4 * u[2] + 0.3 * u[5] + 0.3 * u[8] - u[3 * 4 + 2];
   }
 
   TetsOnABase(const std::vector<std::array<double, 12>>& lightTets, double baseMass)
@@ -715,7 +722,7 @@ void TestWedgedContactsStop()
   surface.Contact.StopClosing(v, surface.Mass, std::vector<char>(surface.Mass.size(), 0));
   // The chip's apex (point 4) against the top face under it (weights 0.4, 0.3, 0.3 at nodes
   // 0, 1, 2), and the driver's apex (point 8) against the side face's centroid.
-  const double chip = 0.4 * v[2] + 0.3 * v[5] + 0.3 * v[8] - v[3 * 4 + 2];
+  const double chip = TetsOnABase::ApexDepth(v);
   double driven = 0.0;
   for (int i = 0; i < 3; ++i)
   {
@@ -725,6 +732,46 @@ void TestWedgedContactsStop()
             << " m/s after StopClosing" << std::endl;
   FRACTURE_CHECK(chip < 1e-5 && driven < 1e-5);
   FRACTURE_CHECK(std::abs(v[3 * 8 + 1] - 2.0 * inward[1]) > 0.1); // the driver was stopped
+}
+
+// A vertex held by two pieces meets both: a light tet's apex 1 mm under the base's top face
+// and 0.5 mm above the flat bottom of a third tet around it is pushed up by the base more than
+// down by the third (held by the shallower alone, a glass chip squeezed between two pieces was
+// driven 9 mm into the other in 1 ms).
+void TestHeldByTwoPieces()
+{
+  const std::array<double, 12> third = { 0.1, 0.1, -0.0015, 0.35, 0.15, -0.0015, 0.15, 0.35,
+    -0.0015, 0.2, 0.2, 0.3 };
+  TetsOnABase surface({ TetsOnABase::ApexAt(0.2, 0.2), third }, 1000.0);
+  const std::vector<double> force = surface.Forces();
+  std::cout << "held by two pieces: force on the apex (" << force[12] << ", " << force[13] << ", "
+            << force[14] << ") N" << std::endl;
+  FRACTURE_CHECK(force[3 * 4 + 2] > 100.0); // up, out of the base
+}
+
+// PushOut moves a vertex still deep in another piece out as far as parting at the separation
+// speed would in the step (less the sides' own parting speed), the centre of mass kept.
+void TestPushOut()
+{
+  for (const double parting : { 0.0, 0.6 })
+  {
+    TetsOnABase surface({ TetsOnABase::ApexAt(0.2, 0.2, 0.1) }, 1.0);
+    std::vector<double> v(surface.X.size(), 0.0);
+    v[3 * 4 + 2] = parting; // the apex rises out of the base
+    surface.Forces(v);
+    std::vector<double> x = surface.X;
+    surface.Contact.PushOut(
+      x, v, surface.Mass, std::vector<char>(surface.Mass.size(), 0), 1.0, 1e-3);
+    const double moved = TetsOnABase::ApexDepth(surface.X) - TetsOnABase::ApexDepth(x);
+    double shift[3] = { 0.0, 0.0, 0.0 }; // of the centre of mass, times the total mass
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+      shift[i % 3] += surface.Mass[i / 3] * (x[i] - surface.X[i]);
+    }
+    std::cout << "pushed out, parting at " << parting << " m/s: by " << moved << " m" << std::endl;
+    FRACTURE_CHECK(std::abs(moved - 1e-3 * (1.0 - parting)) < 1e-12);
+    FRACTURE_CHECK(std::abs(shift[0]) + std::abs(shift[1]) + std::abs(shift[2]) < 1e-15);
+  }
 }
 
 // A vertex may enter another piece through a tet that has no face on that piece's surface: a
@@ -809,6 +856,8 @@ int main()
   TestPushedOutOfTheSideItEntered();
   TestHeavyNodeHoldsManyVertices();
   TestWedgedContactsStop();
+  TestHeldByTwoPieces();
+  TestPushOut();
   TestBallRestsOnTheGround();
   TestBallBetweenVertices();
   TestContactInRangesIsTheSame();
