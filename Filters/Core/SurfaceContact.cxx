@@ -239,6 +239,28 @@ std::vector<Id> SkippingFragments(const std::vector<Id>& faces, const std::vecto
       }
     }
   }
+  // Nor the faces that touch such a crack (by canonical points): at its mouth the outer
+  // surface of one side is where the other side's vertices enter it (a glass vertex went 1 cm
+  // into its own piece there, unseen until the crack cut the piece in two).
+  std::vector<char> atCrack(canonical.size(), 0);
+  for (std::size_t f = 0; f < faceFragment.size(); ++f)
+  {
+    if (skippedBy[f] < 0)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        atCrack[canonical[faces[3 * f + k]]] = 1;
+      }
+    }
+  }
+  for (std::size_t f = 0; f < faceFragment.size(); ++f)
+  {
+    if (atCrack[canonical[faces[3 * f]]] || atCrack[canonical[faces[3 * f + 1]]] ||
+      atCrack[canonical[faces[3 * f + 2]]])
+    {
+      skippedBy[f] = -1;
+    }
+  }
   return skippedBy;
 }
 

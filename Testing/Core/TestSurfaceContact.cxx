@@ -502,6 +502,25 @@ void TestCrackSidesMeet()
   FRACTURE_CHECK(CrackPairDepth(x, 0, false) == 0.0);
 }
 
+// Within one piece, a vertex may enter the other side of a crack through that side's outer
+// surface at the crack's mouth: A's apex 2 cm inside B's side face (4, 5, 7), which touches the
+// crack, half a metre over the crack face (beyond its tracked depth), is found there, as it is
+// when A and B are two pieces (a glass vertex went 1 cm into its own piece that way, unseen
+// until the crack cut the piece in two).
+void TestEntersAtTheCracksMouth()
+{
+  const std::vector<double> x = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0.3, 0.12, 0.5, //
+    0, 0, 0, 1, 0, 0, 0, 1, 0, 0.2, 0.2, 1.0 };
+  const double expected = 0.02 / std::sqrt(1.04); // to the plane y = 0.2 z of (4, 5, 7)
+  for (const Id pieceOfB : { 0, 1 })
+  {
+    const double depth = CrackPairDepth(x, pieceOfB);
+    std::cout << "at the crack's mouth, " << (pieceOfB ? "two pieces" : "one piece") << ": deepest "
+              << depth << " m" << std::endl;
+    FRACTURE_CHECK(std::abs(depth - expected) < 1e-12);
+  }
+}
+
 // A vertex meets the tets around its twin (the other side of a crack), within one piece as
 // across two: a vertex 5 cm into B meets it at 5 cm. A vertex at its twin's place (a fresh
 // crack) is not inside B, though it is at the corner of B's tet, whose far face lies 5 cm over
@@ -852,6 +871,7 @@ int main()
   TestBlocksCollide();
   TestDampedBlocksStayOut();
   TestDeepOverlapPartsGently();
+  TestEntersAtTheCracksMouth();
   TestTwinsMeet();
   TestPushedOutOfTheSideItEntered();
   TestHeavyNodeHoldsManyVertices();
