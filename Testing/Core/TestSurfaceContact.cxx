@@ -49,6 +49,18 @@ fracture::RigidSphere FallingBall(
   return ball;
 }
 
+// Steps sim to the time end: the deepest penetration of a step, in median surface edges.
+double DeepestUntil(FractureSimulation& sim, double end)
+{
+  double deepest = 0.0;
+  while (sim.GetTime() < end)
+  {
+    FRACTURE_CHECK(sim.Step().empty());
+    deepest = std::max(deepest, sim.GetDeepestPenetration());
+  }
+  return deepest;
+}
+
 // Two copies of a box side by side along x (the second moved by offset), closing at speed
 // each: points, tets and velocities.
 struct TwoBlocks
@@ -96,12 +108,7 @@ void TestBlocksCollide()
     s.FragmentContact = contact;
     FractureSimulation sim(blocks.Points, blocks.Tets, s);
     sim.SetVelocities(blocks.Velocity);
-    double deepest = 0.0;
-    while (sim.GetTime() < 0.01)
-    {
-      FRACTURE_CHECK(sim.Step().empty());
-      deepest = std::max(deepest, sim.GetDeepestPenetration());
-    }
+    const double deepest = DeepestUntil(sim, 0.01);
     double momentum[3];
     sim.ComputeMomentum(momentum);
     double leftSpeed = 0.0;
@@ -140,12 +147,7 @@ void TestDampedBlocksStayOut()
   s.Material.Psi = 20000.0;
   FractureSimulation sim(blocks.Points, blocks.Tets, s);
   sim.SetVelocities(blocks.Velocity);
-  double deepest = 0.0;
-  while (sim.GetTime() < 0.01)
-  {
-    FRACTURE_CHECK(sim.Step().empty());
-    deepest = std::max(deepest, sim.GetDeepestPenetration());
-  }
+  const double deepest = DeepestUntil(sim, 0.01);
   std::cout << "damped blocks: deepest " << deepest << " edges" << std::endl;
   FRACTURE_CHECK(deepest > 0.0 && deepest < 0.01);
 }
@@ -346,6 +348,16 @@ void TestEveryPieceIsSearched()
   }
 }
 
+// Contact parameters with a spring of the given stiffness, parting at 1 m/s, a 1 ms step.
+fracture::SurfaceContact::Parameters PartingAtOneMeterPerSecond(double stiffness)
+{
+  fracture::SurfaceContact::Parameters p;
+  p.Stiffness = stiffness;
+  p.SeparationSpeed = 1.0;
+  p.TimeStep = 1e-3;
+  return p;
+}
+
 // The limit on the parting speed counts the other forces on the nodes: a vertex that its own
 // piece drives into another (the glass's sectors springing back into the rim, through a few
 // vertices) is held by as much more push as that force gives in a step; capped at the contact
@@ -356,10 +368,8 @@ void TestPartingLimitHoldsADrivenVertex()
   const Id apart[2] = { 0, 1 };
   fracture::SurfaceContact contact;
   TwoTetSurface(0, apart).SetOn(contact);
-  fracture::SurfaceContact::Parameters p;
-  p.Stiffness = 1e12; // the limit, not the spring, sets the push
-  p.SeparationSpeed = 1.0;
-  p.TimeStep = 1e-3;
+  const fracture::SurfaceContact::Parameters p =
+    PartingAtOneMeterPerSecond(1e12); // the limit, not the spring, sets the push
   double push[2];
   for (const int driven : { 0, 1 })
   {
@@ -384,10 +394,8 @@ void TestContactStopsClosing()
   const Id apart[2] = { 0, 1 };
   fracture::SurfaceContact contact;
   TwoTetSurface(0, apart).SetOn(contact);
-  fracture::SurfaceContact::Parameters p;
-  p.Stiffness = 1.0; // far too soft to stop anything
-  p.SeparationSpeed = 1.0;
-  p.TimeStep = 1e-3;
+  const fracture::SurfaceContact::Parameters p =
+    PartingAtOneMeterPerSecond(1.0); // far too soft to stop anything
   std::vector<double> v(x.size(), 0.0), force(x.size(), 0.0), sphereForce;
   v[3 * 3 + 2] = 2.0; // the apex, up into tet 1
   const std::vector<double> mass(8, 1.0);
