@@ -104,11 +104,12 @@ SCENES = {
         # The underside, where the radial cracks run.
         views={"below": dict(position=(0.3, -0.5, -0.6), focal_point=(0.0, 0.0, 0.3),
                              view_up=(0, 0, 1))}),
+    # The walls to 0.7 s: the pieces knocked out behind them have landed (at 0.5 s they fall).
     "wall": _wall_scene("wall", "an adobe wall fixed to the ground, hit by a wrecking ball (Fig. 7)",
-                        ADOBE, ball_mass=400.0, paper_minutes=399.0, end_time=0.5),
+                        ADOBE, ball_mass=400.0, paper_minutes=399.0, end_time=0.7),
     "wall-heavy": _wall_scene("wall-heavy",
                               "the same wall hit by a wrecking ball of 50 times the mass (Fig. 8)",
-                              ADOBE_HEAVY, ball_mass=20000.0, paper_minutes=1098.0, end_time=0.5),
+                              ADOBE_HEAVY, ball_mass=20000.0, paper_minutes=1098.0, end_time=0.7),
 }
 for _k, (_tau, _minutes) in enumerate(zip((52.9, 39.6, 33.1, 13.2), (109.0, 115.0, 127.0, 156.0)), 1):
     SCENES[f"bowl-{_k}"] = Scene(
