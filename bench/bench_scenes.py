@@ -15,6 +15,7 @@ damping solve, update, and frames with their output.
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/bench_scenes.py \
         [SCENE ...] [--end-time T] [--timeout S] [--markdown] [--keep DIR] [--pictures]
+        [--compare-damping | --spread C,C,...]
 
 --end-time T  simulated seconds for every scene (default: each scene's own end time).
 --timeout S   wall seconds allowed per scene (default 1800); a scene over it is killed.
@@ -24,6 +25,13 @@ damping solve, update, and frames with their output.
 --compare-damping  instead: each damped scene's first 5 ms (or --end-time) with explicit and with
               implicit damping, in the same run: steps, wall time, fracture events and fragments,
               and the speed-up (the budget: >= 10x, events and fragments within 10 %).
+
+--spread C,C,...  instead: each scene at these Courant numbers (nearly the same set-up, so
+              one draw each of how it breaks), each run's frames checked by
+              `python3 -m fracture check`: pieces of at least 1 %, the deepest vertex inside
+              another piece (median surface edges; the budget 0.1) and in how many frames it is
+              over 0.1, inverted tets, frames with the remesher's invariants broken; then per
+              scene the range of the pieces and how many runs keep the budget.
 
 A scene whose run fails (non-zero exit, or over the timeout) gets a row saying "failed" with
 the last error line of its stderr ("fracture simulate X failed: ...").
@@ -211,6 +219,69 @@ def compare_damping(names, root, end_time, timeout, markdown):
     return 1 if any(r[2].startswith("failed") for r in rows) else 0
 
 
+DEEPEST_BUDGET = 0.1  # median surface edges (issue 13)
+
+
+def check_frames(pvd):
+    """`python3 -m fracture check` on a run: (the deepest of each frame, the worst line's
+    counts: inverted tets, frames with broken invariants), or None when it fails."""
+    done = subprocess.run([sys.executable, "-m", "fracture", "check", pvd],
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if done.returncode != 0:
+        return None
+    deepest = [float(line.split()[6]) for line in done.stdout.splitlines()
+               if re.match(r"\s*\d+\.\d+\s+\d+\s", line)]
+    worst = done.stdout.strip().splitlines()[-1]
+    inverted = int(re.search(r"worst: (\d+) inverted", worst).group(1))
+    broken = int(re.search(r"broken in (\d+) of", worst).group(1))
+    return deepest, inverted, broken
+
+
+def spread(names, root, courants, end_time, timeout, markdown):
+    """Each scene at each Courant number, each run's frames checked: one row a run, then the
+    spread per scene."""
+    headers = ["scene", "Courant", "fracture events", "pieces (>= 1 %)", "largest",
+               "deepest (edges)", "frames over 0.1", "inverted", "invariants broken"]
+    rows, per_scene = [], {}
+    for name in names:
+        for courant in courants:
+            out = os.path.join(root, f"{name}-{courant:g}")
+            summary, error = run_scene(name, out, end_time, timeout,
+                                       extra=("--courant", repr(courant)))
+            checked = check_frames(os.path.join(out, f"{name}.pvd")) if error is None else None
+            if checked is None:
+                rows.append([name, f"{courant:g}", f"failed: {error or 'the frames check failed'}"]
+                            + [""] * (len(headers) - 3))
+                continue
+            deepest, inverted, broken = checked
+            rows.append([name, f"{courant:g}", number(summary["fracture_events"]),
+                         number(summary["fragments_1pct"]),
+                         f"{100 * summary['largest_fragment_fraction']:.1f} %",
+                         f"{max(deepest):.3f}",
+                         f"{sum(d > DEEPEST_BUDGET for d in deepest)} of {len(deepest)}",
+                         number(inverted), number(broken)])
+            per_scene.setdefault(name, []).append((summary["fragments_1pct"], max(deepest)))
+    widths = [max([len(h)] + [len(r[k]) for r in rows if not r[2].startswith("failed")])
+              for k, h in enumerate(headers)]
+    print("  ".join(h.ljust(w) for h, w in zip(headers, widths)))
+    for r in rows:
+        print("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip())
+    if markdown:
+        print()
+        print("| " + " | ".join(headers) + " |")
+        print("|" + "|".join(":---" if k < 1 else "---:" for k in range(len(headers))) + "|")
+        for r in rows:
+            print("| " + " | ".join(r) + " |")
+    print()
+    for name, runs in per_scene.items():
+        pieces = [p for p, _ in runs]
+        kept = sum(d <= DEEPEST_BUDGET for _, d in runs)
+        print(f"{name}: pieces of at least 1 % {min(pieces)}-{max(pieces)} (median "
+              f"{sorted(pieces)[len(pieces) // 2]}); the deepest within {DEEPEST_BUDGET} edges "
+              f"in {kept} of {len(runs)} runs (worst {max(d for _, d in runs):.3f})")
+    return 1 if any(r[2].startswith("failed") for r in rows) else 0
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -223,6 +294,9 @@ def main():
     parser.add_argument("--keep", metavar="DIR", help="keep the output folders under DIR")
     parser.add_argument("--compare-damping", action="store_true",
                         help="explicit against implicit damping, each damped scene's first 5 ms")
+    parser.add_argument("--spread", type=lambda t: [float(c) for c in t.split(",")],
+                        metavar="C,C,...",
+                        help="each scene at these Courant numbers, each run's frames checked")
     parser.add_argument("--pictures", action="store_true",
                         help="also render each scene's PNGs, animation and .vdb (needs a display, "
                              "e.g. xvfb-run; not timed: wall time is the simulation's own)")
@@ -233,6 +307,11 @@ def main():
         parser.error(f"unknown scene(s) {', '.join(unknown)}: use {', '.join(SCENES)}")
 
     backend = os.environ.get("VTK_SMP_BACKEND_IN_USE") or "STDThread (loops >= 20,000 tets or nodes, 500 contact points)"
+    if args.spread:
+        print(f"machine: {os.cpu_count()} CPUs, {cpu_model()}; SMP backend: {backend}")
+        with tempfile.TemporaryDirectory(prefix="bench_spread_") as tmp:
+            return spread(names, args.keep or tmp, args.spread, args.end_time, args.timeout,
+                          args.markdown)
     if args.compare_damping:
         print(f"machine: {os.cpu_count()} CPUs, {cpu_model()}; SMP backend: {backend}")
         with tempfile.TemporaryDirectory(prefix="bench_damping_") as tmp:

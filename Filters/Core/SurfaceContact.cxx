@@ -1004,13 +1004,15 @@ const SurfaceContact::Candidate* SurfaceContact::Gate(
 }
 
 // The contact of surface point i through the gate: out through the nearest point of the
-// gate's piece's surface around the tet that holds i (the triangles listed for i that touch
-// that tet and that it is behind or on, within their tracked depths; the first of equals),
-// touching ones included, so that a vertex beside its twin across a crack is as deep as its
-// distance to the twin's faces, not to the far face of the twin's tet that holds it. Within
-// one piece the nearest triangle elsewhere may be on the vertex's own side of the crack (a
-// glass vertex was pushed towards one 0.8 mm away while it sank 6 mm into the other side).
-// False if that is touching.
+// gate's piece's surface (the triangles listed for i of that piece that it is behind or on,
+// within their tracked depths; the first of equals), touching ones included, so that a vertex
+// beside its twin is as deep as its distance to the twin's faces, not to the far face of the
+// twin's tet that holds it. Across a crack within one piece only the triangles that touch the
+// tet that holds i: the nearest elsewhere may be on the vertex's own side of the crack (a glass
+// vertex was pushed towards one 0.8 mm away while it sank 6 mm into the other side). In
+// another piece all of them: a glass vertex flipping between two tets of a chip, one of them
+// with no corner on the triangle 1.2 mm away, was 5.9 mm deep in that one and pushed out
+// neither way. False if that is touching.
 bool SurfaceContact::NearestOfPiece(
   const std::vector<double>& x, Id i, const Candidate& gate, double touching, Candidate& best) const
 {
@@ -1021,11 +1023,12 @@ bool SurfaceContact::NearestOfPiece(
   {
     return std::any_of(v, v + 3, [host](Id q) { return std::find(host, host + 4, q) != host + 4; });
   };
+  const bool acrossCrack = piece == this->PointFragment[this->Points[i]];
   double nearest = std::numeric_limits<double>::infinity();
   for (Id k = this->PairStart[i]; k < this->PairStart[i + 1]; ++k)
   {
     const Id face = this->PairFaces[k];
-    if (this->FaceFragment[face] != piece || !touchesHost(&this->Faces[3 * face]))
+    if (this->FaceFragment[face] != piece || (acrossCrack && !touchesHost(&this->Faces[3 * face])))
     {
       continue;
     }

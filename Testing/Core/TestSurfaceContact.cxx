@@ -8,7 +8,8 @@
 // after splits give the same bits as pairs searched whole; blocks that overlap from the start
 // part no faster than the contact's separation speed; heavily damped blocks stay as shallow as
 // undamped ones; a vertex meets its twin's tets, as deep as its distance to the twin's faces;
-// a heavy node holds many light vertices as it holds one; a closing contact is stopped.
+// a heavy node holds many light vertices as it holds one; a closing contact is stopped; a
+// vertex inside another piece is as deep as its distance to that piece's surface.
 #include "FractureSimulation.h"
 #include "KernelTest.h"
 #include "KuhnBox.h"
@@ -834,6 +835,31 @@ void TestVertexEntersAtACorner()
   FRACTURE_CHECK(out < 0.0 && sim.GetDeepestPenetration() == 0.0);
 }
 
+// A vertex inside another piece is as deep as its distance to that piece's surface, whichever
+// tet holds it: a chip's apex 6 cm under the top of a slab of two layers (15 and 5 cm thick),
+// in a tet of the lower layer, whose own corners lie 14 cm above the bottom. Taken from the
+// triangles around that tet alone, as across a crack within one piece, it was 14 cm deep (a
+// glass vertex flipping between two tets of a chip was 1.2 mm deep in one and 5.9 mm in the
+// other, and pushed out neither way).
+void TestDepthIsToTheNearestSurface()
+{
+  fracture_test::KuhnBox box(3, 3, 2);
+  std::vector<double> x = box.Points;
+  for (std::size_t p = 2; p < x.size(); p += 3)
+  {
+    x[p] = x[p] == 1.0 ? 0.15 : x[p] == 2.0 ? 0.2 : 0.0;
+  }
+  std::vector<Id> tets(box.Tets.begin(), box.Tets.end());
+  const Id apex = static_cast<Id>(x.size() / 3);
+  x.insert(x.end(), { 1.37, 1.58, 0.14, 1.2, 1.4, 0.5, 1.6, 1.4, 0.5, 1.4, 1.8, 0.5 });
+  tets.insert(tets.end(), { apex, apex + 1, apex + 2, apex + 3 });
+  FractureSimulation sim(x, tets, Stiff());
+  const double depth = sim.GetDeepestPenetration() * sim.GetContact().GetMedianEdge();
+  std::cout << "apex 6 cm under a slab's top, 14 cm over its bottom: " << depth << " m deep"
+            << std::endl;
+  FRACTURE_CHECK(std::abs(depth - 0.06) < 1e-12);
+}
+
 // The contact's pairs updated where splits changed the surface give the same bits as pairs
 // searched whole after every split.
 void TestUpdatedPairsAreTheSame()
@@ -882,6 +908,7 @@ int main()
   TestEntersAtTheCracksMouth();
   TestTwinsMeet();
   TestPushedOutOfTheSideItEntered();
+  TestDepthIsToTheNearestSurface();
   TestHeavyNodeHoldsManyVertices();
   TestWedgedContactsStop();
   TestHeldByTwoPieces();
