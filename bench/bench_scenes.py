@@ -180,6 +180,24 @@ def markdown_table(rows):
     return "\n".join(out)
 
 
+def print_runs(headers, rows, markdown, text_columns):
+    """One row a run (a failed run's message in its third cell), aligned, then as Markdown with
+    the first text_columns to the left; 1 if a run failed, else 0."""
+    widths = [max([len(h)] + [len(r[k]) for r in rows if not r[2].startswith("failed")])
+              for k, h in enumerate(headers)]
+    print("  ".join(h.ljust(w) for h, w in zip(headers, widths)))
+    for r in rows:
+        print("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip())
+    if markdown:
+        print()
+        print("| " + " | ".join(headers) + " |")
+        print("|" + "|".join(":---" if k < text_columns else "---:"
+                             for k in range(len(headers))) + "|")
+        for r in rows:
+            print("| " + " | ".join(r) + " |")
+    return 1 if any(r[2].startswith("failed") for r in rows) else 0
+
+
 def compare_damping(names, root, end_time, timeout, markdown):
     """Explicit against implicit damping on each damped scene, one table."""
     headers = ["scene", "damping", "steps", "wall time (s)", "fracture events", "fragments",
@@ -205,18 +223,7 @@ def compare_damping(names, root, end_time, timeout, markdown):
             rows.append([name, mode, number(summary["steps"]), number(summary["wall_time"]),
                          number(summary["fracture_events"]), number(summary["fragments"]),
                          number(speedup)])
-    widths = [max([len(h)] + [len(r[k]) for r in rows if not r[2].startswith("failed")])
-              for k, h in enumerate(headers)]
-    print("  ".join(h.ljust(w) for h, w in zip(headers, widths)))
-    for r in rows:
-        print("  ".join(c.ljust(w) for c, w in zip(r, widths)))
-    if markdown:
-        print()
-        print("| " + " | ".join(headers) + " |")
-        print("|" + "|".join(":---" if k < 2 else "---:" for k in range(len(headers))) + "|")
-        for r in rows:
-            print("| " + " | ".join(r) + " |")
-    return 1 if any(r[2].startswith("failed") for r in rows) else 0
+    return print_runs(headers, rows, markdown, text_columns=2)
 
 
 DEEPEST_BUDGET = 0.1  # median surface edges (issue 13)
@@ -261,17 +268,7 @@ def spread(names, root, courants, end_time, timeout, markdown):
                          f"{sum(d > DEEPEST_BUDGET for d in deepest)} of {len(deepest)}",
                          number(inverted), number(broken)])
             per_scene.setdefault(name, []).append((summary["fragments_1pct"], max(deepest)))
-    widths = [max([len(h)] + [len(r[k]) for r in rows if not r[2].startswith("failed")])
-              for k, h in enumerate(headers)]
-    print("  ".join(h.ljust(w) for h, w in zip(headers, widths)))
-    for r in rows:
-        print("  ".join(c.ljust(w) for c, w in zip(r, widths)).rstrip())
-    if markdown:
-        print()
-        print("| " + " | ".join(headers) + " |")
-        print("|" + "|".join(":---" if k < 1 else "---:" for k in range(len(headers))) + "|")
-        for r in rows:
-            print("| " + " | ".join(r) + " |")
+    failed = print_runs(headers, rows, markdown, text_columns=1)
     print()
     for name, runs in per_scene.items():
         pieces = [p for p, _ in runs]
@@ -279,7 +276,7 @@ def spread(names, root, courants, end_time, timeout, markdown):
         print(f"{name}: pieces of at least 1 % {min(pieces)}-{max(pieces)} (median "
               f"{sorted(pieces)[len(pieces) // 2]}); the deepest within {DEEPEST_BUDGET} edges "
               f"in {kept} of {len(runs)} runs (worst {max(d for _, d in runs):.3f})")
-    return 1 if any(r[2].startswith("failed") for r in rows) else 0
+    return failed
 
 
 def main():
