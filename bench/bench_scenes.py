@@ -336,6 +336,11 @@ def main():
     if args.markdown:
         print()
         print(markdown_table(rows))
+    for name, summary in phases:
+        if "knocked_out_1pct" in summary:
+            print(f"{name}: {summary['knocked_out_1pct']} pieces of at least 1 % knocked out "
+                  f"(centre beyond y = {SCENES[name].knocked_out_beyond:g} m), "
+                  f"{summary['knocked_out_on_ground']} of them on the ground")
     if phases:
         print()
         print("where the wall time went (seconds; summary.json step_seconds and "

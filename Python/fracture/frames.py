@@ -33,7 +33,11 @@ def read_frame(path):
     reader = vtkXMLUnstructuredGridReader()
     reader.SetFileName(path)
     reader.Update()
-    grid = reader.GetOutput()
+    return grid_arrays(reader.GetOutput())
+
+
+def grid_arrays(grid):
+    """read_frame's arrays of a tet grid in memory."""
     x = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
     reference = vtk_to_numpy(grid.GetPointData().GetArray("ReferencePosition")).astype(float)
     tets = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
@@ -202,6 +206,27 @@ def mesh_invariants(reference, volume, boundary, piece, fragment_id=None):
                 outer_area=float(area[sizes[group] == 1].sum()),
                 misoriented_twins=misoriented + int(np.count_nonzero(sizes > 2)),
                 fragments_ok=bool(fragments_ok))
+
+
+def knocked_out(grid, beyond, ground, near=0.02, share=0.01):
+    """Pieces of at least `share` of the material volume whose centre lies beyond y = `beyond`,
+    and how many of them reach within `near` of the ground height: (count, on the ground)."""
+    x, reference, tets, _ = grid_arrays(grid)
+    _, _, piece, _ = faces_and_pieces(tets)
+    _, piece = np.unique(piece, return_inverse=True)
+    material = np.abs(signed_volumes(reference, tets))
+    world = np.abs(signed_volumes(x, tets))
+    centres = x[tets].mean(axis=1)
+    count = on_ground = 0
+    for k in range(piece.max() + 1):
+        mine = piece == k
+        if material[mine].sum() < share * material.sum():
+            continue
+        centre = (centres[mine] * world[mine, None]).sum(axis=0) / world[mine].sum()
+        if centre[1] > beyond:
+            count += 1
+            on_ground += bool(x[tets[mine]][:, :, 2].min() < ground + near)
+    return count, on_ground
 
 
 def check(path):

@@ -33,6 +33,9 @@ class Scene:
     initial_velocity: Tuple[float, float, float] = (0.0, 0.0, 0.0)
     camera: dict = field(default_factory=dict)  # position, focal point, view up
     views: dict = field(default_factory=dict)   # more pictures of the last frame: name -> camera
+    # A piece whose centre lies beyond this y at the end is knocked out (summary.json counts
+    # those of at least 1 % and those of them on the ground).
+    knocked_out_beyond: Optional[float] = None
 
 
 def _moved(surface, dx=0.0, dy=0.0, dz=0.0):
@@ -84,6 +87,7 @@ def _wall_scene(name, description, material, ball_mass, paper_minutes, end_time)
                  ball=dict(center=(1.0, -0.36, 0.7), radius=0.25, mass=ball_mass,
                            velocity=(0.0, 10.0, 0.0)),
                  fixed_below=0.0, ground_height=-0.1, camera=WALL_CAMERA,
+                 knocked_out_beyond=0.5,  # 0.4 m behind the wall's back face
                  # Behind the wall, where the knocked-out pieces land.
                  views={"behind": dict(position=(-1.6, 6.6, 3.4), focal_point=(1.0, 1.0, 0.3),
                                        view_up=(0, 0, 1))})

@@ -74,6 +74,15 @@ def test_apart_and_inverted(tmp_path):
     assert check_frames.check(path)["inverted"] >= 1
 
 
+def test_knocked_out_pieces():
+    # The second cube 2 along y (its centre at y = 2.5), its bottom at z = 0.
+    grid = two_cubes((0.0, 2.0, 0.0))
+    assert check_frames.knocked_out(grid, beyond=1.0, ground=-0.01) == (1, 1)
+    assert check_frames.knocked_out(grid, beyond=1.0, ground=-0.1) == (1, 0)
+    assert check_frames.knocked_out(grid, beyond=0.0, ground=-0.01) == (2, 2)
+    assert check_frames.knocked_out(grid, beyond=3.0, ground=-0.01) == (0, 0)
+
+
 def test_bad_input_gives_a_clear_error(tmp_path):
     import subprocess
     import sys

@@ -317,6 +317,18 @@ def test_command_line_simulates_a_user_mesh(tmp_path):
     assert (out / "cube.pvd").exists()
 
 
+def test_wall_summary_counts_the_pieces_knocked_out(tmp_path):
+    """The walls' summary.json counts the pieces knocked out behind them (fracture.frames'
+    knocked_out, tested on cubes in test_check_frames.py): none in the first 3 ms."""
+    out = tmp_path / "wall"
+    result = subprocess.run(
+        [sys.executable, "-m", "fracture", "simulate", "wall", "--out", str(out),
+         "--end-time", "0.003", "--no-pictures"], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["knocked_out_1pct"] == 0 and summary["knocked_out_on_ground"] == 0
+
+
 def test_command_line_reports_a_failed_run(tmp_path):
     """A run the filter refuses (an inverted tet) exits with 1 and still writes its summary,
     with the time it took (the output's share of it never negative)."""
