@@ -108,7 +108,8 @@ SCENES = {
         # The underside, where the radial cracks run.
         views={"below": dict(position=(0.3, -0.5, -0.6), focal_point=(0.0, 0.0, 0.3),
                              view_up=(0, 0, 1))}),
-    # The walls to 0.7 s: the pieces knocked out behind them have landed (at 0.5 s they fall).
+    # The walls to 0.7 s: some of the pieces knocked out behind them have landed (at 0.5 s
+    # every one of at least 1 % was still falling).
     "wall": _wall_scene("wall", "an adobe wall fixed to the ground, hit by a wrecking ball (Fig. 7)",
                         ADOBE, ball_mass=400.0, paper_minutes=399.0, end_time=0.7),
     "wall-heavy": _wall_scene("wall-heavy",
