@@ -1182,7 +1182,10 @@ std::string FractureSimulation::Integrate()
   {
     this->DampTrialVelocities();
   }
-  if (this->Settings.FragmentContact && this->Settings.ContactSeparationSpeed > 0.0)
+  // With a separation speed the contact also acts on velocities and positions.
+  const bool parting =
+    this->Settings.FragmentContact && this->Settings.ContactSeparationSpeed > 0.0;
+  if (parting)
   {
     this->Contact.StopClosing(this->Trial, this->Mass, this->Fixed);
   }
@@ -1191,7 +1194,7 @@ std::string FractureSimulation::Integrate()
   {
     return error;
   }
-  if (this->Settings.FragmentContact && this->Settings.ContactSeparationSpeed > 0.0)
+  if (parting)
   {
     this->Contact.PushOut(this->Mesh.GetWorldPoints(), this->Velocity, this->Mass, this->Fixed,
       this->Settings.ContactSeparationSpeed, this->Dt);

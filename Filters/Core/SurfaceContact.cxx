@@ -1125,6 +1125,25 @@ double SurfaceContact::DeepestPenetration(const std::vector<double>& x)
 namespace
 {
 
+// Neither fixed nor massless: takes a force.
+bool IsMovable(const std::vector<char>& fixed, const std::vector<double>& mass, Id p)
+{
+  return !fixed[p] && mass[p] > 0.0;
+}
+
+// A force f at a point with weights w over some nodes accelerates that point by
+// f sum w_k^2 / m_k: the inverse of the mass the contact sees there (fixed nodes: none),
+// added to `inverse`.
+double InverseMassAt(const std::vector<char>& fixed, const std::vector<double>& mass, const Id* ids,
+  const double* w, int count, double inverse = 0.0)
+{
+  for (int k = 0; k < count; ++k)
+  {
+    inverse += IsMovable(fixed, mass, ids[k]) ? w[k] * w[k] / mass[ids[k]] : 0.0;
+  }
+  return inverse;
+}
+
 // The bodies' side of the contact forces: which points move, the mass a contact sees, the
 // penalty force, and its spreading over the nodes (into force, 3 per point).
 class ContactForces
@@ -1142,21 +1161,13 @@ public:
   {
   }
 
-  // Neither fixed nor massless: takes a force.
-  bool Movable(Id p) const { return !this->Fixed[p] && this->Mass[p] > 0.0; }
+  bool Movable(Id p) const { return IsMovable(this->Fixed, this->Mass, p); }
 
-  // A force f at a point with weights w over some nodes accelerates that point by
-  // f sum w_k^2 / m_k: the inverse of the mass the contact sees there (fixed nodes: none).
-  // The spring per unit of the reduced mass of the two sides then keeps the explicit step's
-  // limit whatever the nodes' masses.
+  // The spring per unit of the reduced mass of the two sides keeps the explicit step's limit
+  // whatever the nodes' masses.
   double InverseMass(const Id* ids, const double* w, int count) const
   {
-    double inverse = 0.0;
-    for (int k = 0; k < count; ++k)
-    {
-      inverse += this->Movable(ids[k]) ? w[k] * w[k] / this->Mass[ids[k]] : 0.0;
-    }
-    return inverse;
+    return InverseMassAt(this->Fixed, this->Mass, ids, w, count);
   }
   static double ReducedMass(double inverseA, double inverseB)
   {
@@ -1525,13 +1536,11 @@ double SurfaceContact::Approach(const Hit& h, const std::vector<double>& u) cons
 void SurfaceContact::Part(const Hit& h, double amount, std::vector<double>& u,
   const std::vector<double>& mass, const std::vector<char>& fixed) const
 {
-  const auto movable = [&](Id p) { return !fixed[p] && mass[p] > 0.0; };
+  const auto movable = [&](Id p) { return IsMovable(fixed, mass, p); };
   const Id* ids = &this->Faces[3 * h.Face];
-  double inverse = movable(h.Point) ? 1.0 / mass[h.Point] : 0.0;
-  for (int k = 0; k < 3; ++k)
-  {
-    inverse += movable(ids[k]) ? h.W[k] * h.W[k] / mass[ids[k]] : 0.0;
-  }
+  const double one = 1.0;
+  const double inverse =
+    InverseMassAt(fixed, mass, ids, h.W, 3, InverseMassAt(fixed, mass, &h.Point, &one, 1));
   if (!(inverse > 0.0))
   {
     return;

@@ -9,7 +9,9 @@
 // A vertex ignores only its own tets: it meets its twin's across a crack, within one piece as
 // across two. It is then pushed out through the nearest point of that piece's surface (a
 // triangle's inside, edge or corner; depth: the distance to it), so that a vertex beside its
-// twin is as deep as its distance to the twin's faces.
+// twin is as deep as its distance to the twin's faces; across a crack within one piece,
+// through the nearest point of the surface around the tet that holds it (elsewhere the nearest
+// may be on the vertex's own side).
 //
 // Forces are penalty springs with dampers, k per unit (effective) mass as the ground's, and
 // Coulomb friction on the tangential relative velocity. With a separation speed the contact

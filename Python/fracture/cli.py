@@ -436,12 +436,14 @@ def cmd_simulate(args):
         "material": {"lambda": scene.lam, "mu": scene.mu, "phi": scene.phi, "psi": scene.psi,
                      "rho": scene.rho, "tau": scene.tau},
     }
-    if not failed and scene.knocked_out_beyond is not None:
-        from .frames import knocked_out
-        count, on_ground = knocked_out(sim.GetOutput(), scene.knocked_out_beyond,
-                                       scene.ground_height)
-        summary["knocked_out_1pct"] = count
-        summary["knocked_out_on_ground"] = on_ground
+    if not failed:
+        from .frames import knocked_out, piece_shares
+        summary["fragment_shares_1pct"] = [round(s, 4) for s in piece_shares(sim.GetOutput())]
+        if scene.knocked_out_beyond is not None:
+            count, on_ground = knocked_out(sim.GetOutput(), scene.knocked_out_beyond,
+                                           scene.ground_height)
+            summary["knocked_out_1pct"] = count
+            summary["knocked_out_on_ground"] = on_ground
     # The rest of the filter's time: frames (fragments, checks, field data) and their files.
     summary["frames_and_output_seconds"] = round(
         seconds - sum(summary["step_seconds"].values()), 3)

@@ -208,13 +208,27 @@ def mesh_invariants(reference, volume, boundary, piece, fragment_id=None):
                 fragments_ok=bool(fragments_ok))
 
 
-def knocked_out(grid, beyond, ground, near=0.02, share=0.01):
-    """Pieces of at least `share` of the material volume whose centre lies beyond y = `beyond`,
-    and how many of them reach within `near` of the ground height: (count, on the ground)."""
+def _pieces(grid):
+    """World points, tets, each tet's piece (face-connected, numbered from 0) and material
+    volume."""
     x, reference, tets, _ = grid_arrays(grid)
     _, _, piece, _ = faces_and_pieces(tets)
     _, piece = np.unique(piece, return_inverse=True)
-    material = np.abs(signed_volumes(reference, tets))
+    return x, tets, piece, np.abs(signed_volumes(reference, tets))
+
+
+def piece_shares(grid, share=0.01):
+    """The shares of the material volume of the pieces holding at least `share` of it,
+    largest first."""
+    _, _, piece, material = _pieces(grid)
+    shares = np.bincount(piece, weights=material) / material.sum()
+    return sorted((float(s) for s in shares if s >= share), reverse=True)
+
+
+def knocked_out(grid, beyond, ground, near=0.02, share=0.01):
+    """Pieces of at least `share` of the material volume whose centre lies beyond y = `beyond`,
+    and how many of them reach within `near` of the ground height: (count, on the ground)."""
+    x, tets, piece, material = _pieces(grid)
     world = np.abs(signed_volumes(x, tets))
     centres = x[tets].mean(axis=1)
     count = on_ground = 0

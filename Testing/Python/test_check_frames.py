@@ -81,6 +81,8 @@ def test_knocked_out_pieces():
     assert check_frames.knocked_out(grid, beyond=1.0, ground=-0.1) == (1, 0)
     assert check_frames.knocked_out(grid, beyond=0.0, ground=-0.01) == (2, 2)
     assert check_frames.knocked_out(grid, beyond=3.0, ground=-0.01) == (0, 0)
+    assert check_frames.piece_shares(grid) == pytest.approx([0.5, 0.5])
+    assert check_frames.piece_shares(grid, share=0.6) == []
 
 
 def test_bad_input_gives_a_clear_error(tmp_path):

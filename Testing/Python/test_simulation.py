@@ -319,7 +319,8 @@ def test_command_line_simulates_a_user_mesh(tmp_path):
 
 def test_wall_summary_counts_the_pieces_knocked_out(tmp_path):
     """The walls' summary.json counts the pieces knocked out behind them (fracture.frames'
-    knocked_out, tested on cubes in test_check_frames.py): none in the first 3 ms."""
+    knocked_out, tested on cubes in test_check_frames.py): none in the first 3 ms; and every
+    run's the shares of its pieces of at least 1 %."""
     out = tmp_path / "wall"
     result = subprocess.run(
         [sys.executable, "-m", "fracture", "simulate", "wall", "--out", str(out),
@@ -327,6 +328,10 @@ def test_wall_summary_counts_the_pieces_knocked_out(tmp_path):
     assert result.returncode == 0, result.stderr
     summary = json.loads((out / "summary.json").read_text())
     assert summary["knocked_out_1pct"] == 0 and summary["knocked_out_on_ground"] == 0
+    # The pieces' shares, from the mesh's face connectivity, as the filter counts its own.
+    shares = summary["fragment_shares_1pct"]
+    assert len(shares) == summary["fragments_1pct"] and sum(shares) <= 1.0 + 1e-9
+    assert shares[0] == pytest.approx(summary["largest_fragment_fraction"], abs=1e-4)
 
 
 def test_command_line_reports_a_failed_run(tmp_path):
