@@ -30,7 +30,8 @@ damping solve, update, and frames with their output.
               one draw each of how it breaks), each run's frames checked by
               `python3 -m fracture check`: pieces of at least 1 %, the deepest vertex inside
               another piece (median surface edges; the budget 0.1) and in how many frames it is
-              over 0.1, inverted tets, frames with the remesher's invariants broken; then per
+              over 0.1, the same for the points along the surface edges, inverted tets, frames
+              with the remesher's invariants broken; then per
               scene the range of the pieces and how many runs keep the budget.
 
 A scene whose run fails (non-zero exit, or over the timeout) gets a row saying "failed" with
@@ -230,25 +231,27 @@ DEEPEST_BUDGET = 0.1  # median surface edges (issue 13)
 
 
 def check_frames(pvd):
-    """`python3 -m fracture check` on a run: (the deepest of each frame, the worst line's
-    counts: inverted tets, frames with broken invariants), or None when it fails."""
+    """`python3 -m fracture check` on a run: (the deepest vertex of each frame, the deepest
+    point along the surface edges of each, the worst line's counts: inverted tets, frames with
+    broken invariants), or None when it fails."""
     done = subprocess.run([sys.executable, "-m", "fracture", "check", pvd],
                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     if done.returncode != 0:
         return None
-    deepest = [float(line.split()[6]) for line in done.stdout.splitlines()
-               if re.match(r"\s*\d+\.\d+\s+\d+\s", line)]
+    frames = [line.split() for line in done.stdout.splitlines()
+              if re.match(r"\s*\d+\.\d+\s+\d+\s", line)]
     worst = done.stdout.strip().splitlines()[-1]
     inverted = int(re.search(r"worst: (\d+) inverted", worst).group(1))
     broken = int(re.search(r"broken in (\d+) of", worst).group(1))
-    return deepest, inverted, broken
+    return [float(f[6]) for f in frames], [float(f[7]) for f in frames], inverted, broken
 
 
 def spread(names, root, courants, end_time, timeout, markdown):
     """Each scene at each Courant number, each run's frames checked: one row a run, then the
     spread per scene."""
     headers = ["scene", "Courant", "fracture events", "pieces (>= 1 %)", "largest",
-               "deepest (edges)", "frames over 0.1", "inverted", "invariants broken"]
+               "deepest (edges)", "frames over 0.1", "edge points deepest", "frames over 0.1",
+               "inverted", "invariants broken"]
     rows, per_scene = [], {}
     for name in names:
         for courant in courants:
@@ -260,22 +263,28 @@ def spread(names, root, courants, end_time, timeout, markdown):
                 rows.append([name, f"{courant:g}", f"failed: {error or 'the frames check failed'}"]
                             + [""] * (len(headers) - 3))
                 continue
-            deepest, inverted, broken = checked
+            deepest, along, inverted, broken = checked
             rows.append([name, f"{courant:g}", number(summary["fracture_events"]),
                          number(summary["fragments_1pct"]),
                          f"{100 * summary['largest_fragment_fraction']:.1f} %",
                          f"{max(deepest):.3f}",
                          f"{sum(d > DEEPEST_BUDGET for d in deepest)} of {len(deepest)}",
+                         f"{max(along):.3f}",
+                         f"{sum(d > DEEPEST_BUDGET for d in along)} of {len(along)}",
                          number(inverted), number(broken)])
-            per_scene.setdefault(name, []).append((summary["fragments_1pct"], max(deepest)))
+            per_scene.setdefault(name, []).append((summary["fragments_1pct"], max(deepest),
+                                                   max(along)))
     failed = print_runs(headers, rows, markdown, text_columns=1)
     print()
     for name, runs in per_scene.items():
-        pieces = [p for p, _ in runs]
-        kept = sum(d <= DEEPEST_BUDGET for _, d in runs)
+        pieces = [p for p, _, _ in runs]
+        kept = sum(d <= DEEPEST_BUDGET for _, d, _ in runs)
+        along = sum(d <= DEEPEST_BUDGET for _, _, d in runs)
         print(f"{name}: pieces of at least 1 % {min(pieces)}-{max(pieces)} (median "
-              f"{sorted(pieces)[len(pieces) // 2]}); the deepest within {DEEPEST_BUDGET} edges "
-              f"in {kept} of {len(runs)} runs (worst {max(d for _, d in runs):.3f})")
+              f"{sorted(pieces)[len(pieces) // 2]}); the deepest vertex within {DEEPEST_BUDGET} "
+              f"edges in {kept} of {len(runs)} runs (worst {max(d for _, d, _ in runs):.3f}), "
+              f"the deepest point along an edge in {along} (worst "
+              f"{max(d for _, _, d in runs):.3f})")
     return failed
 
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <mutex>
@@ -189,6 +191,22 @@ void CollectInRanges(const SurfaceContact::ParallelForFunction& parallelFor, Id 
   }
 }
 
+// Whether the edge (p, q) of the triangles f1 and f2 (3 ids each, outward) is a ridge: convex
+// (f2's corner off the edge behind f1's plane), bent by at least 20 degrees.
+bool IsRidge(const std::vector<double>& x, const Id* f1, const Id* f2, Id p, Id q)
+{
+  const auto normal = [&x](const Id* f)
+  {
+    const V3 n = Cross(Load(x, f[1]) - Load(x, f[0]), Load(x, f[2]) - Load(x, f[0]));
+    const double length = std::sqrt(Dot(n, n));
+    return length > 0.0 ? (1.0 / length) * n : V3{ 0, 0, 0 };
+  };
+  const V3 n1 = normal(f1), n2 = normal(f2);
+  const Id off = f2[0] != p && f2[0] != q ? f2[0] : f2[1] != p && f2[1] != q ? f2[1] : f2[2];
+  constexpr double cosineOfBend = 0.9396926207859084; // cos(20 degrees)
+  return Dot(Load(x, off) - Load(x, p), n1) < 0.0 && Dot(n1, n2) < cosineOfBend;
+}
+
 // A hash of a triangle's points and the vertex behind it.
 struct FaceHash
 {
@@ -317,6 +335,45 @@ void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
     this->Edges[2 * e] = pairs[e].first;
     this->Edges[2 * e + 1] = pairs[e].second;
   }
+  // The edge points: points along every ridge (two triangles meeting at a convex edge bent by
+  // at least 20 degrees), which meet the other pieces as vertices do.
+  std::vector<Id> edgeFaces(2 * pairs.size(), -1);
+  std::vector<int> faceCount(pairs.size(), 0);
+  for (std::size_t f = 0; f < this->Opposite.size(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const Id p = this->Faces[3 * f + k], q = this->Faces[3 * f + (k + 1) % 3];
+      const std::pair<Id, Id> key(std::min(p, q), std::max(p, q));
+      const std::size_t e = std::lower_bound(pairs.begin(), pairs.end(), key) - pairs.begin();
+      if (faceCount[e] < 2)
+      {
+        edgeFaces[2 * e + faceCount[e]] = static_cast<Id>(f);
+      }
+      ++faceCount[e];
+    }
+  }
+  const Id listedBefore = this->RealPoints; // ids from here on were edge points, or new
+  this->RealPoints = n;
+  this->RealSurfacePoints = this->Points.size();
+  this->EdgePointEnds.clear();
+  this->EdgePointT.clear();
+  for (std::size_t e = 0; e < pairs.size(); ++e)
+  {
+    const Id p = pairs[e].first, q = pairs[e].second;
+    if (faceCount[e] != 2 || // a crack's front, or pieces touching along it
+      !IsRidge(x, &this->Faces[3 * edgeFaces[2 * e]], &this->Faces[3 * edgeFaces[2 * e + 1]], p, q))
+    {
+      continue;
+    }
+    for (const double t : EdgePointFractions)
+    {
+      this->Points.push_back(n + static_cast<Id>(this->EdgePointT.size()));
+      this->EdgePointEnds.insert(this->EdgePointEnds.end(), { p, q });
+      this->EdgePointT.push_back(t);
+      this->PointFragment.push_back(this->FaceFragment[edgeFaces[2 * e]]);
+    }
+  }
   // The median edge, not the mean (cracks refine the surface locally): the unit of the
   // penetrations reported.
   this->MedianEdge = this->SmallEdge = 0.0;
@@ -328,8 +385,13 @@ void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
     std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 10, lengths.end());
     this->SmallEdge = lengths[lengths.size() / 10];
   }
-  this->Referenced.resize(n, 0);
-  this->Reference.resize(3 * n, 0.0);
+  const Id extent = static_cast<Id>(this->PointFragment.size());
+  for (Id k = listedBefore; k < std::min(extent, static_cast<Id>(this->Referenced.size())); ++k)
+  {
+    this->Referenced[k] = 0;
+  }
+  this->Referenced.resize(extent, 0);
+  this->Reference.resize(3 * extent, 0.0);
   // The tets around every surface point (CSR).
   this->Tets = tets;
   this->StarStart.assign(n + 1, 0);
@@ -449,7 +511,8 @@ std::size_t SurfaceContact::BoxTree::Split(std::size_t begin, std::size_t end)
 }
 
 template <typename F>
-void SurfaceContact::BoxTree::Visit(const double q[3], Id skipFragment, F&& f) const
+void SurfaceContact::BoxTree::Visit(
+  const double lo[3], const double hi[3], Id skipFragment, F&& f) const
 {
   if (this->Nodes.empty())
   {
@@ -461,8 +524,8 @@ void SurfaceContact::BoxTree::Visit(const double q[3], Id skipFragment, F&& f) c
   while (top > 0)
   {
     const Node& node = this->Nodes[stack[--top]];
-    if (q[0] < node.Lo[0] || q[1] < node.Lo[1] || q[2] < node.Lo[2] || q[0] > node.Hi[0] ||
-      q[1] > node.Hi[1] || q[2] > node.Hi[2] ||
+    if (hi[0] < node.Lo[0] || hi[1] < node.Lo[1] || hi[2] < node.Lo[2] || lo[0] > node.Hi[0] ||
+      lo[1] > node.Hi[1] || lo[2] > node.Hi[2] ||
       (skipFragment >= 0 && node.Fragment == skipFragment))
     {
       continue; // not here, or only the point's own piece's outer surface
@@ -472,9 +535,9 @@ void SurfaceContact::BoxTree::Visit(const double q[3], Id skipFragment, F&& f) c
       for (std::size_t k = node.Begin; k < node.End; ++k)
       {
         const BoxedFace& b = this->Leaves[k];
-        if ((skipFragment < 0 || b.Fragment != skipFragment) && q[0] >= b.Lo[0] &&
-          q[1] >= b.Lo[1] && q[2] >= b.Lo[2] && q[0] <= b.Hi[0] && q[1] <= b.Hi[1] &&
-          q[2] <= b.Hi[2])
+        if ((skipFragment < 0 || b.Fragment != skipFragment) && hi[0] >= b.Lo[0] &&
+          hi[1] >= b.Lo[1] && hi[2] >= b.Lo[2] && lo[0] <= b.Hi[0] && lo[1] <= b.Hi[1] &&
+          lo[2] <= b.Hi[2])
         {
           f(b.Face);
         }
@@ -548,7 +611,7 @@ void SurfaceContact::NearFaces(const BoxTree& tree, const std::vector<double>& x
 {
   const V3 xp = Load(x, p);
   const double q[3] = { xp.X, xp.Y, xp.Z };
-  tree.Visit(q, this->PointFragment[p],
+  tree.Visit(q, q, this->PointFragment[p],
     [&](Id face)
     {
       const double* plane = &this->Normals[PlaneSize * face];
@@ -630,6 +693,7 @@ void SurfaceContact::KeepListing(bool staying)
     old.Faces = std::move(this->Faces);
     old.Opposite = std::move(this->Opposite);
     old.Points = std::move(this->Points);
+    old.RealSurfacePoints = this->RealSurfacePoints;
     old.PointFragment = std::move(this->PointFragment);
     old.FaceFragment = std::move(this->FaceFragment);
   }
@@ -647,13 +711,12 @@ SurfaceContact::PairUpdate SurfaceContact::ComparePrevious(const std::vector<dou
 {
   PairUpdate update;
   const Listing& old = this->Previous;
-  const Id n = static_cast<Id>(this->Canonical.size());
-  if (old.Staying) // the same triangles, points and pieces
+  if (old.Staying) // the same triangles, points (edge points too) and pieces
   {
     update.Face.resize(this->Opposite.size());
     std::iota(update.Face.begin(), update.Face.end(), 0);
     update.Changed.assign(this->Opposite.size(), 0);
-    update.Slot.assign(n, -1);
+    update.Slot.assign(this->PointFragment.size(), -1);
     for (std::size_t i = 0; i < this->Points.size(); ++i)
     {
       update.Slot[this->Points[i]] = static_cast<Id>(i);
@@ -688,8 +751,9 @@ SurfaceContact::PairUpdate SurfaceContact::ComparePrevious(const std::vector<dou
       update.Changed[f] = 0;
     }
   }
-  update.Slot.assign(n, -1);
-  for (std::size_t i = 0; i < old.Points.size(); ++i)
+  // (The old surface's edge points are not this one's: their ids name other edges, or points.)
+  update.Slot.assign(this->PointFragment.size(), -1);
+  for (std::size_t i = 0; i < old.RealSurfacePoints; ++i)
   {
     update.Slot[old.Points[i]] = static_cast<Id>(i);
   }
@@ -743,9 +807,9 @@ SurfaceContact::PairUpdate SurfaceContact::ComparePrevious(const std::vector<dou
       }
     }
   }
-  for (const Id p : old.Points)
+  for (std::size_t i = 0; i < old.RealSurfacePoints; ++i)
   {
-    const Id was = old.PointFragment[p];
+    const Id p = old.Points[i], was = old.PointFragment[p];
     if (was >= oldPieces || goesOnAs[was] != this->PointFragment[p])
     {
       update.Slot[p] = -1; // searches everything
@@ -1117,9 +1181,27 @@ void SurfaceContact::ForEachPenetration(const std::vector<double>& x, F&& f)
 double SurfaceContact::DeepestPenetration(const std::vector<double>& x)
 {
   double deepest = 0.0;
-  this->ForEachPenetration(
-    x, [&](Id, Id, double depth, const V3&, const double*) { deepest = std::max(deepest, depth); });
+  this->ForEachPenetration(this->WithEdgePoints(x),
+    [&](Id p, Id, double depth, const V3&, const double*)
+    { deepest = p < this->RealPoints ? std::max(deepest, depth) : deepest; });
   return deepest;
+}
+
+const std::vector<double>& SurfaceContact::WithEdgePoints(const std::vector<double>& x)
+{
+  std::vector<double>& all = this->Extended;
+  all.assign(x.begin(), x.begin() + 3 * this->RealPoints);
+  all.resize(3 * (this->RealPoints + this->EdgePointT.size()));
+  for (std::size_t k = 0; k < this->EdgePointT.size(); ++k)
+  {
+    const double t = this->EdgePointT[k];
+    const Id a = this->EdgePointEnds[2 * k], b = this->EdgePointEnds[2 * k + 1];
+    for (int i = 0; i < 3; ++i)
+    {
+      all[3 * (this->RealPoints + k) + i] = (1.0 - t) * x[3 * a + i] + t * x[3 * b + i];
+    }
+  }
+  return all;
 }
 
 namespace
@@ -1247,29 +1329,27 @@ public:
     return f;
   }
 
-  // Between pieces and across cracks: vertex p at depth behind the triangle `ids` (weights w,
-  // outward normal n) and the triangle's nodes take a force and its opposite; the spring,
-  // damper and friction of a share of the reduced mass (see AddForces).
-  void BetweenPieces(
-    Id p, const Id* ids, double depth, const V3& n, const double* w, double share = 1.0)
+  // Between pieces and across cracks: side A (a vertex, or a point of an edge: weights wa over
+  // a, countA of them) at depth inside side B's piece (wb over b), n the direction A leaves it
+  // along; A takes a force and B its opposite: the spring, damper and friction of a share of
+  // the reduced mass (see AddForces).
+  void BetweenPieces(const Id* a, const double* wa, int countA, const Id* b, const double* wb,
+    int countB, double depth, const V3& n, double share)
   {
-    const V3 faceVelocity = this->Velocity(ids, w, 3);
-    const double one = 1.0;
     const double m =
-      share * ReducedMass(this->InverseMass(&p, &one, 1), this->InverseMass(ids, w, 3));
+      share * ReducedMass(this->InverseMass(a, wa, countA), this->InverseMass(b, wb, countB));
     if (!(m > 0.0))
     {
       return;
     }
     const double dt = this->Prm.TimeStep;
-    const V3 after = this->VelocityAfter(&p, &one, 1, dt) - this->VelocityAfter(ids, w, 3, dt);
-    const V3 f = this->Penalty(
-      m, depth, n, Load(this->V, p) - faceVelocity, true, this->Prm.SeparationSpeed, after);
-    if (this->Movable(p))
-    {
-      Add(this->Force, p, f);
-    }
-    this->Spread(ids, w, 3, -1.0 * f);
+    const V3 after =
+      this->VelocityAfter(a, wa, countA, dt) - this->VelocityAfter(b, wb, countB, dt);
+    const V3 f =
+      this->Penalty(m, depth, n, this->Velocity(a, wa, countA) - this->Velocity(b, wb, countB),
+        true, this->Prm.SeparationSpeed, after);
+    this->Spread(a, wa, countA, f);
+    this->Spread(b, wb, countB, -1.0 * f);
   }
 
 private:
@@ -1299,11 +1379,13 @@ public:
   // The force on the ball so far.
   const V3& GetOnBall() const { return this->OnBall; }
 
-  // Every surface vertex inside the ball (their depths are kept for the corners).
-  void Vertices(const std::vector<Id>& points)
+  // Every surface vertex inside the ball (the first count of points; their depths are kept
+  // for the corners).
+  void Vertices(const std::vector<Id>& points, std::size_t count)
   {
-    for (Id p : points)
+    for (std::size_t i = 0; i < count; ++i)
     {
+      const Id p = points[i];
       V3 n;
       const double depth = this->DepthAt(Load(this->X, p), n);
       if (depth > 0.0)
@@ -1473,37 +1555,72 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
   if (prm.BetweenPieces)
   {
     std::vector<Hit>& hits = this->Hits;
-    this->ForEachPenetration(x,
-      [&](Id p, Id face, double depth, const V3& n, const double* w) {
-        hits.push_back({ p, face, depth, { n.X, n.Y, n.Z }, { w[0], w[1], w[2] } });
+    this->ForEachPenetration(this->WithEdgePoints(x),
+      [&](Id p, Id face, double depth, const V3& n, const double* w)
+      {
+        const Id* v = &this->Faces[3 * face];
+        Hit h{ { p, 0, 0 }, { v[0], v[1], v[2] }, { 1.0, 0.0, 0.0 }, { w[0], w[1], w[2] }, 1, 3,
+          depth, this->Normals[PlaneSize * face + 4], { n.X, n.Y, n.Z } };
+        if (p >= this->RealPoints) // an edge point: on its edge's nodes by its weights
+        {
+          const Id k = p - this->RealPoints;
+          const double t = this->EdgePointT[k];
+          h.A[0] = this->EdgePointEnds[2 * k];
+          h.A[1] = this->EdgePointEnds[2 * k + 1];
+          h.WA[0] = 1.0 - t;
+          h.WA[1] = t;
+          h.CountA = 2;
+          // Out across the edge: moving an edge along itself parts nothing (two ridges crossed,
+          // each pushed along the other's face, slid along each other). The plane's distance
+          // closes at |n across| per unit of that motion.
+          V3 along = Load(x, h.A[1]) - Load(x, h.A[0]);
+          along = (1.0 / std::sqrt(Dot(along, along))) * along;
+          const V3 across = n - Dot(n, along) * along;
+          const double sine = std::sqrt(Dot(across, across));
+          if (!(sine > MinimumEdgePointSine))
+          {
+            return; // into the face end on: its corner's contact
+          }
+          h.Depth = depth / sine;
+          for (int i = 0; i < 3; ++i)
+          {
+            h.Normal[i] = (i == 0 ? across.X : i == 1 ? across.Y : across.Z) / sine;
+          }
+        }
+        hits.push_back(h);
       });
     // How much the contacts move each other: per node, the sum of its weights in all
     // contacts over its mass; a contact's row is its reduced mass times the sum of those over
     // its nodes, weighted as the contact weighs them (1 alone). Its share is one over that.
     std::vector<double>& load = this->NodeLoad;
     load.assign(mass.size(), 0.0);
-    const double one = 1.0;
+    const auto loadSide = [&](const Id* ids, const double* w, int count)
+    {
+      for (int k = 0; k < count; ++k)
+      {
+        load[ids[k]] += forces.Movable(ids[k]) ? w[k] / mass[ids[k]] : 0.0;
+      }
+    };
+    const auto rowOf = [&](const Id* ids, const double* w, int count, double row)
+    {
+      for (int k = 0; k < count; ++k)
+      {
+        row += w[k] * load[ids[k]];
+      }
+      return row;
+    };
     for (const Hit& h : hits)
     {
-      const Id* ids = &this->Faces[3 * h.Face];
-      load[h.Point] += forces.Movable(h.Point) ? 1.0 / mass[h.Point] : 0.0;
-      for (int k = 0; k < 3; ++k)
-      {
-        load[ids[k]] += forces.Movable(ids[k]) ? h.W[k] / mass[ids[k]] : 0.0;
-      }
+      loadSide(h.A, h.WA, h.CountA);
+      loadSide(h.B, h.WB, h.CountB);
     }
     for (const Hit& h : hits)
     {
-      const Id* ids = &this->Faces[3 * h.Face];
       const double m = ContactForces::ReducedMass(
-        forces.InverseMass(&h.Point, &one, 1), forces.InverseMass(ids, h.W, 3));
-      double row = load[h.Point];
-      for (int k = 0; k < 3; ++k)
-      {
-        row += h.W[k] * load[ids[k]];
-      }
-      forces.BetweenPieces(h.Point, ids, h.Depth, V3{ h.Normal[0], h.Normal[1], h.Normal[2] }, h.W,
-        1.0 / std::max(1.0, m * row));
+        forces.InverseMass(h.A, h.WA, h.CountA), forces.InverseMass(h.B, h.WB, h.CountB));
+      const double row = rowOf(h.B, h.WB, h.CountB, rowOf(h.A, h.WA, h.CountA, 0.0));
+      forces.BetweenPieces(h.A, h.WA, h.CountA, h.B, h.WB, h.CountB, h.Depth,
+        V3{ h.Normal[0], h.Normal[1], h.Normal[2] }, 1.0 / std::max(1.0, m * row));
     }
   }
   // Spheres: every surface vertex inside; then the part of an edge or a triangle that sinks
@@ -1511,7 +1628,7 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
   for (std::size_t s = 0; s < spheres.size(); ++s)
   {
     SphereContact ball(spheres[s], x, forces);
-    ball.Vertices(this->Points);
+    ball.Vertices(this->Points, this->RealSurfacePoints);
     ball.Edges(this->Edges);
     ball.Triangles(this->Faces, this->Opposite.size());
     const V3& onBall = ball.GetOnBall();
@@ -1524,40 +1641,41 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
 
 double SurfaceContact::Approach(const Hit& h, const std::vector<double>& u) const
 {
-  const Id* ids = &this->Faces[3 * h.Face];
-  V3 face{ 0, 0, 0 };
-  for (int k = 0; k < 3; ++k)
+  V3 a{ 0, 0, 0 }, b{ 0, 0, 0 };
+  for (int k = 0; k < h.CountA; ++k)
   {
-    face = face + h.W[k] * Load(u, ids[k]);
+    a = a + h.WA[k] * Load(u, h.A[k]);
   }
-  return Dot(face - Load(u, h.Point), V3{ h.Normal[0], h.Normal[1], h.Normal[2] });
+  for (int k = 0; k < h.CountB; ++k)
+  {
+    b = b + h.WB[k] * Load(u, h.B[k]);
+  }
+  return Dot(b - a, V3{ h.Normal[0], h.Normal[1], h.Normal[2] });
 }
 
 void SurfaceContact::Part(const Hit& h, double amount, std::vector<double>& u,
   const std::vector<double>& mass, const std::vector<char>& fixed) const
 {
-  const auto movable = [&](Id p) { return IsMovable(fixed, mass, p); };
-  const Id* ids = &this->Faces[3 * h.Face];
-  const double one = 1.0;
-  const double inverse =
-    InverseMassAt(fixed, mass, ids, h.W, 3, InverseMassAt(fixed, mass, &h.Point, &one, 1));
+  const double inverse = InverseMassAt(
+    fixed, mass, h.B, h.WB, h.CountB, InverseMassAt(fixed, mass, h.A, h.WA, h.CountA));
   if (!(inverse > 0.0))
   {
     return;
   }
   const V3 n{ h.Normal[0], h.Normal[1], h.Normal[2] };
-  const double impulse = amount / inverse; // on the point, along n
-  if (movable(h.Point))
+  const double impulse = amount / inverse; // on side A, along n
+  const auto spread = [&](const Id* ids, const double* w, int count, double on)
   {
-    Add(u, h.Point, (impulse / mass[h.Point]) * n);
-  }
-  for (int k = 0; k < 3; ++k)
-  {
-    if (movable(ids[k]))
+    for (int k = 0; k < count; ++k)
     {
-      Add(u, ids[k], (-impulse * h.W[k] / mass[ids[k]]) * n);
+      if (IsMovable(fixed, mass, ids[k]))
+      {
+        Add(u, ids[k], (on * w[k] / mass[ids[k]]) * n);
+      }
     }
-  }
+  };
+  spread(h.A, h.WA, h.CountA, impulse);
+  spread(h.B, h.WB, h.CountB, -impulse);
 }
 
 void SurfaceContact::StopClosing(
@@ -1589,13 +1707,18 @@ void SurfaceContact::PushOut(std::vector<double>& x, const std::vector<double>& 
   const std::vector<double>& mass, const std::vector<char>& fixed, double separationSpeed,
   double dt) const
 {
+  const std::vector<double> before = x;
   for (const Hit& h : this->Hits)
   {
-    const double tracked = this->Normals[PlaneSize * h.Face + 4];
-    const double excess = this->Approach(h, x) - PushOutFrom * tracked;
+    const double tracked = h.Tracked;
+    const double approach = this->Approach(h, x);
+    const double excess = approach - PushOutFrom * tracked;
     // What the sides' own parting speed leaves of the separation speed (more threw two
-    // overlapping blocks apart at 3.9 m/s: a moved surface springs back).
-    const double topUp = dt * (separationSpeed + this->Approach(h, v));
+    // overlapping blocks apart at 3.9 m/s: a moved surface springs back), less what the moves
+    // of the contacts before parted them in this pass (a vertex's and its edges' points, each
+    // parting the same nodes by the whole, threw them apart at 2.3 m/s).
+    const double parted = this->Approach(h, before) - approach;
+    const double topUp = dt * (separationSpeed + this->Approach(h, v)) - parted;
     const double move = std::min({ excess, topUp, PushOutPerStep * tracked });
     if (move > 0.0)
     {

@@ -13,6 +13,13 @@
 // through the nearest point of the surface around the tet that holds it (elsewhere the nearest
 // may be on the vertex's own side).
 //
+// Two ridges of different pieces (convex surface edges, bent by at least 20 degrees) that pass
+// through each other with every corner outside the other piece, which no vertex sees, are
+// pushed apart along the line between their nearest points, as deep as it is long: a chip's
+// edge ran 47 mm through a piece of the wall, both its ends outside. (An edge inside a flat
+// face is no ridge: a ridge poking through the face meets it sideways, and the face's contact
+// with vertices holds it.)
+//
 // Forces are penalty springs with dampers, k per unit (effective) mass as the ground's, and
 // Coulomb friction on the tangential relative velocity. With a separation speed the contact
 // also acts on velocities: the push at least stops the two sides closing within the step and
@@ -30,7 +37,9 @@
 // half the slack (and their triangles) and the parts of pieces that broke are searched, so
 // that a split or a flying chip costs about what it changed. The pairs are those a whole
 // search (O(surface log surface), done first and when the median edge grows by more than a
-// quarter) would test, and so are the forces, to the bit. Both the search and each step's test
+// quarter) would test, and so are the forces, to the bit. Each listing also lists the pairs of
+// ridges near enough to cross before the next (a hierarchy of the ridges' boxes, then their
+// distance), each pair once. Both the search and each step's test
 // run over ranges of points (SetParallelFor); the forces are then applied in point order, so
 // threads change no bit.
 #ifndef fracture_SurfaceContact_h
@@ -139,22 +148,46 @@ private:
   }
   template <typename F>
   void ForEachPenetration(const std::vector<double>& x, F&& f);
-  // Whether point p skips the tet (4 ids): one of its own.
-  static bool Skips(Id p, const Id* tet)
+  // Whether point p skips the tet (4 ids): one of its own (an edge point's: one around its edge).
+  bool Skips(Id p, const Id* tet) const
   {
-    return tet[0] == p || tet[1] == p || tet[2] == p || tet[3] == p;
+    const auto has = [tet](Id q)
+    { return tet[0] == q || tet[1] == q || tet[2] == q || tet[3] == q; };
+    if (p < this->RealPoints)
+    {
+      return has(p);
+    }
+    const Id* ends = &this->EdgePointEnds[2 * (p - this->RealPoints)];
+    return has(ends[0]) && has(ends[1]);
   }
+  // x followed by the edge points' positions (ids from RealPoints on), in Extended.
+  const std::vector<double>& WithEdgePoints(const std::vector<double>& x);
+  // Where along its ridge each edge point lies.
+  static constexpr double EdgePointFractions[3] = { 0.25, 0.5, 0.75 };
+  // An edge point whose way out is nearer than this (a sine) to its edge's direction enters
+  // the face end on, where the edge's corner is the one to push.
+  static constexpr double MinimumEdgePointSine = 0.3;
 
   std::vector<Id> Faces, Opposite, FaceFragment, PointFragment, Points, Canonical, Edges;
   std::vector<Id> Tets, StarStart, StarTets; // the mesh's tets; per surface point, its tets
+  // The edge points (surface points RealPoints on, after the vertices): per edge point its
+  // ridge's two nodes and where along it it lies; the mesh's points; the surface's vertices.
+  std::vector<Id> EdgePointEnds;
+  std::vector<double> EdgePointT, Extended;
+  Id RealPoints = 0;
+  std::size_t RealSurfacePoints = 0;
   std::vector<Id> SkippedBy;    // per triangle: the fragment whose points skip it, or -1
   std::vector<double> NodeLoad; // AddForces' loads, kept to spare the allocation
-  // AddForces' contacts between pieces: the point, the triangle, the depth, the unit normal
-  // out of the triangle's piece and the weights of the triangle's point nearest the vertex.
+  // AddForces' contacts between pieces: side A (a vertex, or a point of an edge) inside the
+  // piece of side B (a point of a triangle, or of an edge), each a point with weights over up
+  // to 3 nodes; the depth, the tracked depth (PushOut's unit) and the unit normal along which A
+  // leaves B.
   struct Hit
   {
-    Id Point, Face;
-    double Depth, Normal[3], W[3];
+    Id A[3], B[3];
+    double WA[3], WB[3];
+    int CountA, CountB;
+    double Depth, Tracked, Normal[3];
   };
   std::vector<Hit> Hits;
   // How far the hit's two sides approach each other in u (velocities: the closing speed;
@@ -188,9 +221,10 @@ private:
     void Build(std::vector<BoxedFace> boxed);
     // The same hierarchy over boxed (one box per triangle, by its index), its nodes' boxes anew.
     void Refit(const std::vector<BoxedFace>& boxed);
-    // Calls f(face) for every box holding q, but the outer surface of skipFragment (>= 0).
+    // Calls f(face) for every box that meets the box [lo, hi] (a point: lo = hi), but the outer
+    // surface of skipFragment (>= 0).
     template <typename F>
-    void Visit(const double q[3], Id skipFragment, F&& f) const;
+    void Visit(const double lo[3], const double hi[3], Id skipFragment, F&& f) const;
 
   private:
     static constexpr std::size_t LeafSize = 4;
@@ -253,6 +287,7 @@ private:
   struct Listing
   {
     std::vector<Id> Faces, Opposite, Points, PointFragment, FaceFragment, PairStart, PairFaces;
+    std::size_t RealSurfacePoints = 0; // Points' vertices (edge points after them)
     bool Valid = false;
     bool Staying = false; // the surface is the same (only the pairs are kept here)
   };

@@ -9,7 +9,9 @@ For every frame of a run (`python3 -m fracture simulate ... --out DIR`):
   grid of the tets' boxes, then barycentric coordinates), with no exception for the vertex's
   twin across the crack it came from. The depth of such a vertex is its distance to the
   surface of the piece it is in, in median surface edges, the unit of the simulation's own
-  measure (`FragmentPenetration`);
+  measure (`FragmentPenetration`); and the same for the points at a quarter, half and three
+  quarters of every surface edge ("edge points"), which see an edge passing through another
+  piece's edge with both its ends outside;
 - the remesher's invariants (DESIGN.md, "Splitting"), in material coordinates: no face in
   more than two tets, every tet's material volume positive, the two sides of every crack
   coincident faces of opposite orientation (a boundary face with no such twin is outer
@@ -90,9 +92,33 @@ def interpenetration(x, tets, piece, boundary_faces, face_owner, median_edge):
     points = np.unique(boundary_faces)
     point_piece = np.empty(len(x), dtype=int)
     point_piece[tets.ravel()] = np.repeat(piece, 4)
+    inside, deepest = inside_other_pieces(x[points], point_piece[points], x, tets, piece,
+                                          boundary_faces, face_owner, median_edge)
+    return len(inside), deepest / median_edge
+
+
+def edges_interpenetration(x, tets, piece, boundary_faces, face_owner, median_edge):
+    """The points at a quarter, half and three quarters of every surface edge inside tets of
+    other pieces (an edge through another piece's edge with both ends outside): the deepest,
+    in median surface edges."""
+    point_piece = np.empty(len(x), dtype=int)
+    point_piece[tets.ravel()] = np.repeat(piece, 4)
+    edges = np.unique(np.sort(np.concatenate([boundary_faces[:, [0, 1]], boundary_faces[:, [1, 2]],
+                                              boundary_faces[:, [2, 0]]]), axis=1), axis=0)
+    along = np.concatenate([x[edges[:, 0]] + t * (x[edges[:, 1]] - x[edges[:, 0]])
+                            for t in (0.25, 0.5, 0.75)])
+    _, deepest = inside_other_pieces(along, np.tile(point_piece[edges[:, 0]], 3), x, tets, piece,
+                                     boundary_faces, face_owner, median_edge)
+    return deepest / median_edge
+
+
+def inside_other_pieces(q, q_piece, x, tets, piece, boundary_faces, face_owner, cell):
+    """Which of the points q (of pieces q_piece) lie inside tets of other pieces, and the
+    deepest of them: its distance to the surface of the piece it is in (a grid of cell size
+    over the tets' boxes, then barycentric coordinates)."""
     lo = x[tets].min(axis=1)
     hi = x[tets].max(axis=1)
-    cell = max(median_edge, 1e-12)
+    cell = max(cell, 1e-12)
     first = np.floor(lo / cell).astype(np.int64)
     last = np.floor(hi / cell).astype(np.int64)
     # Each tet in every grid cell its box overlaps.
@@ -118,38 +144,37 @@ def interpenetration(x, tets, piece, boundary_faces, face_owner, median_edge):
     flat_keys = flat(keys)
     order = np.argsort(flat_keys)
     flat_keys, owners = flat_keys[order], owners[order]
-    pc = np.floor(x[points] / cell).astype(np.int64)
-    inside_grid = np.all((pc >= base) & (pc < base + size), axis=1)
-    pts = points[inside_grid]
+    pc = np.floor(q / cell).astype(np.int64)
+    inside_grid = np.nonzero(np.all((pc >= base) & (pc < base + size), axis=1))[0]
     pk = flat(pc[inside_grid])
     start = np.searchsorted(flat_keys, pk, side="left")
     end = np.searchsorted(flat_keys, pk, side="right")
     counts = end - start
     if counts.sum() == 0:
-        return 0, 0.0
-    pair_point = np.repeat(pts, counts)
+        return np.zeros(0, dtype=int), 0.0
+    pair_point = np.repeat(inside_grid, counts)
     pair_tet = owners[np.concatenate([np.arange(s, e) for s, e in zip(start, end)])]
-    keep = point_piece[pair_point] != piece[pair_tet]
+    keep = q_piece[pair_point] != piece[pair_tet]
     pair_point, pair_tet = pair_point[keep], pair_tet[keep]
     a = x[tets[pair_tet, 0]]
     D = np.stack([x[tets[pair_tet, k]] - a for k in (1, 2, 3)], axis=2)
     det = np.linalg.det(D)
     good = np.abs(det) > 1e-30
     pair_point, pair_tet, a, D = pair_point[good], pair_tet[good], a[good], D[good]
-    lam = np.linalg.solve(D, (x[pair_point] - a)[:, :, None])[:, :, 0]
+    lam = np.linalg.solve(D, (q[pair_point] - a)[:, :, None])[:, :, 0]
     bary = np.column_stack([1.0 - lam.sum(axis=1), lam])
     inside = np.all(bary > 1e-9, axis=1)
     if not inside.any():
-        return 0, 0.0
+        return np.zeros(0, dtype=int), 0.0
     pair_point, pair_tet = pair_point[inside], pair_tet[inside]
     # Depth: the distance to the containing piece's surface (its boundary triangles).
     face_piece = piece[face_owner]
     deepest = 0.0
     for p, t in set(zip(pair_point.tolist(), pair_tet.tolist())):
         mine = boundary_faces[face_piece == piece[t]]
-        deepest = max(deepest, point_triangles_distance(x[p], x[mine[:, 0]], x[mine[:, 1]],
+        deepest = max(deepest, point_triangles_distance(q[p], x[mine[:, 0]], x[mine[:, 1]],
                                                         x[mine[:, 2]]))
-    return len(np.unique(pair_point)), deepest / median_edge
+    return np.unique(pair_point), deepest
 
 
 def point_triangles_distance(q, a, b, c):
@@ -254,8 +279,10 @@ def check(path):
     edges = np.concatenate([boundary[:, [0, 1]], boundary[:, [1, 2]], boundary[:, [2, 0]]])
     median_edge = float(np.median(np.linalg.norm(x[edges[:, 0]] - x[edges[:, 1]], axis=1)))
     inside, deepest = interpenetration(x, tets, piece, boundary, face_owner, median_edge)
+    edge_deepest = edges_interpenetration(x, tets, piece, boundary, face_owner, median_edge)
     return dict(tets=len(tets), pieces=int(np.count_nonzero(shares >= 0.01)),
                 largest=float(shares.max()), inverted=inverted, inside=inside, deepest=deepest,
+                edge_deepest=edge_deepest,
                 faces_over_two=faces_over_two, **invariants)
 
 
@@ -285,9 +312,10 @@ def check_run(pvd, every=1):
               if d.get("part", "0") == "0"]
     frames = frames[::every] + ([frames[-1]] if (len(frames) - 1) % every else [])
     print(f"{'time (s)':>9} {'tets':>7} {'pieces>=1%':>10} {'largest':>8} {'inverted':>8} "
-          f"{'vertices inside others':>22} {'deepest (edges)':>15} {'smallest tet':>12}  "
-          f"invariants")
-    worst = dict(inverted=0, inside=0, deepest=0.0, broken_frames=0, smallest_volume=np.inf)
+          f"{'vertices inside others':>22} {'deepest (edges)':>15} {'edge points':>11} "
+          f"{'smallest tet':>12}  invariants")
+    worst = dict(inverted=0, inside=0, deepest=0.0, edge_deepest=0.0, broken_frames=0,
+                 smallest_volume=np.inf)
     first = None
     for time, path in frames:
         r = check(path)
@@ -295,13 +323,15 @@ def check_run(pvd, every=1):
         broken = broken_invariants(r, first)
         print(f"{time:9.4f} {r['tets']:7d} {r['pieces']:10d} {r['largest']:8.3f} "
               f"{r['inverted']:8d} {r['inside']:22d} {r['deepest']:15.3f} "
-              f"{r['smallest_volume']:12.3g}  {'; '.join(broken) or 'held'}")
-        for key in ("inverted", "inside", "deepest"):
+              f"{r['edge_deepest']:11.3f} {r['smallest_volume']:12.3g}  "
+              f"{'; '.join(broken) or 'held'}")
+        for key in ("inverted", "inside", "deepest", "edge_deepest"):
             worst[key] = max(worst[key], r[key])
         worst["smallest_volume"] = min(worst["smallest_volume"], r["smallest_volume"])
         worst["broken_frames"] += bool(broken)
     print(f"worst: {worst['inverted']} inverted tets, {worst['inside']} vertices inside other "
-          f"pieces, the deepest {worst['deepest']:.3f} median surface edges; the smallest tet "
+          f"pieces, the deepest {worst['deepest']:.3f} median surface edges (of points along "
+          f"the surface edges {worst['edge_deepest']:.3f}); the smallest tet "
           f"{worst['smallest_volume']:.3g} of the median's material volume; the remesher's "
           f"invariants broken in {worst['broken_frames']} of {len(frames)} frames")
     return worst

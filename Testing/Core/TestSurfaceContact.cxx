@@ -9,7 +9,9 @@
 // part no faster than the contact's separation speed; heavily damped blocks stay as shallow as
 // undamped ones; a vertex meets its twin's tets, as deep as its distance to the twin's faces;
 // a heavy node holds many light vertices as it holds one; a closing contact is stopped; a
-// vertex inside another piece is as deep as its distance to that piece's surface.
+// vertex inside another piece is as deep as its distance to that piece's surface; two ridges
+// through each other with every corner outside are pushed apart as deep as they crossed, and
+// tets thrown ridge against ridge stop at each other.
 #include "FractureSimulation.h"
 #include "KernelTest.h"
 #include "KuhnBox.h"
@@ -608,42 +610,27 @@ void TestPushedOutOfTheSideItEntered()
     << "vertex 5 cm into the crack's other side, 1 cm under its own side's face: pushed by ("
     << force[0] << ", " << force[1] << ", " << force[2] << ") N" << std::endl;
   // Down, out of B through its bottom (the spring k m 5 cm of a unit mass against B's three
-  // nodes, 5e4 / (1 + 1/3) at most): not up towards C.
-  FRACTURE_CHECK(force[2] < -1e4 && std::abs(force[0]) < 1e-9 && std::abs(force[1]) < 1e-9);
+  // nodes, 5e4 / (1 + 1/3) at most, shared with the points of A's edges from it that are in B
+  // too, whose way out across their edges tilts a little): not up towards C.
+  FRACTURE_CHECK(force[2] < -5e3 && std::abs(force[0]) + std::abs(force[1]) < 0.05 * -force[2]);
 }
 
-// A base tet (its top face z = 0, its apex below, mass `baseMass` per node) and light tets
-// (unit masses, given by their corners), each tet its own piece.
-struct TetsOnABase
+// Tets given by their corners, each its own piece, node masses `masses` per tet: their
+// contact.
+struct LooseTets
 {
   std::vector<double> X, Mass;
   std::vector<Id> Tets;
   fracture::SurfaceContact Contact;
 
-  // A light tet whose apex is `depth` under the base's top face at (x, y), its top 2 dm above.
-  static std::array<double, 12> ApexAt(double x, double y, double depth = 0.001)
+  LooseTets(const std::vector<std::array<double, 12>>& corners, const std::vector<double>& masses)
   {
-    return { x, y, -depth, x - 0.1, y - 0.1, 0.2, x + 0.1, y - 0.1, 0.2, x, y + 0.1, 0.2 };
-  }
-
-  // The depth of the first light tet's apex (point 4) at (0.2, 0.2) under the base's top face
-  // (weights 0.4, 0.3, 0.3 at nodes 0, 1, 2) in u, positions or velocities.
-  static double ApexDepth(const std::vector<double>& u)
-  {
-    return 0.4 * u[2] + 0.3 * u[5] + 0.3 * u[8] - u[3 * 4 + 2];
-  }
-
-  TetsOnABase(const std::vector<std::array<double, 12>>& lightTets, double baseMass)
-    : X({ -1, -1, 0, 3, -1, 0, -1, 3, 0, 0, 0, -2 })
-    , Mass(4, baseMass)
-    , Tets({ 0, 2, 1, 3 })
-  {
-    for (const auto& corners : lightTets)
+    for (std::size_t t = 0; t < corners.size(); ++t)
     {
       const Id first = static_cast<Id>(this->X.size() / 3);
-      this->X.insert(this->X.end(), corners.begin(), corners.end());
+      this->X.insert(this->X.end(), corners[t].begin(), corners[t].end());
       this->Tets.insert(this->Tets.end(), { first, first + 1, first + 2, first + 3 });
-      this->Mass.insert(this->Mass.end(), 4, 1.0);
+      this->Mass.insert(this->Mass.end(), 4, masses[t]);
     }
     std::vector<Id> faces, opposite, faceFragment, pointFragment, canonical;
     const int local[4][4] = { { 0, 2, 1, 3 }, { 0, 1, 3, 2 }, { 1, 2, 3, 0 }, { 0, 3, 2, 1 } };
@@ -686,6 +673,41 @@ struct TetsOnABase
     this->Contact.AddForces(this->X, v, this->Mass, std::vector<char>(this->Mass.size(), 0),
       std::vector<double>(this->X.size(), 0.0), {}, prm, force, sphereForce);
     return force;
+  }
+};
+
+// A base tet (its top face z = 0, its apex below, mass `baseMass` per node) and light tets
+// (unit masses, given by their corners), each tet its own piece.
+struct TetsOnABase : LooseTets
+{
+  static std::vector<std::array<double, 12>> WithBase(std::vector<std::array<double, 12>> light)
+  {
+    light.insert(light.begin(), { -1, -1, 0, 3, -1, 0, -1, 3, 0, 0, 0, -2 });
+    return light;
+  }
+
+  // A light tet whose apex is `depth` under the base's top face at (x, y), its top 2 dm above.
+  static std::array<double, 12> ApexAt(double x, double y, double depth = 0.001)
+  {
+    return { x, y, -depth, x - 0.1, y - 0.1, 0.2, x + 0.1, y - 0.1, 0.2, x, y + 0.1, 0.2 };
+  }
+
+  // The depth of the first light tet's apex (point 4) at (0.2, 0.2) under the base's top face
+  // (weights 0.4, 0.3, 0.3 at nodes 0, 1, 2) in u, positions or velocities.
+  static double ApexDepth(const std::vector<double>& u)
+  {
+    return 0.4 * u[2] + 0.3 * u[5] + 0.3 * u[8] - u[3 * 4 + 2];
+  }
+
+  TetsOnABase(const std::vector<std::array<double, 12>>& lightTets, double baseMass)
+    : LooseTets(WithBase(lightTets),
+        [&]
+        {
+          std::vector<double> masses(lightTets.size() + 1, 1.0);
+          masses[0] = baseMass;
+          return masses;
+        }())
+  {
   }
 };
 
@@ -768,8 +790,9 @@ void TestWedgedContactsStop()
 // driven 9 mm into the other in 1 ms).
 void TestHeldByTwoPieces()
 {
+  // (Flat, 5.5 mm high: the light tet's edges leave it below their points that meet pieces.)
   const std::array<double, 12> third = { 0.1, 0.1, -0.0015, 0.35, 0.15, -0.0015, 0.15, 0.35,
-    -0.0015, 0.2, 0.2, 0.3 };
+    -0.0015, 0.2, 0.2, 0.004 };
   TetsOnABase surface({ TetsOnABase::ApexAt(0.2, 0.2), third }, 1000.0);
   const std::vector<double> force = surface.Forces();
   std::cout << "held by two pieces: force on the apex (" << force[12] << ", " << force[13] << ", "
@@ -860,6 +883,89 @@ void TestDepthIsToTheNearestSurface()
   FRACTURE_CHECK(std::abs(depth - 0.06) < 1e-12);
 }
 
+// Two tets, their ridges crossed at right angles, `depth` into each other with every corner
+// outside the other: tet A above (its bottom ridge along x at z = 0), tet B below (its top ridge
+// along y at z = depth), as a chip's edge passes through a piece's.
+std::vector<std::array<double, 12>> CrossedRidges(double depth)
+{
+  return { { -1, 0, 0, 1, 0, 0, 0, -0.5, 1, 0, 0.5, 1 },
+    { 0, -1, depth, 0, 1, depth, -0.5, 0, depth - 1, 0.5, 0, depth - 1 } };
+}
+
+// How far the ridges of CrossedRidges (nodes 0-1 and 4-5 of x) have passed each other at their
+// closest points, along z (negative: apart).
+double RidgesCrossed(const std::vector<double>& x)
+{
+  // A's ridge runs along x, B's along y: the closest points are at B's x and A's y.
+  const double s = (x[12] - x[0]) / (x[3] - x[0]), t = (x[1] - x[13]) / (x[16] - x[13]);
+  return (x[14] + t * (x[17] - x[14])) - (x[2] + s * (x[5] - x[2]));
+}
+
+// Ridges that pass through each other with every corner outside the other piece, which no
+// vertex sees, are pushed apart as deep as they crossed: their points inside the other piece
+// take the spring k m d across their edges, on both ridges' nodes by their weights, momentum
+// exact.
+void TestRidgesCross()
+{
+  LooseTets tets(CrossedRidges(0.005), { 1.0, 1.0 });
+  const double vertexDepth = tets.Contact.DeepestPenetration(tets.X);
+  const std::vector<double> force = tets.Forces();
+  double total[3] = { 0.0, 0.0, 0.0 };
+  for (std::size_t i = 0; i < force.size(); ++i)
+  {
+    total[i % 3] += force[i];
+  }
+  const double onA = force[2] + force[5], onB = force[14] + force[17];
+  std::cout << "ridges 5 mm through each other: deepest vertex " << vertexDepth
+            << " m; push on A's ridge " << onA << " N, on B's " << onB << " N" << std::endl;
+  FRACTURE_CHECK(vertexDepth == 0.0);
+  // Each ridge's middle point is in the other tet, out across its ridge as deep as they crossed;
+  // the two contacts share the nodes: together about one spring of the reduced mass 1 kg (each
+  // ridge's point weighs half of two 1 kg nodes), 1e6 * 1 * 0.005, straight up.
+  FRACTURE_CHECK_NEAR(onA, 5000.0, 50.0);
+  FRACTURE_CHECK_NEAR(force[2], force[5], 1e-6);
+  FRACTURE_CHECK_NEAR(onB, -onA, 1e-6);
+  FRACTURE_CHECK(std::abs(force[0] + force[3]) + std::abs(force[1] + force[4]) < 1e-6 * onA);
+  FRACTURE_CHECK(std::abs(total[0]) + std::abs(total[1]) + std::abs(total[2]) < 1e-9);
+}
+
+// Two tets thrown ridge against ridge at 5 m/s each stop at each other (crossed by less than a
+// tenth of an edge); without contact they pass through each other.
+void TestRidgesStayOut()
+{
+  const auto corners = CrossedRidges(-0.01);
+  std::vector<double> x;
+  for (const auto& tet : corners)
+  {
+    x.insert(x.end(), tet.begin(), tet.end());
+  }
+  const std::vector<Id> tets = { 0, 2, 1, 3, 4, 6, 5, 7 }; // positive volumes
+  double crossed[2] = { 0.0, 0.0 };
+  for (const bool contact : { false, true })
+  {
+    SimulationSettings s = Stiff();
+    s.FragmentContact = contact;
+    FractureSimulation sim(x, tets, s);
+    std::vector<double> v(x.size(), 0.0);
+    for (Id p = 0; p < 8; ++p)
+    {
+      v[3 * p + 2] = p < 4 ? -5.0 : 5.0;
+    }
+    sim.SetVelocities(v);
+    while (sim.GetTime() < 0.05)
+    {
+      FRACTURE_CHECK(sim.Step().empty());
+      crossed[contact] = std::max(crossed[contact], RidgesCrossed(sim.GetWorldPoints()));
+    }
+    const double edge = contact ? sim.GetContact().GetMedianEdge() : 1.0;
+    crossed[contact] /= edge;
+    std::cout << "ridges thrown at each other, contact " << contact << ": crossed by "
+              << crossed[contact] << (contact ? " median edges" : " m") << std::endl;
+  }
+  FRACTURE_CHECK(crossed[0] > 0.2);
+  FRACTURE_CHECK(crossed[1] < 0.1);
+}
+
 // The contact's pairs updated where splits changed the surface give the same bits as pairs
 // searched whole after every split.
 void TestUpdatedPairsAreTheSame()
@@ -913,6 +1019,8 @@ int main()
   TestWedgedContactsStop();
   TestHeldByTwoPieces();
   TestPushOut();
+  TestRidgesCross();
+  TestRidgesStayOut();
   TestBallRestsOnTheGround();
   TestBallBetweenVertices();
   TestContactInRangesIsTheSame();

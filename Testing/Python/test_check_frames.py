@@ -2,7 +2,8 @@
 frames whose answer is known: two unit cubes of 12 tets each (two pieces) overlapping by 0.1
 along x have exactly two vertices inside the other cube, each 0.1 from its surface (0.1 median
 surface edges, the cube faces' edges being 1 and their diagonals longer); moved 0.1 apart they
-have none, and a flipped tet is counted as inverted."""
+have none, and a flipped tet is counted as inverted; two tets whose ridges pass through each
+other with every corner outside have no vertex inside, but points along their edges are."""
 import numpy as np
 import pytest
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
@@ -63,6 +64,24 @@ def test_overlapping_cubes(tmp_path):
     # (0.9, 0.3, 0.2) of the second cube in the first, (1, 1, 1) of the first in the second.
     assert r["inside"] == 2
     assert r["deepest"] == pytest.approx(0.1, abs=1e-9)
+
+
+def test_edge_through_edge(tmp_path):
+    # Two tets, their ridges crossed at right angles 5 mm into each other with every corner
+    # outside the other: no vertex inside, but each ridge's midpoint is inside the other tet,
+    # 5 mm / sqrt(5) from its nearest face (the faces at each ridge slope 2:1).
+    d = 0.005
+    points = np.array([[-1, 0, 0], [1, 0, 0], [0, -0.5, 1], [0, 0.5, 1],
+                       [0, -1, d], [0, 1, d], [-0.5, 0, d - 1], [0.5, 0, d - 1]], dtype=float)
+    cells = np.array([[0, 2, 1, 3], [4, 6, 5, 7]])
+    path = str(tmp_path / "frame.vtu")
+    write_data(tet_grid(points, cells, points), path)
+    r = check_frames.check(path)
+    edges = [(a, b) for cell in cells for k, a in enumerate(cell) for b in cell[k + 1:]]
+    median = np.median([np.linalg.norm(points[a] - points[b]) for a, b in edges])
+    assert r["pieces"] == 2 and r["inverted"] == 0
+    assert r["inside"] == 0 and r["deepest"] == 0.0
+    assert r["edge_deepest"] == pytest.approx(d / np.sqrt(5.0) / median, rel=1e-9)
 
 
 def test_apart_and_inverted(tmp_path):
