@@ -192,7 +192,8 @@ void CollectInRanges(const SurfaceContact::ParallelForFunction& parallelFor, Id 
 }
 
 // Whether the edge (p, q) of the triangles f1 and f2 (3 ids each, outward) is a ridge: convex
-// (f2's corner off the edge behind f1's plane), bent by at least 20 degrees.
+// (f2's corner off the edge behind f1's plane), bent by at least 45 degrees (the
+// bumps of a crack's surface, 20 to 40, are left to its vertices: they doubled the contact's cost).
 bool IsRidge(const std::vector<double>& x, const Id* f1, const Id* f2, Id p, Id q)
 {
   const auto normal = [&x](const Id* f)
@@ -203,7 +204,7 @@ bool IsRidge(const std::vector<double>& x, const Id* f1, const Id* f2, Id p, Id 
   };
   const V3 n1 = normal(f1), n2 = normal(f2);
   const Id off = f2[0] != p && f2[0] != q ? f2[0] : f2[1] != p && f2[1] != q ? f2[1] : f2[2];
-  constexpr double cosineOfBend = 0.9396926207859084; // cos(20 degrees)
+  constexpr double cosineOfBend = 0.7071067811865476; // cos(45 degrees)
   return Dot(Load(x, off) - Load(x, p), n1) < 0.0 && Dot(n1, n2) < cosineOfBend;
 }
 
@@ -336,7 +337,7 @@ void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
     this->Edges[2 * e + 1] = pairs[e].second;
   }
   // The edge points: points along every ridge (two triangles meeting at a convex edge bent by
-  // at least 20 degrees), which meet the other pieces as vertices do.
+  // at least 45 degrees), which meet the other pieces as vertices do.
   std::vector<Id> edgeFaces(2 * pairs.size(), -1);
   std::vector<int> faceCount(pairs.size(), 0);
   for (std::size_t f = 0; f < this->Opposite.size(); ++f)
@@ -646,10 +647,10 @@ void SurfaceContact::ListPairs(const std::vector<double>& x, double grow, const 
   Id begin, Id end, PairList& range) const
 {
   range.Ends.reserve(end - begin);
-  const auto every = [](Id) { return true; };
   for (Id i = begin; i < end; ++i)
   {
     const Id p = this->Points[i], own = this->PointFragment[p];
+    const auto every = [](Id) { return true; };
     const std::size_t first = range.Faces.size();
     const Id slot = update.Slot.empty() ? -1 : update.Slot[p];
     if (slot < 0)
@@ -694,6 +695,11 @@ void SurfaceContact::KeepListing(bool staying)
     old.Opposite = std::move(this->Opposite);
     old.Points = std::move(this->Points);
     old.RealSurfacePoints = this->RealSurfacePoints;
+    old.RealPoints = this->RealPoints;
+    old.EdgePointEnds = this->EdgePointEnds;
+    old.EdgePointT = this->EdgePointT;
+    old.EdgeReferenced.assign(this->Referenced.begin() + this->RealPoints, this->Referenced.end());
+    old.EdgeReference.assign(this->Reference.begin() + 3 * this->RealPoints, this->Reference.end());
     old.PointFragment = std::move(this->PointFragment);
     old.FaceFragment = std::move(this->FaceFragment);
   }
@@ -814,6 +820,30 @@ SurfaceContact::PairUpdate SurfaceContact::ComparePrevious(const std::vector<dou
     {
       update.Slot[p] = -1; // searches everything
     }
+  }
+  // The edge points of the edges both surfaces have (their lists in the edges' order) keep
+  // their slots and where they were listed, as points do.
+  const std::size_t edgePoints = this->EdgePointT.size(), oldEdgePoints = old.EdgePointT.size();
+  for (std::size_t j = 0, k = 0; j < edgePoints && k < oldEdgePoints;)
+  {
+    const std::array<double, 3> now = { double(this->EdgePointEnds[2 * j]),
+      double(this->EdgePointEnds[2 * j + 1]), this->EdgePointT[j] };
+    const std::array<double, 3> then = { double(old.EdgePointEnds[2 * k]),
+      double(old.EdgePointEnds[2 * k + 1]), old.EdgePointT[k] };
+    if (now != then)
+    {
+      ++(now < then ? j : k);
+      continue;
+    }
+    const Id p = this->RealPoints + static_cast<Id>(j);
+    const Id was = old.PointFragment[old.RealPoints + static_cast<Id>(k)];
+    this->Referenced[p] = old.EdgeReferenced[k];
+    std::copy(&old.EdgeReference[3 * k], &old.EdgeReference[3 * k] + 3, &this->Reference[3 * p]);
+    update.Slot[p] = was < oldPieces && goesOnAs[was] == this->PointFragment[p]
+      ? static_cast<Id>(old.RealSurfacePoints + k)
+      : -1;
+    ++j;
+    ++k;
   }
   this->MarkMoved(x, far, update);
   return update;

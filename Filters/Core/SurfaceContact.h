@@ -13,12 +13,12 @@
 // through the nearest point of the surface around the tet that holds it (elsewhere the nearest
 // may be on the vertex's own side).
 //
-// Two ridges of different pieces (convex surface edges, bent by at least 20 degrees) that pass
-// through each other with every corner outside the other piece, which no vertex sees, are
-// pushed apart along the line between their nearest points, as deep as it is long: a chip's
-// edge ran 47 mm through a piece of the wall, both its ends outside. (An edge inside a flat
-// face is no ridge: a ridge poking through the face meets it sideways, and the face's contact
-// with vertices holds it.)
+// Points at a quarter, half and three quarters of every ridge (a convex surface edge bent by at
+// least 45 degrees) meet the other pieces as vertices do, and take their force on the ridge's
+// two nodes by their weights: an edge may pass through another piece with both its ends
+// outside (a glass chip's edge sank 7 mm into the notch it broke from, a wall chip's ran 47 mm
+// through a piece), which no vertex sees. Such a point is pushed out across its edge (moving an
+// edge along itself parts nothing), as deep as the nearest surface's plane is along that way.
 //
 // Forces are penalty springs with dampers, k per unit (effective) mass as the ground's, and
 // Coulomb friction on the tangential relative velocity. With a separation speed the contact
@@ -37,11 +37,10 @@
 // half the slack (and their triangles) and the parts of pieces that broke are searched, so
 // that a split or a flying chip costs about what it changed. The pairs are those a whole
 // search (O(surface log surface), done first and when the median edge grows by more than a
-// quarter) would test, and so are the forces, to the bit. Each listing also lists the pairs of
-// ridges near enough to cross before the next (a hierarchy of the ridges' boxes, then their
-// distance), each pair once. Both the search and each step's test
-// run over ranges of points (SetParallelFor); the forces are then applied in point order, so
-// threads change no bit.
+// quarter) would test, and so are the forces, to the bit (edge points, whose ids name other
+// edges on another surface, search everything on a new one). Both the search and each step's
+// test run over ranges of points (SetParallelFor); the forces are then applied in point order,
+// so threads change no bit.
 #ifndef fracture_SurfaceContact_h
 #define fracture_SurfaceContact_h
 
@@ -288,6 +287,10 @@ private:
   {
     std::vector<Id> Faces, Opposite, Points, PointFragment, FaceFragment, PairStart, PairFaces;
     std::size_t RealSurfacePoints = 0; // Points' vertices (edge points after them)
+    Id RealPoints = 0;                 // the edge points' ids begin here
+    std::vector<Id> EdgePointEnds;
+    std::vector<double> EdgePointT, EdgeReference; // and where each was listed
+    std::vector<char> EdgeReferenced;
     bool Valid = false;
     bool Staying = false; // the surface is the same (only the pairs are kept here)
   };

@@ -9,9 +9,9 @@ For every frame of a run (`python3 -m fracture simulate ... --out DIR`):
   grid of the tets' boxes, then barycentric coordinates), with no exception for the vertex's
   twin across the crack it came from. The depth of such a vertex is its distance to the
   surface of the piece it is in, in median surface edges, the unit of the simulation's own
-  measure (`FragmentPenetration`); and the same for the points at a quarter, half and three
-  quarters of every surface edge ("edge points"), which see an edge passing through another
-  piece's edge with both its ends outside;
+  measure (`FragmentPenetration`); and the same for the points at every eighth of every surface
+  edge ("edge points"), which see an edge passing through another piece with both its ends
+  outside;
 - the remesher's invariants (DESIGN.md, "Splitting"), in material coordinates: no face in
   more than two tets, every tet's material volume positive, the two sides of every crack
   coincident faces of opposite orientation (a boundary face with no such twin is outer
@@ -98,16 +98,17 @@ def interpenetration(x, tets, piece, boundary_faces, face_owner, median_edge):
 
 
 def edges_interpenetration(x, tets, piece, boundary_faces, face_owner, median_edge):
-    """The points at a quarter, half and three quarters of every surface edge inside tets of
-    other pieces (an edge through another piece's edge with both ends outside): the deepest,
-    in median surface edges."""
+    """The points at every eighth of every surface edge inside tets of other pieces (an edge
+    through another piece with both its ends outside; the simulation's contact pushes the
+    quarters of its ridges, this looks between them too): the deepest, in median surface
+    edges."""
     point_piece = np.empty(len(x), dtype=int)
     point_piece[tets.ravel()] = np.repeat(piece, 4)
     edges = np.unique(np.sort(np.concatenate([boundary_faces[:, [0, 1]], boundary_faces[:, [1, 2]],
                                               boundary_faces[:, [2, 0]]]), axis=1), axis=0)
     along = np.concatenate([x[edges[:, 0]] + t * (x[edges[:, 1]] - x[edges[:, 0]])
-                            for t in (0.25, 0.5, 0.75)])
-    _, deepest = inside_other_pieces(along, np.tile(point_piece[edges[:, 0]], 3), x, tets, piece,
+                            for t in np.arange(1, 8) / 8.0])
+    _, deepest = inside_other_pieces(along, np.tile(point_piece[edges[:, 0]], 7), x, tets, piece,
                                      boundary_faces, face_owner, median_edge)
     return deepest / median_edge
 
