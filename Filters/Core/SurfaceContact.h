@@ -13,8 +13,8 @@
 // through the nearest point of the surface around the tet that holds it (elsewhere the nearest
 // may be on the vertex's own side).
 //
-// Points at a quarter, half and three quarters of every ridge (a convex surface edge bent by at
-// least 45 degrees) meet the other pieces as vertices do, and take their force on the ridge's
+// The middle of every ridge (a convex surface edge bent by at least 45 degrees) meets the other
+// pieces as vertices do, and takes its force on the ridge's
 // two nodes by their weights: an edge may pass through another piece with both its ends
 // outside (a glass chip's edge sank 7 mm into the notch it broke from, a wall chip's ran 47 mm
 // through a piece), which no vertex sees. Such a point is pushed out across its edge (moving an
@@ -161,8 +161,9 @@ private:
   }
   // x followed by the edge points' positions (ids from RealPoints on), in Extended.
   const std::vector<double>& WithEdgePoints(const std::vector<double>& x);
-  // Where along its ridge each edge point lies.
-  static constexpr double EdgePointFractions[3] = { 0.25, 0.5, 0.75 };
+  // Where along its ridge each edge point lies: its middle (the quarters too made the walls'
+  // contact three to four times as slow, their rubble of one-tet chips having 18 points each).
+  static constexpr double EdgePointFractions[1] = { 0.5 };
   // An edge point whose way out is nearer than this (a sine) to its edge's direction enters
   // the face end on, where the edge's corner is the one to push.
   static constexpr double MinimumEdgePointSine = 0.3;
