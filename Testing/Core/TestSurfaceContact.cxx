@@ -825,6 +825,27 @@ void TestPushOut()
   }
 }
 
+// The contacts of one pass that share nodes part them no farther together than one would: a
+// light tet sunk apex first 30 cm into a heavy base, the middles of its three ridges from the
+// apex 14 cm deep too, is pushed out by the separation speed's share once, not once per contact
+// (each moving the apex by the whole parted overlapping blocks at 2.3 m/s).
+void TestPushOutSharedNodes()
+{
+  TetsOnABase surface({ { 0.2, 0.2, -0.3, 0.1, 0.1, 0.02, 0.3, 0.1, 0.02, 0.2, 0.3, 0.02 } }, 1e6);
+  std::vector<double> v(surface.X.size(), 0.0);
+  surface.Forces(v);
+  std::vector<double> x = surface.X;
+  surface.Contact.PushOut(x, v, surface.Mass, std::vector<char>(surface.Mass.size(), 0), 1.0, 1e-3);
+  double rise = 0.0; // of the light tet's nodes, the most
+  for (Id p = 4; p < 8; ++p)
+  {
+    rise = std::max(rise, x[3 * p + 2] - surface.X[3 * p + 2]);
+  }
+  std::cout << "pushed out, a vertex and its ridges' middles: the light tet rises by at most "
+            << rise << " m" << std::endl;
+  FRACTURE_CHECK(rise > 0.5e-3 && rise < 1.2e-3);
+}
+
 // A vertex may enter another piece through a tet that has no face on that piece's surface: a
 // chip's apex 1 cm inside the corner of a cube cut into five tets lies in the middle tet, which
 // touches the cube's surface only at its corners and edges (as a chip's apex slips past its
@@ -1019,6 +1040,7 @@ int main()
   TestWedgedContactsStop();
   TestHeldByTwoPieces();
   TestPushOut();
+  TestPushOutSharedNodes();
   TestRidgesCross();
   TestRidgesStayOut();
   TestBallRestsOnTheGround();
