@@ -1590,7 +1590,7 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
       {
         const Id* v = &this->Faces[3 * face];
         Hit h{ { p, 0, 0 }, { v[0], v[1], v[2] }, { 1.0, 0.0, 0.0 }, { w[0], w[1], w[2] }, 1, 3,
-          depth, this->Normals[PlaneSize * face + 4], { n.X, n.Y, n.Z }, { n.X, n.Y, n.Z } };
+          depth, this->Normals[PlaneSize * face + 4], { n.X, n.Y, n.Z } };
         if (p >= this->RealPoints) // an edge point: on its edge's nodes by its weights
         {
           const Id k = p - this->RealPoints;
@@ -1615,7 +1615,6 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
           for (int i = 0; i < 3; ++i)
           {
             h.Normal[i] = (i == 0 ? across.X : i == 1 ? across.Y : across.Z) / sine;
-            h.Measure[i] = h.Measure[i] / sine;
           }
         }
         hits.push_back(h);
@@ -1681,7 +1680,7 @@ double SurfaceContact::Approach(const Hit& h, const std::vector<double>& u) cons
   {
     b = b + h.WB[k] * Load(u, h.B[k]);
   }
-  return Dot(b - a, V3{ h.Measure[0], h.Measure[1], h.Measure[2] });
+  return Dot(b - a, V3{ h.Normal[0], h.Normal[1], h.Normal[2] });
 }
 
 void SurfaceContact::Part(const Hit& h, double amount, std::vector<double>& u,

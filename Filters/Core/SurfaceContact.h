@@ -178,18 +178,16 @@ private:
   std::size_t RealSurfacePoints = 0;
   std::vector<Id> SkippedBy;    // per triangle: the fragment whose points skip it, or -1
   std::vector<double> NodeLoad; // AddForces' loads, kept to spare the allocation
-  // AddForces' contacts between pieces: side A (a vertex, or an edge's middle) inside the
-  // piece of side B (a triangle's point nearest it), each a point with weights over up to 3
-  // nodes; the depth, the tracked depth (PushOut's unit), the unit normal along which A leaves
-  // B, and what measures the approach along it: the normal for a vertex; for an edge point,
-  // pushed across its edge, the face's normal over their cosine (so that moving A by s along
-  // the normal lowers it by s).
+  // AddForces' contacts between pieces: side A (a vertex, or a point of an edge) inside the
+  // piece of side B (a point of a triangle, or of an edge), each a point with weights over up
+  // to 3 nodes; the depth, the tracked depth (PushOut's unit) and the unit normal along which A
+  // leaves B.
   struct Hit
   {
     Id A[3], B[3];
     double WA[3], WB[3];
     int CountA, CountB;
-    double Depth, Tracked, Normal[3], Measure[3];
+    double Depth, Tracked, Normal[3];
   };
   std::vector<Hit> Hits;
   // How far the hit's two sides approach each other in u (velocities: the closing speed;

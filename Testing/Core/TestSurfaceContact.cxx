@@ -825,13 +825,13 @@ void TestPushOut()
   }
 }
 
-// The contacts of one pass that share nodes part them no farther together than one would: a
+// The contacts of one pass that share nodes count what the others parted them: a
 // light tet sunk apex first 30 cm into a heavy base, the middles of its three ridges from the
-// apex 14 cm deep too, is pushed out by the separation speed's share once, not once per contact
-// (each moving the apex by the whole parted overlapping blocks at 2.3 m/s).
+// apex 14 cm deep too (flat enough to be pushed out across them), is not pushed out by the
+// whole once per contact (which parted overlapping blocks at 2.3 m/s).
 void TestPushOutSharedNodes()
 {
-  TetsOnABase surface({ { 0.2, 0.2, -0.3, 0.1, 0.1, 0.02, 0.3, 0.1, 0.02, 0.2, 0.3, 0.02 } }, 1e6);
+  TetsOnABase surface({ { 0.5, 0.5, -0.3, 0.0, 0.0, 0.02, 1.0, 0.0, 0.02, 0.5, 1.0, 0.02 } }, 1e6);
   std::vector<double> v(surface.X.size(), 0.0);
   surface.Forces(v);
   std::vector<double> x = surface.X;
@@ -843,7 +843,9 @@ void TestPushOutSharedNodes()
   }
   std::cout << "pushed out, a vertex and its ridges' middles: the light tet rises by at most "
             << rise << " m" << std::endl;
-  FRACTURE_CHECK(rise > 0.5e-3 && rise < 1.2e-3);
+  // Each contact parts by at most dt times the separation speed along its own normal, less
+  // what the others already parted it: 2.1 mm (3.7 mm when each parts by the whole).
+  FRACTURE_CHECK(rise > 0.5e-3 && rise < 2.5e-3);
 }
 
 // A vertex may enter another piece through a tet that has no face on that piece's surface: a
