@@ -14,11 +14,11 @@
 // may be on the vertex's own side).
 //
 // The middle of every ridge (a convex surface edge bent by at least 45 degrees) meets the other
-// pieces as vertices do, and takes its force on the ridge's
-// two nodes by their weights: an edge may pass through another piece with both its ends
-// outside (a glass chip's edge sank 7 mm into the notch it broke from, a wall chip's ran 47 mm
-// through a piece), which no vertex sees. Such a point is pushed out across its edge (moving an
-// edge along itself parts nothing), as deep as the nearest surface's plane is along that way.
+// pieces as vertices do, and takes its force on the ridge's two nodes by halves: an edge may
+// pass through another piece with both its ends outside (a glass chip's edge sank 7 mm into the
+// notch it broke from, a wall chip's ran 47 mm through a piece), which no vertex sees. Such a point
+// is pushed out across its edge (moving an edge along itself parts nothing), as deep as the nearest
+// surface's plane is along that way.
 //
 // Forces are penalty springs with dampers, k per unit (effective) mass as the ground's, and
 // Coulomb friction on the tangential relative velocity. With a separation speed the contact
@@ -37,8 +37,8 @@
 // half the slack (and their triangles) and the parts of pieces that broke are searched, so
 // that a split or a flying chip costs about what it changed. The pairs are those a whole
 // search (O(surface log surface), done first and when the median edge grows by more than a
-// quarter) would test, and so are the forces, to the bit (edge points, whose ids name other
-// edges on another surface, search everything on a new one). Both the search and each step's
+// quarter) would test, and so are the forces, to the bit (edge points are matched to the last
+// listing's by their edge and place along it). Both the search and each step's
 // test run over ranges of points (SetParallelFor); the forces are then applied in point order,
 // so threads change no bit.
 #ifndef fracture_SurfaceContact_h
@@ -178,9 +178,9 @@ private:
   std::size_t RealSurfacePoints = 0;
   std::vector<Id> SkippedBy;    // per triangle: the fragment whose points skip it, or -1
   std::vector<double> NodeLoad; // AddForces' loads, kept to spare the allocation
-  // AddForces' contacts between pieces: side A (a vertex, or a point of an edge) inside the
-  // piece of side B (a point of a triangle, or of an edge), each a point with weights over up
-  // to 3 nodes; the depth, the tracked depth (PushOut's unit) and the unit normal along which A
+  // AddForces' contacts between pieces: side A (a vertex, or an edge's middle) inside the
+  // piece of side B (the point of its triangle nearest A), each a point with weights over up to
+  // 3 nodes; the depth, the tracked depth (PushOut's unit) and the unit normal along which A
   // leaves B.
   struct Hit
   {
