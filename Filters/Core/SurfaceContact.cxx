@@ -5,12 +5,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <mutex>
 #include <numeric>
+#include <tuple>
 #include <unordered_map>
 #include <utility>
 
@@ -512,8 +511,7 @@ std::size_t SurfaceContact::BoxTree::Split(std::size_t begin, std::size_t end)
 }
 
 template <typename F>
-void SurfaceContact::BoxTree::Visit(
-  const double lo[3], const double hi[3], Id skipFragment, F&& f) const
+void SurfaceContact::BoxTree::Visit(const double q[3], Id skipFragment, F&& f) const
 {
   if (this->Nodes.empty())
   {
@@ -525,8 +523,8 @@ void SurfaceContact::BoxTree::Visit(
   while (top > 0)
   {
     const Node& node = this->Nodes[stack[--top]];
-    if (hi[0] < node.Lo[0] || hi[1] < node.Lo[1] || hi[2] < node.Lo[2] || lo[0] > node.Hi[0] ||
-      lo[1] > node.Hi[1] || lo[2] > node.Hi[2] ||
+    if (q[0] < node.Lo[0] || q[1] < node.Lo[1] || q[2] < node.Lo[2] || q[0] > node.Hi[0] ||
+      q[1] > node.Hi[1] || q[2] > node.Hi[2] ||
       (skipFragment >= 0 && node.Fragment == skipFragment))
     {
       continue; // not here, or only the point's own piece's outer surface
@@ -536,9 +534,9 @@ void SurfaceContact::BoxTree::Visit(
       for (std::size_t k = node.Begin; k < node.End; ++k)
       {
         const BoxedFace& b = this->Leaves[k];
-        if ((skipFragment < 0 || b.Fragment != skipFragment) && hi[0] >= b.Lo[0] &&
-          hi[1] >= b.Lo[1] && hi[2] >= b.Lo[2] && lo[0] <= b.Hi[0] && lo[1] <= b.Hi[1] &&
-          lo[2] <= b.Hi[2])
+        if ((skipFragment < 0 || b.Fragment != skipFragment) && q[0] >= b.Lo[0] &&
+          q[1] >= b.Lo[1] && q[2] >= b.Lo[2] && q[0] <= b.Hi[0] && q[1] <= b.Hi[1] &&
+          q[2] <= b.Hi[2])
         {
           f(b.Face);
         }
@@ -612,7 +610,7 @@ void SurfaceContact::NearFaces(const BoxTree& tree, const std::vector<double>& x
 {
   const V3 xp = Load(x, p);
   const double q[3] = { xp.X, xp.Y, xp.Z };
-  tree.Visit(q, q, this->PointFragment[p],
+  tree.Visit(q, this->PointFragment[p],
     [&](Id face)
     {
       const double* plane = &this->Normals[PlaneSize * face];
@@ -647,10 +645,10 @@ void SurfaceContact::ListPairs(const std::vector<double>& x, double grow, const 
   Id begin, Id end, PairList& range) const
 {
   range.Ends.reserve(end - begin);
+  const auto every = [](Id) { return true; };
   for (Id i = begin; i < end; ++i)
   {
     const Id p = this->Points[i], own = this->PointFragment[p];
-    const auto every = [](Id) { return true; };
     const std::size_t first = range.Faces.size();
     const Id slot = update.Slot.empty() ? -1 : update.Slot[p];
     if (slot < 0)
@@ -696,8 +694,8 @@ void SurfaceContact::KeepListing(bool staying)
     old.Points = std::move(this->Points);
     old.RealSurfacePoints = this->RealSurfacePoints;
     old.RealPoints = this->RealPoints;
-    old.EdgePointEnds = this->EdgePointEnds;
-    old.EdgePointT = this->EdgePointT;
+    old.EdgePointEnds = std::move(this->EdgePointEnds); // SetSurface lists its own next
+    old.EdgePointT = std::move(this->EdgePointT);
     old.EdgeReferenced.assign(this->Referenced.begin() + this->RealPoints, this->Referenced.end());
     old.EdgeReference.assign(this->Reference.begin() + 3 * this->RealPoints, this->Reference.end());
     old.PointFragment = std::move(this->PointFragment);
@@ -826,10 +824,10 @@ SurfaceContact::PairUpdate SurfaceContact::ComparePrevious(const std::vector<dou
   const std::size_t edgePoints = this->EdgePointT.size(), oldEdgePoints = old.EdgePointT.size();
   for (std::size_t j = 0, k = 0; j < edgePoints && k < oldEdgePoints;)
   {
-    const std::array<double, 3> now = { double(this->EdgePointEnds[2 * j]),
-      double(this->EdgePointEnds[2 * j + 1]), this->EdgePointT[j] };
-    const std::array<double, 3> then = { double(old.EdgePointEnds[2 * k]),
-      double(old.EdgePointEnds[2 * k + 1]), old.EdgePointT[k] };
+    const auto now =
+      std::tie(this->EdgePointEnds[2 * j], this->EdgePointEnds[2 * j + 1], this->EdgePointT[j]);
+    const auto then =
+      std::tie(old.EdgePointEnds[2 * k], old.EdgePointEnds[2 * k + 1], old.EdgePointT[k]);
     if (now != then)
     {
       ++(now < then ? j : k);
@@ -1735,11 +1733,17 @@ void SurfaceContact::StopClosing(
 
 void SurfaceContact::PushOut(std::vector<double>& x, const std::vector<double>& v,
   const std::vector<double>& mass, const std::vector<char>& fixed, double separationSpeed,
-  double dt) const
+  double dt)
 {
-  const std::vector<double> before = x;
-  for (const Hit& h : this->Hits)
+  std::vector<double>& start = this->StartApproach; // each contact's, before this pass moved x
+  start.resize(this->Hits.size());
+  for (std::size_t k = 0; k < this->Hits.size(); ++k)
   {
+    start[k] = this->Approach(this->Hits[k], x);
+  }
+  for (std::size_t k = 0; k < this->Hits.size(); ++k)
+  {
+    const Hit& h = this->Hits[k];
     const double tracked = h.Tracked;
     const double approach = this->Approach(h, x);
     const double excess = approach - PushOutFrom * tracked;
@@ -1747,7 +1751,7 @@ void SurfaceContact::PushOut(std::vector<double>& x, const std::vector<double>& 
     // overlapping blocks apart at 3.9 m/s: a moved surface springs back), less what the moves
     // of the contacts before parted them in this pass (a vertex's and its edges' points, each
     // parting the same nodes by the whole, threw them apart at 2.3 m/s).
-    const double parted = this->Approach(h, before) - approach;
+    const double parted = start[k] - approach;
     const double topUp = dt * (separationSpeed + this->Approach(h, v)) - parted;
     const double move = std::min({ excess, topUp, PushOutPerStep * tracked });
     if (move > 0.0)

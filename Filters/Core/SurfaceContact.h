@@ -119,7 +119,7 @@ public:
   // an edge) deep, pushed out at the 0.3 m/s that the damping left of its push.
   void PushOut(std::vector<double>& x, const std::vector<double>& v,
     const std::vector<double>& mass, const std::vector<char>& fixed, double separationSpeed,
-    double dt) const;
+    double dt);
 
   // The deepest penetration of a surface vertex into another fragment's triangle right now
   // (0 if none; within the tracked depth), for the frames' checks.
@@ -205,6 +205,7 @@ private:
   // weights need (corner, two edges, their dot products and Gram determinant).
   static constexpr std::size_t PlaneSize = 18;
   std::vector<double> Normals;
+  std::vector<double> StartApproach; // PushOut's, per contact, kept to spare the allocation
   double MedianEdge = 0.0, SmallEdge = 0.0;
   // A triangle's grown box, and the fragment whose points skip it (SkippedBy).
   struct BoxedFace
@@ -221,10 +222,9 @@ private:
     void Build(std::vector<BoxedFace> boxed);
     // The same hierarchy over boxed (one box per triangle, by its index), its nodes' boxes anew.
     void Refit(const std::vector<BoxedFace>& boxed);
-    // Calls f(face) for every box that meets the box [lo, hi] (a point: lo = hi), but the outer
-    // surface of skipFragment (>= 0).
+    // Calls f(face) for every box holding q, but the outer surface of skipFragment (>= 0).
     template <typename F>
-    void Visit(const double lo[3], const double hi[3], Id skipFragment, F&& f) const;
+    void Visit(const double q[3], Id skipFragment, F&& f) const;
 
   private:
     static constexpr std::size_t LeafSize = 4;

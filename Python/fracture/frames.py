@@ -86,12 +86,18 @@ def faces_and_pieces(tets):
     return oriented[boundary], owner[boundary], piece, int(np.count_nonzero(counts > 2))
 
 
+def point_pieces(x, tets, piece):
+    """The piece of each point (of its last tet: a point two pieces share belongs to either)."""
+    point_piece = np.empty(len(x), dtype=int)
+    point_piece[tets.ravel()] = np.repeat(piece, 4)
+    return point_piece
+
+
 def interpenetration(x, tets, piece, boundary_faces, face_owner, median_edge):
     """Surface vertices inside tets of other pieces: their count and the deepest, in median
     surface edges (the distance to the surface of the piece it is in)."""
     points = np.unique(boundary_faces)
-    point_piece = np.empty(len(x), dtype=int)
-    point_piece[tets.ravel()] = np.repeat(piece, 4)
+    point_piece = point_pieces(x, tets, piece)
     inside, deepest = inside_other_pieces(x[points], point_piece[points], x, tets, piece,
                                           boundary_faces, face_owner, median_edge)
     return len(inside), deepest / median_edge
@@ -100,10 +106,9 @@ def interpenetration(x, tets, piece, boundary_faces, face_owner, median_edge):
 def edges_interpenetration(x, tets, piece, boundary_faces, face_owner, median_edge):
     """The points at every eighth of every surface edge inside tets of other pieces (an edge
     through another piece with both its ends outside; the simulation's contact pushes the
-    quarters of its ridges, this looks between them too): the deepest, in median surface
+    middles of its sharp ridges, this looks along every edge): the deepest, in median surface
     edges."""
-    point_piece = np.empty(len(x), dtype=int)
-    point_piece[tets.ravel()] = np.repeat(piece, 4)
+    point_piece = point_pieces(x, tets, piece)
     edges = np.unique(np.sort(np.concatenate([boundary_faces[:, [0, 1]], boundary_faces[:, [1, 2]],
                                               boundary_faces[:, [2, 0]]]), axis=1), axis=0)
     along = np.concatenate([x[edges[:, 0]] + t * (x[edges[:, 1]] - x[edges[:, 0]])
