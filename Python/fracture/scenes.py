@@ -72,6 +72,12 @@ def _bowl():
     return _moved(bowl(), 0.0, 0.0, 0.002)
 
 
+# The bowls land at 8 m/s (a 3.3 m drop): at 5 m/s only the weakest broke (bowls 1-3 whole,
+# 0, 0 and 8 fracture events); at 8 m/s the strongest gets a few cracks and each weaker one
+# breaks into more pieces (Fig. 11; README, "The bowls").
+BOWL_DROP_SPEED = 8.0
+
+
 GLASS = dict(lam=1.04e8, mu=1.04e8, phi=0.0, psi=6760.0, rho=2588.0, tau=10140.0)
 ADOBE = dict(lam=6.03e8, mu=1.21e8, phi=3015.0, psi=6030.0, rho=2309.0, tau=6030.0)
 ADOBE_HEAVY = dict(lam=0.0, mu=1.81e8, phi=0.0, psi=18090.0, rho=2309.0, tau=6030.0)
@@ -108,16 +114,17 @@ SCENES = {
         # The underside, where the radial cracks run.
         views={"below": dict(position=(0.3, -0.5, -0.6), focal_point=(0.0, 0.0, 0.3),
                              view_up=(0, 0, 1))}),
-    # The walls to 0.7 s: some of the pieces knocked out behind them have landed (at 0.5 s
-    # every one of at least 1 % was still falling).
+    # The walls until some of the pieces knocked out behind them have landed: at 0.5 s every
+    # one of at least 1 % was still falling; the heavy ball throws them higher and farther
+    # (at 0.7 s none of wall-heavy's was down yet, at 0.85 s four are).
     "wall": _wall_scene("wall", "an adobe wall fixed to the ground, hit by a wrecking ball (Fig. 7)",
                         ADOBE, ball_mass=400.0, paper_minutes=399.0, end_time=0.7),
     "wall-heavy": _wall_scene("wall-heavy",
                               "the same wall hit by a wrecking ball of 50 times the mass (Fig. 8)",
-                              ADOBE_HEAVY, ball_mass=20000.0, paper_minutes=1098.0, end_time=0.7),
+                              ADOBE_HEAVY, ball_mass=20000.0, paper_minutes=1098.0, end_time=0.85),
 }
 for _k, (_tau, _minutes) in enumerate(zip((52.9, 39.6, 33.1, 13.2), (109.0, 115.0, 127.0, 156.0)), 1):
     SCENES[f"bowl-{_k}"] = Scene(
         f"bowl-{_k}", f"a bowl dropped on the ground, toughness {_tau} (Fig. 11, {_k} of 4)",
         _bowl, max_volume=2e-6, **BOWL, tau=_tau, end_time=0.05, frame_interval=0.002,
-        paper_minutes_per_second=_minutes, initial_velocity=(0.0, 0.0, -5.0), camera=BOWL_CAMERA)
+        paper_minutes_per_second=_minutes, initial_velocity=(0.0, 0.0, -BOWL_DROP_SPEED), camera=BOWL_CAMERA)
