@@ -357,7 +357,6 @@ void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
   this->RealPoints = n;
   this->RealSurfacePoints = this->Points.size();
   this->EdgePointEnds.clear();
-  this->EdgePointT.clear();
   for (std::size_t e = 0; e < pairs.size(); ++e)
   {
     const Id p = pairs[e].first, q = pairs[e].second;
@@ -366,13 +365,9 @@ void SurfaceContact::SetSurface(std::vector<Id> faces, std::vector<Id> opposite,
     {
       continue;
     }
-    for (const double t : EdgePointFractions)
-    {
-      this->Points.push_back(n + static_cast<Id>(this->EdgePointT.size()));
-      this->EdgePointEnds.insert(this->EdgePointEnds.end(), { p, q });
-      this->EdgePointT.push_back(t);
-      this->PointFragment.push_back(this->FaceFragment[edgeFaces[2 * e]]);
-    }
+    this->Points.push_back(n + static_cast<Id>(this->EdgePointEnds.size() / 2));
+    this->EdgePointEnds.insert(this->EdgePointEnds.end(), { p, q });
+    this->PointFragment.push_back(this->FaceFragment[edgeFaces[2 * e]]);
   }
   // The median edge, not the mean (cracks refine the surface locally): the unit of the
   // penetrations reported.
@@ -695,7 +690,6 @@ void SurfaceContact::KeepListing(bool staying)
     old.RealSurfacePoints = this->RealSurfacePoints;
     old.RealPoints = this->RealPoints;
     old.EdgePointEnds = std::move(this->EdgePointEnds); // SetSurface lists its own next
-    old.EdgePointT = std::move(this->EdgePointT);
     old.EdgeReferenced.assign(this->Referenced.begin() + this->RealPoints, this->Referenced.end());
     old.EdgeReference.assign(this->Reference.begin() + 3 * this->RealPoints, this->Reference.end());
     old.PointFragment = std::move(this->PointFragment);
@@ -821,13 +815,12 @@ SurfaceContact::PairUpdate SurfaceContact::ComparePrevious(const std::vector<dou
   }
   // The edge points of the edges both surfaces have (their lists in the edges' order) keep
   // their slots and where they were listed, as points do.
-  const std::size_t edgePoints = this->EdgePointT.size(), oldEdgePoints = old.EdgePointT.size();
+  const std::size_t edgePoints = this->EdgePointEnds.size() / 2;
+  const std::size_t oldEdgePoints = old.EdgePointEnds.size() / 2;
   for (std::size_t j = 0, k = 0; j < edgePoints && k < oldEdgePoints;)
   {
-    const auto now =
-      std::tie(this->EdgePointEnds[2 * j], this->EdgePointEnds[2 * j + 1], this->EdgePointT[j]);
-    const auto then =
-      std::tie(old.EdgePointEnds[2 * k], old.EdgePointEnds[2 * k + 1], old.EdgePointT[k]);
+    const auto now = std::tie(this->EdgePointEnds[2 * j], this->EdgePointEnds[2 * j + 1]);
+    const auto then = std::tie(old.EdgePointEnds[2 * k], old.EdgePointEnds[2 * k + 1]);
     if (now != then)
     {
       ++(now < then ? j : k);
@@ -1219,14 +1212,14 @@ const std::vector<double>& SurfaceContact::WithEdgePoints(const std::vector<doub
 {
   std::vector<double>& all = this->Extended;
   all.assign(x.begin(), x.begin() + 3 * this->RealPoints);
-  all.resize(3 * (this->RealPoints + this->EdgePointT.size()));
-  for (std::size_t k = 0; k < this->EdgePointT.size(); ++k)
+  const std::size_t edgePoints = this->EdgePointEnds.size() / 2;
+  all.resize(3 * (this->RealPoints + edgePoints));
+  for (std::size_t k = 0; k < edgePoints; ++k)
   {
-    const double t = this->EdgePointT[k];
     const Id a = this->EdgePointEnds[2 * k], b = this->EdgePointEnds[2 * k + 1];
     for (int i = 0; i < 3; ++i)
     {
-      all[3 * (this->RealPoints + k) + i] = (1.0 - t) * x[3 * a + i] + t * x[3 * b + i];
+      all[3 * (this->RealPoints + k) + i] = 0.5 * x[3 * a + i] + 0.5 * x[3 * b + i];
     }
   }
   return all;
@@ -1592,11 +1585,9 @@ void SurfaceContact::AddForces(const std::vector<double>& x, const std::vector<d
         if (p >= this->RealPoints) // an edge point: on its edge's nodes by its weights
         {
           const Id k = p - this->RealPoints;
-          const double t = this->EdgePointT[k];
           h.A[0] = this->EdgePointEnds[2 * k];
           h.A[1] = this->EdgePointEnds[2 * k + 1];
-          h.WA[0] = 1.0 - t;
-          h.WA[1] = t;
+          h.WA[0] = h.WA[1] = 0.5;
           h.CountA = 2;
           // Out across the edge: moving an edge along itself parts nothing (two ridges crossed,
           // each pushed along the other's face, slid along each other). The plane's distance

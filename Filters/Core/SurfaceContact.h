@@ -38,7 +38,7 @@
 // that a split or a flying chip costs about what it changed. The pairs are those a whole
 // search (O(surface log surface), done first and when the median edge grows by more than a
 // quarter) would test, and so are the forces, to the bit (edge points are matched to the last
-// listing's by their edge and place along it). Both the search and each step's
+// listing's by their edge). Both the search and each step's
 // test run over ranges of points (SetParallelFor); the forces are then applied in point order,
 // so threads change no bit.
 #ifndef fracture_SurfaceContact_h
@@ -161,19 +161,18 @@ private:
   }
   // x followed by the edge points' positions (ids from RealPoints on), in Extended.
   const std::vector<double>& WithEdgePoints(const std::vector<double>& x);
-  // Where along its ridge each edge point lies: its middle (the quarters too made the walls'
-  // contact three to four times as slow, their rubble of one-tet chips having 18 points each).
-  static constexpr double EdgePointFractions[1] = { 0.5 };
   // An edge point whose way out is nearer than this (a sine) to its edge's direction enters
   // the face end on, where the edge's corner is the one to push.
   static constexpr double MinimumEdgePointSine = 0.3;
 
   std::vector<Id> Faces, Opposite, FaceFragment, PointFragment, Points, Canonical, Edges;
   std::vector<Id> Tets, StarStart, StarTets; // the mesh's tets; per surface point, its tets
-  // The edge points (surface points RealPoints on, after the vertices): per edge point its
-  // ridge's two nodes and where along it it lies; the mesh's points; the surface's vertices.
+  // The edge points (surface points RealPoints on, after the vertices): each the middle of a
+  // ridge, given by its two nodes (points at the quarters too made the walls' contact three to
+  // four times as slow, their rubble of one-tet chips having 18 points each); the mesh's
+  // points; the surface's vertices.
   std::vector<Id> EdgePointEnds;
-  std::vector<double> EdgePointT, Extended;
+  std::vector<double> Extended;
   Id RealPoints = 0;
   std::size_t RealSurfacePoints = 0;
   std::vector<Id> SkippedBy;    // per triangle: the fragment whose points skip it, or -1
@@ -290,7 +289,7 @@ private:
     std::size_t RealSurfacePoints = 0; // Points' vertices (edge points after them)
     Id RealPoints = 0;                 // the edge points' ids begin here
     std::vector<Id> EdgePointEnds;
-    std::vector<double> EdgePointT, EdgeReference; // and where each was listed
+    std::vector<double> EdgeReference; // where each was listed
     std::vector<char> EdgeReferenced;
     bool Valid = false;
     bool Staying = false; // the surface is the same (only the pairs are kept here)

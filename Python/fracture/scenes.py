@@ -74,7 +74,7 @@ def _bowl():
 
 # The bowls land at 8 m/s (a 3.3 m drop): at 5 m/s only the weakest broke (bowls 1-3 whole,
 # 0, 0 and 8 fracture events); at 8 m/s the strongest gets a few cracks and each weaker one
-# breaks into more pieces (Fig. 11; README, "The bowls").
+# breaks into more pieces (Fig. 11; Documentation/vtkBrittleFractureSimulation.md, "The bowls").
 BOWL_DROP_SPEED = 8.0
 
 
@@ -127,4 +127,5 @@ for _k, (_tau, _minutes) in enumerate(zip((52.9, 39.6, 33.1, 13.2), (109.0, 115.
     SCENES[f"bowl-{_k}"] = Scene(
         f"bowl-{_k}", f"a bowl dropped on the ground, toughness {_tau} (Fig. 11, {_k} of 4)",
         _bowl, max_volume=2e-6, **BOWL, tau=_tau, end_time=0.05, frame_interval=0.002,
-        paper_minutes_per_second=_minutes, initial_velocity=(0.0, 0.0, -BOWL_DROP_SPEED), camera=BOWL_CAMERA)
+        paper_minutes_per_second=_minutes, initial_velocity=(0.0, 0.0, -BOWL_DROP_SPEED),
+        camera=BOWL_CAMERA)
